@@ -1,0 +1,139 @@
+"""The `texgl` command: info, render, demo (and, from later assignments, grade, handout, references, bench).
+
+Bad input exits with code 2 and one message naming the file, the key and what is allowed; `--verbose` adds
+the traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import sys
+import traceback
+from pathlib import Path
+
+from framework.errors import TexglError
+from framework.hooks import ROOT
+
+DEMO_SCENES = ROOT / "scenes"
+
+
+def _context(args: argparse.Namespace):
+    from framework.platforms import create_context
+
+    return create_context(args.backend)
+
+
+def cmd_info(args: argparse.Namespace) -> int:
+    ctx = _context(args)
+    gl = ctx.gl
+    info = {
+        "backend": ctx.backend, "gl_version": gl.info["GL_VERSION"], "renderer": gl.info["GL_RENDERER"],
+        "vendor": gl.info["GL_VENDOR"], "max_texture_size": gl.info["GL_MAX_TEXTURE_SIZE"],
+        "max_anisotropy": gl.max_anisotropy, "compute_shaders": gl.version_code >= 430,
+    }
+    if args.json:
+        print(json.dumps(info, indent=2))
+    else:
+        for k, v in info.items():
+            print(f"{k:17} {v}")
+    ctx.release()
+    return 0
+
+
+def _load(args: argparse.Namespace, path: Path):
+    from framework.scene import load_scene
+    from framework.scene.load import parse_size
+
+    scene = load_scene(path)
+    if args.size:
+        scene = dataclasses.replace(scene, size=parse_size(args.size))
+    return scene
+
+
+def _renderer(args: argparse.Namespace):
+    from framework.hooks import resolver
+    from framework.renderer import Renderer
+
+    hooks = resolver(Path(args.hooks) if args.hooks else None, solution=args.solution)
+    return Renderer(_context(args), hooks)
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    from framework.plan import make_plan
+
+    scene = _load(args, Path(args.scene))
+    plan = make_plan(scene)
+    if args.plan:
+        print(plan.to_json())
+        return 0
+    out = Path(args.output) if args.output else Path("out") / (Path(args.scene).stem + ".png")
+    if out.suffix.lower() not in (".png", ".exr", ".jpg", ".jpeg", ".tif", ".tiff", ".hdr"):
+        raise TexglError(f'"{out}": unknown image type; use .png, .exr, .jpg, .tif or .hdr', where="-o")
+    renderer = _renderer(args)
+    renderer.render(scene, plan).save(out)
+    print(f"{out}  ({scene.size[0]}×{scene.size[1]}, {renderer.context.backend})")
+    return 0
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from framework.scene import load_scene
+
+    out = Path(args.out)
+    scenes = sorted(DEMO_SCENES.glob("*.toml"))
+    renderer = _renderer(args)
+    for path in scenes:
+        scene = _load(args, path)
+        renderer.render(scene).save(out / (path.stem + ".png"))
+    print(f"rendered {len(scenes)} scenes into {out.resolve()}/ with {renderer.context.backend}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="texgl", description="Textures and aliasing: render, look, grade.")
+    parser.add_argument("--verbose", action="store_true", help="show tracebacks")
+    parser.add_argument("--backend", choices=("auto", "egl", "osmesa"),
+                        help="headless OpenGL backend (default: $TEXGL_BACKEND or auto: EGL, then OSMesa)")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("info", help="the OpenGL backend, version, renderer and limits")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=cmd_info)
+
+    def hook_options(p: argparse.ArgumentParser) -> None:
+        g = p.add_mutually_exclusive_group()
+        g.add_argument("--hooks", metavar="DIR", help="render with the hook files in DIR")
+        g.add_argument("--solution", action="store_true", help="render with the reference solutions")
+        p.add_argument("--size", metavar="WxH", help="override the scene's image size")
+
+    p = sub.add_parser("render", help="render a scene file")
+    p.add_argument("scene")
+    p.add_argument("-o", "--output", help="output image (.png, .exr, ...); default out/SCENE.png")
+    p.add_argument("--plan", action="store_true", help="print the render plan as JSON and stop")
+    hook_options(p)
+    p.set_defaults(run=cmd_render)
+
+    p = sub.add_parser("demo", help="render every scene in scenes/ into out/")
+    p.add_argument("--out", default="out")
+    hook_options(p)
+    p.set_defaults(run=cmd_demo)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.run(args)
+    except TexglError as error:
+        if args.verbose:
+            traceback.print_exc()
+        print(f"texgl: error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,36 @@
+"""The triangle mesh every shape becomes before it reaches the GPU."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """An indexed triangle mesh in object space.
+
+    positions (N,3), normals (N,3) unit length, uvs (N,2) float32; indices (M,3) uint32, counter-clockwise
+    seen from outside. uvs are the shape's own parameterisation (u around, v up), in [0,1] for primitives.
+    """
+
+    positions: np.ndarray
+    normals: np.ndarray
+    uvs: np.ndarray
+    indices: np.ndarray
+
+    def __post_init__(self) -> None:
+        n = len(self.positions)
+        for name, width in (("positions", 3), ("normals", 3), ("uvs", 2)):
+            arr = getattr(self, name)
+            if arr.shape != (n, width) or arr.dtype != np.float32:
+                raise ValueError(f"Mesh.{name}: expected float32 ({n},{width}), got {arr.dtype} {arr.shape}")
+        if self.indices.ndim != 2 or self.indices.shape[1] != 3 or self.indices.dtype != np.uint32:
+            raise ValueError(f"Mesh.indices: expected uint32 (M,3), got {self.indices.dtype} {self.indices.shape}")
+        if self.indices.size and int(self.indices.max()) >= n:
+            raise ValueError(f"Mesh.indices: index {int(self.indices.max())} out of range for {n} vertices")
+
+    def interleaved(self) -> np.ndarray:
+        """Vertex data as one float32 array, position | normal | uv per vertex (the shaders' layout)."""
+        return np.hstack([self.positions, self.normals, self.uvs]).astype(np.float32, copy=False)

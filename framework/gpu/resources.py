@@ -1,0 +1,142 @@
+"""GL resources built lazily from plan entries, cached by content hash for the life of a context.
+
+`built` counts what was actually made (textures, mip pyramids, meshes, programs…): tests assert from it that
+a scene pays only for the features it uses.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections import Counter
+from pathlib import Path
+from typing import Callable
+
+import moderngl
+import numpy as np
+
+from framework.errors import TexglError
+from framework.geometry import build
+from framework.geometry.obj import load_obj
+from framework.plan import MeshPlan, ProgramPlan, TexturePlan
+from framework.shaders.compose import ShaderError, Source, compose
+from framework.textures.image_file import read_image
+from framework.textures.procedural import generate
+
+HookResolver = Callable[[str], Path]  # "01_mapping/mapping.glsl" → the file to include
+
+_GL_FILTER = {
+    "gl_nearest": (moderngl.NEAREST, moderngl.NEAREST),
+    "gl_linear": (moderngl.LINEAR, moderngl.LINEAR),
+    "gl_trilinear": (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR),
+    "gl_anisotropic": (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR),
+}
+
+
+def _digest(*parts: bytes | str) -> str:
+    h = hashlib.blake2b(digest_size=16)
+    for p in parts:
+        h.update(p.encode() if isinstance(p, str) else p)
+    return h.hexdigest()
+
+
+def texture_pixels(plan: TexturePlan) -> np.ndarray:
+    """The texture's linear RGBA float32 pixels, top row first, from its file or its procedure."""
+    if plan.image is None:
+        return generate(plan.procedural, **dict(plan.params))
+    try:
+        return read_image(Path(plan.image))
+    except TexglError as error:
+        raise TexglError(error.detail, file=error.file, where=plan.where) from None
+
+
+class Resources:
+    def __init__(self, gl: moderngl.Context, hooks: HookResolver | None = None) -> None:
+        self.gl = gl
+        self.hooks = hooks
+        self.built: Counter[str] = Counter()
+        self._cache: dict[tuple, object] = {}
+
+    def _cached(self, key: tuple, make: Callable[[], object]) -> object:
+        if key not in self._cache:
+            self._cache[key] = make()
+            self.built[key[0]] += 1
+        return self._cache[key]
+
+    # Meshes: vertex and index buffers, keyed by the mesh's content.
+    def mesh(self, plan: MeshPlan) -> tuple[moderngl.Buffer, moderngl.Buffer, int]:
+        mesh = load_obj(Path(plan.file)) if plan.file else build(plan.shape, **dict(plan.params))
+        data = mesh.interleaved()
+        key = ("mesh", _digest(data.tobytes(), mesh.indices.tobytes()))
+        return self._cached(key, lambda: (self.gl.buffer(data.tobytes()), self.gl.buffer(mesh.indices.tobytes()),
+                                          mesh.indices.size))
+
+    def vertex_array(self, program: moderngl.Program, plan: MeshPlan) -> moderngl.VertexArray:
+        vbo, ibo, _ = self.mesh(plan)
+        key = ("vertex_array", id(program), id(vbo))
+        return self._cached(key, lambda: self.gl.vertex_array(
+            program, [(vbo, "3f 3f 2f", "in_position", "in_normal", "in_uv")], index_buffer=ibo, index_element_size=4,
+            skip_errors=True))  # a variant may not read every attribute (unlit: no normal)
+
+    # Textures: the pixels are keyed by content; a mip pyramid is a separate, counted build.
+    def pixels(self, plan: TexturePlan) -> np.ndarray:
+        """Read or generate once per source (a file is known by its path, size and modification time)."""
+        if plan.image is None:
+            key = ("pixels", plan.procedural, plan.params)
+        else:
+            stat = Path(plan.image).stat()
+            key = ("pixels", plan.image, stat.st_size, stat.st_mtime_ns)
+        return self._cached(key, lambda: texture_pixels(plan))
+
+    def texture(self, plan: TexturePlan) -> moderngl.Texture:
+        pixels = self.pixels(plan)
+        content = _digest(pixels.tobytes(), str(pixels.shape))
+
+        def upload() -> moderngl.Texture:
+            h, w = pixels.shape[:2]
+            # GL's row 0 is t = 0, the bottom of the image: flip so uv (0,0) is the bottom-left corner.
+            tex = self.gl.texture((w, h), 4, np.ascontiguousarray(pixels[::-1]).tobytes(), dtype="f4")
+            if plan.mipmaps:
+                tex.build_mipmaps()
+                self.built["mipmaps"] += 1
+            return tex
+
+        return self._cached(("texture", content, plan.mipmaps), upload)
+
+    def sampler(self, plan: TexturePlan) -> moderngl.Sampler:
+        # Hook filters read texels with texelFetch: the sampler's state does not reach them.
+        filt = _GL_FILTER.get(plan.filter, (moderngl.NEAREST, moderngl.NEAREST))
+        repeat = plan.wrap == "repeat"
+        key = ("sampler", filt, repeat, plan.anisotropy)
+        return self._cached(key, lambda: self.gl.sampler(filter=filt, repeat_x=repeat, repeat_y=repeat,
+                                                         anisotropy=plan.anisotropy))
+
+    # Programs: one per distinct composed source.
+    def program(self, plan: ProgramPlan) -> moderngl.Program:
+        search = {}
+        for hook in plan.hooks:
+            if self.hooks is None:
+                raise TexglError(f"this scene needs the hook file {hook}, and no hook folder was given")
+            search[f"hooks/{Path(hook).name}"] = self.hooks(hook)
+        vertex = compose(["surface_vertex.glsl"])
+        fragment = compose(list(plan.pieces), defines=dict(plan.defines), search=search)
+        key = ("program", _digest(vertex.text, fragment.text))
+        return self._cached(key, lambda: compile_program(self.gl, vertex, fragment))
+
+    def framebuffer(self, size: tuple[int, int]) -> moderngl.Framebuffer:
+        key = ("framebuffer", size)
+        return self._cached(key, lambda: self.gl.framebuffer(
+            color_attachments=[self.gl.renderbuffer(size, 4, dtype="f4")],
+            depth_attachment=self.gl.depth_renderbuffer(size)))
+
+
+def compile_program(gl: moderngl.Context, vertex: Source, fragment: Source) -> moderngl.Program:
+    try:
+        return gl.program(vertex_shader=vertex.text, fragment_shader=fragment.text)
+    except moderngl.Error as error:
+        log = str(error)
+        if "vertex_shader" in log.split("=====")[0]:
+            raise vertex.explain(log, "vertex") from None
+        raise fragment.explain(log, "fragment") from None
+
+
+__all__ = ["Resources", "ShaderError", "texture_pixels"]

@@ -1,0 +1,30 @@
+// Lambert and Phong shading in linear RGB, for up to TEXGL_MAX_LIGHTS directional or point lights.
+#define TEXGL_MAX_LIGHTS 8
+uniform int u_light_count;
+uniform int u_light_kind[TEXGL_MAX_LIGHTS];     // 0 directional, 1 point
+uniform vec3 u_light_vec[TEXGL_MAX_LIGHTS];     // directional: direction of travel; point: world position
+uniform vec3 u_light_colour[TEXGL_MAX_LIGHTS];  // colour × intensity
+uniform vec3 u_camera_pos;
+uniform float u_ambient;
+uniform float u_specular;
+uniform float u_shininess;
+
+vec3 texgl_shade(vec3 albedo, vec3 n, vec3 p) {
+#ifdef TEXGL_SHADING_UNLIT
+    return albedo;
+#else
+    vec3 v = normalize(u_camera_pos - p);
+    if (dot(n, v) < 0.0) n = -n;  // two-sided: the inside of an open cylinder is lit too
+    vec3 colour = u_ambient * albedo;
+    for (int i = 0; i < u_light_count; ++i) {
+        vec3 l = u_light_kind[i] == 0 ? -normalize(u_light_vec[i]) : normalize(u_light_vec[i] - p);
+        float ndotl = max(dot(n, l), 0.0);
+        colour += u_light_colour[i] * albedo * ndotl;
+#ifdef TEXGL_SHADING_PHONG
+        vec3 r = reflect(-l, n);
+        if (ndotl > 0.0) colour += u_light_colour[i] * u_specular * pow(max(dot(r, v), 0.0), u_shininess);
+#endif
+    }
+    return colour;
+#endif
+}
