@@ -47,7 +47,7 @@ def _load(args: argparse.Namespace, path: Path):
     from framework.scene.load import parse_size
 
     scene = load_scene(path)
-    if args.size:
+    if args.size is not None:  # an empty --size is an error, not "no override"
         scene = dataclasses.replace(scene, size=parse_size(args.size))
     return scene
 
@@ -90,6 +90,20 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_handout(args: argparse.Namespace) -> int:
+    from framework import handout
+    from framework.hooks import ASSIGNMENTS, SOLUTIONS
+
+    names = args.assignments or sorted(p.name for p in SOLUTIONS.iterdir() if p.is_dir())
+    for name in names:
+        if not (SOLUTIONS / name).is_dir():
+            allowed = ", ".join(sorted(p.name for p in SOLUTIONS.iterdir() if p.is_dir()))
+            raise TexglError(f'no assignment "{name}" in solutions/; there are: {allowed}', where="ASSIGNMENT")
+        written = handout.write(SOLUTIONS / name, ASSIGNMENTS / name, force=args.force)
+        print(f"assignments/{name}: {len(written)} file(s) written" + (f" ({', '.join(written)})" if written else ""))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="texgl", description="Textures and aliasing: render, look, grade.")
     parser.add_argument("--verbose", action="store_true", help="show tracebacks")
@@ -113,6 +127,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plan", action="store_true", help="print the render plan as JSON and stop")
     hook_options(p)
     p.set_defaults(run=cmd_render)
+
+    p = sub.add_parser("handout", help="generate the student version in assignments/ from solutions/")
+    p.add_argument("--stubs", action="store_true", required=True, help="replace solution blocks by their stubs")
+    p.add_argument("--force", action="store_true", help="replace files changed since they were generated")
+    p.add_argument("assignments", nargs="*", metavar="ASSIGNMENT")
+    p.set_defaults(run=cmd_handout)
 
     p = sub.add_parser("demo", help="render every scene in scenes/ into out/")
     p.add_argument("--out", default="out")

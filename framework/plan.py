@@ -86,13 +86,16 @@ def _program(obj: Object) -> ProgramPlan:
             hooks.append(MAPPING_HOOKS)
         if tex.filter in GL_FILTERS:
             pieces.append("sample_gl.glsl")
+        elif tex.filter == "tiling":
+            pieces.append("sample_tiling.glsl")
+            hooks.append(MAPPING_HOOKS)
         else:
             defines[f"TEXGL_FILTER_{tex.filter.upper()}"] = "1"
             defines[f"TEXGL_WRAP_{tex.wrap.upper()}"] = "1"
             pieces.append("sample_hooks.glsl")
             hooks.append(RECONSTRUCTION_HOOKS)
     pieces.append("surface_main.glsl")
-    return ProgramPlan(pieces=tuple(pieces), defines=tuple(sorted(defines.items())), hooks=tuple(hooks))
+    return ProgramPlan(pieces=tuple(pieces), defines=tuple(sorted(defines.items())), hooks=tuple(dict.fromkeys(hooks)))
 
 
 def _features(scene: Scene, textures: list[TexturePlan], programs: list[ProgramPlan]) -> tuple[str, ...]:

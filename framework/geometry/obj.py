@@ -17,7 +17,8 @@ from .mesh import Mesh
 MAX_ELEMENTS = 10_000_000  # per list (v, vt, vn, triangles): far beyond any teaching model, bounded memory
 MAX_LINE_BYTES = 1 << 20
 
-# statement -> (numbers required, numbers kept, name used in messages)
+# statement -> (numbers required, numbers kept, name used in messages); the order v, vt, vn is also the
+# order of the fields in a face corner v/vt/vn.
 _ATTRIBUTES = {
     "v": (3, 3, "vertices (v)"),
     "vt": (1, 2, "texture coordinates (vt)"),

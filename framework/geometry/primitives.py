@@ -7,6 +7,8 @@ texture coordinates never jump from 1 back to 0 inside one triangle.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .grid import grid_triangles
@@ -21,7 +23,7 @@ def _check_count(name: str, value: int, minimum: int) -> None:
 
 def _check_length(name: str, value: float) -> None:
     """Reject sizes that would collapse the shape or turn it inside out."""
-    if not np.isfinite(value) or value <= 0:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
         raise ValueError(f"{name} must be a positive number, got {value!r}")
 
 
@@ -77,7 +79,8 @@ def cube(size: float = 2.0) -> Mesh:
 
 def uv_sphere(radius: float = 1.0, segments: int = 64, rings: int = 32) -> Mesh:
     """The slides' sphere: x = r sin(theta) cos(phi), y = r sin(theta) sin(phi), z = r cos(theta), with
-    u = phi / 2pi and v = theta / pi, so v = 0 at the north pole (z = +r) and v = 1 at the south pole.
+    u = phi / 2pi and v = 1 - theta / pi: v = 1 at the north pole (z = +r), so an image stands upright (GL's
+    t = 0 is the image's bottom row). The slides' v = theta / pi, from the north pole, is 01_mapping's sphere_uv.
 
     Each pole is a row of `segments` + 1 coincident vertices, one per u, so each pole triangle gets its own u;
     that is exactly the pinching the chapter shows. Those rows make one zero-area triangle per pole cell.
@@ -89,7 +92,7 @@ def uv_sphere(radius: float = 1.0, segments: int = 64, rings: int = 32) -> Mesh:
     theta, phi = np.pi * v, 2 * np.pi * u
     normals = np.stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)], axis=-1)
     # d/dphi x d/dtheta points inward, hence flip.
-    return _mesh(radius * normals, normals, np.stack([u, v], axis=-1), grid_triangles(segments, rings, flip=True))
+    return _mesh(radius * normals, normals, np.stack([u, 1.0 - v], axis=-1), grid_triangles(segments, rings, flip=True))
 
 
 def _cap(radius: float, z: float, segments: int, first: int) -> tuple[np.ndarray, ...]:

@@ -44,8 +44,8 @@ def _patch_frame(control: np.ndarray, u: np.ndarray, v: np.ndarray) -> tuple[np.
 def teapot(resolution: int = 8) -> Mesh:
     """The 32-patch teapot, each patch cut into resolution x resolution quads ((resolution+1)^2 vertices).
 
-    In Newell's data d/du x d/dv points out of the teapot on every patch (u runs clockwise seen from +z,
-    v downwards), so it is the normal as is; the tests check that the result faces outwards.
+    In Newell's data d/du x d/dv points out of the teapot on every patch (on the body u runs clockwise
+    seen from +z and v downwards), so it is used as is; the tests check that the result faces outwards.
     """
     if isinstance(resolution, bool) or not isinstance(resolution, (int, np.integer)) or resolution < 1:
         raise ValueError(f"resolution must be an integer >= 1, got {resolution!r}")
@@ -59,10 +59,9 @@ def teapot(resolution: int = 8) -> Mesh:
         control = points[np.array(patch) - 1].reshape(4, 4, 3)
         position, normal = _patch_frame(control, t, t)
         _, nudged = _patch_frame(control, inside, inside)
-        length = np.linalg.norm(normal, axis=-1, keepdims=True)
-        normal = np.where(length > 1e-9, normal, nudged)
+        normal = np.where(np.linalg.norm(normal, axis=-1, keepdims=True) > 1e-9, normal, nudged).reshape(-1, 3)
         positions.append(position.reshape(-1, 3))
-        normals.append(normal.reshape(-1, 3) / np.linalg.norm(normal.reshape(-1, 3), axis=-1, keepdims=True))
+        normals.append(normal / np.linalg.norm(normal, axis=-1, keepdims=True))
         uvs.append(uv.reshape(-1, 2))
         indices.append(cell + number * (resolution + 1) ** 2)
     return Mesh(

@@ -17,8 +17,9 @@ CAMERAS = ("perspective", "orthographic")
 # Where texture coordinates come from. "uv" is the mesh's own; the others are the slides' intermediate
 # functions ("fonction intermédiaire"), computed per fragment from the object-space position by hooks.
 MAPPINGS = ("uv", "planar", "cylinder", "cylinder_atan", "sphere")
-# How the texture is reconstructed. gl_* use GL's own sampler; the others run the assignment's hooks.
-FILTERS = ("gl_nearest", "gl_linear", "gl_trilinear", "gl_anisotropic", "nearest", "bilinear", "hermite")
+# How the texture is reconstructed. gl_* use GL's own sampler; the others run an assignment's hooks:
+# tiling (01_mapping's tile_index), nearest, bilinear and hermite (02_reconstruction).
+FILTERS = ("gl_nearest", "gl_linear", "gl_trilinear", "gl_anisotropic", "tiling", "nearest", "bilinear", "hermite")
 GL_FILTERS = tuple(f for f in FILTERS if f.startswith("gl_"))
 MIP_FILTERS = ("gl_trilinear", "gl_anisotropic")
 WRAPS = ("repeat", "clamp")

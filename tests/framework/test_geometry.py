@@ -84,7 +84,7 @@ def test_cube_has_per_face_vertices_normals_and_full_uv_squares() -> None:
         np.testing.assert_allclose(mesh.positions[4 * face: 4 * face + 4] @ normal, 1.5)
 
 
-def test_sphere_follows_the_slides_parameterisation() -> None:
+def test_sphere_follows_the_slides_parameterisation_with_v_upright() -> None:
     radius = 2.0
     mesh = uv_sphere(radius=radius, segments=64, rings=32)
     check_well_formed(mesh)
@@ -94,10 +94,10 @@ def test_sphere_follows_the_slides_parameterisation() -> None:
     np.testing.assert_allclose(mesh.normals, mesh.positions / radius, atol=1e-5)
     assert mesh.uvs.min() == 0.0 and mesh.uvs.max() == 1.0
     p = mesh.positions.astype(np.float64)
-    np.testing.assert_allclose(mesh.uvs[:, 1], np.arccos(np.clip(p[:, 2] / radius, -1, 1)) / np.pi, atol=1e-4)
+    np.testing.assert_allclose(mesh.uvs[:, 1], 1.0 - np.arccos(np.clip(p[:, 2] / radius, -1, 1)) / np.pi, atol=1e-4)
     off_pole = (mesh.uvs[:, 1] > 0) & (mesh.uvs[:, 1] < 1)
     assert_same_u(angle_u(p[off_pole]), mesh.uvs[off_pole, 0])
-    north = mesh.uvs[:, 1] == 0
+    north = mesh.uvs[:, 1] == 1  # v = 1 - theta/pi: the north pole is at v = 1
     np.testing.assert_allclose(p[north], np.tile([0, 0, radius], (65, 1)), atol=1e-6)
 
 
@@ -145,6 +145,7 @@ def test_torus_area_volume_and_uv() -> None:
         (torus, {"major": 1.0, "minor": 1.0}, "minor (1.0) must be smaller than major"),
         (plane, {"segments": 0}, "segments must be an integer >= 1"),
         (cube, {"size": -1.0}, "size must be a positive number"),
+        (cube, {"size": "big"}, "size must be a positive number"),
         (teapot, {"resolution": True}, "resolution must be an integer >= 1"),
     ],
 )
@@ -191,9 +192,32 @@ def test_teapot_is_well_formed_and_faces_outwards(pot: Mesh) -> None:
     check_well_formed(pot)
     assert len(pot.positions) == 32 * 81 and len(pot.indices) == 32 * 128
     assert signed_volume(pot) > 20
+    # The body, lid and bottom (patches 5-12 and 25-32) are seen from the centroid without folds, so each
+    # of their normals points away from it; rim, knob, handle and spout curl back and are tested below.
     centroid = pot.positions.mean(axis=0)
-    outward = np.einsum("ij,ij->i", pot.normals, pot.positions - centroid) > 0
-    assert outward.mean() > 0.9  # the exceptions are the inside of the handle and the rim's inner lip
+    outward = np.einsum("ij,ij->i", pot.normals, pot.positions - centroid).reshape(32, -1) > 0
+    assert outward[4:12].all() and outward[24:32].all()
+
+
+def winding_number(mesh: Mesh, points: np.ndarray) -> np.ndarray:
+    """Sum of the solid angles the triangles subtend at each point over 4pi: about 1 inside, 0 outside."""
+    a, b, c = (corner[None] - points[:, None] for corner in corners(mesh))
+    la, lb, lc = (np.linalg.norm(x, axis=-1) for x in (a, b, c))
+
+    def dot(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        return np.einsum("qtk,qtk->qt", x, y)
+
+    solid = 2 * np.arctan2(dot(a, np.cross(b, c)), la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la)
+    return solid.sum(axis=1) / (4 * np.pi)
+
+
+def test_teapot_normals_point_out_of_the_solid_everywhere(pot: Mesh) -> None:
+    """A small step along the normal leaves the teapot and a step against it enters it, on every part
+    (handle and spout included); only vertices at the original's openings are unclear."""
+    sample = slice(None, None, 5)
+    p, n = pot.positions[sample].astype(np.float64), pot.normals[sample]
+    crossing = winding_number(pot, p - 0.02 * n) - winding_number(pot, p + 0.02 * n)
+    assert (crossing > 0.5).mean() > 0.95
 
 
 def test_teapot_degenerate_points_get_the_limit_normal(pot: Mesh) -> None:
@@ -275,12 +299,11 @@ def test_obj_polygons_relative_indices_and_computed_normals(tmp_path: Path) -> N
 def test_obj_shared_positions_dedupe_and_missing_uvs_are_zero(tmp_path: Path) -> None:
     text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 -2\nf 1//1 3//1 2//1\nf 1 2 4\nf 1 2 4\n"
     mesh = load_obj(write(tmp_path, text))
-    assert len(mesh.positions) == 6  # (1,-,1) (3,-,1) (2,-,1) then 1, 2, 4 without normals, reused
+    assert len(mesh.positions) == 6  # corners 1//1 3//1 2//1, then 1 2 4 (no normal) once for two faces
     np.testing.assert_array_equal(mesh.uvs, 0.0)
     np.testing.assert_allclose(mesh.normals[0], [0, 0, -1])  # given normals are normalised
-    np.testing.assert_allclose(mesh.normals[4], [0, -1, 0])  # computed from face 1 2 4 only... and 1 3 2
-    check = np.linalg.norm(mesh.normals, axis=1)
-    np.testing.assert_allclose(check, 1.0, atol=1e-6)
+    # Computed normals sum every face at the position (here 1 3 2 once, 1 2 4 twice), weighted by area.
+    np.testing.assert_allclose(mesh.normals[4], np.array([0, -2, -1]) / math.sqrt(5), atol=1e-6)
 
 
 def test_obj_tetrahedron_model_is_valid_and_closed() -> None:

@@ -1,0 +1,102 @@
+"""Evaluate one GLSL hook on arrays of inputs, on the GL device: one call per texel of a float target.
+
+This is how a hook is checked alone against its oracle: the inputs go up as RGBA32F textures, the hook runs in
+`probe_main.glsl` inside the same include step as in a render, and the outputs come back as numpy, with the
+flag that says whether the hook is still a stub.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import moderngl
+import numpy as np
+
+from framework.gpu.resources import compile_program
+from framework.shaders.compose import compose
+
+MAX_WIDTH = 1024  # inputs per row of the probe's target
+
+
+@dataclass(frozen=True)
+class ProbeResult:
+    values: np.ndarray  # (N, 4) float32: the hook's result widened to vec4 (probe_main.glsl's texgl_out)
+    not_implemented: np.ndarray  # (N,) bool: the hook returned TEXGL_TODO(...) for this input
+
+    @property
+    def implemented(self) -> bool:
+        return not bool(self.not_implemented.any())
+
+
+class Prober:
+    """Runs probes on one context; programs are cached by source, targets by size."""
+
+    def __init__(self, gl: moderngl.Context) -> None:
+        self.gl = gl
+        self._programs: dict[str, moderngl.Program] = {}
+        self.compiled = 0
+
+    def _program(self, hook_file: Path, call: str) -> moderngl.Program:
+        search = {"hooks/probed.glsl": hook_file}
+        vertex = compose(["fullscreen_vertex.glsl"])
+        fragment = compose(["hook_support.glsl", "hooks/probed.glsl", "probe_main.glsl"],
+                           defines={"TEXGL_PROBE_CALL": call}, search=search)
+        key = vertex.text + fragment.text
+        if key not in self._programs:
+            self._programs[key] = compile_program(self.gl, vertex, fragment)
+            self.compiled += 1
+        return self._programs[key]
+
+    def run(self, hook_file: Path, call: str, args: list[np.ndarray], texture: np.ndarray | None = None,
+            texture_mipmaps: bool = False) -> ProbeResult:
+        """`call` is GLSL reading argument k as `texgl_arg(k)` (a vec4), e.g. `sphere_uv(texgl_arg(0).xyz)`.
+
+        args: up to 4 arrays of shape (N,) or (N, c≤4), one row per call. texture: an optional (H, W, 4) image
+        (row 0 = t = 0 here, as GL stores it) bound as `u_probe_texture`.
+        """
+        gl = self.gl
+        rows = [np.asarray(a, dtype=np.float32).reshape(len(a), -1) for a in args]
+        n = len(rows[0])
+        if n == 0 or any(len(r) != n for r in rows) or len(rows) > 4 or any(r.shape[1] > 4 for r in rows):
+            raise ValueError("probe arguments: 1 to 4 arrays of equal length N > 0, each (N,) or (N, ≤4)")
+        width = min(n, MAX_WIDTH)
+        height = math.ceil(n / width)
+        program = self._program(Path(hook_file), call)
+
+        resources = []
+        for k, r in enumerate(rows):
+            padded = np.zeros((width * height, 4), dtype=np.float32)
+            padded[:n, : r.shape[1]] = r
+            tex = gl.texture((width, height), 4, padded.tobytes(), dtype="f4")
+            tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+            tex.use(k)
+            resources.append(tex)
+            if f"u_arg{k}" in program:
+                program[f"u_arg{k}"].value = k
+        if texture is not None:
+            img = np.ascontiguousarray(texture, dtype=np.float32)
+            tex = gl.texture((img.shape[1], img.shape[0]), 4, img.tobytes(), dtype="f4")
+            if texture_mipmaps:
+                tex.build_mipmaps()
+            tex.use(4)
+            resources.append(tex)
+            if "u_probe_texture" in program:
+                program["u_probe_texture"].value = 4
+
+        targets = [gl.texture((width, height), 4, dtype="f4") for _ in range(2)]
+        fbo = gl.framebuffer(color_attachments=targets)
+        vao = gl.vertex_array(program, [])
+        try:
+            fbo.use()
+            gl.viewport = (0, 0, width, height)
+            gl.disable(moderngl.DEPTH_TEST)
+            fbo.clear(0.0, 0.0, 0.0, 0.0)
+            vao.render(moderngl.TRIANGLES, vertices=3)
+            out = [np.frombuffer(fbo.read(components=4, dtype="f4", attachment=i), dtype=np.float32)
+                   .reshape(-1, 4)[:n].copy() for i in range(2)]
+        finally:
+            for obj in (vao, fbo, *targets, *resources):
+                obj.release()
+        return ProbeResult(values=out[0], not_implemented=out[1][:, 0] > 0.5)

@@ -1,0 +1,26 @@
+// Probe: one hook call per texel of the output, on arguments read from float textures, so a hook can be
+// checked alone against its oracle. The caller defines TEXGL_PROBE_CALL, the call itself, for example
+//   cylinder_uv(texgl_arg(0).xyz)
+uniform sampler2D u_arg0, u_arg1, u_arg2, u_arg3;
+uniform sampler2D u_probe_texture;  // for hooks that take a texture
+layout(location = 0) out vec4 probe_value;
+layout(location = 1) out vec4 probe_flags;
+
+vec4 texgl_arg(int k) {
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    return k == 0 ? texelFetch(u_arg0, p, 0) : k == 1 ? texelFetch(u_arg1, p, 0)
+         : k == 2 ? texelFetch(u_arg2, p, 0) : texelFetch(u_arg3, p, 0);
+}
+
+// Every hook's result type, widened to vec4.
+vec4 texgl_out(float r) { return vec4(r, 0.0, 0.0, 0.0); }
+vec4 texgl_out(vec2 r) { return vec4(r, 0.0, 0.0); }
+vec4 texgl_out(vec3 r) { return vec4(r, 0.0); }
+vec4 texgl_out(vec4 r) { return r; }
+vec4 texgl_out(int r) { return vec4(float(r), 0.0, 0.0, 0.0); }
+vec4 texgl_out(ivec2 r) { return vec4(vec2(r), 0.0, 0.0); }
+
+void main() {
+    probe_value = texgl_out(TEXGL_PROBE_CALL);
+    probe_flags = vec4(texgl_not_implemented ? 1.0 : 0.0, 0.0, 0.0, 0.0);
+}

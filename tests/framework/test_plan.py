@@ -1,0 +1,115 @@
+"""A scene pays only for the features it uses: asserted from the plan and from `Resources.built`, never timings."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from framework.cli import main
+from framework.plan import make_plan
+from framework.scene import load_scene
+
+HEAD = """
+size = [32, 32]
+[camera]
+eye = [0.0, -3.0, 2.0]
+"""
+PLAIN = HEAD + '[[objects]]\nshape = "plane"\n'
+
+
+def textured(filter: str, count: int = 1, procedural: str = "checker") -> str:
+    obj = f"""
+[[objects]]
+shape = "cube"
+[objects.material.texture]
+procedural = "{procedural}"
+params = {{ size = 64 }}
+filter = "{filter}"
+"""
+    return HEAD + obj * count
+
+
+def _plan(write_scene, text):
+    scene = load_scene(write_scene(text))
+    return scene, make_plan(scene)
+
+
+def test_no_texture_builds_no_texture(write_scene, fresh_renderer):
+    scene, plan = _plan(write_scene, PLAIN)
+    assert plan.textures == () and "texture" not in plan.features and "mipmaps" not in plan.features
+    assert all(d.texture is None for d in plan.draws)
+    assert "TEXGL_TEXTURE" not in dict(plan.programs[0].defines)
+    fresh_renderer.render(scene, plan)
+    built = fresh_renderer.resources.built
+    assert built["texture"] == 0 and built["mipmaps"] == 0 and built["sampler"] == 0 and built["pixels"] == 0
+    assert built["program"] == 1 and built["mesh"] == 1
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("filter", ["gl_nearest", "gl_linear"])
+def test_no_mip_filter_builds_no_mip_pyramid(filter, write_scene, fresh_renderer):
+    scene, plan = _plan(write_scene, textured(filter))
+    assert "texture" in plan.features and "mipmaps" not in plan.features
+    assert [t.mipmaps for t in plan.textures] == [False]
+    fresh_renderer.render(scene, plan)
+    built = fresh_renderer.resources.built
+    assert built["texture"] == 1 and built["mipmaps"] == 0 and built["program"] == 1
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("filter", ["gl_trilinear", "gl_anisotropic"])
+def test_a_mip_filter_builds_exactly_one_pyramid(filter, write_scene, fresh_renderer):
+    scene, plan = _plan(write_scene, textured(filter))
+    assert "mipmaps" in plan.features and [t.mipmaps for t in plan.textures] == [True]
+    fresh_renderer.render(scene, plan)
+    built = fresh_renderer.resources.built
+    assert built["texture"] == 1 and built["mipmaps"] == 1 and built["program"] == 1
+
+
+@pytest.mark.gl
+def test_two_objects_sharing_a_texture_build_it_once(write_scene, fresh_renderer):
+    scene, plan = _plan(write_scene, textured("gl_trilinear", count=3))
+    assert len(plan.draws) == 3 and len(plan.textures) == 1 and len(plan.programs) == 1 and len(plan.meshes) == 1
+    assert {d.texture for d in plan.draws} == {0}
+    fresh_renderer.render(scene, plan)
+    built = fresh_renderer.resources.built
+    assert built["pixels"] == 1 and built["texture"] == 1 and built["mipmaps"] == 1
+    assert built["program"] == 1 and built["mesh"] == 1
+
+
+@pytest.mark.gl
+def test_different_textures_build_separately(write_scene, fresh_renderer):
+    text = textured("gl_linear") + textured("gl_linear", procedural="bricks").replace(HEAD, "")
+    scene, plan = _plan(write_scene, text)
+    assert len(plan.textures) == 2
+    fresh_renderer.render(scene, plan)
+    assert fresh_renderer.resources.built["texture"] == 2 and fresh_renderer.resources.built["mipmaps"] == 0
+
+
+@pytest.mark.gl
+def test_a_second_render_builds_nothing_new(write_scene, fresh_renderer):
+    scene, plan = _plan(write_scene, textured("gl_trilinear", count=2) + '[[objects]]\nshape = "sphere"\n')
+    first = fresh_renderer.render(scene)
+    built = dict(fresh_renderer.resources.built)
+    assert built["texture"] == 1 and built["program"] == 2 and built["mesh"] == 2
+    second = fresh_renderer.render(load_scene(scene.path))  # a fresh load of the same file: same content
+    assert dict(fresh_renderer.resources.built) == built
+    assert (first.pixels == second.pixels).all()
+
+
+def test_plan_prints_valid_json(write_scene, capsys):
+    path = write_scene(textured("gl_trilinear", count=2))
+    assert main(["render", str(path), "--plan"]) == 0
+    plan = json.loads(capsys.readouterr().out)
+    assert plan["size"] == [32, 32] and plan["passes"] == ["surfaces", "readback"]
+    assert "mipmaps" in plan["features"] and "texture" in plan["features"]
+    assert len(plan["textures"]) == 1 and plan["textures"][0]["mipmaps"] is True and len(plan["draws"]) == 2
+
+
+def test_plan_of_every_shipped_scene_is_json(capsys):
+    from tests.conftest import ROOT
+
+    for path in sorted((ROOT / "scenes").glob("*.toml")):
+        assert main(["render", str(path), "--plan"]) == 0, path
+        assert json.loads(capsys.readouterr().out)["draws"], path
