@@ -3,7 +3,7 @@
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
-DEBIAN_PACKAGES := libegl1 libgl1-mesa-dri libosmesa6
+DEBIAN_PACKAGES := libegl1 libgl1-mesa-dri libosmesa6 xvfb xauth
 
 .PHONY: demo test setup system clean
 

@@ -77,6 +77,15 @@ def cmd_render(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_view(args: argparse.Namespace) -> int:
+    from framework.hooks import resolver
+    from framework.viewer import view
+
+    hooks = resolver(Path(args.hooks) if args.hooks else None, solution=args.solution)
+    screenshot = Path(args.screenshot) if args.screenshot else None
+    return view(Path(args.scene), hooks, frames=args.frames, screenshot=screenshot)
+
+
 def cmd_demo(args: argparse.Namespace) -> int:
     from framework.scene import load_scene
 
@@ -104,6 +113,12 @@ def cmd_handout(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_bench(args: argparse.Namespace) -> int:
+    from framework import bench
+
+    return bench.main(args, args.backend)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="texgl", description="Textures and aliasing: render, look, grade.")
     parser.add_argument("--verbose", action="store_true", help="show tracebacks")
@@ -128,6 +143,15 @@ def build_parser() -> argparse.ArgumentParser:
     hook_options(p)
     p.set_defaults(run=cmd_render)
 
+    p = sub.add_parser("view", help="show a scene in a window; it re-renders when the scene or a hook changes")
+    p.add_argument("scene")
+    p.add_argument("--frames", type=int, help="close after this many frames (for scripts)")
+    p.add_argument("--screenshot", metavar="PNG", help="save what the window shows when it closes")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--hooks", metavar="DIR", help="render with the hook files in DIR")
+    g.add_argument("--solution", action="store_true", help="render with the reference solutions")
+    p.set_defaults(run=cmd_view)
+
     p = sub.add_parser("handout", help="generate the student version in assignments/ from solutions/")
     p.add_argument("--stubs", action="store_true", required=True, help="replace solution blocks by their stubs")
     p.add_argument("--force", action="store_true", help="replace files changed since they were generated")
@@ -138,6 +162,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="out")
     hook_options(p)
     p.set_defaults(run=cmd_demo)
+
+    p = sub.add_parser("bench", help="time every scene: first frame, steady frame, ratio to a bare quad")
+    from framework.bench import add_arguments
+
+    add_arguments(p)
+    p.set_defaults(run=cmd_bench)
     return parser
 
 

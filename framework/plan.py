@@ -7,7 +7,7 @@ carries it out. A feature the scene does not use has no define, no resource and 
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from framework.scene.schema import GL_FILTERS, MIP_FILTERS, Object, Scene
@@ -31,7 +31,8 @@ class TexturePlan:
     image: str | None  # an absolute path, or
     procedural: str | None  # a procedure's name, with its params
     params: tuple[tuple[str, object], ...]
-    where: str  # key path in the scene, for errors while building it
+    where: str = field(compare=False)  # the first object's key path, for errors; not part of equality,
+    # so objects sharing a texture share one entry
     filter: str
     wrap: str
     mipmaps: bool  # a mip pyramid only when the filter minifies through one

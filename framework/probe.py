@@ -50,11 +50,14 @@ class Prober:
         return self._programs[key]
 
     def run(self, hook_file: Path, call: str, args: list[np.ndarray], texture: np.ndarray | None = None,
-            texture_mipmaps: bool = False) -> ProbeResult:
+            texture_mipmaps: bool = False, texture_filter: str | None = None,
+            texture_repeat: bool = True) -> ProbeResult:
         """`call` is GLSL reading argument k as `texgl_arg(k)` (a vec4), e.g. `sphere_uv(texgl_arg(0).xyz)`.
 
         args: up to 4 arrays of shape (N,) or (N, c≤4), one row per call. texture: an optional (H, W, 4) image
-        (row 0 = t = 0 here, as GL stores it) bound as `u_probe_texture`.
+        (row 0 = t = 0 here, as GL stores it) bound as `u_probe_texture`; texture_filter "nearest" or "linear"
+        sets its sampler's filter (for a call that uses `texture()`; texelFetch ignores it), texture_repeat
+        False makes it CLAMP_TO_EDGE instead of REPEAT.
         """
         gl = self.gl
         rows = [np.asarray(a, dtype=np.float32).reshape(len(a), -1) for a in args]
@@ -80,6 +83,10 @@ class Prober:
             tex = gl.texture((img.shape[1], img.shape[0]), 4, img.tobytes(), dtype="f4")
             if texture_mipmaps:
                 tex.build_mipmaps()
+            if texture_filter is not None:
+                f = {"nearest": moderngl.NEAREST, "linear": moderngl.LINEAR}[texture_filter]
+                tex.filter = (f, f)
+            tex.repeat_x = tex.repeat_y = texture_repeat
             tex.use(4)
             resources.append(tex)
             if "u_probe_texture" in program:

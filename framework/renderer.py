@@ -76,6 +76,7 @@ class Renderer:
                 _set(program, name, value)
             self.resources.vertex_array(program, plan.meshes[draw.mesh]).render(moderngl.TRIANGLES)
 
+        gl.clear_samplers(0, 1)  # a bound sampler object overrides texture state for whoever draws next
         raw = fbo.read(components=4, dtype="f4")
         pixels = np.frombuffer(raw, dtype=np.float32).reshape(h, w, 4)[::-1].copy()  # GL's row 0 is the bottom
         return Image(pixels, {"scene": plan.scene, "backend": self.context.backend,

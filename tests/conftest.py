@@ -57,3 +57,13 @@ def cli_in_process(monkeypatch, gl_context):
 
     monkeypatch.setattr(framework.cli, "_context", lambda args: gl_context)
     return framework.cli.main
+
+
+GL_FIXTURES = {"gl_context", "renderer", "fresh_renderer", "cli_in_process"}
+
+
+def pytest_collection_modifyitems(items):
+    """A test that takes a GL fixture is a GL test even if its author forgot the marker."""
+    for item in items:
+        if GL_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.gl)

@@ -55,6 +55,10 @@ class Resources:
         self.hooks = hooks
         self.built: Counter[str] = Counter()
         self._cache: dict[tuple, object] = {}
+        # Per-frame shortcuts to the content keys, so a steady frame neither rebuilds a mesh nor re-hashes
+        # a texture's pixels: plan (and file version) → mesh data and key; id of cached pixels → digest.
+        self._meshes: dict[tuple, tuple] = {}
+        self._digests: dict[int, str] = {}
 
     def _cached(self, key: tuple, make: Callable[[], object]) -> object:
         if key not in self._cache:
@@ -64,9 +68,12 @@ class Resources:
 
     # Meshes: vertex and index buffers, keyed by the mesh's content.
     def mesh(self, plan: MeshPlan) -> tuple[moderngl.Buffer, moderngl.Buffer, int]:
-        mesh = load_obj(Path(plan.file)) if plan.file else build(plan.shape, **dict(plan.params))
-        data = mesh.interleaved()
-        key = ("mesh", _digest(data.tobytes(), mesh.indices.tobytes()))
+        version = (Path(plan.file).stat().st_mtime_ns,) if plan.file else ()
+        if (plan, version) not in self._meshes:
+            mesh = load_obj(Path(plan.file)) if plan.file else build(plan.shape, **dict(plan.params))
+            data = mesh.interleaved()
+            self._meshes[plan, version] = (mesh, data, ("mesh", _digest(data.tobytes(), mesh.indices.tobytes())))
+        mesh, data, key = self._meshes[plan, version]
         return self._cached(key, lambda: (self.gl.buffer(data.tobytes()), self.gl.buffer(mesh.indices.tobytes()),
                                           mesh.indices.size))
 
@@ -88,8 +95,10 @@ class Resources:
         return self._cached(key, lambda: texture_pixels(plan))
 
     def texture(self, plan: TexturePlan) -> moderngl.Texture:
-        pixels = self.pixels(plan)
-        content = _digest(pixels.tobytes(), str(pixels.shape))
+        pixels = self.pixels(plan)  # cached for the life of this object, so its id is stable
+        if id(pixels) not in self._digests:
+            self._digests[id(pixels)] = _digest(pixels.tobytes(), str(pixels.shape))
+        content = self._digests[id(pixels)]
 
         def upload() -> moderngl.Texture:
             h, w = pixels.shape[:2]

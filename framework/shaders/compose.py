@@ -3,6 +3,10 @@
 Each piece gets its own GLSL source-string number; `#line 1 N` before it and `#line K M` after it keep the
 numbers true (GLSL 4.50 §3.4: after `#line L S`, the next line is line L of source string S). The table of
 numbers to files turns the driver's log back into "file:line: message", with the line quoted.
+
+Mesa keeps the source-string number only for syntax errors: semantic errors ("`x' undeclared") come back as
+string 0 with the right line. So the line numbers carry the piece too: piece N's line L is emitted as line
+N * LINE_STRIDE + L, and `locate` takes the piece from the line when it is that large.
 """
 
 from __future__ import annotations
@@ -14,6 +18,7 @@ from pathlib import Path
 from framework.errors import TexglError
 
 PIECES = Path(__file__).parent / "glsl"
+LINE_STRIDE = 100_000  # a piece has fewer lines than this
 _INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 # Mesa: "0:12(5): error: ..."; NVIDIA: "0(12) : error C1008: ..."; AMD/others: "ERROR: 0:12: ..."
 _LOG_LINE = [
@@ -41,9 +46,11 @@ class Source:
             for pattern in _LOG_LINE:
                 m = pattern.match(raw.strip())
                 if m and m["kind"].lower() == "error":
-                    src = int(m["src"])
+                    src, line = int(m["src"]), int(m["line"])
+                    if line > LINE_STRIDE:
+                        src, line = divmod(line, LINE_STRIDE)
                     path = self.files[src] if src < len(self.files) else None
-                    found.append((path, int(m["line"]), m["msg"].strip()))
+                    found.append((path, line, m["msg"].strip()))
                     break
         return found
 
@@ -90,7 +97,10 @@ def compose(pieces: list[str], *, defines: dict[str, str] | None = None,
             lines = path.read_text().splitlines()
         except (OSError, UnicodeDecodeError) as error:
             raise ShaderError(f"cannot read shader piece: {error}", file=path) from None
-        out.append(f"#line 1 {number}")
+        if len(lines) >= LINE_STRIDE:
+            raise ShaderError(f"{len(lines)} lines; a shader piece has at most {LINE_STRIDE - 1}", file=path)
+        offset = number * LINE_STRIDE
+        out.append(f"#line {offset + 1} {number}")
         for i, text in enumerate(lines, start=1):
             m = _INCLUDE.match(text)
             if not m:
@@ -101,7 +111,7 @@ def compose(pieces: list[str], *, defines: dict[str, str] | None = None,
                 raise ShaderError(f'#include "{m[1]}" includes itself', file=path, where=f"line {i}")
             if child not in seen:
                 emit(child, stack + (child,))
-            out.append(f"#line {i + 1} {number}")
+            out.append(f"#line {offset + i + 1} {number}")
 
     for name in pieces:
         path = resolve(name, None, 0)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -35,6 +36,7 @@ def _plan(write_scene, text):
     return scene, make_plan(scene)
 
 
+@pytest.mark.gl
 def test_no_texture_builds_no_texture(write_scene, fresh_renderer):
     scene, plan = _plan(write_scene, PLAIN)
     assert plan.textures == () and "texture" not in plan.features and "mipmaps" not in plan.features
@@ -108,8 +110,30 @@ def test_plan_prints_valid_json(write_scene, capsys):
 
 
 def test_plan_of_every_shipped_scene_is_json(capsys):
-    from tests.conftest import ROOT
-
-    for path in sorted((ROOT / "scenes").glob("*.toml")):
+    for path in sorted((Path(__file__).resolve().parents[2] / "scenes").glob("*.toml")):
         assert main(["render", str(path), "--plan"]) == 0, path
         assert json.loads(capsys.readouterr().out)["draws"], path
+
+
+@pytest.mark.gl
+def test_a_steady_frame_rebuilds_no_geometry_and_rehashes_no_pixels(write_scene, tmp_path, fresh_renderer,
+                                                                     monkeypatch):
+    import framework.gpu.resources as resources
+
+    (tmp_path / "tri.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    scene = load_scene(write_scene(textured("gl_trilinear") + '[[objects]]\nshape = "obj"\nfile = "tri.obj"\n'))
+    fresh_renderer.render(scene)
+
+    def forbidden(*args, **kwargs):
+        raise AssertionError("rebuilt on a steady frame")
+
+    monkeypatch.setattr(resources, "build", forbidden)
+    monkeypatch.setattr(resources, "load_obj", forbidden)
+    digest = resources._digest
+
+    def text_only(*parts):  # shader sources are still composed and hashed per frame (hook files may change)
+        assert all(isinstance(p, str) for p in parts), "pixels or vertices re-hashed on a steady frame"
+        return digest(*parts)
+
+    monkeypatch.setattr(resources, "_digest", text_only)
+    fresh_renderer.render(scene)

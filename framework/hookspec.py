@@ -1,0 +1,52 @@
+"""Every hook's contract in one table: its assignment and file, and how a probe calls it.
+
+A GLSL hook is probed by `framework.probe.Prober` with `call`, in which `texgl_arg(k)` is the k-th argument
+array (a vec4 per input) and `u_probe_texture` the probe's texture. The autograder, the project's tests and
+the benchmarks all read this table, so a hook is described once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class HookSpec:
+    name: str
+    assignment: str
+    file: str  # within the assignment's folder
+    call: str  # GLSL expression for probe_main.glsl
+    args: tuple[str, ...]  # argument meanings, in order (for messages)
+    returns: str
+    width: int  # components of the result that matter
+
+    @property
+    def hook(self) -> str:
+        """"assignment/file", as plans and resolvers name it."""
+        return f"{self.assignment}/{self.file}"
+
+
+def _spec(name, assignment, file, call, args, returns, width) -> HookSpec:
+    return HookSpec(name, assignment, file, call, tuple(args), returns, width)
+
+
+_SAMPLE = "(u_probe_texture, texgl_arg(0).xy, int(texgl_arg(1).x))"
+HOOKS: dict[str, HookSpec] = {s.name: s for s in [
+    _spec("cylinder_uv", "01_mapping", "mapping.glsl", "cylinder_uv(texgl_arg(0).xyz)", ["p"], "vec2", 2),
+    _spec("cylinder_uv_atan", "01_mapping", "mapping.glsl", "cylinder_uv_atan(texgl_arg(0).xyz)", ["p"], "vec2", 2),
+    _spec("sphere_uv", "01_mapping", "mapping.glsl", "sphere_uv(texgl_arg(0).xyz)", ["p"], "vec2", 2),
+    _spec("planar_uv", "01_mapping", "mapping.glsl", "planar_uv(texgl_arg(0).xyz)", ["p"], "vec2", 2),
+    _spec("tile_index", "01_mapping", "mapping.glsl",
+          "tile_index(texgl_arg(0).xy, texgl_arg(1).xy, ivec2(texgl_arg(2).xy))", ["uv", "s", "n"], "ivec2", 2),
+    _spec("wrap_texel", "02_reconstruction", "reconstruction.glsl",
+          "wrap_texel(ivec2(texgl_arg(0).xy), ivec2(texgl_arg(1).xy), int(texgl_arg(2).x))",
+          ["i", "n", "mode"], "ivec2", 2),
+    _spec("sample_nearest", "02_reconstruction", "reconstruction.glsl", "sample_nearest" + _SAMPLE,
+          ["st", "wrap"], "vec4", 4),
+    _spec("sample_bilinear", "02_reconstruction", "reconstruction.glsl", "sample_bilinear" + _SAMPLE,
+          ["st", "wrap"], "vec4", 4),
+    _spec("sample_hermite", "02_reconstruction", "reconstruction.glsl", "sample_hermite" + _SAMPLE,
+          ["st", "wrap"], "vec4", 4),
+]}
+
+WRAP_MODES = {"repeat": 0, "clamp": 1}  # hook_support.glsl's WRAP_REPEAT, WRAP_CLAMP
