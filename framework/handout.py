@@ -61,22 +61,32 @@ def make_stub(text: str, suffix: str, path: Path) -> str:
     return "".join(out)
 
 
+BINARY = {".png", ".exr", ".jpg", ".jpeg", ".hdr", ".tif", ".tiff"}  # copied byte for byte (README images)
+
+
 @dataclass(frozen=True)
 class Handout:
-    files: dict[str, str]  # relative path → generated text, for one assignment
+    files: dict[str, str | bytes]  # relative path → generated text (bytes for a binary file), for one assignment
 
 
 def generate(solution_dir: Path) -> Handout:
-    files = {}
+    files: dict[str, str | bytes] = {}
     for path in sorted(solution_dir.rglob("*")):
         if path.is_file() and not SKIP.intersection(path.parts):
             rel = path.relative_to(solution_dir).as_posix()
-            files[rel] = make_stub(path.read_text(), path.suffix, path)
+            if path.suffix.lower() in BINARY:
+                files[rel] = path.read_bytes()
+            else:
+                files[rel] = make_stub(path.read_text(), path.suffix, path)
     return Handout(files)
 
 
-def _digest(text: str) -> str:
-    return hashlib.sha256(text.encode()).hexdigest()
+def _read(path: Path, like: str | bytes) -> str | bytes:
+    return path.read_bytes() if isinstance(like, bytes) else path.read_text()
+
+
+def _digest(text: str | bytes) -> str:
+    return hashlib.sha256(text if isinstance(text, bytes) else text.encode()).hexdigest()
 
 
 def stale(solution_dir: Path, assignment_dir: Path) -> list[str]:
@@ -85,7 +95,7 @@ def stale(solution_dir: Path, assignment_dir: Path) -> list[str]:
     found = []
     for rel, text in handout.files.items():
         target = assignment_dir / rel
-        if not target.is_file() or target.read_text() != text:
+        if not target.is_file() or _read(target, text) != text:
             found.append(rel)
     return found
 
@@ -99,8 +109,8 @@ def write(solution_dir: Path, assignment_dir: Path, force: bool = False) -> list
     for rel in handout.files:
         target = assignment_dir / rel
         if target.is_file() and not force:
-            current = _digest(target.read_text())
-            if current != manifest.get(rel) and target.read_text() != handout.files[rel]:
+            current = _digest(_read(target, handout.files[rel]))
+            if current != manifest.get(rel) and _read(target, handout.files[rel]) != handout.files[rel]:
                 edited.append(rel)
     if edited:
         raise TexglError("these files were changed since they were generated, and would be overwritten: "
@@ -109,8 +119,8 @@ def write(solution_dir: Path, assignment_dir: Path, force: bool = False) -> list
     for rel, text in handout.files.items():
         target = assignment_dir / rel
         target.parent.mkdir(parents=True, exist_ok=True)
-        if not target.is_file() or target.read_text() != text:
-            target.write_text(text)
+        if not target.is_file() or _read(target, text) != text:
+            target.write_bytes(text) if isinstance(text, bytes) else target.write_text(text)
             written.append(rel)
     manifest_path.write_text(json.dumps({rel: _digest(t) for rel, t in handout.files.items()}, indent=1, sort_keys=True) + "\n")
     return written
