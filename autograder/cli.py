@@ -1,0 +1,70 @@
+"""`texgl grade` and `texgl references` (framework/cli.py parses, this runs)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from framework.errors import TexglError
+from framework.hooks import SOLUTIONS
+
+
+def _check_assignment(name: str) -> None:
+    from autograder.plugin import TESTS
+
+    known = sorted(p.name for p in TESTS.iterdir() if p.is_dir() and not p.name.startswith(("_", ".")))
+    if name not in known:
+        raise TexglError(f'no assignment "{name}"; there are: {", ".join(known)}', where="ASSIGNMENT")
+
+
+def grade_command(args: argparse.Namespace) -> int:
+    from autograder.grade import grade, table
+    from autograder.report import write_html, write_junit, write_results
+    from autograder.sandbox import WorkerError
+
+    _check_assignment(args.assignment)
+    submission = Path(args.submission) if args.submission else None
+    if submission is not None and not submission.is_dir():
+        raise TexglError(f"submission folder not found (resolved to {submission.resolve()})", where="--submission")
+    try:
+        result = grade(args.assignment, submission, hidden=args.hidden,
+                       artifacts=Path(args.artifacts) if args.artifacts else Path("out/grade"))
+    except WorkerError as error:
+        raise TexglError(f"the grading worker failed: {error}") from None
+    print(table(result))
+    for option, writer in ((args.results, write_results), (args.junit, write_junit), (args.report, write_html)):
+        if option:
+            writer(result, Path(option))
+            print(f"wrote {option}")
+    return 0 if result.all_passed else 1
+
+
+def references_command(args: argparse.Namespace) -> int:
+    from autograder import references
+    from autograder.sandbox import Sandbox
+
+    names = args.assignments or references.assignments()
+    for name in names:
+        if name not in references.assignments() or not (SOLUTIONS / name).is_dir():
+            raise TexglError(f'no assignment "{name}" with scenes and solutions; there are: '
+                             f'{", ".join(references.assignments())}', where="ASSIGNMENT")
+    problems = []
+    with Sandbox() as sandbox:
+        for name in names:
+            if args.check:
+                problems += references.check(name, sandbox)
+            else:
+                written = references.write(name, sandbox)
+                print(f"autograder/references/{name}: {len(written) - 1} image(s), probes.npz, manifest.json")
+    for p in problems:
+        print(p)
+    return 1 if problems else 0
+
+
+def gradescope_command(args: argparse.Namespace) -> int:
+    from autograder import gradescope
+
+    _check_assignment(args.assignment)
+    names = gradescope.build(args.assignment, Path(args.output))
+    print(f"{args.output}: {len(names)} files (setup.sh, run_autograder at the root)")
+    return 0

@@ -1,0 +1,101 @@
+"""One grading run: pytest on `autograder/tests/<assignment>/` with the plugin, in this process, the
+student's hooks in one sandboxed worker; then the table, results.json, JUnit XML and the HTML report."""
+
+from __future__ import annotations
+
+import io
+import time
+from contextlib import redirect_stdout
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pytest
+
+from autograder.plugin import GRADING, TESTS, Grading, Outcome
+from autograder.sandbox import Sandbox
+
+STATUS_ORDER = {"error": 0, "failed": 1, "not_implemented": 2, "passed": 3}
+
+
+@dataclass
+class GradeResult:
+    assignment: str
+    submission: str
+    outcomes: list[Outcome]
+    seconds: float
+    timings: dict[str, float] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
+    pytest_exit: int = 0
+
+    @property
+    def score(self) -> float:
+        return sum(o.score for o in self.outcomes)
+
+    @property
+    def max_score(self) -> float:
+        return sum(o.points for o in self.outcomes)
+
+    @property
+    def percent(self) -> float:
+        return 100.0 * self.score / self.max_score if self.max_score else 0.0
+
+    @property
+    def all_passed(self) -> bool:
+        return bool(self.outcomes) and all(o.status == "passed" for o in self.outcomes)
+
+    def by_name(self) -> dict[str, Outcome]:
+        return {o.nodeid.split("::", 1)[-1]: o for o in self.outcomes}
+
+
+class _Attach:
+    """Registers the run's Grading before the plugin's pytest_configure makes its own."""
+
+    def __init__(self, grading: Grading) -> None:
+        self.grading = grading
+
+    @pytest.hookimpl(tryfirst=True)
+    def pytest_configure(self, config):
+        config.stash[GRADING] = self.grading
+
+
+def grade(assignment: str, submission: Path | None = None, hidden: bool = False, sandbox: Sandbox | None = None,
+          artifacts: Path | None = None, files: dict[str, str] | None = None, quiet: bool = True) -> GradeResult:
+    t0 = time.perf_counter()
+    folder = TESTS / assignment
+    paths = [str(folder / "test_public.py")] + ([str(folder / "test_hidden.py")] if hidden else [])
+    grading = Grading(submission, sandbox=sandbox, artifacts=artifacts, files=files)
+    args = [*paths, "-p", "autograder.plugin", "-p", "no:cacheprovider", "--import-mode=importlib",
+            "-c", str(TESTS / "pytest.ini"), "--rootdir", str(TESTS), "-q", "--no-header", "-p", "no:randomly"]
+    buf = io.StringIO()
+    if quiet:
+        with redirect_stdout(buf):
+            code = pytest.main(args, plugins=[_Attach(grading)])
+    else:
+        code = pytest.main(args, plugins=[_Attach(grading)])
+    grading.close()
+    sb = grading._sandbox
+    if sb is not None and sb.ready:
+        grading.timings.setdefault("worker_import", sb.ready.get("import_s", 0.0))
+        grading.timings.setdefault("worker_context", sb.ready.get("context_s", 0.0))
+        grading.timings["compile"] = sb.compile_s
+    outcomes = sorted(grading.outcomes.values(), key=lambda o: o.nodeid)
+    if code not in (0, 1) and not outcomes:  # collection or usage error: show pytest's words
+        raise RuntimeError(f"pytest could not run the tests of {assignment} (exit {code}):\n{buf.getvalue()[-3000:]}")
+    return GradeResult(assignment, str(grading.submission_for(assignment)), outcomes, time.perf_counter() - t0,
+                       dict(grading.timings), list(sb.warnings) if sb else [], int(code))
+
+
+def table(result: GradeResult) -> str:
+    label = {"passed": "passed", "failed": "FAILED", "not_implemented": "not implemented", "error": "ERROR"}
+    rows = [f"{'test':62} {'status':16} {'score':>9}"]
+    for o in result.outcomes:
+        name = o.nodeid.split("::", 1)[-1] + (" (hidden)" if o.hidden else "")
+        rows.append(f"{name[:62]:62} {label[o.status]:16} {o.score:4.3g}/{o.points:<4g}")
+    rows.append(f"{result.assignment}: {result.score:.4g} / {result.max_score:g} ({result.percent:.1f} %) "
+                f"for {result.submission} in {result.seconds:.2f} s")
+    for w in result.warnings:
+        rows.append(f"warning: {w}")
+    failed = [o for o in result.outcomes if o.status in ("failed", "error")]
+    for o in failed:
+        rows.append(f"\n{o.nodeid.split('::', 1)[-1]}: {o.message}")
+    return "\n".join(rows)

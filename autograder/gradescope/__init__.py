@@ -1,0 +1,36 @@
+"""`texgl gradescope ASSIGNMENT -o autograder.zip`: the zip Gradescope's "zip file upload" expects, with
+`setup.sh` and `run_autograder` at its root and the project beside them (no solutions: the references
+were rendered from them already)."""
+
+from __future__ import annotations
+
+import zipfile
+from pathlib import Path
+
+from framework.hooks import ROOT
+
+HERE = Path(__file__).resolve().parent
+INCLUDE = ["pyproject.toml", "README.md", "framework", "autograder", "assignments", "scenes"]
+SKIP_PARTS = {"__pycache__", ".pytest_cache", "gradescope"}
+
+
+def build(assignment: str, output: Path) -> list[str]:
+    names = []
+    output.parent.mkdir(parents=True, exist_ok=True)
+    with zipfile.ZipFile(output, "w", zipfile.ZIP_DEFLATED) as z:
+        for script in ("setup.sh", "run_autograder"):
+            info = zipfile.ZipInfo(script)
+            info.external_attr = 0o755 << 16
+            z.writestr(info, (HERE / script).read_bytes())
+            names.append(script)
+        z.writestr("ASSIGNMENT", assignment + "\n")
+        for top in INCLUDE:
+            path = ROOT / top
+            files = [path] if path.is_file() else sorted(p for p in path.rglob("*") if p.is_file())
+            for f in files:
+                rel = f.relative_to(ROOT)
+                if SKIP_PARTS & set(rel.parts) or f.suffix == ".pyc":
+                    continue
+                z.write(f, str(rel))
+                names.append(str(rel))
+    return names

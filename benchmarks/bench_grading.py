@@ -1,0 +1,89 @@
+"""Grading cost, from a cold process: `texgl grade ASSIGNMENT --hidden` for one submission, timed.
+
+Each run is a fresh `python -m benchmarks.bench_grading --child ...` process (cold imports, a new worker, a new
+GL context); the child reports its breakdown: start (interpreter and imports up to the first test), the
+worker's context, compile (first probe of each hook and first render of each program: machine code), render,
+probe (steady), compare, report (results.json, JUnit, HTML), and peak memory (ru_maxrss of itself and of its
+children, the worker). Goal (issue 4): ≤ 5 s and < 500 MB on a 2-core machine without a GPU.
+
+    python benchmarks/bench_grading.py [ASSIGNMENT ...] [--submission solutions|stubs] [--repeat 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+T_PROCESS = time.perf_counter()
+
+
+def child(assignment: str, submission: str) -> None:
+    t_imports = time.perf_counter()
+    from autograder.grade import grade
+    from autograder.report import write_html, write_junit, write_results
+
+    t_ready = time.perf_counter()
+    sub = ROOT / ("solutions" if submission == "solutions" else "assignments") / assignment
+    with tempfile.TemporaryDirectory() as tmp:
+        result = grade(assignment, sub, hidden=True, artifacts=Path(tmp))
+        t_report = time.perf_counter()
+        write_results(result, Path(tmp) / "results.json")
+        write_junit(result, Path(tmp) / "junit.xml")
+        write_html(result, Path(tmp) / "report.html")
+        report_s = time.perf_counter() - t_report
+    t = result.timings
+    self_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    child_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    print(json.dumps({
+        "assignment": assignment, "submission": submission, "tests": len(result.outcomes),
+        "percent": result.percent, "imports_s": t_ready - t_imports,
+        "worker_start_s": t.get("start", 0.0), "worker_import_s": t.get("worker_import", 0.0),
+        "context_s": t.get("worker_context", 0.0), "compile_s": t.get("compile", 0.0), "probe_s": t.get("probe", 0.0), "render_s": t.get("render", 0.0),
+        "compare_s": t.get("compare", 0.0), "grade_s": result.seconds, "report_s": report_s,
+        "total_in_process_s": time.perf_counter() - T_PROCESS, "self_mb": self_kb / 1024, "worker_mb": child_kb / 1024,
+    }))
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("assignments", nargs="*", default=["01_mapping", "02_reconstruction"])
+    ap.add_argument("--submission", choices=("solutions", "stubs"), default="solutions")
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    if args.child:
+        child(args.assignments[0], args.submission)
+        return 0
+    print(f"{'assignment':18} {'wall':>6} {'start':>6} {'w.start':>7} {'ctx':>5} {'compile':>7} {'probe':>6} "
+          f"{'render':>6} {'compare':>7} {'report':>6} {'self MB':>7} {'worker MB':>9}")
+    for a in args.assignments:
+        for _ in range(args.repeat):
+            t0 = time.perf_counter()
+            out = subprocess.run([sys.executable, __file__, a, "--child", "--submission", args.submission],
+                                 capture_output=True, text=True, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)})
+            wall = time.perf_counter() - t0
+            if out.returncode != 0:
+                print(out.stderr[-2000:])
+                return 1
+            r = json.loads(out.stdout.strip().splitlines()[-1])
+            start = wall - r["grade_s"] - r["report_s"]  # interpreter + imports + pytest's own start
+            print(f"{a:18} {wall:6.2f} {start:6.2f} {r['worker_start_s']:7.2f} {r['context_s']:5.2f} "
+                  f"{r['compile_s']:7.2f} {r['probe_s'] + r['render_s'] - r['compile_s']:6.2f} {r['render_s']:6.2f} {r['compare_s']:7.2f} {r['report_s']:6.2f} "
+                  f"{r['self_mb']:7.0f} {r['worker_mb']:9.0f}")
+    print("wall: cold process to reports written; start: interpreter, imports, pytest; w.start: worker process "
+          "(its imports + ctx, its GL context); compile: worker requests that compiled a program (compile + first "
+          "draw); probe: the other probe and render requests (steady); render: all 128² renders (with their "
+          "compiles); compare: OpenImageIO compare + FLIP + verdicts; report: results.json + JUnit + HTML")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,31 @@
+"""Autograder tests share one worker (a Sandbox) for the session: each grading run loads its submission
+into it, so the suite pays for one process start and one GL context."""
+
+from __future__ import annotations
+
+import pytest
+
+
+@pytest.fixture(scope="session")
+def sandbox():
+    from autograder.sandbox import Sandbox
+
+    with Sandbox() as sb:
+        yield sb
+
+
+@pytest.fixture(scope="session")
+def graded(sandbox, tmp_path_factory):
+    """graded(assignment, folder=None, files=None) → GradeResult (public + hidden), cached per input."""
+    from autograder.grade import grade
+
+    cache = {}
+    art = tmp_path_factory.mktemp("artifacts")
+
+    def run(assignment, folder=None, files=None):
+        key = (assignment, str(folder), tuple(sorted(files.items())) if files else None)
+        if key not in cache:
+            cache[key] = grade(assignment, folder, hidden=True, sandbox=sandbox, artifacts=art, files=files)
+        return cache[key]
+
+    return run

@@ -1,0 +1,179 @@
+"""The autograder on known submissions: solutions 100 %, stubs 0 % and all "not implemented", correct
+alternatives 100 %; reports valid (results.json against Gradescope's schema, JUnit, HTML); references current;
+the sandbox's timeout and limits."""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
+
+pytestmark = pytest.mark.gl
+ALTERNATIVES = ROOT / "tests" / "solutions" / "alternatives"
+ASSIGNMENT_NAMES = ["01_mapping", "02_reconstruction"]
+HOOK_FILE = {"01_mapping": "mapping.glsl", "02_reconstruction": "reconstruction.glsl"}
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENT_NAMES)
+def test_solutions_score_100(graded, assignment):
+    r = graded(assignment, SOLUTIONS / assignment)
+    bad = [(o.nodeid, o.status, o.message) for o in r.outcomes if o.status != "passed"]
+    assert not bad and r.percent == 100.0
+    assert any(o.hidden for o in r.outcomes) and any(o.images for o in r.outcomes)
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENT_NAMES)
+def test_stubs_score_0_not_implemented(graded, assignment):
+    r = graded(assignment, ASSIGNMENTS / assignment)
+    assert r.score == 0 and r.outcomes
+    assert {o.status for o in r.outcomes} == {"not_implemented"}, [(o.nodeid, o.status) for o in r.outcomes]
+
+
+ALTS = sorted(ALTERNATIVES.glob("*.glsl")) if ALTERNATIVES.is_dir() else []
+
+
+@pytest.mark.parametrize("alt", ALTS, ids=[p.stem for p in ALTS])
+def test_correct_alternatives_score_100(graded, alt):
+    assignment = "01_mapping" if alt.name.startswith("mapping") else "02_reconstruction"
+    r = graded(assignment, files={HOOK_FILE[assignment]: alt.read_text()})
+    bad = [(o.nodeid, o.message) for o in r.outcomes if o.status != "passed"]
+    assert not bad, bad
+
+
+def test_results_json_matches_gradescope_schema(graded, tmp_path):
+    import jsonschema
+
+    from autograder.report import write_results
+
+    schema = json.loads((ROOT / "autograder" / "schemas" / "gradescope_results.schema.json").read_text())
+    for sub in (SOLUTIONS / "01_mapping", ASSIGNMENTS / "01_mapping"):
+        write_results(graded("01_mapping", sub), tmp_path / "results.json")
+        data = json.loads((tmp_path / "results.json").read_text())
+        jsonschema.validate(data, schema)
+    assert data["score"] == 0 and all(t["status"] == "failed" for t in data["tests"])
+    assert all(t["output"].startswith("not implemented") for t in data["tests"])
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate({**data, "tests": [{**data["tests"][0], "status": "not_implemented"}]}, schema)
+
+
+def test_junit_and_html(graded, tmp_path):
+    from autograder.report import write_html, write_junit
+
+    r = graded("02_reconstruction", ASSIGNMENTS / "02_reconstruction")
+    write_junit(r, tmp_path / "j.xml")
+    suite = ET.parse(tmp_path / "j.xml").getroot().find("testsuite")
+    assert int(suite.get("tests")) == len(r.outcomes) == len(suite.findall("testcase"))
+    write_html(r, tmp_path / "r.html")
+    text = (tmp_path / "r.html").read_text()
+    assert "data:image/png;base64," in text and "http://" not in text and "https://" not in text
+    assert text.count("not implemented") >= len(r.outcomes)
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENT_NAMES)
+def test_references_are_current(sandbox, assignment):
+    from autograder import references
+
+    assert references.check(assignment, sandbox) == []
+
+
+def test_partial_credit_scores_fraction(graded):
+    text = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
+    r = graded("01_mapping", files={"mapping.glsl": text.replace("p.y >= 0.0 ? a : 1.0 - a", "a")})
+    o = r.by_name()["test_cylinder_uv_circle"]
+    assert o.status == "failed" and 0 < o.score < o.points and "partial credit" in o.message
+
+
+def test_compile_error_is_a_failure_naming_the_line(graded):
+    text = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
+    r = graded("01_mapping", files={"mapping.glsl": text.replace("return (p.xy + 1.0) * 0.5;", "return p.xy +;")})
+    o = r.by_name()["test_planar_uv"]
+    assert o.status == "failed" and "mapping.glsl" in o.message
+
+
+def test_endless_loop_is_killed_on_the_wall_clock(sandbox):
+    from autograder.sandbox import Sandbox, WorkerError
+
+    text = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
+    spin = text.replace("return (p.xy + 1.0) * 0.5;",
+                        "vec2 q = p.xy; for (int k = 0; k < 2000000000; k++) { q = sin(q * 1.0001); } return q;")
+    with Sandbox(request_timeout=3.0) as sb:
+        sb.load(files={"mapping.glsl": spin})
+        with pytest.raises(WorkerError, match="longer than 3 s"):
+            sb.probe("planar_uv", [np.zeros((1 << 16, 3), np.float32)])
+        sb.load(files={"mapping.glsl": text})  # a fresh worker serves the next request
+        assert not sb.probe("planar_uv", [np.zeros((4, 3), np.float32)]).not_implemented.any()
+        assert sb.started == 2
+
+
+def test_worker_runs_with_limits(sandbox):
+    sandbox.load(files={})
+    assert sandbox.probe("planar_uv", [np.zeros((2, 3), np.float32)]).not_implemented.all()  # the stub
+    assert sandbox.ready["ready"] and sandbox.proc is not None
+    limits = Path(f"/proc/{sandbox.proc.pid}/limits").read_text()
+    assert "1610612736" in limits  # RLIMIT_AS, 1.5 GiB
+
+
+def test_worker_is_unprivileged_when_grader_is_root(sandbox):
+    """As root the worker runs as `nobody`, or the run says (in its warnings) why it could not."""
+    import os
+
+    sandbox.load(files={})
+    sandbox.probe("planar_uv", [np.zeros((1, 3), np.float32)])
+    if os.geteuid() != 0:
+        assert sandbox.ready["uid"] == os.geteuid()
+    elif sandbox.warnings:
+        assert sandbox.ready["uid"] == 0 and "could not run as user" in sandbox.warnings[0]
+    else:
+        assert sandbox.ready["uid"] != 0
+
+
+def test_grade_cli_exit_codes(tmp_path):
+    import subprocess
+    import sys
+
+    def run(*args):
+        return subprocess.run([sys.executable, "-m", "framework.cli", "grade", *args], capture_output=True,
+                              text=True, cwd=tmp_path).returncode
+
+    assert run("01_mapping", "--submission", str(SOLUTIONS / "01_mapping"), "--results", "r.json") == 0
+    assert (tmp_path / "r.json").is_file()
+    assert run("01_mapping") == 1  # the stubs
+    assert run("no_such_assignment") == 2
+    assert run("01_mapping", "--submission", str(tmp_path / "missing")) == 2
+
+
+def test_numpy_hook_call_and_stub(sandbox):
+    from autograder.sandbox import HookError, WorkerError
+
+    code = ("import numpy as np\n"
+            "def double(a):\n    return 2 * a, a.sum()\n"
+            "def todo(a):\n    raise NotImplementedError('build_sat')\n"
+            "def sneaky(a):\n    return np.array([object()])\n")
+    sandbox.load(files={"hooks.py": code})
+    out = sandbox.call("01_mapping", "hooks.py", "double", [np.arange(4.0)])
+    assert np.array_equal(out[0], [0, 2, 4, 6]) and out[1] == 6
+    with pytest.raises(HookError) as info:
+        sandbox.call("01_mapping", "hooks.py", "todo", [np.arange(4.0)])
+    assert info.value.kind == "NotImplementedError"
+    with pytest.raises(WorkerError, match="malformed"):  # a pickled object array is refused (allow_pickle=False)
+        sandbox.call("01_mapping", "hooks.py", "sneaky", [np.arange(4.0)])
+
+
+def test_gradescope_zip(tmp_path):
+    import zipfile
+
+    from autograder import gradescope
+
+    gradescope.build("01_mapping", tmp_path / "a.zip")
+    with zipfile.ZipFile(tmp_path / "a.zip") as z:
+        names = set(z.namelist())
+        assert {"setup.sh", "run_autograder", "ASSIGNMENT"} <= names
+        assert (z.getinfo("run_autograder").external_attr >> 16) & 0o111
+        assert "autograder/tests/01_mapping/test_hidden.py" in names
+        assert "autograder/references/01_mapping/manifest.json" in names
+        assert not any(n.startswith("solutions/") for n in names)
