@@ -1,14 +1,24 @@
-# The two commands of the README: `make demo` (set up, render the demo scenes) and `make test`.
+# The two commands of the README: `make demo` (set up, render the demo scenes, grade the solutions and the
+# stubs of every assignment into out/grade/) and `make test`.
 # Each installs what is missing: Debian packages (Mesa's EGL, llvmpipe, OSMesa) and a virtual environment.
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 DEBIAN_PACKAGES := libegl1 libgl1-mesa-dri libosmesa6 xvfb xauth
+ASSIGNMENTS := $(notdir $(wildcard autograder/tests/0*))
 
 .PHONY: demo test setup system clean
 
 demo: setup
 	$(BIN)/texgl demo --out out
+	@# grade exits 1 when a test fails (the stubs fail them all): only an exit code over 1 stops the demo
+	@for a in $(ASSIGNMENTS); do for who in solutions assignments; do \
+		d=out/grade/$$a/$$( [ $$who = solutions ] && echo solutions || echo stubs ); \
+		mkdir -p $$d; $(BIN)/texgl grade $$a --submission $$who/$$a --hidden --artifacts $$d/images \
+			--results $$d/results.json --junit $$d/junit.xml --report $$d/report.html > $$d/table.txt; \
+		code=$$?; grep " / " $$d/table.txt | tail -n 1; echo "  report: $$d/report.html"; \
+		[ $$code -le 1 ] || { cat $$d/table.txt; exit 1; }; \
+	done; done
 
 test: setup
 	$(BIN)/pytest -q

@@ -119,6 +119,24 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return bench.main(args, args.backend)
 
 
+def cmd_grade(args: argparse.Namespace) -> int:
+    from autograder import cli as grader
+
+    return grader.grade_command(args)
+
+
+def cmd_references(args: argparse.Namespace) -> int:
+    from autograder import cli as grader
+
+    return grader.references_command(args)
+
+
+def cmd_gradescope(args: argparse.Namespace) -> int:
+    from autograder import cli as grader
+
+    return grader.gradescope_command(args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="texgl", description="Textures and aliasing: render, look, grade.")
     parser.add_argument("--verbose", action="store_true", help="show tracebacks")
@@ -162,6 +180,26 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="out")
     hook_options(p)
     p.set_defaults(run=cmd_demo)
+
+    p = sub.add_parser("grade", help="grade a submission: table, score, results.json, JUnit, HTML report")
+    p.add_argument("assignment", metavar="ASSIGNMENT")
+    p.add_argument("--submission", metavar="DIR", help="the hook folder (default assignments/ASSIGNMENT)")
+    p.add_argument("--results", metavar="FILE", help="write Gradescope's results.json")
+    p.add_argument("--report", metavar="FILE", help="write the HTML report")
+    p.add_argument("--junit", metavar="FILE", help="write JUnit XML")
+    p.add_argument("--hidden", action="store_true", help="run the hidden tests too")
+    p.add_argument("--artifacts", metavar="DIR", help="where diff images go (default out/grade)")
+    p.set_defaults(run=cmd_grade)
+
+    p = sub.add_parser("references", help="render the autograder's reference images from solutions/")
+    p.add_argument("assignments", nargs="*", metavar="ASSIGNMENT")
+    p.add_argument("--check", action="store_true", help="only check that the committed references are current")
+    p.set_defaults(run=cmd_references)
+
+    p = sub.add_parser("gradescope", help="package an assignment's autograder as Gradescope's zip")
+    p.add_argument("assignment", metavar="ASSIGNMENT")
+    p.add_argument("-o", "--output", default="autograder.zip")
+    p.set_defaults(run=cmd_gradescope)
 
     p = sub.add_parser("bench", help="time every scene: first frame, steady frame, ratio to a bare quad")
     from framework.bench import add_arguments

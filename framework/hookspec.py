@@ -47,6 +47,31 @@ HOOKS: dict[str, HookSpec] = {s.name: s for s in [
           ["st", "wrap"], "vec4", 4),
     _spec("sample_hermite", "02_reconstruction", "reconstruction.glsl", "sample_hermite" + _SAMPLE,
           ["st", "wrap"], "vec4", 4),
+    # 03_prefiltering: u_probe_texture is the pyramid (with its levels), the RIP atlas or the summed-area table.
+    _spec("mip_level", "03_prefiltering", "prefilter.glsl",
+          "mip_level(texgl_arg(0).xy, texgl_arg(0).zw, texgl_arg(1).xy, texgl_arg(1).z, texgl_arg(1).w)",
+          ["(dst_dx, dst_dy)", "(size, bias, max_level)"], "float", 1),
+    _spec("sample_mip_nearest", "03_prefiltering", "prefilter.glsl",
+          "sample_mip_nearest(u_probe_texture, texgl_arg(0).xy, texgl_arg(1).x, int(texgl_arg(2).x))",
+          ["st", "lambda", "wrap"], "vec4", 4),
+    _spec("sample_trilinear", "03_prefiltering", "prefilter.glsl",
+          "sample_trilinear(u_probe_texture, texgl_arg(0).xy, texgl_arg(1).x, int(texgl_arg(2).x))",
+          ["st", "lambda", "wrap"], "vec4", 4),
+    _spec("sample_rip", "03_prefiltering", "prefilter.glsl",
+          "sample_rip(u_probe_texture, ivec2(texgl_arg(2).yz), texgl_arg(0).xy, texgl_arg(1).xy, texgl_arg(1).zw,"
+          " int(texgl_arg(2).x))", ["st", "(dst_dx, dst_dy)", "(wrap, level-0 size)"], "vec4", 4),
+    _spec("sat_box", "03_prefiltering", "prefilter.glsl",
+          "sat_box(u_probe_texture, ivec2(texgl_arg(0).xy), ivec2(texgl_arg(0).zw))", ["(lo, hi)"], "vec4", 4),
+    _spec("sample_sat", "03_prefiltering", "prefilter.glsl",
+          "sample_sat(u_probe_texture, texgl_arg(3), texgl_arg(0).xy, texgl_arg(1).xy, texgl_arg(1).zw,"
+          " int(texgl_arg(2).x))", ["st", "(dst_dx, dst_dy)", "wrap", "offset"], "vec4", 4),
 ]}
+
+# numpy hooks (run on the CPU by framework.gpu.prefiltered; tests call them directly): name → "assignment/file".
+PYTHON_HOOKS: dict[str, str] = {
+    "build_mip_pyramid": "03_prefiltering/prefilter.py",
+    "build_rip_map": "03_prefiltering/prefilter.py",
+    "build_sat": "03_prefiltering/prefilter.py",
+}
 
 WRAP_MODES = {"repeat": 0, "clamp": 1}  # hook_support.glsl's WRAP_REPEAT, WRAP_CLAMP

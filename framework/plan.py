@@ -10,11 +10,13 @@ import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from framework.scene.schema import GL_FILTERS, MIP_FILTERS, Object, Scene
+from framework.scene.schema import GL_FILTERS, MIP_FILTERS, PREFILTERED, Object, Scene
 
 # The hook file each hook-driven feature includes, as "assignment/file" (framework.hooks resolves it).
 MAPPING_HOOKS = "01_mapping/mapping.glsl"
 RECONSTRUCTION_HOOKS = "02_reconstruction/reconstruction.glsl"
+PREFILTER_HOOKS = "03_prefiltering/prefilter.glsl"
+PREFILTER_BUILDERS = "03_prefiltering/prefilter.py"  # numpy hooks: build_mip_pyramid, build_rip_map, build_sat
 
 
 @dataclass(frozen=True)
@@ -37,6 +39,8 @@ class TexturePlan:
     wrap: str
     mipmaps: bool  # a mip pyramid only when the filter minifies through one
     anisotropy: float
+    prefiltered: str | None = None  # 03: "mip_pyramid", "rip_map" or "sat", built by `builder` (a numpy hook)
+    builder: str | None = None
 
 
 @dataclass(frozen=True)
@@ -87,6 +91,13 @@ def _program(obj: Object) -> ProgramPlan:
             hooks.append(MAPPING_HOOKS)
         if tex.filter in GL_FILTERS:
             pieces.append("sample_gl.glsl")
+        elif tex.filter in PREFILTERED:
+            defines[f"TEXGL_FILTER_{tex.filter.upper()}"] = "1"
+            defines[f"TEXGL_WRAP_{tex.wrap.upper()}"] = "1"
+            if tex.derivatives == "tarini":
+                defines["TEXGL_SEAMLESS"] = "1"
+            pieces.append("sample_prefiltered.glsl")
+            hooks.append(PREFILTER_HOOKS)
         elif tex.filter == "tiling":
             pieces.append("sample_tiling.glsl")
             hooks.append(MAPPING_HOOKS)
@@ -111,6 +122,9 @@ def _features(scene: Scene, textures: list[TexturePlan], programs: list[ProgramP
         found.add("texture")
     if any(t.mipmaps for t in textures):
         found.add("mipmaps")
+    for t in textures:
+        if t.prefiltered:
+            found.add(f"prefiltered:{t.prefiltered}")
     if any(p.hooks for p in programs):
         found.add("hooks")
     return tuple(sorted(found))
@@ -135,7 +149,9 @@ def make_plan(scene: Scene) -> RenderPlan:
             texture = index(textures, TexturePlan(
                 image=str(tex.image) if tex.image else None, procedural=tex.procedural, params=tex.params, where=f"objects[{i}].material.texture", filter=tex.filter,
                 wrap=tex.wrap, mipmaps=tex.filter in MIP_FILTERS,
-                anisotropy=tex.anisotropy if tex.filter == "gl_anisotropic" else 1.0))
+                anisotropy=tex.anisotropy if tex.filter == "gl_anisotropic" else 1.0,
+                prefiltered=PREFILTERED.get(tex.filter),
+                builder=PREFILTER_BUILDERS if tex.filter in PREFILTERED else None))
         draws.append(DrawPlan(object=i, mesh=index(meshes, mesh), program=index(programs, _program(obj)),
                               texture=texture))
     return RenderPlan(

@@ -69,7 +69,13 @@ class Renderer:
                         "u_shininess": mat.shininess}
             if draw.texture is not None:
                 tplan = plan.textures[draw.texture]
-                self.resources.texture(tplan).use(0)
+                if tplan.prefiltered:  # 03: what the student's numpy hook built, read with texelFetch
+                    pre = self.resources.prefiltered(tplan)
+                    pre.texture.use(0)
+                    uniforms.update(u_base_size=pre.base_size, u_max_level=float(pre.max_level), u_lod_bias=0.0,
+                                    u_sat_offset=pre.offset, u_prefilter_todo=pre.todo)
+                else:
+                    self.resources.texture(tplan).use(0)
                 self.resources.sampler(tplan).use(0)
                 uniforms.update(u_texture=0, u_repeat=mat.texture.repeat)
             for name, value in uniforms.items():

@@ -49,6 +49,15 @@ def texture_pixels(plan: TexturePlan) -> np.ndarray:
         raise TexglError(error.detail, file=error.file, where=plan.where) from None
 
 
+def mip_debug_levels(plan: TexturePlan) -> list[np.ndarray] | None:
+    """The mip_debug texture's pyramid, given outright (GL layout), so the level a sampler chose is visible."""
+    if plan.procedural != "mip_debug":
+        return None
+    from framework.textures.procedural import mip_debug_pyramid
+
+    return [lv[::-1] for lv in mip_debug_pyramid(**dict(plan.params))]
+
+
 class Resources:
     def __init__(self, gl: moderngl.Context, hooks: HookResolver | None = None) -> None:
         self.gl = gl
@@ -107,9 +116,27 @@ class Resources:
             if plan.mipmaps:
                 tex.build_mipmaps()
                 self.built["mipmaps"] += 1
+                for k, level in list(enumerate(mip_debug_levels(plan) or []))[1:]:  # its own colour per level
+                    tex.write(np.ascontiguousarray(level).tobytes(), level=k)
             return tex
 
         return self._cached(("texture", content, plan.mipmaps), upload)
+
+    def prefiltered(self, plan: TexturePlan):
+        """03: the student's pyramid, RIP map or summed-area table for this texture, built by the numpy hook
+        `plan.builder` on the linear pixels in GL's layout, uploaded once per content and hook file version."""
+        from framework.gpu import prefiltered
+
+        if self.hooks is None:
+            raise TexglError(f"this scene needs the hook file {plan.builder}, and no hook folder was given")
+        path = self.hooks(plan.builder)
+        pixels = self.pixels(plan)
+        if id(pixels) not in self._digests:
+            self._digests[id(pixels)] = _digest(pixels.tobytes(), str(pixels.shape))
+        key = (plan.prefiltered, self._digests[id(pixels)], str(path), path.stat().st_mtime_ns)
+        debug = mip_debug_levels(plan) if plan.prefiltered == "mip_pyramid" else None
+        return self._cached(key, lambda: prefiltered.build(self.gl, plan.prefiltered,
+                                                           np.ascontiguousarray(pixels[::-1]), path, debug))
 
     def sampler(self, plan: TexturePlan) -> moderngl.Sampler:
         # Hook filters read texels with texelFetch: the sampler's state does not reach them.

@@ -210,8 +210,13 @@ def _params(t: _Table | None, allowed: dict[str, type] | Callable, what: str) ->
             raise t.error(key, f"expected an integer, found {_type_name(value)} {value!r}")
         if kind is bool and not isinstance(value, bool):
             raise t.error(key, f"expected a boolean, found {_type_name(value)} {value!r}")
-        out.append((key, value))
+        out.append((key, _frozen(value)))
     return tuple(out)
+
+
+def _frozen(value: Any) -> Any:
+    """Arrays as tuples, so a scene's parameters can key caches (the dataclasses are frozen)."""
+    return tuple(_frozen(v) for v in value) if isinstance(value, list) else value
 
 
 def _texture(t: _Table, base: Path) -> s.Texture:
@@ -231,6 +236,7 @@ def _texture(t: _Table, base: Path) -> s.Texture:
         repeat=t.get("repeat", "2 numbers", d.repeat, check=lambda v: None if all(c > 0 for c in v) else "must be > 0"),
         filter=t.get("filter", "a string", d.filter, allowed=s.FILTERS),
         wrap=t.get("wrap", "a string", d.wrap, allowed=s.WRAPS),
+        derivatives=t.get("derivatives", "a string", d.derivatives, allowed=s.DERIVATIVES),
         anisotropy=t.get("anisotropy", "a number", d.anisotropy,
                          check=lambda v: None if 1 <= v <= 16 else "must be between 1 and 16"),
     )

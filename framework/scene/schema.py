@@ -18,11 +18,18 @@ CAMERAS = ("perspective", "orthographic")
 # functions ("fonction intermédiaire"), computed per fragment from the object-space position by hooks.
 MAPPINGS = ("uv", "planar", "cylinder", "cylinder_atan", "sphere")
 # How the texture is reconstructed. gl_* use GL's own sampler; the others run an assignment's hooks:
-# tiling (01_mapping's tile_index), nearest, bilinear and hermite (02_reconstruction).
-FILTERS = ("gl_nearest", "gl_linear", "gl_trilinear", "gl_anisotropic", "tiling", "nearest", "bilinear", "hermite")
+# tiling (01_mapping's tile_index), nearest, bilinear and hermite (02_reconstruction); mip_nearest, trilinear,
+# rip and sat (03_prefiltering: the numpy hooks build the prefiltered texture, the GLSL hooks sample it).
+FILTERS = ("gl_nearest", "gl_linear", "gl_trilinear", "gl_anisotropic", "tiling", "nearest", "bilinear", "hermite",
+           "mip_nearest", "trilinear", "rip", "sat")
 GL_FILTERS = tuple(f for f in FILTERS if f.startswith("gl_"))
 MIP_FILTERS = ("gl_trilinear", "gl_anisotropic")
 WRAPS = ("repeat", "clamp")
+# 03_prefiltering: the prefiltered resource each of its filters samples (built only when some material uses it)
+PREFILTERED = {"mip_nearest": "mip_pyramid", "trilinear": "mip_pyramid", "rip": "rip_map", "sat": "sat"}
+# Where a prefiltered filter's st derivatives come from: dFdx/dFdy ("auto"), or 03's seamless_gradients
+# (Tarini's two u's: "tarini"), which removes the seam's line of the coarsest level.
+DERIVATIVES = ("auto", "tarini")
 
 
 @dataclass(frozen=True)
@@ -58,6 +65,7 @@ class Texture:
     filter: str = "gl_linear"
     wrap: str = "repeat"
     anisotropy: float = 16.0  # gl_anisotropic only
+    derivatives: str = "auto"  # 03's filters only
 
     @property
     def uses_hooks(self) -> bool:

@@ -130,11 +130,39 @@ def bricks(
     return _rgba(np.where(in_mortar[..., None], mortar_c, brick_c))
 
 
+# mip_debug's level colours, linear RGB, as conformance tests use them (none is the magenta sentinel).
+MIP_DEBUG_COLOURS = (
+    (1.0, 0.0, 0.0), (1.0, 0.35, 0.0), (1.0, 1.0, 0.0), (0.0, 0.8, 0.0), (0.0, 1.0, 1.0), (0.0, 0.2, 1.0),
+    (0.4, 0.0, 0.8), (1.0, 1.0, 1.0), (0.5, 0.5, 0.5), (0.15, 0.15, 0.15), (0.5, 0.25, 0.0), (0.0, 0.35, 0.3),
+    (0.6, 0.6, 1.0), (1.0, 0.6, 0.6), (0.6, 1.0, 0.6),
+)
+
+
+def mip_debug_pyramid(size: int = 256) -> list[np.ndarray]:
+    """mip_debug's whole pyramid: level k (max(1, size >> k) square) is one solid colour,
+    MIP_DEBUG_COLOURS[k]: red, orange, yellow, green, cyan, blue, violet, white, grey, ...
+    The framework uploads these levels as they are (instead of averaging level 0), so the level a sampler
+    picked shows as its colour, and a blend of two levels as a blend of their colours."""
+    _int_param("size", size, 1, MAX_SIZE)
+    levels = []
+    for k in range(size.bit_length()):
+        n = max(1, size >> k)
+        colour = np.asarray(MIP_DEBUG_COLOURS[k % len(MIP_DEBUG_COLOURS)], np.float32)
+        levels.append(_rgba(np.broadcast_to(colour, (n, n, 3))))
+    return levels
+
+
+def mip_debug(size: int = 256) -> np.ndarray:
+    """A mip-level debug texture: level 0 of `mip_debug_pyramid` (solid red); each level its own colour."""
+    return mip_debug_pyramid(size)[0]
+
+
 PROCEDURAL: dict[str, Callable[..., np.ndarray]] = {
     "checker": checker,
     "uv_grid": uv_grid,
     "zone_plate": zone_plate,
     "bricks": bricks,
+    "mip_debug": mip_debug,
 }
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from framework.cli import main
@@ -137,3 +138,20 @@ def test_a_steady_frame_rebuilds_no_geometry_and_rehashes_no_pixels(write_scene,
 
     monkeypatch.setattr(resources, "_digest", text_only)
     fresh_renderer.render(scene)
+
+
+@pytest.mark.gl
+def test_array_valued_procedural_parameter_plans_and_renders(write_scene, fresh_renderer):
+    text = HEAD + """
+[[objects]]
+shape = "plane"
+[objects.material]
+shading = "unlit"
+[objects.material.texture]
+procedural = "checker"
+params = { colour_a = [1.0, 0.0, 0.0], squares = 2 }
+"""
+    scene, plan = _plan(write_scene, text)
+    assert dict(plan.textures[0].params)["colour_a"] == (1.0, 0.0, 0.0)
+    pixels = fresh_renderer.render(scene, plan).pixels
+    assert np.any(np.all(np.isclose(pixels[..., :3], [1.0, 0.0, 0.0], atol=1e-3), axis=-1))

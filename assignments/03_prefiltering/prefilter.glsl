@@ -1,0 +1,75 @@
+// 03_prefiltering: sampling the prefiltered textures you built in prefilter.py (slides "MIP mapping",
+// "RIP map", "Table de sommation"), as GL's sampler does it (OpenGL 4.6 §8.14).
+//
+// st are texture coordinates (the texture covers [0, 1]²); in texels u = s·w, v = t·h. The framework gives
+// each hook st's screen-space derivatives dst_dx = (∂s/∂x, ∂t/∂x) and dst_dy = (∂s/∂y, ∂t/∂y), from dFdx and
+// dFdy; your hooks must not call dFdx/dFdy themselves (except seamless_gradients).
+// Framework-provided (prefilter_support.glsl): texgl_bilinear_level, texgl_rip_count, texgl_rip_rect,
+// texgl_bilinear_rect; from hook_support.glsl: WRAP_REPEAT, WRAP_CLAMP, TEXGL_TODO.
+#include "prefilter_support.glsl"
+
+// Level of detail (§8.14.1): with u_x = ∂u/∂x = w·∂s/∂x and so on, the scale factor is
+//   ρ = max(√(u_x² + v_x²), √(u_y² + v_y²))      (texels per pixel, along the worse screen axis)
+//   λ = log2 ρ + bias, clamped to [0, max_level]  (λ ≤ 0: magnification, level 0)
+// Pitfalls: log2(ρ²) = 2·log2 ρ; zero derivatives give log2 0 = −∞ and infinite ones +∞: clamp them;
+// NaN derivatives must still give a finite λ (take max_level: the footprint is unknown, blur rather than alias);
+// test them first: GLSL's max() and clamp() may silently drop a NaN operand (llvmpipe does), so a NaN never
+// reaches a later isnan().
+float mip_level(vec2 dst_dx, vec2 dst_dy, vec2 size, float bias, float max_level) {
+    // TODO: derivatives in texels, ρ, λ = log2 ρ + bias, then NaN and the clamp.
+    return TEXGL_TODO(0.0);
+}
+
+// GL's LINEAR_MIPMAP_NEAREST: the nearest level d = ⌈λ + ½⌉ − 1 (0 when λ ≤ ½), clamped to the last level
+// q = textureQueryLevels(pyramid) − 1, then bilinear inside level d (texgl_bilinear_level).
+vec4 sample_mip_nearest(sampler2D pyramid, vec2 st, float lambda, int wrap) {
+    // TODO: q, then d, then one bilinear lookup.
+    return TEXGL_TODO(vec4(0.0));
+}
+
+// GL's LINEAR_MIPMAP_LINEAR ("trilinear"): λ clamped to [0, q]; d1 = ⌊λ⌋, d2 = min(d1 + 1, q);
+//   τ = (1 − frac λ)·τ1 + frac(λ)·τ2,   τk = bilinear inside level dk.
+vec4 sample_trilinear(sampler2D pyramid, vec2 st, float lambda, int wrap) {
+    // TODO: two levels, two bilinear lookups, one blend.
+    return TEXGL_TODO(vec4(0.0));
+}
+
+// RIP map: a level per axis, for axis-aligned footprints (a plane seen at a grazing angle along v):
+//   λ_u = log2 max(|u_x|, |u_y|),  λ_v = log2 max(|v_x|, |v_y|), each clamped to [0, count − 1]
+// (count = texgl_rip_count(size)), then bilinear in the four levels (⌊λ_u⌋ or +1, ⌊λ_v⌋ or +1) around
+// (λ_u, λ_v), blended by frac λ_u and frac λ_v. `size` is level 0's size; texgl_rip_rect finds a level.
+vec4 sample_rip(sampler2D atlas, ivec2 size, vec2 st, vec2 dst_dx, vec2 dst_dy, int wrap) {
+    // TODO: λ_u and λ_v (NaN → the last level), the four levels, the blend.
+    return TEXGL_TODO(vec4(0.0));
+}
+
+// The slides' lookup in a summed-area table: the average of the texels [x0, x1) × [y0, y1), lo = (x0, y0),
+// hi = (x1, y1), 0 ≤ x0 < x1 ≤ w, 0 ≤ y0 < y1 ≤ h. table (w+1) × (h+1) texels: texel (x, y) holds the sum of
+// the texels x' < x, y' < y, minus the offset (prefilter.py's build_sat):
+//   C = (C_dh − C_db − C_gh + C_gb) / aire du rectangle
+// (d/g: droite/gauche = x1/x0, h/b: haut/bas = y1/y0). Without the offset: sample_sat adds it.
+vec4 sat_box(sampler2D table, ivec2 lo, ivec2 hi) {
+    // TODO: four texelFetch of the table (level 0), the signed sum, divided by the area.
+    return TEXGL_TODO(vec4(0.0));
+}
+
+// Box filter over the footprint's rectangle ("filtre de forme rectangulaire", axis-aligned): centre c = st·size,
+// half-sizes h = (|u_x| + |u_y|, |v_x| + |v_y|) / 2 in texels, at most half the texture; corners snapped to
+// texel edges: lo = ⌊c − h + ½⌋, hi = ⌊c + h + ½⌋ kept in [lo + 1, lo + size] (at least one texel: at
+// magnification the box filter is nearest). Edges: WRAP_CLAMP keeps the part inside the texture (at least one
+// texel); WRAP_REPEAT moves lo into [0, size) and splits the box where it crosses the right or top edge, into up
+// to four boxes, each weighted by its area. Returns the average + offset.
+vec4 sample_sat(sampler2D table, vec4 offset, vec2 st, vec2 dst_dx, vec2 dst_dy, int wrap) {
+    // TODO: the rectangle; the clamp case; the repeat case with its split; the offset.
+    return TEXGL_TODO(vec4(0.0));
+}
+
+// The seam (01_mapping's cylinder, per fragment): u jumps from 1 back to 0 between two neighbouring pixels,
+// so dFdx(u) ≈ ±1 there: the footprint seems to cover the whole texture and the coarsest level shows as a
+// line. Tarini (2012): u1 = fract(u) and u2 = fract(u + ½) − ½ describe the same point, with their jumps
+// half a turn apart; take the derivatives of the one whose fwidth is smaller. v as it is.
+// Called by the framework in uniform control flow, when the scene's texture has derivatives = "tarini".
+void seamless_gradients(vec2 uv, out vec2 duv_dx, out vec2 duv_dy) {
+    // TODO: the two u's, their dFdx and dFdy, pick by fwidth; v's derivatives as they are.
+    duv_dx = dFdx(uv); duv_dy = dFdy(uv); texgl_not_implemented = true;
+}

@@ -1,0 +1,413 @@
+"""Float64 oracles for 03_prefiltering, written from the slides and the GL spec (§8.14), independently of the
+solutions: the pyramid by prefix integrals, level selection with dEQP's legal bounds, the samplers, and the
+summed-area table; plus the diagnoses that turn a failed probe into a message that names the likely mistake.
+
+Images are (H, W, C) in GL's layout (row 0 = t = 0).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from framework.oracles.expect import Expectation
+
+def _t(v, digits: int) -> str:
+    """A vector for messages: (0.805, -0.087)."""
+    return "(" + ", ".join(f"{float(x):.{digits}g}" if digits else str(int(x)) for x in np.ravel(v)) + ")"
+
+
+# --- precomputation -----------------------------------------------------------------------------------
+
+
+def box_reduce(a: np.ndarray, axis: int) -> np.ndarray:
+    """n → max(1, ⌊n/2⌋) along `axis`: child i is the mean of the piecewise-constant parent over
+    [i·n/m, (i+1)·n/m], from the parent's prefix integral F (F(x) = ∫₀ˣ, linear between texel edges)."""
+    a = np.moveaxis(np.asarray(a, dtype=np.float64), axis, 0)
+    n = a.shape[0]
+    m = max(1, n // 2)
+    edges = np.concatenate([np.zeros((1,) + a.shape[1:]), np.cumsum(a, axis=0)])  # F at x = 0..n
+
+    def integral(x: np.ndarray) -> np.ndarray:
+        k = np.minimum(np.floor(x).astype(int), n - 1)
+        f = (x - k).reshape((-1,) + (1,) * (a.ndim - 1))
+        return edges[k] + f * a[k]
+
+    x = np.arange(m + 1) * (n / m)
+    x[-1] = n
+    out = (integral(x[1:]) - integral(x[:-1])) / (n / m)
+    return np.moveaxis(out, 0, axis)
+
+
+def mip_pyramid(image: np.ndarray) -> list[np.ndarray]:
+    levels = [np.asarray(image, dtype=np.float64)]
+    while levels[-1].shape[0] > 1 or levels[-1].shape[1] > 1:
+        levels.append(box_reduce(box_reduce(levels[-1], 0), 1))
+    return levels
+
+
+def rip_map(image: np.ndarray) -> list[list[np.ndarray]]:
+    h, w = image.shape[:2]
+    out = []
+    for j in range(int(math.log2(h)) + 1 if h > 0 else 1):
+        row = []
+        for i in range(int(math.log2(w)) + 1):
+            a = np.asarray(image, dtype=np.float64)
+            for _ in range(i):
+                a = box_reduce(a, 1)
+            for _ in range(j):
+                a = box_reduce(a, 0)
+            row.append(a)
+        out.append(row)
+    return out
+
+
+def box_average(image: np.ndarray, lo: tuple[int, int], hi: tuple[int, int]) -> np.ndarray:
+    """The exact float64 average of texels [x0, x1) × [y0, y1) (lo = (x0, y0), hi = (x1, y1))."""
+    (x0, y0), (x1, y1) = lo, hi
+    return np.asarray(image[y0:y1, x0:x1], dtype=np.float64).mean(axis=(0, 1))
+
+
+def sat_lookup(table: np.ndarray, offset: np.ndarray, lo: np.ndarray, hi: np.ndarray,
+               dtype=np.float32) -> np.ndarray:
+    """What the GL device computes from a stored table: (S[y1,x1] − S[y0,x1] − S[y1,x0] + S[y0,x0]) / area
+    + offset, in `dtype` arithmetic, left to right as sat_box in the solution writes it. lo, hi: (N, 2) ints."""
+    t = table.astype(dtype, copy=False)
+    x0, y0, x1, y1 = lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]
+    s = t[y1, x1] - t[y0, x1] - t[y1, x0] + t[y0, x0]
+    area = ((x1 - x0) * (y1 - y0)).astype(dtype)[:, None]
+    return s / area + np.asarray(offset, dtype=dtype)
+
+
+# --- level selection (GL 4.6 §8.14.1; dEQP's bounds) ---------------------------------------------------
+
+
+def _texel_derivatives(dx: np.ndarray, dy: np.ndarray, size: np.ndarray):
+    dx = np.asarray(dx, np.float64) * size
+    dy = np.asarray(dy, np.float64) * size
+    return dx, dy
+
+
+def mip_lambda(dx, dy, size, bias, max_level) -> np.ndarray:
+    """λ = clamp(log2 ρ + bias, 0, max_level), ρ = max(|(u_x, v_x)|, |(u_y, v_y)|); NaN → max_level."""
+    dx, dy = _texel_derivatives(dx, dy, size)
+    with np.errstate(all="ignore"):
+        rho = np.maximum(np.hypot(dx[:, 0], dx[:, 1]), np.hypot(dy[:, 0], dy[:, 1]))
+        lam = np.log2(rho) + bias
+    bad = np.isnan(lam)
+    return np.where(bad, max_level, np.clip(np.nan_to_num(lam, nan=0.0, posinf=np.inf), 0.0, max_level))
+
+
+def mip_lambda_expectation(dx, dy, size, bias, max_level, slack: float = 2e-3) -> Expectation:
+    """dEQP's legal interval: log2(max(m_u, m_v)) … log2(m_u + m_v) (+ bias, ± float slack), then clamped."""
+    dx, dy = _texel_derivatives(dx, dy, size)
+    bias = np.broadcast_to(np.asarray(bias, np.float64), (len(dx),))
+    max_level = np.broadcast_to(np.asarray(max_level, np.float64), (len(dx),))
+    with np.errstate(all="ignore"):
+        mu = np.maximum(np.abs(dx[:, 0]), np.abs(dy[:, 0]))
+        mv = np.maximum(np.abs(dx[:, 1]), np.abs(dy[:, 1]))
+        low = np.log2(np.maximum(mu, mv)) + bias - slack
+        high = np.log2(mu + mv) + bias + slack
+    value = mip_lambda(dx / size, dy / size, size, bias, max_level)
+    nan = np.isnan(low) | np.isnan(high)
+    low = np.where(nan, max_level, np.clip(low, 0.0, max_level))
+    high = np.where(nan, max_level, np.clip(high, 0.0, max_level))
+    return Expectation(value=value[:, None], low=low[:, None], high=high[:, None])
+
+
+def diagnose_mip_level(dx, dy, size, bias, max_level, got: np.ndarray, ok: np.ndarray) -> str:
+    """One message naming the most likely mistake behind the rejected rows."""
+    got = np.asarray(got, np.float64).reshape(-1)
+    bad = ~ok
+    if not bad.any():
+        return ""
+    g = got[bad]
+    ml = np.broadcast_to(np.asarray(max_level, np.float64), got.shape)[bad]
+    b = np.broadcast_to(np.asarray(bias, np.float64), got.shape)[bad]
+    i = int(np.flatnonzero(bad)[0])
+    dxi, dyi = np.asarray(dx)[i], np.asarray(dy)[i]
+    exp = mip_lambda(dx, dy, size, bias, max_level)
+    sz = np.broadcast_to(np.asarray(size, np.float64), np.asarray(dx).shape)[i]
+    where = (f"mip_level(dst_dx=({dxi[0]:.6g}, {dxi[1]:.6g}), dst_dy=({dyi[0]:.6g}, {dyi[1]:.6g}), "
+             f"size=({sz[0]:g}, {sz[1]:g}), "
+             f"bias={float(np.broadcast_to(bias, got.shape)[i])}, max_level={float(np.broadcast_to(max_level, got.shape)[i])})"
+             f": got {got[i]:.4g}, expected {exp[i]:.4g}")
+    if np.isnan(g).any():
+        return f"{where}. λ is NaN for {int(np.isnan(g).sum())} input(s): give NaN derivatives a finite level " \
+               "(max_level), and clamp λ"
+    if np.isinf(g).any():
+        return f"{where}. λ is infinite for {int(np.isinf(g).sum())} input(s) (log2 0 = −∞, log2 ∞ = ∞): the clamp " \
+               "is missing"
+    if ((g < -1e-6) | (g > ml + 1e-6)).any():
+        return f"{where}. λ is outside [0, max_level] for {int(((g < -1e-6) | (g > ml + 1e-6)).sum())} input(s): " \
+               "the clamp is missing"
+    nan_in = (np.isnan(np.asarray(dx, np.float64)).any(axis=1) | np.isnan(np.asarray(dy, np.float64)).any(axis=1))[bad]
+    if nan_in.all():
+        return f"{where}. NaN derivatives must give max_level: test isnan on dst_dx and dst_dy first (GLSL's max() " \
+               "and clamp() may drop a NaN operand, so it never reaches a later isnan)"
+    dxs, dys = _texel_derivatives(dx, dy, size)
+    with np.errstate(all="ignore"):
+        rho = np.maximum(np.hypot(dxs[:, 0], dxs[:, 1]), np.hypot(dys[:, 0], dys[:, 1]))[bad]
+        squared = np.clip(2 * np.log2(rho) + b, 0, ml)
+    if np.nanmean(np.abs(g - squared) < 1e-2) > 0.8:
+        return f"{where}. λ is log2(ρ²), twice log2 ρ: with ρ² = u² + v², λ = ½·log2(ρ²)"
+    e = exp[bad]
+    for k in (1, -1):
+        if np.mean(np.abs(g - np.clip(e + k, 0, ml)) < 1e-2) > 0.8:
+            return f"{where}. λ is off by {k:+d} level everywhere"
+    if np.mean(np.abs(g - np.clip(e - b, 0, ml)) < 1e-2) > 0.8:
+        return f"{where}. the bias is not added"
+    return f"{where}. outside GL's legal interval log2(max(m_u, m_v)) … log2(m_u + m_v) for {int(bad.sum())} input(s)"
+
+
+# --- sampling the pyramid --------------------------------------------------------------------------------
+
+
+def _wrap(i: np.ndarray, n: int, wrap: int) -> np.ndarray:
+    return np.clip(i, 0, n - 1) if wrap == 1 else np.mod(i, n)
+
+
+def bilinear_level(level: np.ndarray, st: np.ndarray, wrap: int) -> np.ndarray:
+    """GL's LINEAR at one level (texel centres at half integers), REPEAT (wrap 0) or CLAMP_TO_EDGE (1)."""
+    h, w = level.shape[:2]
+    u = st[:, 0] * w - 0.5
+    v = st[:, 1] * h - 0.5
+    i0, j0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+    a, b = (u - i0)[:, None], (v - j0)[:, None]
+    i1, j1 = _wrap(i0 + 1, w, wrap), _wrap(j0 + 1, h, wrap)
+    i0, j0 = _wrap(i0, w, wrap), _wrap(j0, h, wrap)
+    lv = np.asarray(level, np.float64)
+    return ((1 - a) * (1 - b) * lv[j0, i0] + a * (1 - b) * lv[j0, i1] + (1 - a) * b * lv[j1, i0]
+            + a * b * lv[j1, i1])
+
+
+def mip_nearest_level(lam: np.ndarray, q: int) -> np.ndarray:
+    """GL's preferred nearest-mip level: d = ⌈λ + ½⌉ − 1 for λ > ½, else 0; clamped to q."""
+    lam = np.asarray(lam, np.float64)
+    return np.clip(np.where(lam > 0.5, np.ceil(lam + 0.5) - 1, 0), 0, q).astype(int)
+
+
+def sample_mip_nearest(levels: list[np.ndarray], st: np.ndarray, lam: np.ndarray, wrap: int) -> np.ndarray:
+    d = mip_nearest_level(lam, len(levels) - 1)
+    out = np.zeros((len(st), levels[0].shape[2]))
+    for k in np.unique(d):
+        sel = d == k
+        out[sel] = bilinear_level(levels[k], st[sel], wrap)
+    return out
+
+
+def sample_trilinear(levels: list[np.ndarray], st: np.ndarray, lam: np.ndarray, wrap: int) -> np.ndarray:
+    q = len(levels) - 1
+    lam = np.clip(np.asarray(lam, np.float64), 0, q)
+    d1 = np.floor(lam).astype(int)
+    d2 = np.minimum(d1 + 1, q)
+    f = (lam - d1)[:, None]
+    samples = [bilinear_level(lv, st, wrap) for lv in levels]
+    s = np.stack(samples)
+    n = np.arange(len(st))
+    return (1 - f) * s[d1, n] + f * s[d2, n]
+
+
+def diagnose_sampler(levels, st, lam, wrap, got, tol, name: str) -> str:
+    """If a mip sampler's rejected results match another level's bilinear sample, say which."""
+    q = len(levels) - 1
+    got = np.asarray(got, np.float64)[:, :4]
+    exp = (sample_mip_nearest if name == "sample_mip_nearest" else sample_trilinear)(levels, st, lam, wrap)
+    bad = np.abs(got - exp).max(axis=1) > tol
+    if not bad.any():
+        return ""
+    i = int(np.flatnonzero(bad)[0])
+    head = (f"{name}(st={_t(st[i], 5)}, lambda={lam[i]:.4g}, wrap={wrap}): got "
+            f"{_t(got[i], 4)}, expected {_t(exp[i], 4)}")
+    for k in (1, -1):
+        shifted = (sample_mip_nearest if name == "sample_mip_nearest" else sample_trilinear)(
+            levels, st[bad], np.clip(lam[bad] + k, 0, q), wrap)
+        if np.mean(np.abs(got[bad] - shifted).max(axis=1) <= tol) > 0.8:
+            return f"{head}. The results are those of level λ {k:+d}: the level is off by one"
+    if name == "sample_trilinear":
+        for one in (sample_mip_nearest(levels, st[bad], np.clip(lam[bad], 0, q), wrap),
+                    sample_trilinear(levels, st[bad], np.floor(np.clip(lam[bad], 0, q)), wrap)):
+            if np.mean(np.abs(got[bad] - one).max(axis=1) <= tol) > 0.8:
+                return f"{head}. The results are those of one level: blend levels ⌊λ⌋ and ⌊λ⌋ + 1 by frac(λ)"
+    return f"{head}; {int(bad.sum())} of {len(st)} inputs differ by more than {tol}"
+
+
+# --- RIP map ---------------------------------------------------------------------------------------------
+
+
+def rip_levels(dx, dy, size, max_levels) -> np.ndarray:
+    """Per-axis levels: λ_u = log2(max(|u_x|, |u_y|)), λ_v = log2(max(|v_x|, |v_y|)), each clamped."""
+    dxs, dys = _texel_derivatives(dx, dy, size)
+    with np.errstate(all="ignore"):
+        m = np.stack([np.maximum(np.abs(dxs[:, 0]), np.abs(dys[:, 0])),
+                      np.maximum(np.abs(dxs[:, 1]), np.abs(dys[:, 1]))], axis=1)
+        lam = np.log2(m)
+    lam = np.where(np.isnan(lam), np.asarray(max_levels, np.float64), lam)
+    return np.clip(lam, 0, np.asarray(max_levels, np.float64))
+
+
+def sample_rip(rip, st, dx, dy, wrap) -> np.ndarray:
+    """Bilinear in each of the four RIP levels around (λ_u, λ_v), blended by their fractions."""
+    qu, qv = len(rip[0]) - 1, len(rip) - 1
+    h, w = rip[0][0].shape[:2]
+    lam = rip_levels(dx, dy, np.array([w, h], np.float64), np.array([qu, qv], np.float64))
+    iu, iv = np.floor(lam[:, 0]).astype(int), np.floor(lam[:, 1]).astype(int)
+    fu, fv = (lam[:, 0] - iu)[:, None], (lam[:, 1] - iv)[:, None]
+    out = np.zeros((len(st), rip[0][0].shape[2]))
+    for n in range(len(st)):
+        def at(i, j):
+            return bilinear_level(rip[min(j, qv)][min(i, qu)], st[n:n + 1], wrap)[0]
+        out[n] = ((1 - fv[n]) * ((1 - fu[n]) * at(iu[n], iv[n]) + fu[n] * at(iu[n] + 1, iv[n]))
+                  + fv[n] * ((1 - fu[n]) * at(iu[n], iv[n] + 1) + fu[n] * at(iu[n] + 1, iv[n] + 1)))
+    return out
+
+
+# --- summed-area table lookups -----------------------------------------------------------------------------
+
+
+def sat_rectangle(st, dx, dy, size) -> tuple[np.ndarray, np.ndarray]:
+    """The footprint's axis-aligned rectangle in texels, snapped to texel edges, at least one texel per axis:
+    centre c = st·size, half-sizes h = (|u_x| + |u_y|, |v_x| + |v_y|)/2 (NaN → 0, at most size/2);
+    lo = ⌊c − h + ½⌋, hi = ⌊c + h + ½⌋ kept in [lo + 1, lo + size]. Returns unwrapped integer corners (N, 2)."""
+    size = np.asarray(size, np.float64)
+    dxs, dys = _texel_derivatives(dx, dy, size)
+    c = np.asarray(st, np.float64) * size
+    half = 0.5 * (np.abs(dxs) + np.abs(dys))
+    half = np.minimum(np.nan_to_num(half, nan=0.0, posinf=1e9), size / 2)  # at most the whole texture
+    lo = np.floor(c - half + 0.5)
+    hi = np.minimum(np.maximum(np.floor(c + half + 0.5), lo + 1), lo + size)
+    return lo.astype(np.int64), hi.astype(np.int64)
+
+
+def sample_sat(image: np.ndarray, st, dx, dy, wrap: int) -> np.ndarray:
+    """The exact average over sat_rectangle: REPEAT wraps the rectangle around (texels mod size); CLAMP keeps
+    its part inside the texture (at least the edge texel)."""
+    h, w = image.shape[:2]
+    lo, hi = sat_rectangle(st, dx, dy, (w, h))
+    img = np.asarray(image, np.float64)
+    out = np.zeros((len(lo), img.shape[2]))
+    for n in range(len(lo)):
+        if wrap == 1:
+            x0, y0 = np.clip(lo[n], 0, [w - 1, h - 1])
+            x1, y1 = np.clip(hi[n], [x0 + 1, y0 + 1], [w, h])
+            out[n] = img[y0:y1, x0:x1].mean(axis=(0, 1))
+        else:
+            xs = np.mod(np.arange(lo[n, 0], hi[n, 0]), w)
+            ys = np.mod(np.arange(lo[n, 1], hi[n, 1]), h)
+            out[n] = img[np.ix_(ys, xs)].mean(axis=(0, 1))
+    return out
+
+
+def diagnose_sat_box(image, lo, hi, got, tol) -> str:
+    """sat_box(table, lo, hi) vs the exact average of texels [lo, hi): names an unscaled sum or a shifted corner."""
+    got = np.asarray(got, np.float64)[:, :4]
+    exp = np.stack([box_average(image, tuple(a), tuple(b)) for a, b in zip(lo, hi)])
+    bad = np.abs(got - exp).max(axis=1) > tol
+    if not bad.any():
+        return ""
+    i = int(np.flatnonzero(bad)[0])
+    head = (f"sat_box(lo={_t(lo[i], 0)}, hi={_t(hi[i], 0)}): got {_t(got[i], 4)}, "
+            f"expected {_t(exp[i], 4)}")
+    area = ((hi[:, 0] - lo[:, 0]) * (hi[:, 1] - lo[:, 1]))[:, None]
+    if np.mean(np.abs(got[bad] - exp[bad] * area[bad]).max(axis=1) <= tol * area[bad].max()) > 0.8:
+        return f"{head}. That is the box's sum, not its average: divide by the area (x1 − x0)(y1 − y0)"
+    h, w = image.shape[:2]
+    img = np.asarray(image, np.float64)
+    for d in ((-1, 0, 0, 0), (0, -1, 0, 0), (0, 0, -1, 0), (0, 0, 0, -1), (1, 0, 0, 0), (0, 1, 0, 0),
+              (0, 0, 1, 0), (0, 0, 0, 1), (-1, -1, 0, 0), (0, 0, -1, -1), (1, 1, 0, 0), (0, 0, 1, 1),
+              (-1, -1, -1, -1), (1, 1, 1, 1)):
+        l2, h2 = lo + np.array(d[:2]), hi + np.array(d[2:])
+        valid = (l2 >= 0).all(axis=1) & (h2[:, 0] <= w) & (h2[:, 1] <= h) & (h2 > l2).all(axis=1)
+        rows = bad & valid
+        if rows.sum() < 0.5 * bad.sum():
+            continue
+        sums = np.zeros_like(got)
+        sums[rows] = np.stack([img[b[1]:c[1], b[0]:c[0]].sum(axis=(0, 1)) for b, c in zip(l2[rows], h2[rows])])
+        for denom in (area, ((h2[:, 0] - l2[:, 0]) * (h2[:, 1] - l2[:, 1]))[:, None]):
+            with np.errstate(all="ignore"):
+                cand = sums / denom
+            if np.mean(np.abs(got[rows] - cand[rows]).max(axis=1) <= tol) > 0.8:
+                which = "lower-left (lo)" if any(d[:2]) else "upper-right (hi)"
+                return (f"{head}. That is the average over a box whose {which} corner is shifted by "
+                        f"{_t(d[:2] if any(d[:2]) else d[2:], 0)} texel: a corner is off by one texel. table[y, x] sums "
+                        "the texels x' < x, y' < y: the box [x0, x1) × [y0, y1) uses table rows y0, y1 and columns x0, x1")
+    return f"{head}; {int(bad.sum())} of {len(lo)} boxes differ by more than {tol}"
+
+
+# --- probe checks on the GL device (the project's tests and the autograder share them) ---------------------
+
+
+def _probe(prober, hook_file, name, args, **kw):
+    from framework.hookspec import HOOKS
+
+    return prober.run(hook_file, HOOKS[name].call, args, **kw)
+
+
+def level_probes(seed: int = 0):
+    """(dx, dy, size, bias, max_level) as float32-representable float64: random footprints from magnification
+    to far minification, with and without bias, plus zero, tiny, huge, infinite and NaN derivatives."""
+    rng = np.random.default_rng(seed)
+    n = 2000
+    size = rng.choice([1, 7, 64, 256, 1024, 4096], size=(n, 2)).astype(np.float64)
+    scale = 10.0 ** rng.uniform(-5, 1, size=(n, 1))
+    dx = rng.normal(size=(n, 2)) * scale
+    dy = rng.normal(size=(n, 2)) * scale
+    bias = np.where(rng.random(n) < 0.3, rng.uniform(-2, 2, n), 0.0)
+    max_level = np.floor(np.log2(size.max(axis=1)))
+    special = [
+        ((0, 0), (0, 0)), ((1e-30, 0), (0, 1e-30)), ((1e-45, 0), (0, 0)), ((1e20, 0), (0, 1e20)),
+        ((3e38, 3e38), (0, 0)), ((np.inf, 0), (0, 0)), ((0, -np.inf), (0, 0)), ((np.nan, 0), (0, 0)),
+        ((0, 0), (np.nan, np.nan)), ((np.inf, np.nan), (0, 0)), ((1 / 256, 0), (0, 1 / 256)),
+        ((1 / 512, 0), (0, 1 / 512)), ((0.5, 0.5), (0.5, -0.5)), ((-1e-3, 2e-3), (4e-3, -1e-4)),
+    ]
+    k = len(special)
+    dx = np.vstack([dx, [s[0] for s in special]]).astype(np.float32).astype(np.float64)
+    dy = np.vstack([dy, [s[1] for s in special]]).astype(np.float32).astype(np.float64)
+    return (dx, dy, np.vstack([size, np.full((k, 2), 256.0)]), np.concatenate([bias, np.zeros(k)]),
+            np.concatenate([max_level, np.full(k, 8.0)]))
+
+
+def check_mip_level(prober, hook_file) -> str:
+    """'' when mip_level is inside GL's legal interval on every probe, else a message naming the mistake."""
+    from framework.oracles.expect import accepts
+
+    dx, dy, size, bias, max_level = level_probes()
+    a0 = np.hstack([dx, dy]).astype(np.float32)
+    a1 = np.column_stack([size, bias, max_level]).astype(np.float32)
+    result = _probe(prober, hook_file, "mip_level", [a0, a1])
+    if not result.implemented:
+        return "mip_level is not implemented"
+    ok = accepts(mip_lambda_expectation(dx, dy, size, bias, max_level), result.values[:, :1])
+    return diagnose_mip_level(dx, dy, size, bias, max_level, result.values[:, 0], ok)
+
+
+def check_mip_sampler(prober, hook_file, name: str, wrap: int = 0, tol: float = 1e-4) -> str:
+    """sample_mip_nearest or sample_trilinear on GL's own pyramid of a random 32×16 image, against the oracle."""
+    rng = np.random.default_rng(11)
+    img = rng.random((16, 32, 4), dtype=np.float32)
+    gl = prober.gl
+    tex = gl.texture((32, 16), 4, img.tobytes(), dtype="f4")
+    tex.build_mipmaps()
+    levels = [np.frombuffer(tex.read(level=k), np.float32).reshape(max(1, 16 >> k), max(1, 32 >> k), 4)
+              for k in range(6)]
+    tex.release()
+    st = rng.uniform(-2, 3, (1500, 2)).astype(np.float32)
+    lam = rng.uniform(-1, 6, 1500).astype(np.float32)
+    result = _probe(prober, hook_file, name, [st, lam, np.full(1500, wrap, np.float32)], texture=img,
+                    texture_mipmaps=True)
+    if not result.implemented:
+        return f"{name} is not implemented"
+    return diagnose_sampler(levels, st.astype(np.float64), lam.astype(np.float64), wrap, result.values, tol, name)
+
+
+def check_sat_box(prober, hook_file, table: np.ndarray, image_minus_offset: np.ndarray, tol: float = 1e-4) -> str:
+    """sat_box on random boxes of a table, against the exact averages of the image (minus the offset)."""
+    h, w = image_minus_offset.shape[:2]
+    rng = np.random.default_rng(12)
+    lo = np.column_stack([rng.integers(0, w, 1500), rng.integers(0, h, 1500)])
+    hi = np.column_stack([rng.integers(lo[:, 0] + 1, w + 1), rng.integers(lo[:, 1] + 1, h + 1)])
+    result = _probe(prober, hook_file, "sat_box", [np.hstack([lo, hi]).astype(np.float32)], texture=table)
+    if not result.implemented:
+        return "sat_box is not implemented"
+    return diagnose_sat_box(image_minus_offset, lo, hi, result.values, tol)

@@ -1,0 +1,107 @@
+"""03_prefiltering, the precomputation ("précalcul", slide "Préfiltrage"): the mip pyramid, the RIP map and the
+summed-area table ("table de sommation"), built on the CPU with numpy; the framework uploads what they return.
+
+Every image here is (H, W, 4) float32, LINEAR RGB(A) (never sRGB-encoded values: averaging encoded values
+darkens), in GL's layout: row 0 is t = 0 (the bottom of the picture), column 0 is s = 0.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def halve_axis(a: np.ndarray, axis: int) -> np.ndarray:
+    """Halve one axis of `a` with an exact box filter: n texels → m = max(1, ⌊n/2⌋) texels.
+
+    Child texel i covers the parent's interval [i·n/m, (i+1)·n/m] (2 parent texels when n is even, 2.5 when
+    n is odd, 1 when n is 1): its value is the parent's average over that interval, each parent texel
+    weighted by the length of its overlap. So no texel is dropped, and the average of the whole image is
+    kept exactly (up to rounding). For even n this is the plain 2-tap box, (a + b)/2.
+    """
+    # BEGIN SOLUTION
+    # TODO: m = max(1, n // 2); for each child i, the parent texels p that overlap [i·n/m, (i+1)·n/m],
+    # TODO: weighted by their overlap / (n/m). Even n: the mean of each pair. Compute in float64.
+    a = np.asarray(a, dtype=np.float64)
+    n = a.shape[axis]
+    m = max(1, n // 2)
+    if n == 2 * m:  # even: the mean of each pair
+        shape = a.shape[:axis] + (m, 2) + a.shape[axis + 1:]
+        return a.reshape(shape).mean(axis=axis + 1)
+    # Odd (or 1): in units of 1/m parent texels the child i covers [i·n, (i+1)·n] and parent p covers
+    # [p·m, (p+1)·m], so the overlaps are exact integers; a child spans at most 3 parents (n/m < 3).
+    i = np.arange(m)
+    out = 0.0
+    for tap in range(3):
+        p = (i * n) // m + tap
+        lo = np.maximum(p * m, i * n)
+        hi = np.minimum((p + 1) * m, (i + 1) * n)
+        w = np.maximum(hi - lo, 0) / n  # overlap / (n/m), in units of 1/m: divide by n
+        p = np.minimum(p, n - 1)
+        shape = [1] * a.ndim
+        shape[axis] = m
+        out = out + np.take(a, p, axis=axis) * w.reshape(shape)
+    return out
+    # END SOLUTION
+
+
+def build_mip_pyramid(image: np.ndarray) -> list[np.ndarray]:
+    """The mip pyramid ("MIP mapping"): [level 0 = image, level 1, ..., the 1×1 level], float32.
+
+    Level k+1 halves both axes of level k (`halve_axis`): max(1, ⌊w/2⌋) × max(1, ⌊h/2⌋), the sizes GL gives
+    a mip pyramid, until 1×1. For 2^n × 2^n the levels hold 4/3 of the image's texels in all.
+    """
+    # BEGIN SOLUTION
+    # TODO: start from the image (float32); halve both axes until the level is 1×1.
+    levels = [np.ascontiguousarray(image, dtype=np.float32)]
+    while levels[-1].shape[0] > 1 or levels[-1].shape[1] > 1:
+        levels.append(halve_axis(halve_axis(levels[-1], 1), 0).astype(np.float32))
+    return levels
+    # END SOLUTION
+
+
+def build_rip_map(image: np.ndarray) -> list[list[np.ndarray]]:
+    """The RIP map (Haines-Möller): rip[j][i] is the image with u (the width) halved i times and v (the height)
+    halved j times, by the same box filter; i up to ⌊log2 w⌋, j up to ⌊log2 h⌋. rip[k][k] is mip level k.
+    """
+    # BEGIN SOLUTION
+    # TODO: the first row of the table halves u only; each next row halves v of the row above.
+    row = [np.asarray(image, dtype=np.float64)]
+    while row[-1].shape[1] > 1:
+        row.append(halve_axis(row[-1], 1))
+    rip = [row]
+    while rip[-1][0].shape[0] > 1:
+        rip.append([halve_axis(level, 0) for level in rip[-1]])
+    return [[level.astype(np.float32) for level in row] for row in rip]
+    # END SOLUTION
+
+
+def build_sat(image: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The summed-area table ("table de sommation") and its offset.
+
+    table[y, x] = Σ over texels x' < x, y' < y of (image[y', x'] − offset): shape (H+1, W+1, 4) float32, with
+    a zero first row and column, so the sum over texels [x0, x1) × [y0, y1) is
+        table[y1, x1] − table[y0, x1] − table[y1, x0] + table[y0, x0]
+    and the box's average is that sum / ((x1 − x0)(y1 − y0)) + offset.
+
+    Precision: the GL device reads the table in float32 (24-bit mantissa). Plain sums grow to W·H·mean far
+    from the origin (8·10⁶ for 4096² of 0.5): a float32 there has a step of 0.5, and a small box's average is a
+    difference of such nearly equal numbers: off by up to 0.5. Subtracting the mean first keeps the sums near
+    zero (they are sums of ± deviations that cancel), so the stored numbers are small and their steps fine.
+    The sums themselves are accumulated in float64, then stored in float32.
+    """
+    # BEGIN SOLUTION
+    # TODO: offset = the mean of each channel; cumulative sums of (image − offset) along both axes in float64,
+    # TODO: stored in float32 after a zero row and column. One channel at a time keeps memory low.
+    image = np.asarray(image)
+    h, w, c = image.shape
+    offset = image.mean(axis=(0, 1), dtype=np.float64)
+    table = np.zeros((h + 1, w + 1, c), dtype=np.float32)
+    for k in range(c):
+        s = image[..., k].astype(np.float64)
+        s -= offset[k]
+        np.cumsum(s, axis=0, out=s)
+        np.cumsum(s, axis=1, out=s)
+        table[1:, 1:, k] = s
+        del s
+    return table, offset.astype(np.float32)
+    # END SOLUTION
