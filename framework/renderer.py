@@ -83,7 +83,8 @@ class Renderer:
             self.resources.vertex_array(program, plan.meshes[draw.mesh]).render(moderngl.TRIANGLES)
 
         gl.clear_samplers(0, 1)  # a bound sampler object overrides texture state for whoever draws next
-        raw = fbo.read(components=4, dtype="f4")
-        pixels = np.frombuffer(raw, dtype=np.float32).reshape(h, w, 4)[::-1].copy()  # GL's row 0 is the bottom
+        raw = bytearray(w * h * 16)
+        fbo.read_into(raw, components=4, dtype="f4")
+        pixels = np.frombuffer(raw, dtype=np.float32).reshape(h, w, 4)[::-1]  # GL's row 0 is the bottom
         return Image(pixels, {"scene": plan.scene, "backend": self.context.backend,
                               "renderer": gl.info["GL_RENDERER"], "features": list(plan.features)})

@@ -32,6 +32,11 @@ _GL_FILTER = {
 }
 
 
+def _stamp(path: Path) -> tuple[int, int]:
+    st = path.stat()
+    return st.st_mtime_ns, st.st_size
+
+
 def _digest(*parts: bytes | str) -> str:
     h = hashlib.blake2b(digest_size=16)
     for p in parts:
@@ -64,6 +69,7 @@ class Resources:
         self.hooks = hooks
         self.built: Counter[str] = Counter()
         self._cache: dict[tuple, object] = {}
+        self._composed: dict[tuple, tuple[Source, Source, tuple]] = {}
         # Per-frame shortcuts to the content keys, so a steady frame neither rebuilds a mesh nor re-hashes
         # a texture's pixels: plan (and file version) → mesh data and key; id of cached pixels → digest.
         self._meshes: dict[tuple, tuple] = {}
@@ -153,10 +159,22 @@ class Resources:
             if self.hooks is None:
                 raise TexglError(f"this scene needs the hook file {hook}, and no hook folder was given")
             search[f"hooks/{Path(hook).name}"] = self.hooks(hook)
-        vertex = compose(["surface_vertex.glsl"])
-        fragment = compose(list(plan.pieces), defines=dict(plan.defines), search=search)
+        vertex, fragment = self._sources(plan, search)
         key = ("program", _digest(vertex.text, fragment.text))
         return self._cached(key, lambda: compile_program(self.gl, vertex, fragment))
+
+    def _sources(self, plan: ProgramPlan, search: dict[str, Path]) -> tuple[Source, Source]:
+        """The composed sources, again only when a piece's file changed (a student edits a hook between
+        frames in `texgl view`); otherwise a steady frame would re-read and re-hash every piece."""
+        key = (plan, tuple(sorted(search.items())))
+        hit = self._composed.get(key)
+        if hit is not None and all(_stamp(f) == stamp for f, stamp in hit[2]):
+            return hit[0], hit[1]
+        vertex = compose(["surface_vertex.glsl"])
+        fragment = compose(list(plan.pieces), defines=dict(plan.defines), search=search)
+        stamps = tuple((f, _stamp(f)) for f in {*vertex.files, *fragment.files})
+        self._composed[key] = (vertex, fragment, stamps)
+        return vertex, fragment
 
     def framebuffer(self, size: tuple[int, int]) -> moderngl.Framebuffer:
         key = ("framebuffer", size)
