@@ -1,5 +1,6 @@
 # The two commands of the README: `make demo` (set up, render the demo scenes, grade the solutions and the
-# stubs of every assignment into out/grade/) and `make test`.
+# stubs of every assignment, 01_mapping to 03_prefiltering, into out/grade/; in the student package, which has
+# no solutions/, the stubs only) and `make test`.
 # Each installs what is missing: Debian packages (Mesa's EGL, llvmpipe, OSMesa) and a virtual environment.
 PYTHON ?= python3
 VENV := .venv
@@ -13,6 +14,7 @@ demo: setup
 	$(BIN)/texgl demo --out out
 	@# grade exits 1 when a test fails (the stubs fail them all): only an exit code over 1 stops the demo
 	@for a in $(ASSIGNMENTS); do for who in solutions assignments; do \
+		[ -d $$who/$$a ] || continue; \
 		d=out/grade/$$a/$$( [ $$who = solutions ] && echo solutions || echo stubs ); \
 		mkdir -p $$d; $(BIN)/texgl grade $$a --submission $$who/$$a --hidden --artifacts $$d/images \
 			--results $$d/results.json --junit $$d/junit.xml --report $$d/report.html > $$d/table.txt; \
@@ -20,8 +22,10 @@ demo: setup
 		[ $$code -le 1 ] || { cat $$d/table.txt; exit 1; }; \
 	done; done
 
+# The project's tests; in the student package (no tests/), the public autograder tests of every assignment.
 test: setup
-	$(BIN)/pytest -q
+	@if [ -d tests ]; then $(BIN)/pytest -q; else \
+		for a in $(ASSIGNMENTS); do $(BIN)/texgl grade $$a | grep " / " | tail -n 1; done; fi
 
 setup: system $(VENV)/.installed
 

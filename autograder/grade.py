@@ -62,7 +62,8 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
           artifacts: Path | None = None, files: dict[str, str] | None = None, quiet: bool = True) -> GradeResult:
     t0 = time.perf_counter()
     folder = TESTS / assignment
-    paths = [str(folder / "test_public.py")] + ([str(folder / "test_hidden.py")] if hidden else [])
+    hidden_file = folder / "test_hidden.py"
+    paths = [str(folder / "test_public.py")] + ([str(hidden_file)] if hidden and hidden_file.is_file() else [])
     grading = Grading(submission, sandbox=sandbox, artifacts=artifacts, files=files)
     args = [*paths, "-p", "autograder.plugin", "-p", "no:cacheprovider", "--import-mode=importlib",
             "-c", str(TESTS / "pytest.ini"), "--rootdir", str(TESTS), "-q", "--no-header", "-p", "no:randomly"]
@@ -81,8 +82,12 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
     outcomes = sorted(grading.outcomes.values(), key=lambda o: o.nodeid)
     if code not in (0, 1) and not outcomes:  # collection or usage error: show pytest's words
         raise RuntimeError(f"pytest could not run the tests of {assignment} (exit {code}):\n{buf.getvalue()[-3000:]}")
+    warnings = list(sb.warnings) if sb else []
+    if hidden and not hidden_file.is_file():  # the student package ships the public tests only
+        warnings.append(f"no hidden tests for {assignment} here ({hidden_file.name} is not shipped to students): "
+                        "the public tests only")
     return GradeResult(assignment, str(grading.submission_for(assignment)), outcomes, time.perf_counter() - t0,
-                       dict(grading.timings), list(sb.warnings) if sb else [], int(code))
+                       dict(grading.timings), warnings, int(code))
 
 
 def table(result: GradeResult) -> str:

@@ -105,3 +105,54 @@ def sample_points(w: int = 5, h: int = 4, extent: float = 1.0, seed: int = 3) ->
     rows = [np.stack([u, np.resize(v, u.size)], 1), np.stack([np.resize(u[::-1], v.size), v], 1),
             rng.uniform(-extent, 1 + extent, size=(64, 2))]
     return np.concatenate(rows).astype(F)
+
+
+# --- 03_prefiltering ---------------------------------------------------------------------------------------
+
+
+def level_inputs(dx, dy, size, bias, max_level) -> tuple[np.ndarray, np.ndarray]:
+    """mip_level's two probe arguments: (dst_dx, dst_dy) and (size, bias, max_level), float32."""
+    a0 = np.hstack([np.asarray(dx), np.asarray(dy)]).astype(F)
+    a1 = np.column_stack([size, bias, max_level]).astype(F)
+    return a0, a1
+
+
+def axis_aligned_levels(size: int = 256, ks=range(-3, 11), biases=(0.0,), max_level: float = 8.0):
+    """Derivatives along u or v only, ρ = 2^k texels exactly: λ = k + bias (then clamped), no legal range."""
+    dx, dy, b = [], [], []
+    for k in ks:
+        for bias in biases:
+            r = 2.0**k / size
+            for d in (((r, 0), (0, 0)), ((0, 0), (0, -r)), ((0, r), (r / 4, 0)), ((-r, 0), (0, r / 2))):
+                dx.append(d[0])
+                dy.append(d[1])
+                b.append(bias)
+    n = len(b)
+    return (np.array(dx, np.float64), np.array(dy, np.float64), np.full((n, 2), float(size)), np.array(b),
+            np.full(n, max_level))
+
+
+def mip_sampler_points(w: int, h: int, n: int = 600, extent: float = 1.0, lam_range=(-1.0, 7.0), seed: int = 21):
+    """(st, λ) for sample_mip_nearest and sample_trilinear: random st (outside [0, 1] too) and λ, plus λ on
+    the nearest-mip rounding points k + ½ and on integers, below 0 and beyond the last level."""
+    rng = np.random.default_rng(seed)
+    st = rng.uniform(-extent, 1 + extent, (n, 2))
+    lam = rng.uniform(*lam_range, n)
+    special = np.array([-4.0, -0.5, 0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.5, 5.0, 9.0, 40.0])
+    st2 = rng.uniform(0, 1, (len(special), 2))
+    return (np.concatenate([st, st2]).astype(F), np.concatenate([lam, special]).astype(F))
+
+
+def rip_footprints(w: int, h: int, n: int = 500, seed: int = 5):
+    """(st, dx, dy): axis-aligned footprints, u and v scales apart, from magnification to past the last level."""
+    rng = np.random.default_rng(seed)
+    st = rng.uniform(-1, 2, (n, 2))
+    su, sv = 2.0 ** rng.uniform(-2, 7, n) / w, 2.0 ** rng.uniform(-2, 6, n) / h
+    dx = np.column_stack([su, np.zeros(n)]) * rng.choice([-1, 1], (n, 1))
+    dy = np.column_stack([np.zeros(n), sv])
+    return st.astype(F), dx.astype(F), dy.astype(F)
+
+
+def image(w: int, h: int, seed: int = 0) -> np.ndarray:
+    """A random linear RGBA float32 image (GL layout) for the numpy hooks and the samplers."""
+    return np.random.default_rng(seed).random((h, w, 4), dtype=np.float32)

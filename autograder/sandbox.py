@@ -266,8 +266,9 @@ class Sandbox:
               mipmaps: bool = False) -> Probed:
         n = len(args[0])
         arrays = {f"arg{k}": np.asarray(a, dtype=np.float32) for k, a in enumerate(args)}
-        if texture is not None:
-            arrays["texture"] = np.asarray(texture, dtype=np.float32)
+        if texture is not None:  # an integer texture (03's uint64 summed-area table) keeps its type: the prober
+            texture = np.asarray(texture)  # uploads it as two RGBA32UI textures, u_probe_sat_lo / u_probe_sat_hi
+            arrays["texture"] = texture if texture.dtype.kind in "iu" else texture.astype(np.float32)
         _, out = self._request({"op": "probe", "hook": hook, "nargs": len(args), "mipmaps": mipmaps}, arrays,
                                f"probe {hook}")
         values, flags = out.get("values"), out.get("not_implemented")
@@ -278,7 +279,8 @@ class Sandbox:
 
     def call(self, assignment: str, file: str, function: str, args: list[np.ndarray], **kwargs) -> list[np.ndarray]:
         """A numpy hook (`function` in the submission's `file`, else the stub's) on arrays; its array results.
-        Only numeric arrays come back (allow_pickle=False): the caller checks shapes against its oracle."""
+        Only numeric arrays come back (allow_pickle=False): the caller checks shapes against its oracle. A
+        list of lists (build_rip_map's table) comes back as a list of lists of arrays."""
         arrays = {f"arg{k}": np.asarray(a) for k, a in enumerate(args)}
         answer, out = self._request({"op": "call", "assignment": assignment, "file": file, "function": function,
                                      "nargs": len(args), "kwargs": kwargs}, arrays, f"{file}:{function}")
@@ -287,7 +289,15 @@ class Sandbox:
             raise WorkerError(f"{file}:{function}: the worker's answer is malformed")
         if any(a.dtype == object or a.dtype.kind not in "biuf" for a in out.values()):
             raise WorkerError(f"{file}:{function}: returned something other than numeric arrays")
-        return [out[f"out{k}"] for k in range(count)]
+        flat = [out[f"out{k}"] for k in range(count)]
+        rows = answer.get("rows")
+        if rows is None:
+            return flat
+        if (not isinstance(rows, list) or not all(isinstance(r, int) and r >= 0 for r in rows)
+                or sum(rows) != count):
+            raise WorkerError(f"{file}:{function}: the worker's answer is malformed")
+        starts = np.concatenate([[0], np.cumsum(rows)]).astype(int)
+        return [flat[a:b] for a, b in zip(starts[:-1], starts[1:])]
 
     def render(self, scene: Path, size: tuple[int, int]) -> np.ndarray:
         _, out = self._request({"op": "render", "scene": str(Path(scene).resolve()), "size": list(size)}, {},

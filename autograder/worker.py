@@ -8,7 +8,8 @@ Requests (JSON header + npz payload):
   load    {"files": {name: text}}                         → {"ok": true}
   probe   {"hook": name, "nargs": k, "mipmaps": bool}      arg0..arg{k-1}, [texture] → values, not_implemented
   render  {"scene": path, "size": [w, h]}                 → pixels (H, W, 4) float32
-  call    {"file": "x.py", "function": f, "nargs": k}      arg0..  → out0.. (a numpy hook's array results)
+  call    {"file": "x.py", "function": f, "nargs": k}      arg0..  → out0.. (a numpy hook's array results;
+          a list of lists, the RIP map's table, comes flattened with "rows": the length of each row)
   exit
 Errors (a compile error, a bad scene) come back as {"ok": false, "error": text}.
 """
@@ -122,8 +123,12 @@ def main() -> int:
                     fn = getattr(modules[key], req["function"])
                     result = fn(*[arrays[f"arg{k}"] for k in range(int(req["nargs"]))], **req.get("kwargs", {}))
                     results = list(result) if isinstance(result, (list, tuple)) else [result]
-                    send({"ok": True, "seconds": time.perf_counter() - t, "count": len(results)},
-                         {f"out{k}": np.asarray(r) for k, r in enumerate(results)})
+                    head = {"ok": True, "seconds": time.perf_counter() - t}
+                    if results and all(isinstance(r, (list, tuple)) for r in results):  # a table (the RIP map)
+                        head["rows"] = [len(r) for r in results]
+                        results = [x for r in results for x in r]
+                    head["count"] = len(results)
+                    send(head, {f"out{k}": np.asarray(r) for k, r in enumerate(results)})
                 else:
                     send({"ok": False, "error": f"unknown request {op!r}"})
             except TexglError as error:

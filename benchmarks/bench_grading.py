@@ -54,7 +54,7 @@ def child(assignment: str, submission: str) -> None:
 
 def main() -> int:
     ap = argparse.ArgumentParser()
-    ap.add_argument("assignments", nargs="*", default=["01_mapping", "02_reconstruction"])
+    ap.add_argument("assignments", nargs="*", default=["01_mapping", "02_reconstruction", "03_prefiltering"])
     ap.add_argument("--submission", choices=("solutions", "stubs"), default="solutions")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)

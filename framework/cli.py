@@ -113,6 +113,29 @@ def cmd_handout(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_package_student(args: argparse.Namespace) -> int:
+    from framework import student_package
+
+    require_repository("package-student")
+    written = student_package.write(Path(args.dir), force=args.force)
+    print(f"{args.dir}: the student repository, {len(written)} files (public tests and references only; "
+          "no solutions/, hidden tests or hidden references)")
+    return 0
+
+
+def require_repository(command: str) -> None:
+    """texgl runs from its repository (an editable install, or PYTHONPATH): the scenes, assignments,
+    autograder tests and references are files beside framework/, not package data. A non-editable install
+    (`pip install .`) has only the Python packages: say so rather than fail on a missing file later."""
+    from framework.hooks import ROOT
+
+    missing = [p for p in ("assignments", "scenes", "autograder/tests", "autograder/scenes") if not (ROOT / p).is_dir()]
+    if missing:
+        raise TexglError(f"texgl {command} needs the texgl repository (or the student package) around it, and "
+                         f"{ROOT} has no {', '.join(p + '/' for p in missing)}: texgl is used from its repository: "
+                         "`pip install -e .` in it (a plain `pip install .` copies only the Python code)")
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     from framework import bench
 
@@ -122,12 +145,14 @@ def cmd_bench(args: argparse.Namespace) -> int:
 def cmd_grade(args: argparse.Namespace) -> int:
     from autograder import cli as grader
 
+    require_repository("grade")
     return grader.grade_command(args)
 
 
 def cmd_references(args: argparse.Namespace) -> int:
     from autograder import cli as grader
 
+    require_repository("references")
     return grader.references_command(args)
 
 
@@ -200,6 +225,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("assignment", metavar="ASSIGNMENT")
     p.add_argument("-o", "--output", default="autograder.zip")
     p.set_defaults(run=cmd_gradescope)
+
+    p = sub.add_parser("package-student", help="write the student repository into DIR: no solutions, no hidden "
+                       "tests or references")
+    p.add_argument("dir", metavar="DIR", help="an empty or new folder outside this repository")
+    p.add_argument("--force", action="store_true", help="write into DIR even if it is not empty")
+    p.set_defaults(run=cmd_package_student)
 
     p = sub.add_parser("bench", help="time every scene: first frame, steady frame, ratio to a bare quad")
     from framework.bench import add_arguments

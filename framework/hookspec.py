@@ -47,7 +47,7 @@ HOOKS: dict[str, HookSpec] = {s.name: s for s in [
           ["st", "wrap"], "vec4", 4),
     _spec("sample_hermite", "02_reconstruction", "reconstruction.glsl", "sample_hermite" + _SAMPLE,
           ["st", "wrap"], "vec4", 4),
-    # 03_prefiltering: u_probe_texture is the pyramid (with its levels), the RIP atlas or the summed-area table.
+    # 03_prefiltering: u_probe_texture is the pyramid (with its levels) or the RIP atlas.
     _spec("mip_level", "03_prefiltering", "prefilter.glsl",
           "mip_level(texgl_arg(0).xy, texgl_arg(0).zw, texgl_arg(1).xy, texgl_arg(1).z, texgl_arg(1).w)",
           ["(dst_dx, dst_dy)", "(size, bias, max_level)"], "float", 1),
@@ -60,11 +60,14 @@ HOOKS: dict[str, HookSpec] = {s.name: s for s in [
     _spec("sample_rip", "03_prefiltering", "prefilter.glsl",
           "sample_rip(u_probe_texture, ivec2(texgl_arg(2).yz), texgl_arg(0).xy, texgl_arg(1).xy, texgl_arg(1).zw,"
           " int(texgl_arg(2).x))", ["st", "(dst_dx, dst_dy)", "(wrap, level-0 size)"], "vec4", 4),
+    # The summed-area table is an integer table (build_sat): u_probe_sat_lo / u_probe_sat_hi are its low and high
+    # 32-bit words, bound by the prober when its `texture` is the (H+1, W+1, 4) uint64 table; scale is build_sat's.
     _spec("sat_box", "03_prefiltering", "prefilter.glsl",
-          "sat_box(u_probe_texture, ivec2(texgl_arg(0).xy), ivec2(texgl_arg(0).zw))", ["(lo, hi)"], "vec4", 4),
+          "sat_box(u_probe_sat_lo, u_probe_sat_hi, texgl_arg(1), ivec2(texgl_arg(0).xy), ivec2(texgl_arg(0).zw))",
+          ["(lo, hi)", "scale"], "vec4", 4),
     _spec("sample_sat", "03_prefiltering", "prefilter.glsl",
-          "sample_sat(u_probe_texture, texgl_arg(3), texgl_arg(0).xy, texgl_arg(1).xy, texgl_arg(1).zw,"
-          " int(texgl_arg(2).x))", ["st", "(dst_dx, dst_dy)", "wrap", "offset"], "vec4", 4),
+          "sample_sat(u_probe_sat_lo, u_probe_sat_hi, texgl_arg(3), texgl_arg(0).xy, texgl_arg(1).xy,"
+          " texgl_arg(1).zw, int(texgl_arg(2).x))", ["st", "(dst_dx, dst_dy)", "wrap", "scale"], "vec4", 4),
 ]}
 
 # numpy hooks (run on the CPU by framework.gpu.prefiltered; tests call them directly): name → "assignment/file".

@@ -57,7 +57,9 @@ class Prober:
         args: up to 4 arrays of shape (N,) or (N, c≤4), one row per call. texture: an optional (H, W, 4) image
         (row 0 = t = 0 here, as GL stores it) bound as `u_probe_texture`; texture_filter "nearest" or "linear"
         sets its sampler's filter (for a call that uses `texture()`; texelFetch ignores it), texture_repeat
-        False makes it CLAMP_TO_EDGE instead of REPEAT.
+        False makes it CLAMP_TO_EDGE instead of REPEAT. An integer `texture` (64-bit: 03's summed-area table,
+        build_sat's uint64 table) goes up instead as two RGBA32UI textures, its low and high 32-bit words, bound
+        as `u_probe_sat_lo` and `u_probe_sat_hi` (framework.gpu.prefiltered.split_words).
         """
         gl = self.gl
         rows = [np.asarray(a, dtype=np.float32).reshape(len(a), -1) for a in args]
@@ -78,7 +80,18 @@ class Prober:
             resources.append(tex)
             if f"u_arg{k}" in program:
                 program[f"u_arg{k}"].value = k
-        if texture is not None:
+        integer = texture is not None and np.asarray(texture).dtype.kind in "iu"
+        if integer or "u_probe_sat_lo" in program:  # an inactive-type sampler must not share unit 0 with u_arg0
+            from framework.gpu.prefiltered import split_words, upload_words
+
+            table = np.asarray(texture) if integer else np.zeros((1, 1, 4), np.uint64)
+            for unit, (name, words) in enumerate(zip(("u_probe_sat_lo", "u_probe_sat_hi"), split_words(table)), 5):
+                tex = upload_words(gl, words)
+                tex.use(unit)
+                resources.append(tex)
+                if name in program:
+                    program[name].value = unit
+        if texture is not None and not integer:
             img = np.ascontiguousarray(texture, dtype=np.float32)
             tex = gl.texture((img.shape[1], img.shape[0]), 4, img.tobytes(), dtype="f4")
             if texture_mipmaps:

@@ -72,8 +72,11 @@ class Renderer:
                 if tplan.prefiltered:  # 03: what the student's numpy hook built, read with texelFetch
                     pre = self.resources.prefiltered(tplan)
                     pre.texture.use(0)
+                    if pre.texture_hi is not None:  # the summed-area table: low words on unit 0, high on 1
+                        pre.texture_hi.use(1)
+                        uniforms.update(u_sat_lo=0, u_sat_hi=1)
                     uniforms.update(u_base_size=pre.base_size, u_max_level=float(pre.max_level), u_lod_bias=0.0,
-                                    u_sat_offset=pre.offset, u_prefilter_todo=pre.todo)
+                                    u_sat_scale=pre.scale, u_prefilter_todo=pre.todo)
                 else:
                     self.resources.texture(tplan).use(0)
                 self.resources.sampler(tplan).use(0)

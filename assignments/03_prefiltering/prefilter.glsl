@@ -5,7 +5,7 @@
 // each hook st's screen-space derivatives dst_dx = (∂s/∂x, ∂t/∂x) and dst_dy = (∂s/∂y, ∂t/∂y), from dFdx and
 // dFdy; your hooks must not call dFdx/dFdy themselves (except seamless_gradients).
 // Framework-provided (prefilter_support.glsl): texgl_bilinear_level, texgl_rip_count, texgl_rip_rect,
-// texgl_bilinear_rect; from hook_support.glsl: WRAP_REPEAT, WRAP_CLAMP, TEXGL_TODO.
+// texgl_bilinear_rect, texgl_int64_to_float; from hook_support.glsl: WRAP_REPEAT, WRAP_CLAMP, TEXGL_TODO.
 #include "prefilter_support.glsl"
 
 // Level of detail (§8.14.1): with u_x = ∂u/∂x = w·∂s/∂x and so on, the scale factor is
@@ -44,12 +44,17 @@ vec4 sample_rip(sampler2D atlas, ivec2 size, vec2 st, vec2 dst_dx, vec2 dst_dy, 
 }
 
 // The slides' lookup in a summed-area table: the average of the texels [x0, x1) × [y0, y1), lo = (x0, y0),
-// hi = (x1, y1), 0 ≤ x0 < x1 ≤ w, 0 ≤ y0 < y1 ≤ h. table (w+1) × (h+1) texels: texel (x, y) holds the sum of
-// the texels x' < x, y' < y, minus the offset (prefilter.py's build_sat):
-//   C = (C_dh − C_db − C_gh + C_gb) / aire du rectangle
-// (d/g: droite/gauche = x1/x0, h/b: haut/bas = y1/y0). Without the offset: sample_sat adds it.
-vec4 sat_box(sampler2D table, ivec2 lo, ivec2 hi) {
-    // TODO: four texelFetch of the table (level 0), the signed sum, divided by the area.
+// hi = (x1, y1), 0 ≤ x0 < x1 ≤ w, 0 ≤ y0 < y1 ≤ h. The table (prefilter.py's build_sat) is (w+1) × (h+1) texels
+// of 64-bit integers: texel (x, y) holds the sum of the quantised texels x' < x, y' < y, modulo 2⁶⁴; sat_lo has
+// their low 32 bits, sat_hi their high 32 bits (two's complement: a negative sum has its top bit set). Then
+//   C = (C_dh − C_db − C_gh + C_gb) / aire du rectangle / scale
+// (d/g: droite/gauche = x1/x0, h/b: haut/bas = y1/y0), the four-corner sum done EXACTLY in 64-bit integers:
+// add or subtract the low words with uaddCarry / usubBorrow, then the high words with the carry or borrow.
+// Overflow is harmless: the result is right modulo 2⁶⁴, and build_sat's scale makes every box sum fit.
+// Only then convert to float, with texgl_int64_to_float (prefilter_support.glsl: not float(hi)·2³² + float(lo)).
+vec4 sat_box(usampler2D sat_lo, usampler2D sat_hi, vec4 scale, ivec2 lo, ivec2 hi) {
+    // TODO: the four corners' words (texelFetch, level 0); (C_dh + C_gb) − (C_db + C_gh) in 64 bits, low words
+    // TODO: first (their carry or borrow goes into the high words); texgl_int64_to_float; / scale / the area.
     return TEXGL_TODO(vec4(0.0));
 }
 
@@ -58,9 +63,9 @@ vec4 sat_box(sampler2D table, ivec2 lo, ivec2 hi) {
 // texel edges: lo = ⌊c − h + ½⌋, hi = ⌊c + h + ½⌋ kept in [lo + 1, lo + size] (at least one texel: at
 // magnification the box filter is nearest). Edges: WRAP_CLAMP keeps the part inside the texture (at least one
 // texel); WRAP_REPEAT moves lo into [0, size) and splits the box where it crosses the right or top edge, into up
-// to four boxes, each weighted by its area. Returns the average + offset.
-vec4 sample_sat(sampler2D table, vec4 offset, vec2 st, vec2 dst_dx, vec2 dst_dy, int wrap) {
-    // TODO: the rectangle; the clamp case; the repeat case with its split; the offset.
+// to four boxes, each weighted by its area. size = textureSize(sat_lo, 0) − 1. Returns the average.
+vec4 sample_sat(usampler2D sat_lo, usampler2D sat_hi, vec4 scale, vec2 st, vec2 dst_dx, vec2 dst_dy, int wrap) {
+    // TODO: the rectangle; the clamp case; the repeat case with its split.
     return TEXGL_TODO(vec4(0.0));
 }
 

@@ -42,19 +42,27 @@ def build_rip_map(image: np.ndarray) -> list[list[np.ndarray]]:
 
 
 def build_sat(image: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The summed-area table ("table de sommation") and its offset.
+    """The summed-area table ("table de sommation"), exact: 64-bit integers, and its scale.
 
-    table[y, x] = Σ over texels x' < x, y' < y of (image[y', x'] − offset): shape (H+1, W+1, 4) float32, with
-    a zero first row and column, so the sum over texels [x0, x1) × [y0, y1) is
-        table[y1, x1] − table[y0, x1] − table[y1, x0] + table[y0, x0]
-    and the box's average is that sum / ((x1 − x0)(y1 − y0)) + offset.
+    Each texel is quantised to an integer, q = round(image · scale) (per channel), and
+        table[y, x] = Σ over texels x' < x, y' < y of q[y', x']      (modulo 2⁶⁴, two's complement)
+    shape (H+1, W+1, 4) np.uint64, with a zero first row and column, so the sum over texels [x0, x1) × [y0, y1) is
+        table[y1, x1] − table[y0, x1] − table[y1, x0] + table[y0, x0]      (64-bit integer arithmetic, exact)
+    and the box's average is that sum / ((x1 − x0)(y1 − y0)) / scale. The GL device gets the table as two
+    RGBA32UI textures, its low and high 32-bit words; sat_box redoes the 64-bit arithmetic with carries.
 
-    Precision: the GL device reads the table in float32 (24-bit mantissa). Plain sums grow to W·H·mean far
-    from the origin (8·10⁶ for 4096² of 0.5): a float32 there has a step of 0.5, and a small box's average is a
-    difference of such nearly equal numbers: off by up to 0.5. Subtracting the mean first keeps the sums near
-    zero (they are sums of ± deviations that cancel), so the stored numbers are small and their steps fine.
-    The sums themselves are accumulated in float64, then stored in float32.
+    Why: a float32 table (24-bit mantissa) holds sums that grow to W·H·mean far from the origin (8·10⁶ for
+    4096² of 0.5, where a float32's step is 0.5); a small box's sum is the difference of such nearly equal
+    numbers, off by up to 0.5. Subtracting the mean first only helps where the local mean stays near the global
+    one (noise); on a ramp the sums drift again. Integers have no rounding at all: the sums wrap around modulo
+    2⁶⁴ far from the origin, and the wrap cancels in the difference, which is exact whenever the box's own sum
+    fits in a signed 64-bit integer: so scale is chosen to make every box sum fit, |Σ q| ≤ W·H·max|q| ≤ 2⁶².
+
+    scale: (4,) float32, powers of two: 2^e with e = 62 − ⌈log2(W·H)⌉ − k, where max|image| < 2^k, clamped to
+    [−126, 126] (a float32's normal range). The only error left is the quantisation, at most ½·2^−e per texel
+    (≤ max|image|·W·H·2⁻⁶¹: 7·10⁻¹² for 4096² in [0, 1]), then float32's rounding of the average on the device.
     """
-    # TODO: offset = the mean of each channel; cumulative sums of (image − offset) along both axes in float64,
-    # TODO: stored in float32 after a zero row and column. One channel at a time keeps memory low.
+    # TODO: per channel: the largest |value| (max|v| < 2^k, np.frexp gives k), e = 62 − ⌈log2(W·H)⌉ − k (clamp to
+    # TODO: [−126, 126]), q = np.rint(v · 2^e) as np.int64; cumulative sums along both axes in np.uint64 (view the
+    # TODO: int64 as uint64: numpy wraps uint64 around modulo 2⁶⁴, which is what we want); a zero row and column.
     raise NotImplementedError("TODO")

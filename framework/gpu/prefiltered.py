@@ -1,6 +1,7 @@
 """Prefiltered textures built by the student's numpy hooks (03_prefiltering/prefilter.py) and uploaded to GL:
-the mip pyramid as one texture with explicit levels, the RIP map as an atlas, the summed-area table as an
-RGBA32F texture of (W+1) × (H+1) texels. Hooks read them with texelFetch; the sampler's state does not matter.
+the mip pyramid as one texture with explicit levels, the RIP map as an atlas, the summed-area table (64-bit
+integers) as two RGBA32UI textures of (W+1) × (H+1) texels, its low and its high 32-bit words. Hooks read them
+with texelFetch; the sampler's state does not matter (the integer textures are NEAREST: complete).
 
 Every hook gets the image in GL's layout (row 0 = t = 0), linear float32, and its result is checked for shape
 before upload, so a wrong size gets a message, not a garbled texture. A stub (NotImplementedError) uploads a
@@ -24,11 +25,12 @@ KINDS = {"mip_pyramid": "build_mip_pyramid", "rip_map": "build_rip_map", "sat": 
 @dataclass
 class Prefiltered:
     kind: str
-    texture: moderngl.Texture
+    texture: moderngl.Texture  # summed-area table: its low 32-bit words
     base_size: tuple[int, int]  # level 0's (w, h)
     max_level: int  # mip pyramid: its last level
-    offset: tuple[float, float, float, float]  # summed-area table
+    scale: tuple[float, float, float, float]  # summed-area table: build_sat's scale (table units per unit)
     todo: bool  # the builder is a stub
+    texture_hi: moderngl.Texture | None = None  # summed-area table: its high 32-bit words
 
 
 def level_sizes(w: int, h: int) -> list[tuple[int, int]]:
@@ -89,11 +91,41 @@ def upload_rip(gl: moderngl.Context, rip: list[list[np.ndarray]], w: int, h: int
     return tex
 
 
-def upload_sat(gl: moderngl.Context, table: np.ndarray, w: int, h: int, path: Path = Path("prefilter.py")):
-    t = _check(table, (h + 1, w + 1, 4), "build_sat's table", path)
-    tex = gl.texture((w + 1, h + 1), 4, t.tobytes(), dtype="f4")
+def split_words(table: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A 64-bit integer table (two's complement, any int64 or uint64 array) → its low and high 32-bit words,
+    two uint32 arrays of the same shape."""
+    t = np.ascontiguousarray(table).astype(np.uint64, copy=False)  # int64 → uint64 keeps the bits
+    return (t & np.uint64(0xFFFFFFFF)).astype(np.uint32), (t >> np.uint64(32)).astype(np.uint32)
+
+
+def upload_words(gl: moderngl.Context, words: np.ndarray) -> moderngl.Texture:
+    """(H, W, 4) uint32 → an RGBA32UI texture (a `usampler2D`), NEAREST (an integer texture must be, to be complete)."""
+    w = np.ascontiguousarray(words, dtype=np.uint32)
+    tex = gl.texture((w.shape[1], w.shape[0]), 4, w.tobytes(), dtype="u4")
     tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+    tex.repeat_x = tex.repeat_y = False
     return tex
+
+
+def upload_sat(gl: moderngl.Context, table: np.ndarray, w: int, h: int,
+               path: Path = Path("prefilter.py")) -> tuple[moderngl.Texture, moderngl.Texture]:
+    """build_sat's table, (H+1, W+1, 4) 64-bit integers (uint64, or int64: the same bits), as two RGBA32UI
+    textures: the low and the high 32-bit words."""
+    a = np.asarray(table)
+    if a.shape != (h + 1, w + 1, 4):
+        raise TexglError(f"build_sat's table has shape {a.shape}, expected {(h + 1, w + 1, 4)}", file=path)
+    if a.dtype not in (np.uint64, np.int64):
+        raise TexglError(f"build_sat's table is {a.dtype}; it must hold 64-bit integers (np.uint64): the sums of "
+                         "the quantised texels, modulo 2⁶⁴", file=path)
+    lo, hi = split_words(a)
+    return upload_words(gl, lo), upload_words(gl, hi)
+
+
+def _check_scale(scale, path: Path) -> tuple[float, float, float, float]:
+    s = _check(scale, (4,), "build_sat's scale", path).astype(np.float64)
+    if (s <= 0).any():
+        raise TexglError(f"build_sat's scale must be positive (table units per unit), got {s.tolist()}", file=path)
+    return tuple(float(c) for c in s)
 
 
 def build(gl: moderngl.Context, kind: str, image_gl: np.ndarray, hook_file: Path,
@@ -101,7 +133,8 @@ def build(gl: moderngl.Context, kind: str, image_gl: np.ndarray, hook_file: Path
     """Run the student's builder for `kind` on the image (GL layout) and upload its result.
     debug_levels: a pyramid given outright (the mip_debug texture), which replaces build_mip_pyramid."""
     h, w = image_gl.shape[:2]
-    offset = (0.0, 0.0, 0.0, 0.0)
+    scale = (1.0, 1.0, 1.0, 1.0)
+    tex_hi = None
     try:
         if kind == "mip_pyramid":
             levels = debug_levels if debug_levels is not None else call_python(hook_file, KINDS[kind], image_gl.copy())
@@ -111,12 +144,15 @@ def build(gl: moderngl.Context, kind: str, image_gl: np.ndarray, hook_file: Path
         elif kind == "sat":
             result = call_python(hook_file, KINDS[kind], image_gl.copy())
             if not (isinstance(result, tuple) and len(result) == 2):
-                raise TexglError("build_sat must return (table, offset)", file=hook_file)
-            tex = upload_sat(gl, result[0], w, h, hook_file)
-            offset = tuple(float(c) for c in _check(result[1], (4,), "build_sat's offset", hook_file))
+                raise TexglError("build_sat must return (table, scale)", file=hook_file)
+            scale = _check_scale(result[1], hook_file)
+            tex, tex_hi = upload_sat(gl, result[0], w, h, hook_file)
         else:
             raise ValueError(kind)
     except NotImplementedHook:
+        if kind == "sat":  # the sampler types the shader declares: usampler2D
+            zero = np.zeros((1, 1, 4), np.uint32)
+            return Prefiltered(kind, upload_words(gl, zero), (w, h), 0, scale, True, upload_words(gl, zero))
         tex = gl.texture((1, 1), 4, np.zeros(4, np.float32).tobytes(), dtype="f4")
-        return Prefiltered(kind, tex, (w, h), 0, offset, todo=True)
-    return Prefiltered(kind, tex, (w, h), len(level_sizes(w, h)) - 1, offset, todo=False)
+        return Prefiltered(kind, tex, (w, h), 0, scale, todo=True)
+    return Prefiltered(kind, tex, (w, h), len(level_sizes(w, h)) - 1, scale, todo=False, texture_hi=tex_hi)

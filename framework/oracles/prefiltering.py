@@ -69,10 +69,29 @@ def box_average(image: np.ndarray, lo: tuple[int, int], hi: tuple[int, int]) -> 
     return np.asarray(image[y0:y1, x0:x1], dtype=np.float64).mean(axis=(0, 1))
 
 
-def sat_lookup(table: np.ndarray, offset: np.ndarray, lo: np.ndarray, hi: np.ndarray,
-               dtype=np.float32) -> np.ndarray:
-    """What the GL device computes from a stored table: (S[y1,x1] − S[y0,x1] − S[y1,x0] + S[y0,x0]) / area
-    + offset, in `dtype` arithmetic, left to right as sat_box in the solution writes it. lo, hi: (N, 2) ints."""
+def sat_lookup(table: np.ndarray, scale: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """What the GL device computes from build_sat's integer table (H+1, W+1, c) of 64-bit words: the four-corner
+    sum (S[y1,x1] + S[y0,x0]) − (S[y0,x1] + S[y1,x0]) exact modulo 2⁶⁴ (as sat_box's carries do), read as a
+    signed integer, converted to float32 as texgl_int64_to_float does (|value|'s high and low words each rounded,
+    then their sum), then / scale / area in float32. lo, hi: (N, 2) ints. Returns (N, c) float32."""
+    t = np.asarray(table).astype(np.uint64, copy=False)
+    x0, y0, x1, y1 = lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]
+    with np.errstate(over="ignore"):
+        s = ((t[y1, x1] + t[y0, x0]) - (t[y0, x1] + t[y1, x0])).view(np.int64)  # wraps around: exact mod 2⁶⁴
+    negative = s < 0
+    mag = np.where(negative, (~s.view(np.uint64)) + np.uint64(1), s.view(np.uint64))  # |s|, as uint64
+    hi_word = (mag >> np.uint64(32)).astype(np.float32)
+    lo_word = (mag & np.uint64(0xFFFFFFFF)).astype(np.float32)
+    f = hi_word * np.float32(4294967296.0) + lo_word
+    f = np.where(negative, -f, f)
+    area = ((x1 - x0) * (y1 - y0)).astype(np.float32)[:, None]
+    return f / np.asarray(scale, np.float32) / area
+
+
+def float_sat_lookup(table: np.ndarray, offset: np.ndarray, lo: np.ndarray, hi: np.ndarray,
+                     dtype=np.float32) -> np.ndarray:
+    """A float table's lookup (the naive table, or one with an offset subtracted): (S[y1,x1] − S[y0,x1] − S[y1,x0]
+    + S[y0,x0]) / area + offset, in `dtype` arithmetic, left to right. lo, hi: (N, 2) ints."""
     t = table.astype(dtype, copy=False)
     x0, y0, x1, y1 = lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]
     s = t[y1, x1] - t[y0, x1] - t[y1, x0] + t[y0, x0]
@@ -300,7 +319,8 @@ def sample_sat(image: np.ndarray, st, dx, dy, wrap: int) -> np.ndarray:
 
 
 def diagnose_sat_box(image, lo, hi, got, tol) -> str:
-    """sat_box(table, lo, hi) vs the exact average of texels [lo, hi): names an unscaled sum or a shifted corner."""
+    """sat_box(sat_lo, sat_hi, scale, lo, hi) vs the exact average of texels [lo, hi): names an unscaled sum or a
+    shifted corner."""
     got = np.asarray(got, np.float64)[:, :4]
     exp = np.stack([box_average(image, tuple(a), tuple(b)) for a, b in zip(lo, hi)])
     bad = np.abs(got - exp).max(axis=1) > tol
@@ -401,13 +421,15 @@ def check_mip_sampler(prober, hook_file, name: str, wrap: int = 0, tol: float = 
     return diagnose_sampler(levels, st.astype(np.float64), lam.astype(np.float64), wrap, result.values, tol, name)
 
 
-def check_sat_box(prober, hook_file, table: np.ndarray, image_minus_offset: np.ndarray, tol: float = 1e-4) -> str:
-    """sat_box on random boxes of a table, against the exact averages of the image (minus the offset)."""
-    h, w = image_minus_offset.shape[:2]
+def check_sat_box(prober, hook_file, table: np.ndarray, scale: np.ndarray, image: np.ndarray,
+                  tol: float = 1e-4) -> str:
+    """sat_box on random boxes of build_sat's (table, scale), against the exact averages of the image."""
+    h, w = image.shape[:2]
     rng = np.random.default_rng(12)
     lo = np.column_stack([rng.integers(0, w, 1500), rng.integers(0, h, 1500)])
     hi = np.column_stack([rng.integers(lo[:, 0] + 1, w + 1), rng.integers(lo[:, 1] + 1, h + 1)])
-    result = _probe(prober, hook_file, "sat_box", [np.hstack([lo, hi]).astype(np.float32)], texture=table)
+    args = [np.hstack([lo, hi]).astype(np.float32), np.tile(np.asarray(scale, np.float32), (len(lo), 1))]
+    result = _probe(prober, hook_file, "sat_box", args, texture=table)
     if not result.implemented:
         return "sat_box is not implemented"
-    return diagnose_sat_box(image_minus_offset, lo, hi, result.values, tol)
+    return diagnose_sat_box(image, lo, hi, result.values, tol)

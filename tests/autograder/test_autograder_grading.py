@@ -15,7 +15,7 @@ from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
 ALTERNATIVES = ROOT / "tests" / "solutions" / "alternatives"
-ASSIGNMENT_NAMES = ["01_mapping", "02_reconstruction"]
+ASSIGNMENT_NAMES = ["01_mapping", "02_reconstruction", "03_prefiltering"]
 HOOK_FILE = {"01_mapping": "mapping.glsl", "02_reconstruction": "reconstruction.glsl"}
 
 
@@ -32,6 +32,17 @@ def test_stubs_score_0_not_implemented(graded, assignment):
     r = graded(assignment, ASSIGNMENTS / assignment)
     assert r.score == 0 and r.outcomes
     assert {o.status for o in r.outcomes} == {"not_implemented"}, [(o.nodeid, o.status) for o in r.outcomes]
+
+
+def test_prefiltering_partial_stub_is_not_implemented_only_where_stubbed(graded):
+    """03 with its GLSL hooks done and its numpy hooks still stubs: probes pass, builders and the renders that
+    need them are "not implemented", not failed."""
+    r = graded("03_prefiltering", files={"prefilter.glsl": (SOLUTIONS / "03_prefiltering" / "prefilter.glsl").read_text()})
+    by = r.by_name()
+    assert by["test_mip_level_random"].status == "passed" and by["test_sample_trilinear[repeat]"].status == "passed"
+    assert by["test_build_mip_pyramid_square"].status == "not_implemented"
+    assert by["test_render_prefiltered[trilinear_plane]"].status == "not_implemented"
+    assert not [o.nodeid for o in r.outcomes if o.status in ("failed", "error")]
 
 
 ALTS = sorted(ALTERNATIVES.glob("*.glsl")) if ALTERNATIVES.is_dir() else []
@@ -153,10 +164,13 @@ def test_numpy_hook_call_and_stub(sandbox):
     code = ("import numpy as np\n"
             "def double(a):\n    return 2 * a, a.sum()\n"
             "def todo(a):\n    raise NotImplementedError('build_sat')\n"
-            "def sneaky(a):\n    return np.array([object()])\n")
+            "def sneaky(a):\n    return np.array([object()])\n"
+            "def table(a):\n    return [[a, a[:1]], [a[:2]]]\n")
     sandbox.load(files={"hooks.py": code})
     out = sandbox.call("01_mapping", "hooks.py", "double", [np.arange(4.0)])
     assert np.array_equal(out[0], [0, 2, 4, 6]) and out[1] == 6
+    rows = sandbox.call("01_mapping", "hooks.py", "table", [np.arange(4.0)])  # a list of lists: the RIP map's
+    assert [len(r) for r in rows] == [2, 1] and np.array_equal(rows[1][0], [0, 1])
     with pytest.raises(HookError) as info:
         sandbox.call("01_mapping", "hooks.py", "todo", [np.arange(4.0)])
     assert info.value.kind == "NotImplementedError"
@@ -177,3 +191,23 @@ def test_gradescope_zip(tmp_path):
         assert "autograder/tests/01_mapping/test_hidden.py" in names
         assert "autograder/references/01_mapping/manifest.json" in names
         assert not any(n.startswith("solutions/") for n in names)
+
+
+LEVEL_RHO = "float rho = max(length(dst_dx * size), length(dst_dy * size));"
+LEGAL_LEVELS = {  # both ends of GL's legal interval for λ (dEQP's bounds): correct, so 100 %, images included
+    "upper bound m_u + m_v": "vec2 ax = abs(dst_dx * size), ay = abs(dst_dy * size); "
+                             "float rho = max(ax.x + ax.y, ay.x + ay.y);",
+    "lower bound max(m_u, m_v)": "vec2 ax = abs(dst_dx * size), ay = abs(dst_dy * size); "
+                                 "float rho = max(max(ax.x, ax.y), max(ay.x, ay.y));",
+}
+
+
+@pytest.mark.parametrize("name", list(LEGAL_LEVELS))
+def test_prefiltering_legal_level_formulas_score_100(graded, name):
+    folder = SOLUTIONS / "03_prefiltering"
+    glsl = (folder / "prefilter.glsl").read_text()
+    assert LEVEL_RHO in glsl
+    r = graded("03_prefiltering", files={"prefilter.glsl": glsl.replace(LEVEL_RHO, LEGAL_LEVELS[name]),
+                                         "prefilter.py": (folder / "prefilter.py").read_text()})
+    bad = [(o.nodeid, o.message[:300]) for o in r.outcomes if o.status != "passed"]
+    assert not bad, bad

@@ -53,14 +53,61 @@ MUTANTS = [
     ("02_reconstruction", "Hermite eased the wrong way", "a * a * (3.0 - 2.0 * a)", "a * (2.0 - a)", "Hermite eases"),
 ]
 FILE = {"01_mapping": "mapping.glsl", "02_reconstruction": "reconstruction.glsl"}
+
+# 03_prefiltering: (assignment, mutant, file, old text, new text, what a failing message must say); issue 5's
+# list (level off by one, log of ρ² taken as log of ρ, missing clamp, corner off by one texel, area not
+# divided) and the pyramid's (sRGB-encoded values averaged, the odd row dropped).
+MUTANTS_03 = [
+    ("level off by one (nearest-mip)", "prefilter.glsl", "float d = l > 0.5 ? ceil(l + 0.5) - 1.0 : 0.0;",
+     "float d = ceil(l + 0.5);", "off by one"),
+    ("level off by one (trilinear)", "prefilter.glsl", "float l = clamp(lambda, 0.0, q);\n    float d1",
+     "float l = clamp(lambda + 1.0, 0.0, q);\n    float d1", "off by one"),
+    ("trilinear without the blend", "prefilter.glsl", "float d2 = min(d1 + 1.0, q);", "float d2 = d1;",
+     "blend levels"),
+    ("log of ρ² taken as log of ρ", "prefilter.glsl",
+     "float rho = max(length(dst_dx * size), length(dst_dy * size));",
+     "float rho = max(dot(dst_dx * size, dst_dx * size), dot(dst_dy * size, dst_dy * size));", "log2(ρ²)"),
+    ("λ off by one level", "prefilter.glsl", "return clamp(log2(rho) + bias, 0.0, max_level);",
+     "return clamp(log2(rho) + bias + 1.0, 0.0, max_level);", "off by +1 level"),
+    ("missing clamp", "prefilter.glsl", "return clamp(log2(rho) + bias, 0.0, max_level);",
+     "return log2(rho) + bias;", "clamp"),
+    ("missing clamp (upper only)", "prefilter.glsl", "return clamp(log2(rho) + bias, 0.0, max_level);",
+     "return min(log2(rho) + bias, max_level);", "clamp is missing"),
+    ("bias not added", "prefilter.glsl", "return clamp(log2(rho) + bias, 0.0, max_level);",
+     "return clamp(log2(rho), 0.0, max_level);", "bias is not added"),
+    ("NaN derivatives not handled", "prefilter.glsl",
+     "if (any(isnan(dst_dx)) || any(isnan(dst_dy))) return max_level;", "", "isnan"),
+    ("RIP: u and v levels swapped", "prefilter.glsl", "vec2 m = max(abs(dst_dx), abs(dst_dy)) * vec2(size);",
+     "vec2 m = max(abs(dst_dx), abs(dst_dy)).yx * vec2(size);", "sample_rip"),
+    ("SAT corner off by one texel", "prefilter.glsl", "ivec2 dh = hi,", "hi -= ivec2(1);\n    ivec2 dh = hi,",
+     "off by one texel"),
+    ("SAT area not divided", "prefilter.glsl", " / scale / float((hi.x - lo.x) * (hi.y - lo.y));", " / scale;",
+     "divide by the area"),
+    ("SAT sums along one axis only", "prefilter.py", "        np.cumsum(q, axis=1, out=q)\n", "",
+     "cumulative sums along both axes"),
+    ("pyramid averages sRGB-encoded values", "prefilter.py",
+     "levels.append(halve_axis(halve_axis(levels[-1], 1), 0).astype(np.float32))",
+     "levels.append((halve_axis(halve_axis(levels[-1] ** (1 / 2.2), 1), 0) ** 2.2).astype(np.float32))",
+     "sRGB-encoded (gamma)"),
+    ("pyramid drops the odd row", "prefilter.py", "    if n == 2 * m:  # even: the mean of each pair\n",
+     "    if n % 2 == 1 and n > 1:\n        a = np.take(a, np.arange(n - 1), axis=axis)\n        n = n - 1\n"
+     "    if n == 2 * m:  # even: the mean of each pair\n", "the odd last row or column is dropped"),
+    ("pyramid stops when one axis is 1", "prefilter.py", "while levels[-1].shape[0] > 1 or levels[-1].shape[1] > 1:",
+     "while levels[-1].shape[0] > 1 and levels[-1].shape[1] > 1:", "the longer axis goes on"),
+    ("RIP map: rip[i][j] for rip[j][i]", "prefilter.py",
+     "return [[level.astype(np.float32) for level in row] for row in rip]",
+     "return [[row[i].astype(np.float32) for row in rip] for i in range(len(rip[0]))]", "build_rip_map"),
+]
 KILLS: dict[str, list[bool]] = {}
+ALL = [(a, name, FILE[a], old, new, says) for a, name, old, new, says in MUTANTS] + \
+      [("03_prefiltering", *m) for m in MUTANTS_03]
 
 
-@pytest.mark.parametrize("assignment,name,old,new,says", MUTANTS, ids=[m[1] for m in MUTANTS])
-def test_mutant_is_killed(graded, assignment, name, old, new, says):
-    text = (SOLUTIONS / assignment / FILE[assignment]).read_text()
+@pytest.mark.parametrize("assignment,name,file,old,new,says", ALL, ids=[m[1] for m in ALL])
+def test_mutant_is_killed(graded, assignment, name, file, old, new, says):
+    text = (SOLUTIONS / assignment / file).read_text()
     assert text.count(old) >= 1, f"the mutation no longer applies: {old!r}"
-    r = graded(assignment, files={FILE[assignment]: text.replace(old, new)})
+    r = graded(assignment, files={file: text.replace(old, new)})
     failed = [o for o in r.outcomes if o.status in ("failed", "error")]
     pointed = [o for o in failed if says in o.message]
     KILLS.setdefault(assignment, []).append(bool(pointed))

@@ -28,9 +28,9 @@ MUTANTS = {
     "missing clamp (finite only)": ("return clamp(log2(rho) + bias, 0.0, max_level);",
                                     "return min(log2(rho) + bias, max_level);", "level", "clamp is missing"),
     "NaN not handled": ("if (any(isnan(dst_dx)) || any(isnan(dst_dy))) return max_level;", "", "level", "isnan"),
-    "corner off by one texel": ("vec4 s = texelFetch(table, hi, 0)", "hi -= ivec2(1);\n    vec4 s = texelFetch(table, hi, 0)",
+    "corner off by one texel": ("ivec2 dh = hi,", "hi -= ivec2(1);\n    ivec2 dh = hi,",
                                 "sat", "off by one texel"),
-    "area not divided": ("return s / float((hi.x - lo.x) * (hi.y - lo.y));", "return s;", "sat", "divide by the area"),
+    "area not divided": (" / scale / float((hi.x - lo.x) * (hi.y - lo.y));", " / scale;", "sat", "divide by the area"),
 }
 
 
@@ -40,8 +40,8 @@ def run_check(prober, hook_file, which: str, solution) -> str:
     if which in ("nearest", "trilinear"):
         return oracle.check_mip_sampler(prober, hook_file, "sample_mip_nearest" if which == "nearest" else "sample_trilinear")
     img = np.random.default_rng(3).random((40, 48, 4), dtype=np.float32)
-    table, offset = solution.build_sat(img)
-    return oracle.check_sat_box(prober, hook_file, table, img - offset)
+    table, scale = solution.build_sat(img)
+    return oracle.check_sat_box(prober, hook_file, table, scale, img)
 
 
 @pytest.mark.parametrize("which", ["level", "nearest", "trilinear", "sat"])

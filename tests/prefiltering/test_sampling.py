@@ -100,13 +100,15 @@ def test_rip_map_lookup_matches_the_oracle(prober, glsl, solution, wrap):
 def test_sat_box_is_the_box_average(prober, glsl, solution):
     w, h = 48, 40
     img = image(w, h, 6)
-    table, offset = solution.build_sat(img)
+    table, scale = solution.build_sat(img)
+    assert table.dtype == np.uint64 and table.shape == (h + 1, w + 1, 4)
     rng = np.random.default_rng(7)
     lo = np.column_stack([rng.integers(0, w, 1500), rng.integers(0, h, 1500)])
     hi = np.column_stack([rng.integers(lo[:, 0] + 1, w + 1), rng.integers(lo[:, 1] + 1, h + 1)])
-    got = prober.run(glsl, HOOKS["sat_box"].call, [np.hstack([lo, hi]).astype(np.float32)], texture=table)
+    args = [np.hstack([lo, hi]).astype(np.float32), np.tile(scale, (1500, 1))]
+    got = prober.run(glsl, HOOKS["sat_box"].call, args, texture=table)
     assert got.implemented
-    message = oracle.diagnose_sat_box(img - offset, lo, hi, got.values, 1e-4)
+    message = oracle.diagnose_sat_box(img, lo, hi, got.values, 1e-4)
     assert message == ""
 
 
@@ -114,7 +116,7 @@ def test_sat_box_is_the_box_average(prober, glsl, solution):
 def test_sample_sat_matches_the_oracle(prober, glsl, solution, wrap):
     w, h = 40, 24
     img = image(w, h, 8)
-    table, offset = solution.build_sat(img)
+    table, scale = solution.build_sat(img)
     rng = np.random.default_rng(9)
     n = 1500
     st = rng.uniform(-1, 2, (n, 2))
@@ -127,7 +129,7 @@ def test_sample_sat_matches_the_oracle(prober, glsl, solution, wrap):
     edge = np.minimum(np.abs((c - half) % 1 - 0.5), np.abs((c + half) % 1 - 0.5)).min(axis=1)
     keep = edge > 1e-3
     st, dx, dy = st[keep], dx[keep], dy[keep]
-    args = [st, np.hstack([dx, dy]), np.full(len(st), wrap, np.float32), np.tile(offset, (len(st), 1))]
+    args = [st, np.hstack([dx, dy]), np.full(len(st), wrap, np.float32), np.tile(scale, (len(st), 1))]
     got = prober.run(glsl, HOOKS["sample_sat"].call, args, texture=table)
     assert got.implemented
     exp = oracle.sample_sat(img, st.astype(np.float64), dx.astype(np.float64), dy.astype(np.float64), wrap)

@@ -1,5 +1,6 @@
 // Framework-provided for 03_prefiltering (its hook file includes this): bilinear reading of one mip level
-// and of one rectangle of the RIP map's atlas, so 03 does not depend on your 02_reconstruction hooks.
+// and of one rectangle of the RIP map's atlas, so 03 does not depend on your 02_reconstruction hooks; the
+// summed-area table's 64-bit integer → float conversion.
 // Wrap: WRAP_REPEAT (positive modulo) or WRAP_CLAMP (CLAMP_TO_EDGE), per level, as GL does.
 
 ivec2 texgl_wrap_index(ivec2 i, ivec2 n, int wrap) {
@@ -47,4 +48,19 @@ vec4 texgl_bilinear_rect(sampler2D atlas, ivec4 rect, vec2 st, int wrap) {
     vec4 c01 = texelFetch(atlas, rect.xy + texgl_wrap_index(i + ivec2(0, 1), n, wrap), 0);
     vec4 c11 = texelFetch(atlas, rect.xy + texgl_wrap_index(i + ivec2(1, 1), n, wrap), 0);
     return mix(mix(c00, c10, a.x), mix(c01, c11, a.x), a.y);
+}
+
+// A signed 64-bit integer, two's complement, held as its high and low 32-bit words → the nearest float, to within
+// 3 ulps (float(hi) and float(lo) each round once, their sum once; all three terms ≥ 0, so nothing cancels).
+// Not float(int(hi)) · 2³² + float(lo): for a small negative number, hi = 0xFFFFFFFF (−1) and lo ≈ 2³², two large
+// nearly equal terms whose difference float32 loses (the summed-area table's own pitfall). Take |value| first.
+vec4 texgl_int64_to_float(uvec4 hi, uvec4 lo) {
+    bvec4 negative = greaterThanEqual(hi, uvec4(0x80000000u));
+    uvec4 carry;
+    uvec4 neg_lo = uaddCarry(~lo, uvec4(1u), carry);  // −value = ~value + 1, carried into the high word
+    uvec4 neg_hi = ~hi + carry;
+    lo = mix(lo, neg_lo, negative);
+    hi = mix(hi, neg_hi, negative);
+    vec4 magnitude = vec4(hi) * 4294967296.0 + vec4(lo);
+    return mix(magnitude, -magnitude, negative);
 }

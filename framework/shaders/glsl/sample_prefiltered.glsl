@@ -1,5 +1,6 @@
 // Prefiltered sampling by the 03_prefiltering hooks: u_texture is what prefilter.py built, uploaded by
-// framework/gpu/prefiltered.py: the mip pyramid (its levels), the RIP map's atlas, or the summed-area table.
+// framework/gpu/prefiltered.py: the mip pyramid (its levels) or the RIP map's atlas; the summed-area table is
+// u_sat_lo / u_sat_hi instead (64-bit integers: their low and high 32-bit words, units 0 and 1).
 // st's derivatives come from dFdx/dFdy here, in uniform control flow (texgl_sample is called unconditionally).
 #include "hooks/prefilter.glsl"
 uniform sampler2D u_texture;
@@ -7,7 +8,8 @@ uniform vec2 u_repeat;
 uniform ivec2 u_base_size;     // level 0's size in texels (the image's)
 uniform float u_max_level;     // the pyramid's last level
 uniform float u_lod_bias;
-uniform vec4 u_sat_offset;     // build_sat's offset
+uniform usampler2D u_sat_lo, u_sat_hi;
+uniform vec4 u_sat_scale;      // build_sat's scale: table units per unit of the image
 uniform bool u_prefilter_todo; // prefilter.py's builder is still a stub: render the sentinel
 
 #ifdef TEXGL_WRAP_CLAMP
@@ -34,6 +36,6 @@ vec4 texgl_sample(vec2 uv) {
 #elif defined(TEXGL_FILTER_RIP)
     return sample_rip(u_texture, u_base_size, st, dx, dy, TEXGL_WRAP);
 #else
-    return sample_sat(u_texture, u_sat_offset, st, dx, dy, TEXGL_WRAP);
+    return sample_sat(u_sat_lo, u_sat_hi, u_sat_scale, st, dx, dy, TEXGL_WRAP);
 #endif
 }
