@@ -2,10 +2,12 @@
 # stubs of every assignment, 01_mapping to 03_prefiltering, into out/grade/; in the student package, which has
 # no solutions/, the stubs only) and `make test`.
 # Each installs what is missing: Debian packages (Mesa's EGL, llvmpipe, OSMesa) and a virtual environment.
-PYTHON ?= python3
+# Debian's interpreter when there is one: the grader's worker drops to `nobody`, who must be able to run the
+# venv's interpreter (a pyenv or conda Python under /root, mode 700, is out of its reach).
+PYTHON ?= $(shell [ -x /usr/bin/python3 ] && echo /usr/bin/python3 || echo python3)
 VENV := .venv
 BIN := $(VENV)/bin
-DEBIAN_PACKAGES := libegl1 libgl1-mesa-dri libosmesa6 xvfb xauth
+DEBIAN_PACKAGES := python3-venv libegl1 libgl1-mesa-dri libosmesa6 xvfb xauth
 ASSIGNMENTS := $(notdir $(wildcard autograder/tests/0*))
 
 .PHONY: demo test setup system clean

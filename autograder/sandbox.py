@@ -27,6 +27,8 @@ import numpy as np
 
 from autograder.protocol import ProtocolError, decode_body, decode_lengths, encode
 
+GRADER_ROOT = Path(__file__).resolve().parent.parent  # the scenes the grader asks the worker to render are here
+
 MEMORY_LIMIT = 1536 << 20  # bytes of address space: llvmpipe + numpy + a 1024² float frame fit in ~400 MB
 CPU_LIMIT = 300  # seconds of CPU for the worker's whole life (llvmpipe's threads add up)
 FILE_LIMIT = 64 << 20  # the worker writes only its copy of the submission
@@ -190,7 +192,7 @@ class Sandbox:
 
     def _spawn(self) -> None:
         self.proc = subprocess.Popen(
-            [sys.executable, "-m", "autograder.worker"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+            [sys.executable, "-m", "autograder.worker", str(GRADER_ROOT)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
             stderr=self._log, cwd="/", env=_env(), preexec_fn=_limits(self._user), start_new_session=True)
 
     # messages

@@ -30,6 +30,19 @@ def main() -> int:
     inp = os.fdopen(0, "rb", buffering=0)
     from autograder.protocol import encode, read_message
 
+    # The grader sends paths of its own tree (scenes, textures): an unprivileged worker must be able to read
+    # them, or every render would fail as the student's fault. Exiting here makes the grader say so.
+    root = Path(sys.argv[1]) if len(sys.argv) > 1 else None
+    if root is not None:
+        for needed in (root / "autograder" / "scenes", root / "scenes"):
+            try:
+                os.listdir(needed)
+            except FileNotFoundError:
+                pass
+            except OSError as error:
+                print(f"uid {os.getuid()} cannot read the grader's files ({error})", file=sys.stderr)
+                return 3
+
     t0 = time.perf_counter()
     import dataclasses
 

@@ -5,12 +5,14 @@ the sandbox's timeout and limits."""
 from __future__ import annotations
 
 import json
+import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from autograder.sandbox import GRADER_ROOT
 from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
@@ -137,10 +139,19 @@ def test_worker_is_unprivileged_when_grader_is_root(sandbox):
     sandbox.probe("planar_uv", [np.zeros((1, 3), np.float32)])
     if os.geteuid() != 0:
         assert sandbox.ready["uid"] == os.geteuid()
-    elif sandbox.warnings:
-        assert sandbox.ready["uid"] == 0 and "could not run as user" in sandbox.warnings[0]
+    elif _reachable_by_others(Path(sys.executable).resolve()) and _reachable_by_others(GRADER_ROOT / "scenes"):
+        assert sandbox.ready["uid"] != 0 and not sandbox.warnings  # nothing stops the drop: it must happen
     else:
-        assert sandbox.ready["uid"] != 0
+        assert sandbox.ready["uid"] == 0 and "could not run as user" in sandbox.warnings[0]
+
+
+def _reachable_by_others(path: Path) -> bool:
+    """Whether a user with no rights of its own can reach `path` (o+x on every folder above it, o+r on it)."""
+    import stat
+
+    if not path.stat().st_mode & stat.S_IROTH:
+        return False
+    return all(p.stat().st_mode & stat.S_IXOTH for p in path.parents)
 
 
 def test_grade_cli_exit_codes(tmp_path):
