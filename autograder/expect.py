@@ -41,7 +41,7 @@ class Verdict:
 def _fmt(v) -> str:
     v = np.atleast_1d(np.asarray(v))
     if v.size == 1:
-        return f"{v.item():.7g}"
+        return v.item() if isinstance(v.item(), str) else f"{v.item():.7g}"
     return "(" + ", ".join(f"{x:.7g}" for x in v) + ")"
 
 

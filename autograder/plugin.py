@@ -21,6 +21,7 @@ Statuses: passed, failed, not_implemented (a stub ran), error (the worker crashe
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections import defaultdict
 from dataclasses import dataclass, field
@@ -216,6 +217,21 @@ def submission(grading, assignment) -> Path:
     return grading.submission_for(assignment)
 
 
+@contextlib.contextmanager
+def _worker_call(grading, name: str, where: str):
+    """A hook run by the worker (a probe or a numpy call), timed as "probe": a stub (NotImplementedError) makes
+    the test "not implemented"; any other HookError names `where`."""
+    t = time.perf_counter()
+    try:
+        yield
+    except HookError as error:
+        if error.kind == "NotImplementedError":
+            raise HookNotImplemented(f"{name}: not implemented ({error})") from None
+        raise HookError(f"{where}: {error}") from None
+    finally:
+        grading.timings["probe"] += time.perf_counter() - t
+
+
 @pytest.fixture
 def probe(grading, assignment):
     """probe(hook, *args, texture=None, mipmaps=False) → Probed(values (N, 4), not_implemented (N,)),
@@ -223,16 +239,8 @@ def probe(grading, assignment):
 
     def run(hook: str, *args, texture=None, mipmaps: bool = False):
         sandbox = grading.sandbox(assignment)  # its start is timed apart
-        t = time.perf_counter()
-        try:
-            try:
-                return sandbox.probe(hook, [np.asarray(a) for a in args], texture=texture, mipmaps=mipmaps)
-            except HookError as error:
-                if error.kind == "NotImplementedError":
-                    raise HookNotImplemented(f"{hook}: not implemented ({error})") from None
-                raise HookError(f"{hook}: {error}") from None
-        finally:
-            grading.timings["probe"] += time.perf_counter() - t
+        with _worker_call(grading, hook, hook):
+            return sandbox.probe(hook, [np.asarray(a) for a in args], texture=texture, mipmaps=mipmaps)
 
     return run
 
@@ -244,15 +252,8 @@ def call(grading, assignment):
 
     def run(file: str, function: str, *args, **kwargs):
         sandbox = grading.sandbox(assignment)
-        t = time.perf_counter()
-        try:
+        with _worker_call(grading, function, f"{file}:{function}"):
             return sandbox.call(assignment, file, function, [np.asarray(a) for a in args], **kwargs)
-        except HookError as error:
-            if error.kind == "NotImplementedError":
-                raise HookNotImplemented(f"{function}: not implemented ({error})") from None
-            raise HookError(f"{file}:{function}: {error}") from None
-        finally:
-            grading.timings["probe"] += time.perf_counter() - t
 
     return run
 

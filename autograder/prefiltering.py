@@ -87,18 +87,6 @@ def check_sampler(probe, expect, name: str, image: np.ndarray, st, lam, wrap, to
     return expect(name, exp, probed, {"st": st, "lambda": lam, "wrap": wrap}, default_hint=hint)
 
 
-def rip_atlas(rip: list[list[np.ndarray]], w: int, h: int) -> np.ndarray:
-    """The RIP map laid out as the framework uploads it (framework.gpu.prefiltered.rip_layout)."""
-    from framework.gpu.prefiltered import rip_layout
-
-    (aw, ah), rects = rip_layout(w, h)
-    atlas = np.zeros((ah, aw, 4), np.float32)
-    for j, row in enumerate(rects):
-        for i, (x, y, rw, rh) in enumerate(row):
-            atlas[y:y + rh, x:x + rw] = rip[j][i]
-    return atlas
-
-
 def sample_rip(rip, st, dx, dy, wrap: int) -> np.ndarray:
     """oracle.sample_rip, vectorised over the inputs (every level sampled at every st, then gathered)."""
     qu, qv = len(rip[0]) - 1, len(rip) - 1
@@ -118,6 +106,7 @@ def sample_rip(rip, st, dx, dy, wrap: int) -> np.ndarray:
 
 def check_rip(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: float = SAMPLER_TOL):
     """sample_rip on the oracle's RIP map of `image`, against the oracle."""
+    from framework.gpu.prefiltered import rip_atlas
     h, w = image.shape[:2]
     rip = oracle.rip_map(image)
     wrap = np.broadcast_to(np.asarray(wrap, np.float32), (len(st),)).copy()
@@ -129,7 +118,7 @@ def check_rip(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: float = S
     exp = Expectation(value=exp_v, low=exp_v - tol, high=exp_v + tol)
     a2 = np.column_stack([wrap, np.full(len(st), w), np.full(len(st), h)]).astype(np.float32)
     probed = probe("sample_rip", st, np.hstack([dx, dy]).astype(np.float32), a2,
-                   texture=rip_atlas([[lv.astype(np.float32) for lv in row] for row in rip], w, h))
+                   texture=rip_atlas(rip, w, h))  # the layout the framework uploads
     hints = [(np.zeros(len(st), bool), "")]
     if not probed.not_implemented.any():
         bad = ~accepts(exp, probed.values)
@@ -215,19 +204,7 @@ def check_sat_box(probe, expect, image: np.ndarray, lo: np.ndarray, hi: np.ndarr
     return expect("sat_box", exp, probed, {"lo": lo, "hi": hi}, default_hint=hint)
 
 
-def sat_footprints(w: int, h: int, n: int = 1200, seed: int = 9):
-    """(st, dx, dy) for sample_sat: random footprints, magnified to wider than the texture, away from the
-    snapping points (c ± half exactly on a half texel, where float32 may pick either texel)."""
-    rng = np.random.default_rng(seed)
-    st = rng.uniform(-1, 2, (n, 2))
-    dx = rng.normal(size=(n, 2)) * 2.0 ** rng.uniform(-8, 1, (n, 1))
-    dy = rng.normal(size=(n, 2)) * 2.0 ** rng.uniform(-8, 1, (n, 1))
-    st, dx, dy = (a.astype(np.float32) for a in (st, dx, dy))
-    size = np.array([w, h])
-    c, half = st * size, 0.5 * (np.abs(dx) + np.abs(dy)) * size
-    edge = np.minimum(np.abs((c - half) % 1 - 0.5), np.abs((c + half) % 1 - 0.5)).min(axis=1)
-    keep = edge > 1e-3
-    return st[keep], dx[keep], dy[keep]
+sat_footprints = oracle.sat_footprints  # the public tests call checks.sat_footprints
 
 
 def check_sample_sat(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: float = SAT_TOL * 10):
@@ -290,3 +267,25 @@ def check_build_sat(call, image: np.ndarray, tol: float = SAT_TOL, boxes: int = 
 
 def _vec(v) -> str:
     return "(" + ", ".join(f"{float(x):.6g}" for x in np.ravel(v)) + ")"
+
+
+# --- the seam ------------------------------------------------------------------------------------------------
+
+
+def check_seamless_gradients(probe, expect, quads):
+    """seamless_gradients on quads of uv (oracle.seam_quads), laid out so that each 2×2 quad of the probe's target
+    is one of them: dFdx and dFdy inside the hook see exactly that quad's steps."""
+    from framework.probe import MAX_WIDTH
+
+    uv, q = oracle.quad_inputs(quads, MAX_WIDTH)
+    exp = oracle.seamless_gradients(uv, MAX_WIDTH)
+    probed = probe("seamless_gradients", uv)
+    hints = [(np.zeros(len(uv), bool), "")]
+    if not probed.not_implemented.any():
+        hints = oracle.diagnose_seamless_gradients(uv, MAX_WIDTH, probed.values, accepts(exp, probed.values))
+    c00, c10, c01 = oracle.quad_corners(uv, MAX_WIDTH)
+    return expect("seamless_gradients", exp, probed,
+                  {"uv": uv, "the quad's u at (0,0), (1,0), (0,1)": np.column_stack([c00[:, 0], c10[:, 0], c01[:, 0]]),
+                   "case": np.array(oracle.SEAM_KINDS, dtype=object)[quads["kind"][q]]}, hints=hints,
+                  default_hint="u1 = fract(u), u2 = fract(u + ½) − ½; the dFdx and dFdy of the one whose fwidth is "
+                               "smaller; v's as they are")

@@ -18,7 +18,6 @@ import dataclasses
 import json
 import statistics
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +25,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from framework.bench import frame_times  # noqa: E402
 from framework.hooks import resolver  # noqa: E402
 from framework.renderer import Renderer  # noqa: E402
 from framework.scene import load_scene  # noqa: E402
@@ -63,19 +63,9 @@ def ground_truth(renderer, scene, size, ss: int) -> tuple[np.ndarray, float, np.
 
 
 def time_frames(renderer, scene, runs: int) -> tuple[float, float, np.ndarray]:
-    gl = renderer.gl
-    t0 = time.perf_counter()
-    image = renderer.render(scene).pixels[..., :3]
-    gl.finish()
-    first = time.perf_counter() - t0
-    renderer.render(scene)
-    times = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        renderer.render(scene)
-        gl.finish()
-        times.append(time.perf_counter() - t0)
-    return first * 1000, statistics.median(times) * 1000, image
+    """(first frame ms, median steady frame ms, the first frame's RGB)."""
+    first, steady, image = frame_times(renderer, scene, runs, warmup=1)
+    return first * 1000, statistics.median(steady) * 1000, image.pixels[..., :3]
 
 
 def run(runs: int = 9, ss: int = 16, size=(512, 512)) -> dict:

@@ -21,20 +21,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))  # run from a checkout without installing
 
+from framework.scene.presets import UNLIT_PLANE, full_frame  # noqa: E402 (after the path)
+
 FILTERS = ("gl_linear", "bilinear", "hermite", "gl_nearest", "nearest")
-SCENE = """
-background = [0.0, 0.0, 0.0]
-[camera]
-type = "orthographic"
-eye = [0.0, 0.0, 5.0]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-height = 2.0
-[[objects]]
-shape = "plane"
-[objects.material]
-shading = "unlit"
-[objects.material.texture]
+SCENE = full_frame(background=(0.0, 0.0, 0.0)) + UNLIT_PLANE + """[objects.material.texture]
 image = "textures/chelsea_36x24.png"
 filter = "{filter}"
 """

@@ -19,22 +19,11 @@ from pathlib import Path
 
 from framework.scene import load_scene
 from framework.scene.load import parse_scene
+from framework.scene.presets import UNLIT_PLANE, full_frame
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
 
-BARE_QUAD = """
-background = [0.0, 0.0, 0.0]
-[camera]
-type = "orthographic"
-eye = [0.0, 0.0, 5.0]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-height = 2.0
-[[objects]]
-shape = "plane"
-[objects.material]
-shading = "unlit"
-"""
+BARE_QUAD = full_frame(background=(0.0, 0.0, 0.0)) + UNLIT_PLANE
 
 
 def _ms(seconds: float) -> float:
@@ -54,13 +43,12 @@ def context_start(backend: str | None, fresh: int) -> list[float]:
     return times
 
 
-def time_scene(context, scene, runs: int, warmup: int = 2) -> dict:
-    from framework.renderer import Renderer
-
-    renderer = Renderer(context)  # fresh: its first frame compiles and builds everything
-    gl = context.gl
+def frame_times(renderer, scene, runs: int, warmup: int = 2):
+    """Seconds: the first frame (a fresh renderer compiles and builds what the scene needs in it), then `warmup`
+    frames untimed, then `runs` steady frames; and the first frame's Image."""
+    gl = renderer.gl
     t0 = time.perf_counter()
-    renderer.render(scene)
+    image = renderer.render(scene)
     gl.finish()
     first = time.perf_counter() - t0
     for _ in range(warmup):
@@ -71,6 +59,14 @@ def time_scene(context, scene, runs: int, warmup: int = 2) -> dict:
         renderer.render(scene)
         gl.finish()
         steady.append(time.perf_counter() - t0)
+    return first, steady, image
+
+
+def time_scene(context, scene, runs: int, warmup: int = 2) -> dict:
+    from framework.renderer import Renderer
+
+    renderer = Renderer(context)  # fresh: its first frame compiles and builds everything
+    first, steady, _ = frame_times(renderer, scene, runs, warmup)
     return {"first_ms": _ms(first), "steady_ms": _ms(statistics.median(steady)),
             "steady_min_ms": _ms(min(steady)), "built": dict(sorted(renderer.resources.built.items()))}
 

@@ -18,6 +18,8 @@ from framework.gpu.resources import compile_program
 from framework.shaders.compose import compose
 
 MAX_WIDTH = 1024  # inputs per row of the probe's target
+_FILTERS = {"nearest": (moderngl.NEAREST, moderngl.NEAREST), "linear": (moderngl.LINEAR, moderngl.LINEAR),
+            "trilinear": (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)}  # (min, mag)
 
 
 @dataclass(frozen=True)
@@ -55,9 +57,11 @@ class Prober:
         """`call` is GLSL reading argument k as `texgl_arg(k)` (a vec4), e.g. `sphere_uv(texgl_arg(0).xyz)`.
 
         args: up to 4 arrays of shape (N,) or (N, c≤4), one row per call. texture: an optional (H, W, 4) image
-        (row 0 = t = 0 here, as GL stores it) bound as `u_probe_texture`; texture_filter "nearest" or "linear"
-        sets its sampler's filter (for a call that uses `texture()`; texelFetch ignores it), texture_repeat
-        False makes it CLAMP_TO_EDGE instead of REPEAT. An integer `texture` (64-bit: 03's summed-area table,
+        (row 0 = t = 0 here, as GL stores it) bound as `u_probe_texture`; texture_mipmaps gives it GL's pyramid, read
+        as the renderer reads 03's pyramid (framework.gpu.prefiltered.PYRAMID_SAMPLER: LINEAR_MIPMAP_NEAREST);
+        texture_filter "nearest", "linear" or "trilinear" (LINEAR_MIPMAP_LINEAR, with mipmaps) sets its filter
+        instead (for a call that uses `texture()`; texelFetch ignores it), texture_repeat False makes it
+        CLAMP_TO_EDGE instead of REPEAT. An integer `texture` (64-bit: 03's summed-area table,
         build_sat's uint64 table) goes up instead as two RGBA32UI textures, its low and high 32-bit words, bound
         as `u_probe_sat_lo` and `u_probe_sat_hi` (framework.gpu.prefiltered.split_words).
         """
@@ -94,11 +98,13 @@ class Prober:
         if texture is not None and not integer:
             img = np.ascontiguousarray(texture, dtype=np.float32)
             tex = gl.texture((img.shape[1], img.shape[0]), 4, img.tobytes(), dtype="f4")
-            if texture_mipmaps:
+            if texture_mipmaps:  # GL's own pyramid, with the sampler state the renderer gives 03's pyramid
+                from framework.gpu.prefiltered import PYRAMID_SAMPLER
+
                 tex.build_mipmaps()
+                tex.filter = PYRAMID_SAMPLER.filter
             if texture_filter is not None:
-                f = {"nearest": moderngl.NEAREST, "linear": moderngl.LINEAR}[texture_filter]
-                tex.filter = (f, f)
+                tex.filter = _FILTERS[texture_filter]
             tex.repeat_x = tex.repeat_y = texture_repeat
             tex.use(4)
             resources.append(tex)

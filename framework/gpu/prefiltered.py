@@ -1,7 +1,8 @@
 """Prefiltered textures built by the student's numpy hooks (03_prefiltering/prefilter.py) and uploaded to GL:
 the mip pyramid as one texture with explicit levels, the RIP map as an atlas, the summed-area table (64-bit
-integers) as two RGBA32UI textures of (W+1) × (H+1) texels, its low and its high 32-bit words. Hooks read them
-with texelFetch; the sampler's state does not matter (the integer textures are NEAREST: complete).
+integers) as two RGBA32UI textures of (W+1) × (H+1) texels, its low and its high 32-bit words. The pyramid and
+the atlas are read by GL's own LINEAR (prefilter_support.glsl), with the sampler state of SAMPLERS; the
+summed-area table with texelFetch (NEAREST: an integer texture must be, to be complete).
 
 Every hook gets the image in GL's layout (row 0 = t = 0), linear float32, and its result is checked for shape
 before upload, so a wrong size gets a message, not a garbled texture. A stub (NotImplementedError) uploads a
@@ -20,6 +21,29 @@ from framework.errors import TexglError
 from framework.hooks import NotImplementedHook, call_python
 
 KINDS = {"mip_pyramid": "build_mip_pyramid", "rip_map": "build_rip_map", "sat": "build_sat"}
+
+
+@dataclass(frozen=True)
+class SamplerState:
+    filter: tuple[int, int]  # (min, mag)
+    repeat: bool  # REPEAT, else CLAMP_TO_EDGE
+
+
+# What prefilter_support.glsl assumes of each texture's sampler (it says why, citing GL 4.6 §8.14): the renderer
+# binds this state (Resources.sampler), the prober sets it on a mipmapped probe texture (PYRAMID_SAMPLER).
+# The pyramid: textureLod at an integer level k under LINEAR_MIPMAP_NEAREST is LINEAR within level k alone;
+# REPEAT, with CLAMP_TO_EDGE emulated per call. The atlas: LINEAR at level 0, every lookup kept within one
+# rectangle's texel centres, so the wrap mode never applies.
+PYRAMID_SAMPLER = SamplerState((moderngl.LINEAR_MIPMAP_NEAREST, moderngl.LINEAR), True)
+SAMPLERS = {"mip_pyramid": PYRAMID_SAMPLER,
+            "rip_map": SamplerState((moderngl.LINEAR, moderngl.LINEAR), False),
+            "sat": SamplerState((moderngl.NEAREST, moderngl.NEAREST), False)}
+
+
+def apply_sampler(tex: moderngl.Texture, state: SamplerState) -> None:
+    """Set a texture's own sampler state (what a draw without a bound sampler object reads)."""
+    tex.filter = state.filter
+    tex.repeat_x = tex.repeat_y = state.repeat
 
 
 @dataclass
@@ -43,13 +67,26 @@ def level_sizes(w: int, h: int) -> list[tuple[int, int]]:
 
 def rip_layout(w: int, h: int) -> tuple[tuple[int, int], list[list[tuple[int, int, int, int]]]]:
     """The atlas's size and each RIP level's rectangle (x, y, w, h), as prefilter_support.glsl's texgl_rip_rect:
-    level (i, j) at x = Σ_{k<i} max(1, w >> k), y = Σ_{k<j} max(1, h >> k)."""
+    level (i, j) at x = Σ_{k<i} (max(1, w >> k) + 2) + 1, y = Σ_{k<j} (max(1, h >> k) + 2) + 1: each level within
+    a gutter one texel wide (rip_atlas), so that GL's LINEAR at its edge reads REPEAT's wrapped texels."""
     ws = [max(1, w >> i) for i in range(w.bit_length())]
     hs = [max(1, h >> j) for j in range(h.bit_length())]
-    xs = np.concatenate([[0], np.cumsum(ws)]).astype(int)
-    ys = np.concatenate([[0], np.cumsum(hs)]).astype(int)
-    rects = [[(int(xs[i]), int(ys[j]), ws[i], hs[j]) for i in range(len(ws))] for j in range(len(hs))]
+    xs = np.concatenate([[0], np.cumsum(np.add(ws, 2))]).astype(int)
+    ys = np.concatenate([[0], np.cumsum(np.add(hs, 2))]).astype(int)
+    rects = [[(int(xs[i]) + 1, int(ys[j]) + 1, ws[i], hs[j]) for i in range(len(ws))] for j in range(len(hs))]
     return (int(xs[-1]), int(ys[-1])), rects
+
+
+def rip_atlas(rip: list[list[np.ndarray]], w: int, h: int) -> np.ndarray:
+    """The RIP map's levels rip[j][i] laid out in one (H, W, 4) float32 atlas, as rip_layout places them, each
+    with its gutter: the level's opposite edge (and corner) texels, as REPEAT wraps them."""
+    (aw, ah), rects = rip_layout(w, h)
+    atlas = np.zeros((ah, aw, 4), np.float32)
+    for j, row in enumerate(rects):
+        for i, (x, y, rw, rh) in enumerate(row):
+            atlas[y - 1:y + rh + 1, x - 1:x + rw + 1] = np.pad(np.asarray(rip[j][i]), ((1, 1), (1, 1), (0, 0)),
+                                                                  mode="wrap")
+    return atlas
 
 
 def _check(array, shape: tuple[int, ...], what: str, path: Path) -> np.ndarray:
@@ -73,6 +110,7 @@ def upload_pyramid(gl: moderngl.Context, levels: list[np.ndarray], path: Path = 
     tex.build_mipmaps(0, len(sizes) - 1)  # allocates every level (moderngl 5.13 has no texture storage call)
     for k, lv in enumerate(data[1:], start=1):
         tex.write(lv.tobytes(), level=k)
+    apply_sampler(tex, SAMPLERS["mip_pyramid"])
     return tex
 
 
@@ -82,12 +120,10 @@ def upload_rip(gl: moderngl.Context, rip: list[list[np.ndarray]], w: int, h: int
     if len(rip) != len(rects) or any(len(row) != len(rects[0]) for row in rip):
         raise TexglError(f"build_rip_map returned {len(rip)} rows of {[len(r) for r in rip][:3]}… levels; "
                          f"a {w}×{h} image has {len(rects)} rows of {len(rects[0])}", file=path)
-    atlas = np.zeros((ah, aw, 4), np.float32)
-    for j, row in enumerate(rects):
-        for i, (x, y, rw, rh) in enumerate(row):
-            atlas[y:y + rh, x:x + rw] = _check(rip[j][i], (rh, rw, 4), f"build_rip_map's rip[{j}][{i}]", path)
-    tex = gl.texture((aw, ah), 4, atlas.tobytes(), dtype="f4")
-    tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+    checked = [[_check(rip[j][i], (rh, rw, 4), f"build_rip_map's rip[{j}][{i}]", path)
+                for i, (_, _, rw, rh) in enumerate(row)] for j, row in enumerate(rects)]
+    tex = gl.texture((aw, ah), 4, rip_atlas(checked, w, h).tobytes(), dtype="f4")
+    apply_sampler(tex, SAMPLERS["rip_map"])
     return tex
 
 
@@ -102,8 +138,7 @@ def upload_words(gl: moderngl.Context, words: np.ndarray) -> moderngl.Texture:
     """(H, W, 4) uint32 → an RGBA32UI texture (a `usampler2D`), NEAREST (an integer texture must be, to be complete)."""
     w = np.ascontiguousarray(words, dtype=np.uint32)
     tex = gl.texture((w.shape[1], w.shape[0]), 4, w.tobytes(), dtype="u4")
-    tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
-    tex.repeat_x = tex.repeat_y = False
+    apply_sampler(tex, SAMPLERS["sat"])
     return tex
 
 

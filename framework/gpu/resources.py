@@ -145,9 +145,15 @@ class Resources:
                                                            np.ascontiguousarray(pixels[::-1]), path, debug))
 
     def sampler(self, plan: TexturePlan) -> moderngl.Sampler:
-        # Hook filters read texels with texelFetch: the sampler's state does not reach them.
-        filt = _GL_FILTER.get(plan.filter, (moderngl.NEAREST, moderngl.NEAREST))
-        repeat = plan.wrap == "repeat"
+        # 02's hook filters read texels with texelFetch: the sampler's state does not reach them. 03's read the
+        # pyramid and the atlas by GL's own LINEAR, with the state prefilter_support.glsl assumes.
+        if plan.prefiltered:
+            from framework.gpu.prefiltered import SAMPLERS
+
+            filt, repeat = SAMPLERS[plan.prefiltered].filter, SAMPLERS[plan.prefiltered].repeat
+        else:
+            filt = _GL_FILTER.get(plan.filter, (moderngl.NEAREST, moderngl.NEAREST))
+            repeat = plan.wrap == "repeat"
         key = ("sampler", filt, repeat, plan.anisotropy)
         return self._cached(key, lambda: self.gl.sampler(filter=filt, repeat_x=repeat, repeat_y=repeat,
                                                          anisotropy=plan.anisotropy))

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from framework.oracles.expect import Expectation
+from framework.oracles.expect import EPS32, Expectation
 
 def _t(v, digits: int) -> str:
     """A vector for messages: (0.805, -0.087)."""
@@ -42,7 +42,7 @@ def box_reduce(a: np.ndarray, axis: int) -> np.ndarray:
 
 def mip_pyramid(image: np.ndarray) -> list[np.ndarray]:
     levels = [np.asarray(image, dtype=np.float64)]
-    while levels[-1].shape[0] > 1 or levels[-1].shape[1] > 1:
+    while max(levels[-1].shape[:2]) > 1:  # until 1×1
         levels.append(box_reduce(box_reduce(levels[-1], 0), 1))
     return levels
 
@@ -228,15 +228,21 @@ def sample_trilinear(levels: list[np.ndarray], st: np.ndarray, lam: np.ndarray, 
     return (1 - f) * s[d1, n] + f * s[d2, n]
 
 
+def _rejected(got, exp: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray, int | None]:
+    """A probe's result (its first 4 components, float64), its rows farther than tol from exp, the first of them
+    (None when every row is within tol)."""
+    got = np.asarray(got, np.float64)[:, :4]
+    bad = np.abs(got - exp).max(axis=1) > tol
+    return got, bad, int(np.flatnonzero(bad)[0]) if bad.any() else None
+
+
 def diagnose_sampler(levels, st, lam, wrap, got, tol, name: str) -> str:
     """If a mip sampler's rejected results match another level's bilinear sample, say which."""
     q = len(levels) - 1
-    got = np.asarray(got, np.float64)[:, :4]
     exp = (sample_mip_nearest if name == "sample_mip_nearest" else sample_trilinear)(levels, st, lam, wrap)
-    bad = np.abs(got - exp).max(axis=1) > tol
-    if not bad.any():
+    got, bad, i = _rejected(got, exp, tol)
+    if i is None:
         return ""
-    i = int(np.flatnonzero(bad)[0])
     head = (f"{name}(st={_t(st[i], 5)}, lambda={lam[i]:.4g}, wrap={wrap}): got "
             f"{_t(got[i], 4)}, expected {_t(exp[i], 4)}")
     for k in (1, -1):
@@ -321,12 +327,10 @@ def sample_sat(image: np.ndarray, st, dx, dy, wrap: int) -> np.ndarray:
 def diagnose_sat_box(image, lo, hi, got, tol) -> str:
     """sat_box(sat_lo, sat_hi, scale, lo, hi) vs the exact average of texels [lo, hi): names an unscaled sum or a
     shifted corner."""
-    got = np.asarray(got, np.float64)[:, :4]
     exp = np.stack([box_average(image, tuple(a), tuple(b)) for a, b in zip(lo, hi)])
-    bad = np.abs(got - exp).max(axis=1) > tol
-    if not bad.any():
+    got, bad, i = _rejected(got, exp, tol)
+    if i is None:
         return ""
-    i = int(np.flatnonzero(bad)[0])
     head = (f"sat_box(lo={_t(lo[i], 0)}, hi={_t(hi[i], 0)}): got {_t(got[i], 4)}, "
             f"expected {_t(exp[i], 4)}")
     area = ((hi[:, 0] - lo[:, 0]) * (hi[:, 1] - lo[:, 1]))[:, None]
@@ -355,6 +359,130 @@ def diagnose_sat_box(image, lo, hi, got, tol) -> str:
     return f"{head}; {int(bad.sum())} of {len(lo)} boxes differ by more than {tol}"
 
 
+# --- the seam: seamless_gradients (Tarini 2012) --------------------------------------------------------------
+# A probe runs one fragment per input on a target `width` inputs wide (framework.probe.MAX_WIDTH once there are
+# more inputs than that), so dFdx and dFdy inside the hook difference the four inputs of one 2×2 quad: columns
+# 2i and 2i+1 of rows 2j and 2j+1. The inputs come as quads: a continuous u(x, y) = u0 + a·x + b·y (x, y ∈ {0, 1}),
+# |a_u| + |b_u| < ½, handed to the hook as a mapping gives it, wrapped into one turn [j + m, j + m + 1) (j = 0 as
+# fract(u), j = ½ as an atan2 in [−π, π); m a whole number of turns): where u crosses j the input jumps by 1, the
+# seam. At most one of the two u's of Tarini (fract u, jumping at the integers; fract(u + ½) − ½, at the half
+# integers) jumps inside a quad, and a quad linear in x and y has the same coarse and fine derivatives.
+
+SEAM_KINDS = ("the seam (u jumps by 1) along x", "the seam along y", "the seam at the quad's far corner",
+              "u crosses the half turn along x", "u crosses the half turn along y", "no seam, no half turn")
+
+
+def seam_quads(n: int, seed: int = 0, turns: int = 1, steps: tuple[float, float] = (2e-3, 0.2)) -> dict:
+    """n quads, kind (n,) an index of SEAM_KINDS in turn: the seam crossed between the quad's columns, its rows,
+    only at its far corner; the half turn away from the seam crossed between columns or rows; neither.
+    uv0 (n, 2), a = uv(1, 0) − uv(0, 0), b = uv(0, 1) − uv(0, 0) (continuous u), jump (n,) 0 or ½ (where the
+    input wraps), turns (n,) m within [−turns, turns]; |a_u|, |b_u| within `steps` (at most 0.22 each, so that
+    a quad spans less than ½ in u); v continuous, its steps up to ¼."""
+    rng = np.random.default_rng(seed)
+    kind = np.arange(n) % len(SEAM_KINDS)
+    jump = rng.choice([0.0, 0.5], n)
+    lo, hi = math.log2(steps[0]), math.log2(min(steps[1], 0.22))
+    step = 2.0 ** rng.uniform(lo, hi, (n, 2))
+    sign = rng.choice([-1.0, 1.0], (n, 2))
+    k = jump + np.where(kind >= 3, 0.5, 0.0)  # where u crosses: the seam, or half a turn from it
+    frac = rng.uniform(0.15, 0.85, n)  # how far between the two pixels
+    a_u, b_u = sign[:, 0] * step[:, 0], sign[:, 1] * step[:, 1]
+    along_x = (kind == 0) | (kind == 3)
+    along_y = (kind == 1) | (kind == 4)
+    # along one axis: the other's step small enough not to cross as well (less than the margin to the crossing)
+    b_u = np.where(along_x, b_u * 0.1 * np.minimum(frac, 1 - frac), b_u)
+    a_u = np.where(along_y, a_u * 0.1 * np.minimum(frac, 1 - frac), a_u)
+    u0 = np.where(along_x, k - frac * a_u, np.where(along_y, k - frac * b_u, 0.0))
+    corner = kind == 2  # same signs; u0, u0 + a, u0 + b on one side, u0 + a + b on the other
+    b_u = np.where(corner, np.abs(b_u) * np.sign(a_u), b_u)
+    reach = np.maximum(np.abs(a_u), np.abs(b_u)) + frac * np.minimum(np.abs(a_u), np.abs(b_u))
+    u0 = np.where(corner, k - np.sign(a_u) * reach, u0)
+    free = kind == 5  # the quad's u range inside a quarter turn between a seam and a half turn
+    span = np.abs(a_u) + np.abs(b_u)
+    lowest = rng.choice([0.0, 0.5], n) + 0.02 + rng.uniform(0, 1, n) * np.maximum(0.0, 0.46 - span)
+    u0 = np.where(free, lowest - np.minimum(a_u, 0) - np.minimum(b_u, 0), u0)
+    v0 = rng.uniform(-3.0, 3.0, n)
+    dv = rng.normal(size=(n, 2)) * 2.0 ** rng.uniform(-8, -2, (n, 2))
+    return {"uv0": np.column_stack([u0, v0]), "a": np.column_stack([a_u, dv[:, 0]]),
+            "b": np.column_stack([b_u, dv[:, 1]]), "kind": kind, "jump": jump,
+            "turns": rng.integers(-turns, turns + 1, n).astype(np.float64)}
+
+
+def quad_inputs(quads: dict, width: int) -> tuple[np.ndarray, np.ndarray]:
+    """The quads' pixels as a probe's inputs (float32, N = 2·width: two rows of `width`), u wrapped into the
+    quad's turn [jump + m, jump + m + 1), and each input's quad. Quad q: columns 2q, 2q + 1 of rows 0 and 1
+    (quads repeated to fill the rows; width even)."""
+    x = np.arange(width)
+    q = np.tile((x // 2) % len(quads["uv0"]), 2)
+    px = np.tile(x % 2, 2)[:, None]
+    py = np.repeat([0, 1], width)[:, None]
+    uv = quads["uv0"][q] + quads["a"][q] * px + quads["b"][q] * py
+    j = quads["jump"][q]
+    uv[:, 0] = np.mod(uv[:, 0] - j, 1.0) + j + quads["turns"][q]
+    return uv.astype(np.float32), q
+
+
+def quad_corners(uv: np.ndarray, width: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each input's quad's pixels (0, 0), (1, 0), (0, 1), float64 (N, 2) each, as laid out by quad_inputs."""
+    u = np.asarray(uv, np.float64).reshape(2, width, 2)
+    c00 = np.repeat(u[0, 0::2], 2, axis=0)
+    c10 = np.repeat(u[0, 1::2], 2, axis=0)
+    c01 = np.repeat(u[1, 0::2], 2, axis=0)
+    return (np.tile(c, (2, 1)) for c in (c00, c10, c01))
+
+
+def seamless_gradients(uv: np.ndarray, width: int) -> Expectation:
+    """What seamless_gradients must return for each input of quad_inputs' layout, (∂u/∂x, ∂v/∂x, ∂u/∂y, ∂v/∂y):
+    u's steps across the quad taken the short way round the texture, d − round(d) ∈ [−½, ½] (u and u ± 1 are
+    the same point), v's as they are. Within the float32 rounding of the inputs (fract and the ½ shift each
+    round once): 8 ulps of the quad's largest |u|, |v| or 1."""
+    c00, c10, c01 = quad_corners(uv, width)
+    dx, dy = c10 - c00, c01 - c00
+    dx[:, 0] -= np.round(dx[:, 0])
+    dy[:, 0] -= np.round(dy[:, 0])
+    value = np.column_stack([dx, dy])
+    scale = np.maximum(np.abs(np.stack([c00, c10, c01])).max(axis=(0, 2)), 1.0)
+    tol = (16 * EPS32 * scale)[:, None]
+    return Expectation(value=value, low=value - tol, high=value + tol)
+
+
+def diagnose_seamless_gradients(uv: np.ndarray, width: int, got: np.ndarray, ok: np.ndarray) -> list[tuple]:
+    """Hints (mask, text) for seamless_gradients' rejected inputs (quad_inputs' layout), naming the mistake the
+    pattern of wrong quads points at: the input's own jump kept, the larger fwidth taken, x and y swapped…"""
+    c00, c10, c01 = quad_corners(uv, width)
+    got = np.asarray(got, np.float64)
+    exp = seamless_gradients(uv, width).value
+    raw = np.column_stack([c10 - c00, c01 - c00])  # dFdx(uv), dFdy(uv) as they are
+
+    def crosses(shift):  # fract(u + shift) jumps inside the quad (the input's three pixels and the fourth)
+        f = [np.floor(c[:, 0] + shift) for c in (c00, c10, c01, c10 + c01 - c00)]
+        return (f[0] != f[1]) | (f[0] != f[2]) | (f[0] != f[3])
+
+    u1_jump, u2_jump = crosses(0.0), crosses(0.5)
+    close = lambda x, y: np.abs(x - y) <= 1e-3
+    bad = ~np.asarray(ok, bool)
+    u_bad = bad & ~(close(got[:, 0], exp[:, 0]) & close(got[:, 2], exp[:, 2]))
+    v_bad = bad & ~(close(got[:, 1], exp[:, 1]) & close(got[:, 3], exp[:, 3]))
+    swapped = bad & close(got[:, [2, 3, 0, 1]], exp).all(axis=1)
+    kept = u_bad & (np.abs(raw[:, [0, 2]]) > 0.5).any(axis=1) & close(got[:, [0, 2]], raw[:, [0, 2]]).all(axis=1)
+    rate = lambda m: (u_bad & m).sum() / max(1, m.sum())
+    hints = []
+    if swapped.any():
+        hints.append((swapped, "duv_dx and duv_dy are swapped: duv_dx = (∂u/∂x, ∂v/∂x), duv_dy = (∂u/∂y, ∂v/∂y)"))
+    if v_bad.any():
+        hints.append((v_bad & ~swapped, "v's derivatives are dFdx(uv.y) and dFdy(uv.y), as they are"))
+    if kept.sum() > 0.5 * u_bad.sum():
+        hints.append((kept, "the input's own jump is still in the derivatives: where u wraps, dFdx(u) ≈ ±1 (the "
+                      "footprint seems to cover the whole texture); take u1 = fract(u) and u2 = fract(u + ½) − ½ and "
+                      "the derivatives of the one whose fwidth is smaller"))
+    elif rate(u1_jump) > 0.5 and rate(u2_jump) > 0.5:
+        hints.append((u_bad & (u1_jump | u2_jump), "the u with the larger fwidth was taken: near a jump, the one that "
+                      "wraps (dFdx ≈ ±1); take the derivatives of the one whose fwidth is smaller"))
+    hints.append((u_bad, "the derivatives of the u whose fwidth = |dFdx| + |dFdy| is smaller (fwidth sees a jump "
+                  "along y as well as along x)"))
+    return hints
+
+
 # --- probe checks on the GL device (the project's tests and the autograder share them) ---------------------
 
 
@@ -362,6 +490,21 @@ def _probe(prober, hook_file, name, args, **kw):
     from framework.hookspec import HOOKS
 
     return prober.run(hook_file, HOOKS[name].call, args, **kw)
+
+
+def sat_footprints(w: int, h: int, n: int = 1200, seed: int = 9):
+    """(st, dx, dy) for sample_sat: random footprints, magnified to wider than the texture, away from the
+    snapping points (c ± half exactly on a half texel, where float32 may pick either texel)."""
+    rng = np.random.default_rng(seed)
+    st = rng.uniform(-1, 2, (n, 2))
+    dx = rng.normal(size=(n, 2)) * 2.0 ** rng.uniform(-8, 1, (n, 1))
+    dy = rng.normal(size=(n, 2)) * 2.0 ** rng.uniform(-8, 1, (n, 1))
+    st, dx, dy = (a.astype(np.float32) for a in (st, dx, dy))
+    size = np.array([w, h])
+    c, half = st * size, 0.5 * (np.abs(dx) + np.abs(dy)) * size
+    edge = np.minimum(np.abs((c - half) % 1 - 0.5), np.abs((c + half) % 1 - 0.5)).min(axis=1)
+    keep = edge > 1e-3
+    return st[keep], dx[keep], dy[keep]
 
 
 def level_probes(seed: int = 0):
@@ -433,3 +576,19 @@ def check_sat_box(prober, hook_file, table: np.ndarray, scale: np.ndarray, image
     if not result.implemented:
         return "sat_box is not implemented"
     return diagnose_sat_box(image, lo, hi, result.values, tol)
+
+def check_seamless_gradients(prober, hook_file, seed: int = 21) -> str:
+    """seamless_gradients on seam_quads laid out as the prober's 2×2 quads: '' or the first hint's message."""
+    from framework.oracles.expect import accepts
+    from framework.probe import MAX_WIDTH
+
+    uv, _ = quad_inputs(seam_quads(MAX_WIDTH // 2, seed=seed), MAX_WIDTH)
+    result = _probe(prober, hook_file, "seamless_gradients", [uv])
+    if not result.implemented:
+        return "seamless_gradients is not implemented"
+    ok = accepts(seamless_gradients(uv, MAX_WIDTH), result.values)
+    if ok.all():
+        return ""
+    mask, text = next(h for h in diagnose_seamless_gradients(uv, MAX_WIDTH, result.values, ok) if h[0].any())
+    i = int(np.flatnonzero(mask)[0])
+    return f"seamless_gradients: {int((~ok).sum())} of {len(ok)} inputs wrong, e.g. at uv={uv[i].tolist()}: {text}"

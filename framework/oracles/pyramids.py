@@ -32,7 +32,7 @@ def _drop_odd(a: np.ndarray, axis: int) -> np.ndarray:
 
 def _variant_pyramid(image: np.ndarray, reduce) -> list[np.ndarray]:
     levels = [np.asarray(image, np.float64)]
-    while levels[-1].shape[0] > 1 or levels[-1].shape[1] > 1:
+    while max(levels[-1].shape[:2]) > 1:  # until 1×1
         levels.append(reduce(levels[-1]))
     return levels
 

@@ -26,21 +26,14 @@ def package(tmp_path_factory) -> Path:
     return dest
 
 
-# Known, and a decision for the course: 03's framework-provided bilinear (prefilter_support.glsl, so that 03
-# does not depend on the student's 02) is 02_reconstruction's answer, line for line. Students who get 03 while
-# 02 is open can read it. Listed here so the check stays strict for everything else.
-KNOWN_LEAKS = {
-    "framework/shaders/glsl/prefilter_support.glsl": (
-        "return ivec2(mod(vec2(i), vec2(n)));", "return mix(mix(c00, c10, a.x), mix(c01, c11, a.x), a.y);"),
-}
-
-
 def _files(folder: Path) -> list[Path]:
     return [p for p in folder.rglob("*") if p.is_file()]
 
 
 def _solution_lines() -> set[str]:
-    """The code lines inside the solutions' BEGIN/END SOLUTION blocks (not their TODO/STUB prompts)."""
+    """The code lines inside every assignment's BEGIN/END SOLUTION blocks: not their TODO/STUB prompts nor any
+    comment, and not trivial ones (at most 20 non-space characters: `return x;`, `}`, `float q = 0.0;`), which a
+    framework file may hold by chance."""
     lines = set()
     for path in SOLUTIONS.rglob("*"):
         if path.suffix not in (".glsl", ".py"):
@@ -52,7 +45,7 @@ def _solution_lines() -> set[str]:
                 inside = True
             elif re.match(r"(//|#)\s*END SOLUTION", text):
                 inside = False
-            elif inside and len(text) >= 30 and not text.startswith(("//", "#")):
+            elif inside and len("".join(text.split())) > 20 and not text.startswith(("//", "#")):
                 lines.add(text)
     return lines
 
@@ -75,20 +68,15 @@ def test_package_leaves_out_solutions_and_hidden_material(package):
     # no solution file's content, and no line of solution code, anywhere in the package
     solution_texts = {p.read_bytes() for p in SOLUTIONS.rglob("*") if p.is_file() and p.suffix in (".glsl", ".py")}
     code = _solution_lines()
-    # The oracles ship by design (the public tests judge with them): an independent float64 implementation may
-    # share a generic line with the solution (a loop header); such lines are not the solution's.
-    oracles = "".join(p.read_text() for p in (ROOT / "framework" / "oracles").glob("*.py"))
-    shared = {line for line in code if line in oracles}
-    assert len(shared) <= 2, shared
-    code -= shared
-    assert code
+    assert len(code) > 50  # every assignment's blocks (105 lines when written)
+    # strictly: no exceptions, the framework's own support code (prefilter_support.glsl) and the oracles
+    # (independent float64 implementations, shipped because the public tests judge with them) included
     for p in _files(package):
         data = p.read_bytes()
         assert data not in solution_texts, p
         if p.suffix in (".glsl", ".py", ".md", ".toml", ".json", ".txt"):
             text = data.decode(errors="replace")
-            leaked = [line for line in code if line in text and line not in KNOWN_LEAKS.get(
-                p.relative_to(package).as_posix(), ())]
+            leaked = [line for line in code if line in text]
             assert not leaked, f"{p.relative_to(package)} holds solution code: {leaked[:3]}"
     # the stubs are the current handout
     for p in (ROOT / "assignments").rglob("*"):

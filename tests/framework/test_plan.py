@@ -11,6 +11,7 @@ import pytest
 from framework.cli import main
 from framework.plan import make_plan
 from framework.scene import load_scene
+from framework.scene.presets import UNLIT_PLANE
 
 HEAD = """
 size = [32, 32]
@@ -142,12 +143,7 @@ def test_a_steady_frame_rebuilds_no_geometry_and_rehashes_no_pixels(write_scene,
 
 @pytest.mark.gl
 def test_array_valued_procedural_parameter_plans_and_renders(write_scene, fresh_renderer):
-    text = HEAD + """
-[[objects]]
-shape = "plane"
-[objects.material]
-shading = "unlit"
-[objects.material.texture]
+    text = HEAD + UNLIT_PLANE + """[objects.material.texture]
 procedural = "checker"
 params = { colour_a = [1.0, 0.0, 0.0], squares = 2 }
 """

@@ -12,31 +12,24 @@ import pytest
 
 from framework.gpu.resources import compile_program
 from framework.scene import load_scene
+from framework.scene.presets import full_frame
 from framework.shaders.compose import ShaderError, compose
 from framework.textures import generate, read_image
 
 pytestmark = pytest.mark.gl
 
-# An orthographic camera looking straight down -z at the default plane (2 × 2 at z = 0), which then fills
-# the frame exactly: pixel (i, j) of an N × N image sees u = (i + 0.5) / N, v = 1 - (j + 0.5) / N.
-TOP_DOWN = """
-size = [{w}, {h}]
-background = [0.1, 0.2, 0.3]
-[camera]
-type = "orthographic"
-eye = [0.0, 0.0, 5.0]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-height = 2.0
-"""
+def top_down(w: int, h: int) -> str:
+    """The full-frame orthographic camera (presets.FULL_FRAME_CAMERA: pixel (i, j) of an N × N image sees
+    u = (i + 0.5) / N, v = 1 − (j + 0.5) / N on the default plane) over a w × h image."""
+    return full_frame((w, h), background=(0.1, 0.2, 0.3))
 
 
 def plane(material: str, w: int = 64, h: int = 64, lights: str = "") -> str:
-    return TOP_DOWN.format(w=w, h=h) + lights + '\n[[objects]]\nshape = "plane"\n[objects.material]\n' + material
+    return top_down(w, h) + lights + '\n[[objects]]\nshape = "plane"\n[objects.material]\n' + material
 
 
 def test_background_where_nothing_is_drawn(write_scene, renderer, tmp_path):
-    scene = load_scene(write_scene(TOP_DOWN.format(w=40, h=30)))
+    scene = load_scene(write_scene(top_down(40, 30)))
     image = renderer.render(scene)
     assert image.size == (40, 30)
     expected = np.array([0.1, 0.2, 0.3, 1.0], np.float32)

@@ -14,6 +14,7 @@ from framework.hookspec import HOOKS
 from framework.plan import make_plan
 from framework.renderer import Renderer
 from framework.scene import load_scene
+from framework.scene.presets import UNLIT_PLANE, full_frame
 from framework.textures.procedural import MIP_DEBUG_COLOURS, mip_debug_pyramid
 
 from framework.hooks import ASSIGNMENTS, SOLUTIONS
@@ -24,24 +25,11 @@ STUB_DIR = ASSIGNMENTS / "03_prefiltering"
 ROOT = SOLUTION_DIR.parent.parent
 SCENES = ROOT / "scenes" / "03_prefiltering"
 
-TOP_DOWN = """
-size = [64, 64]
-[camera]
-type = "orthographic"
-eye = [0.0, 0.0, 5.0]
-target = [0.0, 0.0, 0.0]
-up = [0.0, 1.0, 0.0]
-height = 2.0
-"""
+TOP_DOWN = full_frame((64, 64))
 
 
 def textured(filter_: str, n: int = 1, procedural: str = "checker") -> str:
-    obj = f"""
-[[objects]]
-shape = "plane"
-[objects.material]
-shading = "unlit"
-[objects.material.texture]
+    obj = UNLIT_PLANE + f"""[objects.material.texture]
 procedural = "{procedural}"
 params = {{ size = 64 }}
 filter = "{filter_}"

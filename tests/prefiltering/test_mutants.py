@@ -31,6 +31,8 @@ MUTANTS = {
     "corner off by one texel": ("ivec2 dh = hi,", "hi -= ivec2(1);\n    ivec2 dh = hi,",
                                 "sat", "off by one texel"),
     "area not divided": (" / scale / float((hi.x - lo.x) * (hi.y - lo.y));", " / scale;", "sat", "divide by the area"),
+    "seam: the larger fwidth": ("fwidth(u1) <= fwidth(u2) ? d1 : d2", "fwidth(u1) > fwidth(u2) ? d1 : d2", "seam",
+                                "larger fwidth"),
 }
 
 
@@ -39,12 +41,14 @@ def run_check(prober, hook_file, which: str, solution) -> str:
         return oracle.check_mip_level(prober, hook_file)
     if which in ("nearest", "trilinear"):
         return oracle.check_mip_sampler(prober, hook_file, "sample_mip_nearest" if which == "nearest" else "sample_trilinear")
+    if which == "seam":
+        return oracle.check_seamless_gradients(prober, hook_file)
     img = np.random.default_rng(3).random((40, 48, 4), dtype=np.float32)
     table, scale = solution.build_sat(img)
     return oracle.check_sat_box(prober, hook_file, table, scale, img)
 
 
-@pytest.mark.parametrize("which", ["level", "nearest", "trilinear", "sat"])
+@pytest.mark.parametrize("which", ["level", "nearest", "trilinear", "sat", "seam"])
 def test_the_solution_passes_every_check(prober, solution, which):
     assert run_check(prober, SOLUTION, which, solution) == ""
 

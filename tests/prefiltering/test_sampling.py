@@ -1,12 +1,12 @@
 """The sampling hooks on the GL device: trilinear against GL's own textureLod (LINEAR_MIPMAP_LINEAR on RGBA32F,
-at given λ), nearest-mip, the RIP map and the summed-area table against the float64 oracles."""
+at given λ: GL's level blend against the hook's), nearest-mip, the RIP map and the summed-area table against the float64 oracles."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from framework.gpu.prefiltered import level_sizes, rip_layout
+from framework.gpu.prefiltered import level_sizes, rip_atlas
 from framework.hookspec import HOOKS
 from framework.oracles import prefiltering as oracle
 
@@ -48,8 +48,10 @@ def test_trilinear_matches_gl_texture_lod(prober, glsl, w, h):
     st, lam = lookups(3000, q)
     ours = sample(prober, glsl, "sample_trilinear", img, st, lam, 0)
     assert ours.implemented
+    # GL's own level blend at fractional λ (LINEAR_MIPMAP_LINEAR) against the hook's blend of two levels
+    # (each GL's LINEAR within one level: prefilter_support.glsl, under LINEAR_MIPMAP_NEAREST)
     theirs = prober.run(glsl, "textureLod(u_probe_texture, texgl_arg(0).xy, texgl_arg(1).x)", [st, lam],
-                        texture=img, texture_mipmaps=True)
+                        texture=img, texture_mipmaps=True, texture_filter="trilinear")
     diff = np.abs(ours.values - theirs.values).max()
     assert diff <= 1e-4, oracle.diagnose_sampler(gl_pyramid(prober.gl, img), st.astype(np.float64),
                                                  lam.astype(np.float64), 0, ours.values, 1e-4, "sample_trilinear")
@@ -67,15 +69,6 @@ def test_mip_samplers_match_the_oracle(prober, glsl, name, wrap):
     assert message == ""
 
 
-def atlas_of(rip, w, h):
-    (aw, ah), rects = rip_layout(w, h)
-    atlas = np.zeros((ah, aw, 4), np.float32)
-    for j, row in enumerate(rects):
-        for i, (x, y, rw, rh) in enumerate(row):
-            atlas[y:y + rh, x:x + rw] = rip[j][i]
-    return atlas
-
-
 @pytest.mark.parametrize("wrap", [0, 1])
 def test_rip_map_lookup_matches_the_oracle(prober, glsl, solution, wrap):
     w, h = 32, 16
@@ -90,7 +83,7 @@ def test_rip_map_lookup_matches_the_oracle(prober, glsl, solution, wrap):
     dy = np.column_stack([np.zeros(n), sv])
     st, dx, dy = (a.astype(np.float32) for a in (st, dx, dy))
     a2 = np.column_stack([np.full(n, wrap), np.full(n, w), np.full(n, h)]).astype(np.float32)
-    got = prober.run(glsl, HOOKS["sample_rip"].call, [st, np.hstack([dx, dy]), a2], texture=atlas_of(rip, w, h))
+    got = prober.run(glsl, HOOKS["sample_rip"].call, [st, np.hstack([dx, dy]), a2], texture=rip_atlas(rip, w, h))
     assert got.implemented
     exp = oracle.sample_rip(rip, st.astype(np.float64), dx.astype(np.float64), dy.astype(np.float64), wrap)
     err = np.abs(got.values - exp).max(axis=1)
@@ -117,18 +110,7 @@ def test_sample_sat_matches_the_oracle(prober, glsl, solution, wrap):
     w, h = 40, 24
     img = image(w, h, 8)
     table, scale = solution.build_sat(img)
-    rng = np.random.default_rng(9)
-    n = 1500
-    st = rng.uniform(-1, 2, (n, 2))
-    dx = rng.normal(size=(n, 2)) * 2.0 ** rng.uniform(-8, 1, (n, 1))
-    dy = rng.normal(size=(n, 2)) * 2.0 ** rng.uniform(-8, 1, (n, 1))
-    st, dx, dy = (a.astype(np.float32) for a in (st, dx, dy))
-    # keep away from the rounding boundaries of the snapped corners (c ± h exactly at a half texel)
-    size = np.array([w, h])
-    c, half = st * size, 0.5 * (np.abs(dx) + np.abs(dy)) * size
-    edge = np.minimum(np.abs((c - half) % 1 - 0.5), np.abs((c + half) % 1 - 0.5)).min(axis=1)
-    keep = edge > 1e-3
-    st, dx, dy = st[keep], dx[keep], dy[keep]
+    st, dx, dy = oracle.sat_footprints(w, h, n=1500, seed=9)  # away from the snapped corners' rounding points
     args = [st, np.hstack([dx, dy]), np.full(len(st), wrap, np.float32), np.tile(scale, (len(st), 1))]
     got = prober.run(glsl, HOOKS["sample_sat"].call, args, texture=table)
     assert got.implemented

@@ -42,6 +42,13 @@ def test_sample_rip_tall(probe, expect):
 
 
 @pytest.mark.points(1)
+@pytest.mark.partial_credit
+def test_seamless_gradients_far_and_fine(probe, expect):
+    """seamless_gradients with u up to 40 turns from 0 and steps from 1e-4 to 0.22 of a turn"""
+    checks.check_seamless_gradients(probe, expect, oracle.seam_quads(512, seed=22, turns=40, steps=(1e-4, 0.22)))
+
+
+@pytest.mark.points(1)
 @pytest.mark.parametrize("w,h", [(37, 23), (2, 1), (1, 1), (64, 3)])
 def test_build_mip_pyramid_more_sizes(w, h, call):
     """build_mip_pyramid on 37×23, 2×1, 1×1 and 64×3"""

@@ -1,5 +1,5 @@
 """03_prefiltering, public tests: level selection against GL's legal bounds (dEQP's), the mip samplers and the
-RIP lookup against the oracles, the numpy builders (pyramid, RIP map, summed-area table) against the oracles
+RIP lookup against the oracles, the seam's gradients (Tarini) on chosen 2×2 quads, the numpy builders (pyramid, RIP map, summed-area table) against the oracles
 at float32 precision, the SAT lookups, then renders of the grazing plane."""
 
 import numpy as np
@@ -88,6 +88,17 @@ def test_sample_rip(wrap, probe, expect):
     """sample_rip: a level per axis for axis-aligned footprints"""
     st, dx, dy = grids.rip_footprints(32, 16)
     checks.check_rip(probe, expect, grids.image(32, 16, seed=4), st, dx, dy, {"repeat": 0, "clamp": 1}[wrap])
+
+
+# --- the seam -----------------------------------------------------------------------------------------------
+
+
+@pytest.mark.points(2)
+@pytest.mark.partial_credit
+def test_seamless_gradients(probe, expect):
+    """seamless_gradients (Tarini): on 2×2 quads where u wraps (0.99 → 0.01) along x, along y or at a corner, or
+    crosses the half turn, or neither: the small derivatives, never the jump"""
+    checks.check_seamless_gradients(probe, expect, oracle.seam_quads(512, seed=21))
 
 
 # --- the numpy builders -----------------------------------------------------------------------------------

@@ -10,4 +10,11 @@ const vec3 TEXGL_SENTINEL = vec3(1.0, 0.0, 1.0);
 const int WRAP_REPEAT = 0;
 const int WRAP_CLAMP = 1;
 
+// The scene's wrap mode for the framework's sampling pieces (the plan defines TEXGL_WRAP_CLAMP or _REPEAT).
+#ifdef TEXGL_WRAP_CLAMP
+const int TEXGL_WRAP = WRAP_CLAMP;
+#else
+const int TEXGL_WRAP = WRAP_REPEAT;
+#endif
+
 const float PI = 3.14159265358979;

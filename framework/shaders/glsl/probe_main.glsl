@@ -13,6 +13,10 @@ vec4 texgl_arg(int k) {
          : k == 2 ? texelFetch(u_arg2, p, 0) : texelFetch(u_arg3, p, 0);
 }
 
+// A hook that answers through out parameters (seamless_gradients) is called with these, then read back:
+//   (seamless_gradients(texgl_arg(0).xy, texgl_ret0.xy, texgl_ret1.xy), vec4(texgl_ret0.xy, texgl_ret1.xy))
+vec4 texgl_ret0, texgl_ret1;
+
 // Every hook's result type, widened to vec4.
 vec4 texgl_out(float r) { return vec4(r, 0.0, 0.0, 0.0); }
 vec4 texgl_out(vec2 r) { return vec4(r, 0.0, 0.0); }

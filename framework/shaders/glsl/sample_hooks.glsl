@@ -4,12 +4,6 @@
 uniform sampler2D u_texture;
 uniform vec2 u_repeat;
 
-#ifdef TEXGL_WRAP_CLAMP
-const int TEXGL_WRAP = WRAP_CLAMP;
-#else
-const int TEXGL_WRAP = WRAP_REPEAT;
-#endif
-
 vec4 texgl_sample(vec2 uv) {
     vec2 st = uv * u_repeat;
 #if defined(TEXGL_FILTER_NEAREST)

@@ -1,6 +1,8 @@
 // Prefiltered sampling by the 03_prefiltering hooks: u_texture is what prefilter.py built, uploaded by
 // framework/gpu/prefiltered.py: the mip pyramid (its levels) or the RIP map's atlas; the summed-area table is
-// u_sat_lo / u_sat_hi instead (64-bit integers: their low and high 32-bit words, units 0 and 1).
+// u_sat_lo / u_sat_hi instead (64-bit integers: their low and high 32-bit words, units 0 and 1). The pyramid and
+// the atlas are read by GL's own LINEAR (prefilter_support.glsl), with the sampler the renderer binds on unit 0
+// (framework/gpu/prefiltered.py's SAMPLERS: the pyramid LINEAR_MIPMAP_NEAREST and REPEAT, the atlas LINEAR).
 // st's derivatives come from dFdx/dFdy here, in uniform control flow (texgl_sample is called unconditionally).
 #include "hooks/prefilter.glsl"
 uniform sampler2D u_texture;
@@ -11,12 +13,6 @@ uniform float u_lod_bias;
 uniform usampler2D u_sat_lo, u_sat_hi;
 uniform vec4 u_sat_scale;      // build_sat's scale: table units per unit of the image
 uniform bool u_prefilter_todo; // prefilter.py's builder is still a stub: render the sentinel
-
-#ifdef TEXGL_WRAP_CLAMP
-const int TEXGL_WRAP = WRAP_CLAMP;
-#else
-const int TEXGL_WRAP = WRAP_REPEAT;
-#endif
 
 vec4 texgl_sample(vec2 uv) {
     vec2 duv_dx, duv_dy;
