@@ -87,8 +87,6 @@ def cmd_view(args: argparse.Namespace) -> int:
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
-    from framework.scene import load_scene
-
     out = Path(args.out)
     scenes = sorted(DEMO_SCENES.glob("*.toml"))
     renderer = _renderer(args)

@@ -124,7 +124,6 @@ def _expect_sampled(f, image, st, wrap) -> Expectation:
     image = _f32(image)
     h, w = image.shape[:2]
     st = _f32(st).reshape(len(st), -1)[:, :2]
-    n = len(st)
     value = f(image, st, wrap)
     cu, wide_u = _candidates(st[:, 0] * w, REL_ST)
     cv, wide_v = _candidates(st[:, 1] * h, REL_ST)

@@ -4,8 +4,6 @@
 from __future__ import annotations
 
 import dataclasses
-import shutil
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -46,7 +44,6 @@ def test_stub_render_is_magenta_and_solution_is_not(gl_context, path):
 
 @pytest.mark.parametrize("name", MINE)
 def test_stub_probes_report_not_implemented(prober, name):
-    spec = HOOKS[name]
     n = 64
     args = [np.linspace(-1.0, 1.0, n * 3).reshape(n, 3).astype(np.float32)]
     texture = None
