@@ -49,7 +49,7 @@ def main() -> int:
     import numpy as np
 
     from framework.errors import TexglError
-    from framework.hooks import ASSIGNMENTS
+    from framework.hooks import ASSIGNMENTS, NotImplementedHook, call_python
     from framework.hookspec import HOOKS
     from framework.platforms import create_context
     from framework.probe import Prober
@@ -62,8 +62,6 @@ def main() -> int:
     folder = Path(tempfile.mkdtemp(prefix="texgl-worker-"))
     prober = Prober(ctx.gl)
     renderers: dict = {}
-    modules: dict = {}
-    loads = 0
 
     def hook_path(assignment: str, name: str) -> Path:
         mine = folder / name
@@ -90,7 +88,6 @@ def main() -> int:
                 if op == "exit":
                     break
                 if op == "load":
-                    loads += 1
                     for p in folder.iterdir():
                         p.unlink()
                     for name, text in req["files"].items():
@@ -125,16 +122,8 @@ def main() -> int:
                     path = folder / name
                     if not path.is_file():
                         path = ASSIGNMENTS / req["assignment"] / name
-                    key = (str(path), path.stat().st_mtime_ns, path.stat().st_size, loads)
-                    if key not in modules:
-                        import importlib.util
-
-                        spec = importlib.util.spec_from_file_location(f"texgl_hook_{len(modules)}", path)
-                        module = importlib.util.module_from_spec(spec)
-                        spec.loader.exec_module(module)
-                        modules[key] = module
-                    fn = getattr(modules[key], req["function"])
-                    result = fn(*[arrays[f"arg{k}"] for k in range(int(req["nargs"]))], **req.get("kwargs", {}))
+                    result = call_python(path, req["function"], *[arrays[f"arg{k}"] for k in range(int(req["nargs"]))],
+                                         **req.get("kwargs", {}))
                     results = list(result) if isinstance(result, (list, tuple)) else [result]
                     head = {"ok": True, "seconds": time.perf_counter() - t}
                     if results and all(isinstance(r, (list, tuple)) for r in results):  # a table (the RIP map)
@@ -146,7 +135,7 @@ def main() -> int:
                     send({"ok": False, "error": f"unknown request {op!r}"})
             except TexglError as error:
                 send({"ok": False, "error": str(error), "kind": type(error).__name__})
-            except NotImplementedError as error:  # a numpy hook still a stub
+            except (NotImplementedError, NotImplementedHook) as error:  # a numpy hook still a stub
                 send({"ok": False, "error": str(error) or "not implemented", "kind": "NotImplementedError"})
             except Exception as error:  # noqa: BLE001 - the student's code may raise anything
                 send({"ok": False, "error": f"{type(error).__name__}: {error}", "kind": type(error).__name__})

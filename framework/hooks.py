@@ -38,12 +38,15 @@ class NotImplementedHook(Exception):
 
 
 def load_python(path: Path):
-    """Load a numpy hook file (`prefilter.py`) by its path, as a fresh module each time it changes."""
+    """Load a numpy hook file (`prefilter.py`) by its path, as a fresh module each time its text changes
+    (keyed by content: a grader rewrites files faster than modification times tell apart)."""
+    import hashlib
     import importlib.util
     import sys
 
     path = Path(path)
-    name = f"texgl_hook_{abs(hash((str(path.resolve()), path.stat().st_mtime_ns)))}"
+    digest = hashlib.blake2b(path.read_bytes() + str(path.resolve()).encode(), digest_size=12).hexdigest()
+    name = f"texgl_hook_{digest}"
     if name in sys.modules:
         return sys.modules[name]
     spec = importlib.util.spec_from_file_location(name, path)
@@ -56,12 +59,26 @@ def load_python(path: Path):
     return module
 
 
-def call_python(path: Path, function: str, *args):
-    """Call one numpy hook; its stub's NotImplementedError becomes `NotImplementedHook`."""
+def call_python(path: Path, function: str, *args, **kwargs):
+    """Call one numpy hook; its stub's NotImplementedError becomes `NotImplementedHook`, any other error a
+    `TexglError` naming the hook file's own line."""
     module = load_python(path)
     if not hasattr(module, function):
         raise TexglError(f"the hook file has no function {function}()", file=path)
     try:
-        return getattr(module, function)(*args)
+        return getattr(module, function)(*args, **kwargs)
     except NotImplementedError:
         raise NotImplementedHook(f"{Path(path).name}: {function}() is not implemented") from None
+    except Exception as error:  # the student's bug, not the framework's: show their frames only
+        frames = _own_frames(error, path)
+        listing = "\n".join(f"  line {f.lineno}, in {f.name}: {(f.line or '').strip()}" for f in frames)
+        raise TexglError(f"{function}() raised {type(error).__name__}: {error}\n{listing}", file=path,
+                         where=f"line {frames[-1].lineno}" if frames else None) from None
+
+
+def _own_frames(error: BaseException, path: Path) -> list:
+    """The traceback's frames that lie in the hook file, outermost first."""
+    import traceback
+
+    target = Path(path).resolve()
+    return [f for f in traceback.extract_tb(error.__traceback__) if Path(f.filename).resolve() == target]

@@ -165,3 +165,18 @@ def test_obj_with_out_of_range_indices(write_scene, tmp_path, renderer, cli_in_p
     assert info.value.file == str(obj.resolve()) or info.value.file == str(obj)
     assert "line 6" in str(info.value) and "out of range" in str(info.value)
     _assert_cli_error(capsys, path, "broken.obj", "line 6", "out of range", run=cli_in_process)
+
+
+def test_a_numpy_hook_that_raises_names_its_own_file_and_line(tmp_path, cli_in_process, capsys):
+    """A student's bug in a numpy hook is bad input: exit 2, their file and line, their frames only."""
+    from tests.conftest import ROOT
+
+    hooks = tmp_path / "hooks"
+    hooks.mkdir()
+    (hooks / "prefilter.py").write_text("def build_mip_pyramid(image):\n    return [image][5]\n")
+    scene = ROOT / "scenes" / "03_prefiltering" / "plane_trilinear.toml"
+    code = cli_in_process(["render", str(scene), "--hooks", str(hooks), "--size", "32x32", "-o", str(tmp_path / "x.png")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert f"{hooks / 'prefilter.py'}: line 2: build_mip_pyramid() raised IndexError" in err
+    assert "return [image][5]" in err and "Traceback" not in err and "framework/" not in err
