@@ -90,6 +90,8 @@ def _program(obj: Object) -> ProgramPlan:
             pieces.append("mapping_hooks.glsl")
             hooks.append(MAPPING_HOOKS)
         if tex.filter in GL_FILTERS:
+            if tex.lod_bias:
+                defines["TEXGL_LOD_BIAS"] = "1"  # a variant of its own: an unbiased scene compiles as before
             pieces.append("sample_gl.glsl")
         elif tex.filter in PREFILTERED:
             defines[f"TEXGL_FILTER_{tex.filter.upper()}"] = "1"

@@ -75,12 +75,12 @@ class Renderer:
                     if pre.texture_hi is not None:  # the summed-area table: low words on unit 0, high on 1
                         pre.texture_hi.use(1)
                         uniforms.update(u_sat_lo=0, u_sat_hi=1)
-                    uniforms.update(u_base_size=pre.base_size, u_max_level=float(pre.max_level), u_lod_bias=0.0,
+                    uniforms.update(u_base_size=pre.base_size, u_max_level=float(pre.max_level),
                                     u_sat_scale=pre.scale, u_prefilter_todo=pre.todo)
                 else:
                     self.resources.texture(tplan).use(0)
                 self.resources.sampler(tplan).use(0)
-                uniforms.update(u_texture=0, u_repeat=mat.texture.repeat)
+                uniforms.update(u_texture=0, u_repeat=mat.texture.repeat, u_lod_bias=mat.texture.lod_bias)
             for name, value in uniforms.items():
                 _set(program, name, value)
             self.resources.vertex_array(program, plan.meshes[draw.mesh]).render(moderngl.TRIANGLES)

@@ -239,8 +239,13 @@ def _texture(t: _Table, base: Path) -> s.Texture:
         derivatives=t.get("derivatives", "a string", d.derivatives, allowed=s.DERIVATIVES),
         anisotropy=t.get("anisotropy", "a number", d.anisotropy,
                          check=lambda v: None if 1 <= v <= 16 else "must be between 1 and 16"),
+        lod_bias=t.get("lod_bias", "a number", d.lod_bias, check=lambda v: None if abs(v) <= s.MAX_LOD_BIAS
+                       else f"must be between -{s.MAX_LOD_BIAS:g} and {s.MAX_LOD_BIAS:g}"),
     )
     t.done()
+    if tex.lod_bias and tex.filter not in s.LOD_FILTERS:
+        raise t.error("lod_bias", f'shifts the mip level, and filter "{tex.filter}" has none; '
+                      f'it applies to: {", ".join(s.LOD_FILTERS)}')
     return tex
 
 

@@ -30,6 +30,9 @@ PREFILTERED = {"mip_nearest": "mip_pyramid", "trilinear": "mip_pyramid", "rip": 
 # Where a prefiltered filter's st derivatives come from: dFdx/dFdy ("auto"), or 03's seamless_gradients
 # (Tarini's two u's: "tarini"), which removes the seam's line of the coarsest level.
 DERIVATIVES = ("auto", "tarini")
+# The filters whose level of detail a bias shifts: those that pick mip levels from λ.
+LOD_FILTERS = ("gl_trilinear", "gl_anisotropic", "mip_nearest", "trilinear")
+MAX_LOD_BIAS = 16.0  # GL's MAX_TEXTURE_LOD_BIAS is at least 2; llvmpipe and GPU drivers give 16 or more
 
 
 @dataclass(frozen=True)
@@ -66,6 +69,7 @@ class Texture:
     wrap: str = "repeat"
     anisotropy: float = 16.0  # gl_anisotropic only
     derivatives: str = "auto"  # 03's filters only
+    lod_bias: float = 0.0  # added to λ (GL 4.6 §8.14.1's bias), for the filters that minify through mip levels
 
     @property
     def uses_hooks(self) -> bool:

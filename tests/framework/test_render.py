@@ -12,7 +12,10 @@ import pytest
 
 from framework.gpu.resources import compile_program
 from framework.scene import load_scene
-from framework.scene.presets import full_frame
+from framework.errors import TexglError
+from framework.hooks import resolver
+from framework.renderer import Renderer
+from framework.scene.presets import UNLIT_PLANE, full_frame
 from framework.shaders.compose import ShaderError, compose
 from framework.textures import generate, read_image
 
@@ -148,3 +151,31 @@ def test_shader_error_after_an_include_keeps_the_including_files_lines(gl_contex
 
 def test_the_same_pieces_without_errors_compile(gl_context, tmp_path):
     assert _compile(gl_context, tmp_path, "helper()", "// fine") is not None
+
+
+@pytest.mark.parametrize("filter", ["gl_trilinear", "trilinear"])
+def test_lod_bias_shifts_the_chosen_level(filter, write_scene, renderer):
+    """On the mip_debug texture (a colour per level), a bias of +1 shows the colour one level coarser."""
+    from framework.textures.procedural import MIP_DEBUG_COLOURS
+
+    def centre(bias: float) -> np.ndarray:
+        text = full_frame((64, 64)) + UNLIT_PLANE + f"""
+[objects.material.texture]
+procedural = "mip_debug"
+params = {{ size = 256 }}
+filter = "{filter}"
+lod_bias = {bias}
+"""
+        scene = load_scene(write_scene(text))
+        r = renderer if filter.startswith("gl_") else Renderer(renderer.context, resolver(solution=True))
+        return r.render(scene).pixels[32, 32, :3]
+
+    # 256 texels over 64 pixels: ρ = 4, λ = 2; with bias 1, λ = 3
+    np.testing.assert_allclose(centre(0.0), MIP_DEBUG_COLOURS[2], atol=2e-2)
+    np.testing.assert_allclose(centre(1.0), MIP_DEBUG_COLOURS[3], atol=2e-2)
+
+
+def test_lod_bias_on_a_filter_without_levels_is_an_error(write_scene):
+    text = full_frame((8, 8)) + UNLIT_PLANE + '[objects.material.texture]\nprocedural = "checker"\nfilter = "gl_linear"\nlod_bias = 1\n'
+    with pytest.raises(TexglError, match=r'objects\[0\]\.material\.texture\.lod_bias.*gl_trilinear'):
+        load_scene(write_scene(text))
