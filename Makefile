@@ -24,10 +24,14 @@ demo: setup
 		[ $$code -le 1 ] || { cat $$d/table.txt; exit 1; }; \
 	done; done
 
-# The project's tests; in the student package (no tests/), the public autograder tests of every assignment.
+# The project's tests; in the student package (no tests/), the public autograder tests of every assignment
+# (each one's score, then the worst exit code: 1 while a test fails or is not implemented).
 test: setup
 	@if [ -d tests ]; then $(BIN)/pytest -q; else \
-		for a in $(ASSIGNMENTS); do $(BIN)/texgl grade $$a | grep " / " | tail -n 1; done; fi
+		mkdir -p out; status=0; for a in $(ASSIGNMENTS); do \
+			$(BIN)/texgl grade $$a > out/grade-$$a.txt; code=$$?; grep " / " out/grade-$$a.txt | tail -n 1; \
+			[ $$code -le $$status ] || status=$$code; \
+		done; exit $$status; fi
 
 setup: system $(VENV)/.installed
 
