@@ -8,6 +8,8 @@ import pytest
 
 from framework.hookspec import HOOKS
 from framework.oracles import prefiltering as oracle
+
+import prefilter_checks as checks  # beside this file
 from framework.oracles.expect import accepts
 
 pytestmark = pytest.mark.gl
@@ -21,7 +23,7 @@ def run_mip_level(prober, hook_file, dx, dy, size, bias, max_level):
 
 
 def test_mip_level_inside_gl_bounds(prober, glsl):
-    assert oracle.check_mip_level(prober, glsl) == ""
+    assert checks.check_mip_level(prober, glsl) == ""
 
 
 def test_special_derivatives_give_finite_clamped_levels(prober, glsl):

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from framework.hooks import SOLUTIONS
-from framework.oracles import prefiltering as oracle
+
+import prefilter_checks as checks  # beside this file
 
 pytestmark = pytest.mark.gl
 
@@ -36,14 +37,14 @@ MUTANTS = {
 
 def run_check(prober, hook_file, which: str, solution) -> str:
     if which == "level":
-        return oracle.check_mip_level(prober, hook_file)
+        return checks.check_mip_level(prober, hook_file)
     if which in ("nearest", "trilinear"):
-        return oracle.check_mip_sampler(prober, hook_file, "sample_mip_nearest" if which == "nearest" else "sample_trilinear")
+        return checks.check_mip_sampler(prober, hook_file, "sample_mip_nearest" if which == "nearest" else "sample_trilinear")
     if which == "seam":
-        return oracle.check_seamless_gradients(prober, hook_file)
+        return checks.check_seamless_gradients(prober, hook_file)
     img = np.random.default_rng(3).random((40, 48, 4), dtype=np.float32)
     table, scale = solution.build_sat(img)
-    return oracle.check_sat_box(prober, hook_file, table, scale, img)
+    return checks.check_sat_box(prober, hook_file, table, scale, img)
 
 
 @pytest.mark.parametrize("which", ["level", "nearest", "trilinear", "sat", "seam"])
