@@ -32,9 +32,10 @@ _GL_FILTER = {
 }
 
 
-def _stamp(path: Path) -> tuple[int, int]:
-    st = path.stat()
-    return st.st_mtime_ns, st.st_size
+def _stamp(path: Path) -> str:
+    """A file's version by content: modification times tick too coarsely (a kernel tick) to tell apart two
+    versions the grader's worker writes in quick succession."""
+    return _digest(path.read_bytes())
 
 
 def _digest(*parts: bytes | str) -> str:
@@ -109,11 +110,15 @@ class Resources:
             key = ("pixels", plan.image, stat.st_size, stat.st_mtime_ns)
         return self._cached(key, lambda: texture_pixels(plan))
 
-    def texture(self, plan: TexturePlan) -> moderngl.Texture:
-        pixels = self.pixels(plan)  # cached for the life of this object, so its id is stable
+    def _content(self, pixels: np.ndarray) -> str:
+        """The pixels' digest, once per cached array (cached for the life of this object: its id is stable)."""
         if id(pixels) not in self._digests:
             self._digests[id(pixels)] = _digest(pixels.tobytes(), str(pixels.shape))
-        content = self._digests[id(pixels)]
+        return self._digests[id(pixels)]
+
+    def texture(self, plan: TexturePlan) -> moderngl.Texture:
+        pixels = self.pixels(plan)
+        content = self._content(pixels)
 
         def upload() -> moderngl.Texture:
             h, w = pixels.shape[:2]
@@ -137,9 +142,7 @@ class Resources:
             raise TexglError(f"this scene needs the hook file {plan.builder}, and no hook folder was given")
         path = self.hooks(plan.builder)
         pixels = self.pixels(plan)
-        if id(pixels) not in self._digests:
-            self._digests[id(pixels)] = _digest(pixels.tobytes(), str(pixels.shape))
-        key = (plan.prefiltered, self._digests[id(pixels)], str(path), path.stat().st_mtime_ns)
+        key = (plan.prefiltered, self._content(pixels), str(path), _stamp(path))
         debug = mip_debug_levels(plan) if plan.prefiltered == "mip_pyramid" else None
         return self._cached(key, lambda: prefiltered.build(self.gl, plan.prefiltered,
                                                            np.ascontiguousarray(pixels[::-1]), path, debug))

@@ -179,3 +179,28 @@ def test_lod_bias_on_a_filter_without_levels_is_an_error(write_scene):
     text = full_frame((8, 8)) + UNLIT_PLANE + '[objects.material.texture]\nprocedural = "checker"\nfilter = "gl_linear"\nlod_bias = 1\n'
     with pytest.raises(TexglError, match=r'objects\[0\]\.material\.texture\.lod_bias.*gl_trilinear'):
         load_scene(write_scene(text))
+
+
+def test_a_hook_rewritten_within_one_clock_tick_is_used(tmp_path, write_scene, gl_context):
+    """The grader's worker rewrites hook files faster than modification times tick: versions go by content."""
+    import os
+
+    hooks = tmp_path / "hooks"
+    hooks.mkdir()
+    hook = hooks / "mapping.glsl"
+    text = full_frame((8, 8)) + UNLIT_PLANE + """
+[objects.material.texture]
+procedural = "checker"
+params = { size = 64, squares = 2 }
+mapping = "planar"
+filter = "gl_nearest"
+"""
+    scene = load_scene(write_scene(text))
+    r = Renderer(gl_context, resolver(hooks))
+    hook.write_text("vec2 planar_uv(vec3 p) { return vec2(0.10, 0.10); }\n")
+    stamp = hook.stat()
+    first = r.render(scene).pixels[4, 4].copy()
+    hook.write_text("vec2 planar_uv(vec3 p) { return vec2(0.60, 0.10); }\n")  # same size
+    os.utime(hook, ns=(stamp.st_atime_ns, stamp.st_mtime_ns))  # and the same modification time
+    second = r.render(scene).pixels[4, 4]
+    assert not np.array_equal(first, second)
