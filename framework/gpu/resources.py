@@ -35,7 +35,7 @@ _GL_FILTER = {
 def _stamp(path: Path) -> str:
     """A file's version by content: modification times tick too coarsely (a kernel tick) to tell apart two
     versions the grader's worker writes in quick succession."""
-    return _digest(path.read_bytes())
+    return hashlib.blake2b(path.read_bytes(), digest_size=16).hexdigest()
 
 
 def _digest(*parts: bytes | str) -> str:

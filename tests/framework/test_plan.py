@@ -133,7 +133,7 @@ def test_a_steady_frame_rebuilds_no_geometry_and_rehashes_no_pixels(write_scene,
     monkeypatch.setattr(resources, "load_obj", forbidden)
     digest = resources._digest
 
-    def text_only(*parts):  # shader sources are still composed and hashed per frame (hook files may change)
+    def text_only(*parts):  # the program's key hashes the composed text; pixels and vertices stay unhashed
         assert all(isinstance(p, str) for p in parts), "pixels or vertices re-hashed on a steady frame"
         return digest(*parts)
 
