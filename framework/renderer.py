@@ -69,7 +69,7 @@ class Renderer:
                         "u_shininess": mat.shininess}
             if draw.texture is not None:
                 tplan = plan.textures[draw.texture]
-                if tplan.prefiltered:  # 03: what the student's numpy hook built, read with texelFetch
+                if tplan.prefiltered:  # 03: what the student's numpy hook built (prefiltered.py says how it is read)
                     pre = self.resources.prefiltered(tplan)
                     pre.texture.use(0)
                     if pre.texture_hi is not None:  # the summed-area table: low words on unit 0, high on 1
