@@ -1,4 +1,9 @@
-"""What a scene is, as frozen dataclasses. Every field has been validated by `load.py` before it gets here.
+"""What a scene is, as frozen dataclasses, and what each key of a scene file may hold.
+
+Each field that a scene file sets says so in its metadata: `key` (the TOML name, the field's own by default) with
+the `kind` of value it holds (framework/scene/values.py), a `table` or an array of `tables` (with their `limit`)
+of a nested dataclass, or the `params` of the shape or procedure named by the field `of`. `load.py` reads a file
+by walking these fields, so every key is checked by its kind, and the tests walk them to try bad values on each.
 
 Conventions: right-handed world, z up by default; colours are linear RGB; angles in degrees in files.
 """
@@ -7,10 +12,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
+
+from framework.hookspec import HOOKS
+from framework.scene.params import PROCEDURAL_PARAMS, SHAPE_PARAMS
+from framework.scene.values import Choice, File, Integer, Kind, Number, Vector
 
 Vec3 = tuple[float, float, float]
 
-SHAPES = ("plane", "cube", "sphere", "cylinder", "torus", "teapot", "obj")
+SHAPES = tuple(SHAPE_PARAMS)
+PROCEDURES = tuple(PROCEDURAL_PARAMS)
 SHADINGS = ("unlit", "lambert", "phong")
 LIGHTS = ("directional", "point")
 CAMERAS = ("perspective", "orthographic")
@@ -33,43 +44,83 @@ DERIVATIVES = ("auto", "tarini")
 # The filters whose level of detail a bias shifts: those that pick mip levels from λ.
 LOD_FILTERS = ("gl_trilinear", "gl_anisotropic", "mip_nearest", "trilinear")
 MAX_LOD_BIAS = 16.0  # GL's MAX_TEXTURE_LOD_BIAS is at least 2; llvmpipe and GPU drivers give 16 or more
+ASSIGNMENTS = tuple(sorted({hook.assignment for hook in HOOKS.values()}))
+
+MAX_SIDE = 8192  # pixels per side of a render: a float32 RGBA target of 8192² is already 1 GiB
+MAX_LIGHTS = 8  # lighting.glsl's TEXGL_MAX_LIGHTS
+MAX_OBJECTS = 256
+
+# Kinds that several keys share.
+RENDER_SIZE = Vector(2, Integer(1, MAX_SIDE))
+POINT = Vector(3, Number())
+DIRECTION = Vector(3, Number(), nonzero=True)
+COLOUR = Vector(3, Number(0))  # linear RGB, may exceed 1 (HDR)
+POSITIVE = Number(0, low_open=True)
+NON_NEGATIVE = Number(0)
+
+
+REQUIRED = object()  # a key with no default: the file must give it
+
+
+def key(default: Any, kind: Kind, name: str | None = None) -> Any:
+    """A key holding one value of `kind` (`name`: the TOML key, when it is not the field's name)."""
+    metadata = {"kind": kind, "key": name}
+    return field(metadata=metadata) if default is REQUIRED else field(default=default, metadata=metadata)
+
+
+def table(cls: type, *, optional: bool = False) -> Any:
+    """A nested table read as `cls`; absent, `cls()`, or None when `optional`."""
+    if optional:
+        return field(default=None, metadata={"table": cls})
+    return field(default_factory=cls, metadata={"table": cls})
+
+
+def tables(cls: type, limit: int, default: tuple = ()) -> Any:
+    """An array of tables ([[name]]) read as `cls`, at most `limit` of them."""
+    return field(default=default, metadata={"tables": cls, "limit": limit})
+
+
+def params(of: str, table_: dict) -> Any:
+    """The `params` table of the shape or procedure that the field `of` names (params.py's tables)."""
+    return field(default=(), metadata={"params": table_, "of": of})
 
 
 @dataclass(frozen=True)
 class Camera:
-    kind: str = "perspective"
-    eye: Vec3 = (0.0, -4.0, 2.0)
-    target: Vec3 = (0.0, 0.0, 0.0)
-    up: Vec3 = (0.0, 0.0, 1.0)
-    fov: float = 45.0  # vertical, degrees (perspective)
-    height: float = 2.0  # visible height in world units (orthographic)
-    near: float = 0.1
-    far: float = 100.0
+    kind: str = key("perspective", Choice(CAMERAS), "type")
+    eye: Vec3 = key((0.0, -4.0, 2.0), POINT)
+    target: Vec3 = key((0.0, 0.0, 0.0), POINT)
+    up: Vec3 = key((0.0, 0.0, 1.0), DIRECTION)
+    fov: float = key(45.0, Number(0, 180, low_open=True, high_open=True))  # vertical, degrees (perspective)
+    height: float = key(2.0, POSITIVE)  # visible height in world units (orthographic)
+    near: float = key(0.1, POSITIVE)
+    far: float = key(100.0, POSITIVE)
 
 
 @dataclass(frozen=True)
 class Light:
-    kind: str = "directional"
-    direction: Vec3 = (-0.4, -0.6, -1.0)  # directional: the way the light travels
-    position: Vec3 = (0.0, 0.0, 5.0)  # point
-    colour: Vec3 = (1.0, 1.0, 1.0)
-    intensity: float = 1.0
+    kind: str = key("directional", Choice(LIGHTS), "type")
+    direction: Vec3 = key((-0.4, -0.6, -1.0), DIRECTION)  # directional: the way the light travels
+    position: Vec3 = key((0.0, 0.0, 5.0), POINT)  # point
+    colour: Vec3 = key((1.0, 1.0, 1.0), COLOUR)
+    intensity: float = key(1.0, NON_NEGATIVE)
 
 
 @dataclass(frozen=True)
 class Texture:
     """An image file or a procedural image, how it is mapped onto the surface, and how it is filtered."""
 
-    image: Path | None = None  # resolved against the scene file's folder
-    procedural: str | None = None
-    params: tuple[tuple[str, object], ...] = ()  # procedural parameters, sorted by name
-    mapping: str = "uv"
-    repeat: tuple[float, float] = (1.0, 1.0)  # tiling: the slides' s, per axis
-    filter: str = "gl_linear"
-    wrap: str = "repeat"
-    anisotropy: float = 16.0  # gl_anisotropic only
-    derivatives: str = "auto"  # 03's filters only
-    lod_bias: float = 0.0  # added to λ (GL 4.6 §8.14.1's bias), for the filters that minify through mip levels
+    image: Path | None = key(None, File())  # resolved against the scene file's folder
+    procedural: str | None = key(None, Choice(PROCEDURES))
+    params: tuple[tuple[str, object], ...] = params("procedural", PROCEDURAL_PARAMS)  # sorted by name
+    mapping: str = key("uv", Choice(MAPPINGS))
+    repeat: tuple[float, float] = key((1.0, 1.0), Vector(2, POSITIVE))  # tiling: the slides' s, per axis
+    filter: str = key("gl_linear", Choice(FILTERS))
+    wrap: str = key("repeat", Choice(WRAPS))
+    anisotropy: float = key(16.0, Number(1, 16))  # gl_anisotropic only
+    derivatives: str = key("auto", Choice(DERIVATIVES))  # 03's filters only
+    # added to λ (GL 4.6 §8.14.1's bias), for the filters that minify through mip levels
+    lod_bias: float = key(0.0, Number(-MAX_LOD_BIAS, MAX_LOD_BIAS))
 
     @property
     def uses_hooks(self) -> bool:
@@ -78,36 +129,36 @@ class Texture:
 
 @dataclass(frozen=True)
 class Material:
-    shading: str = "lambert"
-    colour: Vec3 = (1.0, 1.0, 1.0)
-    ambient: float = 0.15
-    specular: float = 0.4  # phong
-    shininess: float = 32.0  # phong
-    texture: Texture | None = None
+    shading: str = key("lambert", Choice(SHADINGS))
+    colour: Vec3 = key((1.0, 1.0, 1.0), COLOUR)
+    ambient: float = key(0.15, NON_NEGATIVE)
+    specular: float = key(0.4, NON_NEGATIVE)  # phong
+    shininess: float = key(32.0, POSITIVE)  # phong
+    texture: Texture | None = table(Texture, optional=True)
 
 
 @dataclass(frozen=True)
 class Transform:
-    translate: Vec3 = (0.0, 0.0, 0.0)
-    rotate: Vec3 = (0.0, 0.0, 0.0)  # degrees about x, then y, then z (extrinsic)
-    scale: Vec3 = (1.0, 1.0, 1.0)
+    translate: Vec3 = key((0.0, 0.0, 0.0), POINT)
+    rotate: Vec3 = key((0.0, 0.0, 0.0), POINT)  # degrees about x, then y, then z (extrinsic)
+    scale: Vec3 = key((1.0, 1.0, 1.0), Vector(3, Number(nonzero=True), broadcast=True))  # a number: uniform
 
 
 @dataclass(frozen=True)
 class Object:
-    shape: str
-    params: tuple[tuple[str, object], ...] = ()  # the shape builder's parameters, sorted by name
-    file: Path | None = None  # obj
-    transform: Transform = field(default_factory=Transform)
-    material: Material = field(default_factory=Material)
+    shape: str = key(REQUIRED, Choice(SHAPES))
+    params: tuple[tuple[str, object], ...] = params("shape", SHAPE_PARAMS)  # the builder's, sorted by name
+    file: Path | None = key(None, File())  # obj
+    transform: Transform = table(Transform)
+    material: Material = table(Material)
 
 
 @dataclass(frozen=True)
 class Scene:
-    path: Path
-    size: tuple[int, int] = (512, 512)  # width, height in pixels
-    background: Vec3 = (0.05, 0.05, 0.06)
-    assignment: str | None = None  # whose hooks render this scene by default
-    camera: Camera = field(default_factory=Camera)
-    lights: tuple[Light, ...] = (Light(),)
-    objects: tuple[Object, ...] = ()
+    path: Path  # the scene file (not a key: the loader gives it)
+    size: tuple[int, int] = key((512, 512), RENDER_SIZE)  # width, height in pixels
+    background: Vec3 = key((0.05, 0.05, 0.06), COLOUR)
+    assignment: str | None = key(None, Choice(ASSIGNMENTS))  # whose hooks render this scene by default
+    camera: Camera = table(Camera)
+    lights: tuple[Light, ...] = tables(Light, MAX_LIGHTS, (Light(),))
+    objects: tuple[Object, ...] = tables(Object, MAX_OBJECTS)

@@ -24,8 +24,7 @@ import OpenImageIO as oiio
 
 from framework.colour import linear_to_srgb, srgb_to_linear
 from framework.errors import TexglError
-
-MAX_SIDE = 16384  # so at most 16384^2 = 2^28 pixels, 4 GiB as float32 RGBA
+from framework.textures.limits import size_problem
 
 # extension -> (OpenImageIO pixel format, channels written, sRGB-encoded by default)
 WRITE_FORMATS = {
@@ -112,8 +111,9 @@ def write_image(path: str | Path, img: np.ndarray, *, encode_srgb: bool | None =
 def _check_size(spec: oiio.ImageSpec, path: Path) -> None:
     """Refuse huge or odd images from the header alone, before any pixel memory is allocated."""
     w, h = spec.width, spec.height
-    if w > MAX_SIDE or h > MAX_SIDE:
-        raise TexglError(f"image is {w}x{h}; texgl reads at most {MAX_SIDE}x{MAX_SIDE}", file=path)
+    problem = size_problem(w, h)
+    if problem:
+        raise TexglError(f"image {problem}", file=path)
     if spec.depth > 1:
         raise TexglError(f"image is a {w}x{h}x{spec.depth} volume; texgl reads 2D images only", file=path)
     if not 1 <= spec.nchannels <= 4:

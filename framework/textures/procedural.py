@@ -17,8 +17,9 @@ import numpy as np
 
 from framework.colour import srgb_to_linear
 from framework.errors import did_you_mean
+from framework.textures.limits import MAX_SQUARE
 
-MAX_SIZE = 16384
+MAX_SIZE = MAX_SQUARE  # every procedure makes a square texture of size x size pixels
 
 
 def checker(size: int = 512, squares: int = 8, colour_a=(1.0, 1.0, 1.0), colour_b=(0.0, 0.0, 0.0)) -> np.ndarray:
@@ -49,10 +50,10 @@ def uv_grid(size: int = 1024, cells: int = 8) -> np.ndarray:
     """
     _int_param("size", size, 1, MAX_SIZE)
     _int_param("cells", cells, 1, 26)
-    cell_px = size // cells
-    scale = min(cell_px * 3 // 10 // GLYPH_H, cell_px * 8 // 10 // _text_width(f"Z{cells - 1}"))
-    if scale < 1:
-        raise ValueError(f"uv_grid: cells of {cell_px} px are too small for labels; use at most {size // 24} cells")
+    problem = uv_grid_problem(size, cells)
+    if problem:
+        raise ValueError(f"uv_grid: {problem}")
+    cell_px, scale = size // cells, _label_scale(size, cells)
 
     colours = np.empty((cells, cells, 3), np.float32)  # [row from the top, column]
     for j in range(cells):
@@ -79,6 +80,20 @@ def uv_grid(size: int = 1024, cells: int = 8) -> np.ndarray:
     img[on_line, :] = 0.02
     img[:, on_line] = 0.02
     return _rgba(img)
+
+
+def _label_scale(size: int, cells: int) -> int:
+    """The font's scale in uv_grid's cells: a label takes 3/10 of a cell's height and 8/10 of its width at most."""
+    cell_px = size // cells
+    return min(cell_px * 3 // 10 // GLYPH_H, cell_px * 8 // 10 // _text_width(f"Z{cells - 1}"))
+
+
+def uv_grid_problem(size: int, cells: int) -> str | None:
+    """Why uv_grid(size, cells) cannot label its cells (they need 24 px), or None when it can."""
+    if _label_scale(size, cells) >= 1:
+        return None
+    fix = f"use at most {size // 24} cells" if size >= 24 else "a uv_grid needs a size of 24 or more"
+    return f"cells of {size // cells} px are too small for labels; {fix}"
 
 
 def zone_plate(size: int = 512, k: float | None = None) -> np.ndarray:

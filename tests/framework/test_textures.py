@@ -12,7 +12,6 @@ import pytest
 from framework.colour import linear_to_srgb, srgb_to_linear
 from framework.errors import TexglError
 from framework.textures import PROCEDURAL, bricks, checker, generate, read_image, uv_grid, write_image, zone_plate
-from framework.textures import image_file
 
 
 # --- colour ---------------------------------------------------------------------------------------------
@@ -241,22 +240,35 @@ def test_directory_is_not_an_image(tmp_path):
     _expect_error(tmp_path / "dir.png", "not a file")
 
 
-def test_oversize_header_refused_before_reading_pixels(tmp_path):
-    write_image(tmp_path / "tiny.png", _gradient(2, 2))
-    data = bytearray((tmp_path / "tiny.png").read_bytes())
+def _png_with_header(path, w, h):
+    """A valid 2x2 PNG whose IHDR then claims w x h (CRC fixed): the pixels it promises are not there."""
+    write_image(path, _gradient(2, 2))
+    data = bytearray(path.read_bytes())
     # PNG: 8-byte signature, then the IHDR chunk: length(4) "IHDR"(4) width(4) height(4) ... CRC(4).
     assert data[12:16] == b"IHDR"
+    data[16:24] = struct.pack(">II", w, h)
+    data[29:33] = struct.pack(">I", zlib.crc32(bytes(data[12:29])))
+    path.write_bytes(bytes(data))
+
+
+def test_oversize_header_refused_before_reading_pixels(tmp_path):
     rss_before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # KiB on Linux
     for w, h in [(100000, 100000), (16385, 16384)]:
-        data[16:24] = struct.pack(">II", w, h)
-        data[29:33] = struct.pack(">I", zlib.crc32(bytes(data[12:29])))
-        (tmp_path / "huge.png").write_bytes(bytes(data))
+        _png_with_header(tmp_path / "huge.png", w, h)
         # OpenImageIO's own sanity checks on the header refuse these at open; texgl's check is the backstop.
-        _expect_error(tmp_path / "huge.png", "cannot read as an image|texgl reads at most")
+        _expect_error(tmp_path / "huge.png", "cannot read as an image|each side must be 1 to 16384")
     assert resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - rss_before < 200 * 1024  # no 4 GiB buffer
 
 
+def test_pixel_budget_is_checked_from_the_header(tmp_path):
+    """Sides GL takes, but 2^26 texels (1 GiB as float32 RGBA): refused by count before any pixel is read."""
+    _png_with_header(tmp_path / "wide.png", 16384, 4096)
+    _expect_error(tmp_path / "wide.png", r"image is 16384x4096 = 67,108,864 pixels; at most 16,777,216 \(4096x4096")
+
+
 def test_size_limit_is_checked_from_the_header(tmp_path, monkeypatch):
+    from framework.textures import limits
+
     write_image(tmp_path / "small.png", _gradient(3, 5))
-    monkeypatch.setattr(image_file, "MAX_SIDE", 4)
-    _expect_error(tmp_path / "small.png", "image is 5x3; texgl reads at most 4x4")
+    monkeypatch.setattr(limits, "MAX_SIDE", 4)
+    _expect_error(tmp_path / "small.png", "image is 5x3; each side must be 1 to 4 pixels")
