@@ -59,4 +59,5 @@ def build(kind: str, **params: object) -> Mesh:
     return _builder(kind)(**params)
 
 
-__all__ = ["BUILDERS", "MAX_VERTICES", "Mesh", "build", "cube", "cylinder", "load_obj", "plane", "teapot", "torus", "uv_sphere", "vertex_count"]
+__all__ = ["BUILDERS", "MAX_VERTICES", "Mesh", "build", "cube", "cylinder", "load_obj", "plane", "teapot", "torus",
+           "uv_sphere", "vertex_count"]

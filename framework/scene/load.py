@@ -93,7 +93,8 @@ def _params(t: _Table | None, spec: Params | None, what: str) -> tuple[tuple[str
     for name, raw in t.data.items():
         if name not in spec.kinds:
             listed = ", ".join(spec.kinds) or "none"
-            raise t.error(name, f"unknown parameter for {what}; allowed: {listed}{did_you_mean(name, list(spec.kinds))}")
+            raise t.error(name, f"unknown parameter for {what}; allowed: {listed}"
+                          f"{did_you_mean(name, list(spec.kinds))}")
         given[name] = t.get(name, spec.kinds[name])
     complete = spec.complete(given)
     for check in spec.checks:

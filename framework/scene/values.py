@@ -172,6 +172,9 @@ class Vector:
                 return (self.element.read(raw),) * self.n
             except Invalid as error:
                 raise Invalid(f"{error.message} (or an array of {self.n})") from None
+        bad = _not_finite(raw)
+        if bad:
+            raise Invalid(f"{bad}; expected {self.allowed}")
         if not isinstance(raw, list) or len(raw) != self.n:
             found = f"an array of {len(raw)}" if isinstance(raw, list) else f"{type_name(raw)} {raw!r}"
             raise Invalid(f"expected {self.allowed}, found {found}")

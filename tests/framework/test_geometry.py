@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from framework.errors import TexglError
-from framework.geometry import build, cube, cylinder, load_obj, plane, teapot, torus, uv_sphere
+from framework.geometry import (MAX_VERTICES, build, cube, cylinder, load_obj, plane, teapot, torus, uv_sphere,
+                                vertex_count)
 from framework.geometry.mesh import Mesh
 from framework.geometry.teapot_data import PATCHES, VERTICES
 
@@ -159,6 +160,21 @@ def test_build_maps_scene_names_to_builders() -> None:
     assert len(build("cube").positions) == 24
     with pytest.raises(ValueError, match=r'did you mean "sphere"\?.*allowed: plane, cube, sphere, cylinder, torus'):
         build("spere")
+
+
+@pytest.mark.parametrize("kind, params", [
+    ("plane", {}), ("plane", {"segments": 5}), ("cube", {}), ("sphere", {"segments": 7, "rings": 3}),
+    ("cylinder", {"segments": 5}), ("cylinder", {"segments": 5, "caps": False}), ("torus", {"rings": 4}),
+    ("teapot", {"resolution": 2}),
+])
+def test_vertex_count_is_what_the_builder_makes(kind, params) -> None:
+    assert vertex_count(kind, **params) == len(build(kind, **params).positions)
+
+
+def test_build_refuses_a_mesh_over_the_cap_before_allocating() -> None:
+    """segments = 100000 was a 74.5 GiB allocation: refused from the count, in no time and no memory."""
+    with pytest.raises(ValueError, match=f"3,300,033 vertices; at most {MAX_VERTICES:,}"):
+        build("sphere", segments=100000)
 
 
 # --- teapot -----------------------------------------------------------------------------------------------

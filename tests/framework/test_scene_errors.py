@@ -54,6 +54,26 @@ LOAD_ERRORS = {
                                  ["objects[0].material.texture.params.sqares", 'did you mean "squares"']),
     "missing texture": (GOOD.replace('procedural = "checker"', 'image = "textures/nope.png"'),
                         ["objects[0].material.texture.image", "not found", "resolved to"]),
+    # issue 8 §5: what used to end in a traceback (or a 74.5 GiB allocation) at render time
+    "sphere with 2 segments": (GOOD.replace('"plane"', '"sphere"\nparams = { segments = 2 }'),
+                               ["objects[0].params.segments", "2: must be from 3 to"]),
+    "sphere with 100000 segments": (GOOD.replace('"plane"', '"sphere"\nparams = { segments = 100000 }'),
+                                    ["objects[0].params", "3,300,033 vertices", "at most 1,000,000"]),
+    "procedural size 20000": (GOOD.replace('"checker"', '"checker"\nparams = { size = 20000 }'),
+                              ["objects[0].material.texture.params.size", "must be from 1 to 4096", "256 MiB"]),
+    "NaN fov": (GOOD.replace("fov = 40", "fov = nan"), ["camera.fov", "NaN is not allowed"]),
+    "infinity in a vector": (GOOD.replace("fov = 40", "eye = [0, -inf, 1]"), ["camera.eye[1]", "infinity is not allowed"]),
+    "huge coordinate": (GOOD.replace("fov = 40", "target = [1e30, 0, 0]"), ["camera.target[0]", "1000000"]),
+    # checks across the parameters of one shape or procedure, with the builders' defaults filled in
+    "torus minor >= major": (GOOD.replace('"plane"', '"torus"\nparams = { minor = 1.5 }'),
+                             ["objects[0].params.minor", "must be smaller than major (1.0)"]),
+    "uv_grid labels do not fit": (GOOD.replace('"checker"', '"uv_grid"\nparams = { size = 100, cells = 8 }'),
+                                  ["texture.params.cells", "too small for labels; use at most 4 cells"]),
+    "more squares than pixels": (GOOD.replace('"checker"', '"checker"\nparams = { size = 4 }'),
+                                 ["texture.params.squares", "8: must be at most size (4)"]),
+    "obj without a file": (GOOD.replace('"plane"', '"obj"'), ["objects[0].file", "missing"]),
+    "params of an image texture": (GOOD.replace('procedural = "checker"', 'image = "scene.toml"\nparams = { size = 8 }'),
+                                   ["objects[0].material.texture.params", "takes no params"]),
 }
 
 
@@ -74,6 +94,24 @@ def test_load_error_through_the_cli(case, write_scene, capsys):
     text, needles = LOAD_ERRORS[case]
     path = write_scene(text)
     _assert_cli_error(capsys, path, str(path.resolve()), *needles)
+
+
+def _spheres(*segments: int) -> str:
+    return "".join(f'[[objects]]\nshape = "sphere"\nparams = {{ segments = {n}, rings = 599 }}\n' for n in segments)
+
+
+def test_the_vertex_cap_is_for_the_whole_scene_and_counts_a_mesh_once(write_scene):
+    """600,000 vertices twice over is too many; the same sphere twice is one mesh, built once."""
+    with pytest.raises(TexglError) as info:
+        load_scene(write_scene(_spheres(999, 998)))
+    assert info.value.where == "objects[1].params"
+    assert "599,400 vertices, which brings the scene to 1,199,400; a scene has at most 1,000,000" in str(info.value)
+    assert len(load_scene(write_scene(_spheres(999, 999))).objects) == 2
+
+
+def test_a_scene_file_over_a_mebibyte_is_refused_unread(write_scene):
+    with pytest.raises(TexglError, match="larger than 1024 KiB: not a scene file"):
+        load_scene(write_scene(GOOD + "#" * (1 << 20)))
 
 
 def test_missing_texture_names_the_resolved_path(write_scene, tmp_path):
