@@ -80,9 +80,10 @@ def tables(cls: type, limit: int, default: tuple = ()) -> Any:
     return field(default=default, metadata={"tables": cls, "limit": limit})
 
 
-def params(of: str, table_: dict) -> Any:
-    """The `params` table of the shape or procedure that the field `of` names (params.py's tables)."""
-    return field(default=(), metadata={"params": table_, "of": of})
+def params(of: str, owners: dict) -> Any:
+    """The `params` table of the shape or procedure that the field `of` names: `owners` maps each name to its
+    parameters (params.py's SHAPE_PARAMS, PROCEDURAL_PARAMS)."""
+    return field(default=(), metadata={"params": owners, "of": of})
 
 
 @dataclass(frozen=True)

@@ -31,6 +31,16 @@ def type_name(value: Any) -> str:
             dict: "a table"}.get(type(value), type(value).__name__)
 
 
+def shown(value: Any) -> str:
+    """A value as a message quotes it, cut short (a scene may hold a megabyte string)."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def found(value: Any) -> str:
+    return f"{type_name(value)} {shown(value)}"
+
+
 def _fmt(x: float) -> str:
     return str(int(x)) if float(x).is_integer() else f"{x:g}"
 
@@ -74,7 +84,7 @@ class Number:
         if bad:
             raise Invalid(f"{bad}; expected {self.allowed}")
         if isinstance(raw, bool) or not isinstance(raw, (int, float)):
-            raise Invalid(f"expected {self.allowed}, found {type_name(raw)} {raw!r}")
+            raise Invalid(f"expected {self.allowed}, found {found(raw)}")
         below = raw < self.low or (self.low_open and raw == self.low)
         above = raw > self.high or (self.high_open and raw == self.high)
         if below or above or (self.nonzero and raw == 0):
@@ -104,7 +114,7 @@ class Integer:
         if bad:
             raise Invalid(f"{bad}; expected {self.allowed}")
         if isinstance(raw, bool) or not isinstance(raw, int):
-            raise Invalid(f"expected {self.allowed}, found {type_name(raw)} {raw!r}")
+            raise Invalid(f"expected {self.allowed}, found {found(raw)}")
         if not self.low <= raw <= self.high:
             raise Invalid(f"{raw!r}: must be {self.range}{self.note}")
         return raw
@@ -116,7 +126,7 @@ class Boolean:
 
     def read(self, raw: Any) -> bool:
         if not isinstance(raw, bool):
-            raise Invalid(f"expected {self.allowed}, found {type_name(raw)} {raw!r}")
+            raise Invalid(f"expected {self.allowed}, found {found(raw)}")
         return raw
 
 
@@ -132,9 +142,9 @@ class Choice:
 
     def read(self, raw: Any) -> str:
         if not isinstance(raw, str):
-            raise Invalid(f"expected a string ({', '.join(self.options)}), found {type_name(raw)} {raw!r}")
+            raise Invalid(f"expected a string ({', '.join(self.options)}), found {found(raw)}")
         if raw not in self.options:
-            raise Invalid(f'"{raw}" is not allowed; allowed: {", ".join(self.options)}'
+            raise Invalid(f'{shown(raw)} is not allowed; allowed: {", ".join(self.options)}'
                           f"{did_you_mean(raw, self.options)}")
         return raw
 
@@ -147,7 +157,7 @@ class File:
 
     def read(self, raw: Any) -> str:
         if not isinstance(raw, str) or not raw or "\0" in raw:
-            raise Invalid(f"expected {self.allowed}, found {type_name(raw)} {raw!r}")
+            raise Invalid(f"expected {self.allowed}, found {found(raw)}")
         return raw
 
 
@@ -176,8 +186,8 @@ class Vector:
         if bad:
             raise Invalid(f"{bad}; expected {self.allowed}")
         if not isinstance(raw, list) or len(raw) != self.n:
-            found = f"an array of {len(raw)}" if isinstance(raw, list) else f"{type_name(raw)} {raw!r}"
-            raise Invalid(f"expected {self.allowed}, found {found}")
+            what = f"an array of {len(raw)}" if isinstance(raw, list) else found(raw)
+            raise Invalid(f"expected {self.allowed}, found {what}")
         values = []
         for i, item in enumerate(raw):
             try:
