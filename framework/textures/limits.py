@@ -6,8 +6,8 @@ import math
 
 # GL 4.5's smallest allowed MAX_TEXTURE_SIZE: every conforming driver (llvmpipe's is 16384) takes this side.
 MAX_SIDE = 16384
-# 4096² texels: 256 MiB as float32 RGBA, 341 MiB with a mip pyramid, about a third of a grader's 768 MB more
-# with a RIP map; so several textures of a scene fit in memory at once.
+# 4096² texels: 256 MiB as float32 RGBA, 341 MiB with its mip pyramid, within a Gradescope grader's 768 MB;
+# GL's own side limit would allow 16384² = 4 GiB.
 MAX_PIXELS = 4096 * 4096
 MAX_SQUARE = math.isqrt(MAX_PIXELS)  # the largest square texture
 
@@ -17,6 +17,6 @@ def size_problem(width: int, height: int) -> str | None:
     if not (1 <= width <= MAX_SIDE and 1 <= height <= MAX_SIDE):
         return f"is {width}x{height}; each side must be 1 to {MAX_SIDE} pixels"
     if width * height > MAX_PIXELS:
-        return (f"is {width}x{height} = {width * height:,} pixels; at most {MAX_PIXELS:,} ({MAX_SQUARE}x{MAX_SQUARE}, "
-                f"{MAX_PIXELS * 16 >> 20} MiB as float32 RGBA)")
+        return (f"is {width}x{height} = {width * height:,} pixels; at most {MAX_PIXELS:,} "
+                f"({MAX_SQUARE}x{MAX_SQUARE}, {MAX_PIXELS * 16 >> 20} MiB as float32 RGBA)")
     return None
