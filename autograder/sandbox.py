@@ -101,7 +101,7 @@ def _drop_to() -> tuple[tuple[int, int] | None, str | None]:
 
 
 def _env() -> dict[str, str]:
-    keep = ("PATH", "LANG", "LC_ALL", "TEXGL_BACKEND", "LP_NUM_THREADS", "VIRTUAL_ENV", "LIBGL_ALWAYS_SOFTWARE",
+    keep = ("PATH", "LANG", "LC_ALL", "TEXGL_BACKEND", "LP_NUM_THREADS", "LP_NATIVE_VECTOR_WIDTH", "LP_FORCE_SSE2", "VIRTUAL_ENV", "LIBGL_ALWAYS_SOFTWARE",
             "MESA_LOADER_DRIVER_OVERRIDE", "EGL_PLATFORM", "GALLIUM_DRIVER", "PYTHONPATH")
     env = {k: v for k, v in os.environ.items() if k in keep}
     env["HOME"] = "/tmp"
