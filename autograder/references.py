@@ -68,8 +68,8 @@ class Tolerance:
         r, f = recorded.astype(np.float64), fresh.astype(np.float64)
         same = (r == f) | (np.isnan(r) & np.isnan(f))
         with np.errstate(invalid="ignore"):
-            error = np.where(same, 0.0, np.abs(f - r))  # NaN where only one is NaN: always beyond the bound
-        beyond = ~(error <= self.bound(r))
+            error = np.abs(f - r)
+            beyond = ~same & ~(np.isfinite(r) & np.isfinite(f) & (error <= self.bound(r)))
         if not beyond.any():
             return None
         worst = np.max(error[beyond])  # NaN when a NaN appeared or vanished
@@ -225,7 +225,10 @@ def _check_images(assignment: str, sandbox: Sandbox, recorded: dict, folder: Pat
                 for name in sorted(set(recorded["images"]) - {f"{n}.exr" for n in fresh})]
     for name, pixels in fresh.items():
         path = folder / f"{name}.exr"
-        difference = TOLERANCE.differences(read_image(path), pixels) if path.is_file() else "missing"
+        if not path.is_file():
+            problems.append(f"{path}: missing: run `texgl references {assignment}`")
+            continue
+        difference = TOLERANCE.differences(read_image(path), pixels)
         if difference:
             problems.append(f"{path}: differs from a fresh render: {difference}")
     return problems
