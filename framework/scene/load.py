@@ -8,12 +8,17 @@ from __future__ import annotations
 
 import inspect
 import math
-import tomllib
+import sys
 from pathlib import Path
 from typing import Any, Callable
 
 from framework.errors import TexglError, did_you_mean
 from framework.scene import schema as s
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # Python 3.10 (Gradescope's Ubuntu 22.04): tomli, which became tomllib, with the same API
+    import tomli as tomllib
 
 MAX_SIDE = 8192  # pixels per side of a render: a float32 RGBA target of 8192² is already 1 GiB
 MAX_OBJECTS = 256
