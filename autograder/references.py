@@ -27,17 +27,19 @@ from framework.hooks import ROOT, SOLUTIONS
 FORMAT = 2  # manifest.json's layout; a manifest of another format is reported, not read
 
 # The framework code that decides what a scene renders to and what a probe returns: the renderer and its plan,
-# the GL resources (meshes, textures, pyramids), the geometry, the textures (procedural and files), the scene's
-# meaning (schema defaults, parsing, presets), the camera, colour conversions, the image type, the prober, how
-# hooks are bound (hooks.py, hookspec.py), and the shaders (compose.py and every piece in glsl/). Left out on
-# purpose: platforms/ (EGL and OSMesa render bit-identically, facts.md), oracles/ (they judge, they do not
-# render), the command line, viewer, bench, handout, packaging and errors; and the autograder's sandbox, worker
-# and protocol, which move arrays without computing them. The probe inputs (autograder/grids.py) need no
-# digest: the recorded inputs themselves are compared with today's grids.
+# the GL resources (meshes, textures, pyramids), the geometry, the textures (procedural and files), the camera,
+# colour conversions, the image type, the prober, how hooks are bound (hooks.py, hookspec.py), and the shaders
+# (compose.py and every piece in glsl/). Left out on purpose: framework/scene/, because each scene is digested
+# as the framework reads it (every field, defaults included), so a changed default or unit counts and a
+# reworded error message does not; platforms/ (EGL and OSMesa render bit-identically, facts.md); oracles/ (they
+# judge, they do not render); the command line, viewer, bench, handout, packaging and errors; the autograder's
+# sandbox, worker and protocol, which move arrays without computing them. The probe inputs
+# (autograder/grids.py) need no digest: the recorded inputs themselves are compared with today's grids. A
+# change these digests miss still shows, on the machine that makes it, as pixels beyond the tolerance.
 RENDER_CODE = (
     "framework/renderer.py", "framework/plan.py", "framework/camera.py", "framework/colour.py",
     "framework/image.py", "framework/probe.py", "framework/hooks.py", "framework/hookspec.py",
-    "framework/gpu", "framework/geometry", "framework/textures", "framework/scene", "framework/shaders",
+    "framework/gpu", "framework/geometry", "framework/textures", "framework/shaders",
 )
 CODE_SUFFIXES = (".py", ".glsl")
 
@@ -92,6 +94,13 @@ def _scenes(assignment: str, root: Path = ROOT) -> list[Path]:
     return sorted((root / "autograder" / "scenes" / assignment).glob("*.toml"))
 
 
+def _scene_digest(scene: Path, root: Path) -> str:
+    """The scene as the framework reads it: its dataclasses' repr, with the paths relative to root."""
+    from framework.scene import load_scene
+
+    return _digest(repr(load_scene(scene)).replace(str(root.resolve()), "").encode())
+
+
 def _scene_files(scene: Path) -> list[Path]:
     """The files a scene reads: texture images and OBJ models (procedural textures are code: RENDER_CODE)."""
     from framework.scene import load_scene
@@ -107,15 +116,17 @@ def _key(path: Path, root: Path) -> str:
 
 
 def sources(assignment: str, root: Path = ROOT) -> dict[str, str]:
-    """path → digest of what the references are made from: the assignment's autograder scenes, the files they
-    read, the solution's hook files and RENDER_CODE. `root` is the repository (or a copy of it)."""
+    """path → digest of what the references are made from: the assignment's autograder scenes (as read), the
+    files they read, the solution's hook files and RENDER_CODE. `root` is the repository (or a copy of it)."""
     scenes = _scenes(assignment, root)
-    files = set(scenes) | {f for s in scenes for f in _scene_files(s)}
+    files = {f for s in scenes for f in _scene_files(s)}
     files |= {p for p in (root / "solutions" / assignment).iterdir() if p.is_file() and p.suffix in CODE_SUFFIXES}
     for rel in RENDER_CODE:
         path = root / rel
         files |= {path} if path.is_file() else {p for p in path.rglob("*") if p.suffix in CODE_SUFFIXES}
-    return dict(sorted((_key(p, root), _digest(p.read_bytes())) for p in files))
+    digests = {_key(p, root): _digest(p.read_bytes()) for p in files}
+    digests |= {_key(s, root): _scene_digest(s, root) for s in scenes}
+    return dict(sorted(digests.items()))
 
 
 def stale(recorded: dict[str, str], current: dict[str, str]) -> list[str]:

@@ -1,6 +1,6 @@
 """`texgl gradescope ASSIGNMENT -o autograder.zip`: the zip Gradescope's "zip file upload" expects, with
-`setup.sh` and `run_autograder` at its root and the project beside them (no solutions: the references
-were rendered from them already)."""
+`setup.sh`, `run_autograder` (and its `fallback_results.py`) at its root and the project beside them (no
+solutions: the references were rendered from them already)."""
 
 from __future__ import annotations
 
@@ -10,6 +10,7 @@ from pathlib import Path
 from framework.hooks import ROOT
 
 HERE = Path(__file__).resolve().parent
+SCRIPTS = ("setup.sh", "run_autograder", "fallback_results.py")  # at the zip's root, executable
 INCLUDE = ["pyproject.toml", "README.md", "framework", "autograder", "assignments", "scenes"]
 SKIP_PARTS = {"__pycache__", ".pytest_cache", "gradescope"}
 
@@ -18,7 +19,7 @@ def build(assignment: str, output: Path) -> list[str]:
     names = []
     output.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(output, "w", zipfile.ZIP_DEFLATED) as z:
-        for script in ("setup.sh", "run_autograder"):
+        for script in SCRIPTS:
             info = zipfile.ZipInfo(script)
             info.external_attr = 0o755 << 16
             z.writestr(info, (HERE / script).read_bytes())

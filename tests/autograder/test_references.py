@@ -59,17 +59,47 @@ def test_a_copy_of_the_sources_has_the_same_digests(repo_copy):
 
 @pytest.mark.parametrize("rel", ["framework/shaders/glsl/lighting.glsl", "framework/renderer.py",
                                  "framework/geometry/primitives.py", "framework/textures/procedural.py",
-                                 "solutions/01_mapping/mapping.glsl", "autograder/scenes/01_mapping/sphere.toml"])
+                                 "solutions/01_mapping/mapping.glsl"])
 def test_an_edited_source_is_stale(repo_copy, rel):
+    assert references.stale(*_before_after(repo_copy, rel, lambda text: text + "\n")) == [f"{rel} changed"]
+
+
+SPHERE = "autograder/scenes/01_mapping/sphere.toml"
+
+
+@pytest.mark.parametrize("rel, edit, changed", [
+    (SPHERE, lambda t: t.replace("fov = 38", "fov = 38.5"), [SPHERE]),
+    (SPHERE, lambda t: t + "# a comment\n", []),
+    ("framework/scene/load.py", lambda t: t + "# a reworded message\n", []),
+])
+def test_a_scene_is_stale_when_what_it_means_changes(repo_copy, rel, edit, changed):
+    """Scenes are digested as read: a value counts, a comment or the loader's text does not (framework/scene/
+    is not in RENDER_CODE)."""
+    assert references.stale(*_before_after(repo_copy, rel, edit)) == [f"{c} changed" for c in changed]
+
+
+def test_a_changed_schema_default_makes_every_scene_stale(repo_copy, monkeypatch):
+    from framework.scene import schema
+
     before = references.sources("01_mapping", repo_copy)
-    path = repo_copy / rel
-    text = path.read_bytes()
+    defaults = schema.Camera.__init__.__defaults__
+    assert defaults[-1] == 100.0  # far
+    monkeypatch.setattr(schema.Camera.__init__, "__defaults__", (*defaults[:-1], 50.0))
+    scenes = ("cylinder", "cylinder_atan", "planar", "sphere", "tiling")
+    assert references.stale(before, references.sources("01_mapping", repo_copy)) == [
+        f"autograder/scenes/01_mapping/{n}.toml changed" for n in scenes]
+
+
+def _before_after(root, rel, edit):
+    before = references.sources("01_mapping", root)
+    path = root / rel
+    text = path.read_text()
+    assert edit(text) != text
     try:
-        path.write_bytes(text + b"\n")
-        after = references.sources("01_mapping", repo_copy)
+        path.write_text(edit(text))
+        return before, references.sources("01_mapping", root)
     finally:
-        path.write_bytes(text)
-    assert references.stale(before, after) == [f"{rel} changed"]
+        path.write_text(text)
 
 
 def test_a_texture_file_a_scene_reads_is_a_source(repo_copy):
