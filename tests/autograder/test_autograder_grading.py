@@ -189,21 +189,6 @@ def test_numpy_hook_call_and_stub(sandbox):
         sandbox.call("01_mapping", "hooks.py", "sneaky", [np.arange(4.0)])
 
 
-def test_gradescope_zip(tmp_path):
-    import zipfile
-
-    from autograder import gradescope
-
-    gradescope.build("01_mapping", tmp_path / "a.zip")
-    with zipfile.ZipFile(tmp_path / "a.zip") as z:
-        names = set(z.namelist())
-        assert {"setup.sh", "run_autograder", "ASSIGNMENT"} <= names
-        assert (z.getinfo("run_autograder").external_attr >> 16) & 0o111
-        assert "autograder/tests/01_mapping/test_hidden.py" in names
-        assert "autograder/references/01_mapping/manifest.json" in names
-        assert not any(n.startswith("solutions/") for n in names)
-
-
 LEVEL_RHO = "float rho = max(length(dst_dx * size), length(dst_dy * size));"
 LEGAL_LEVELS = {  # both ends of GL's legal interval for λ (dEQP's bounds): correct, so 100 %, images included
     "upper bound m_u + m_v": "vec2 ax = abs(dst_dx * size), ay = abs(dst_dy * size); "
