@@ -23,6 +23,7 @@ import numpy as np
 from autograder.plugin import DEFAULT_SIZE, REFERENCES, SCENES
 from autograder.sandbox import Sandbox
 from framework.hooks import ROOT, SOLUTIONS
+from framework.scene import Scene, load_scene
 
 FORMAT = 2  # manifest.json's layout; a manifest of another format is reported, not read
 
@@ -48,13 +49,14 @@ CODE_SUFFIXES = (".py", ".glsl")
 class Tolerance:
     """|fresh − recorded| ≤ ulps · eps · max(1, |recorded|), eps = 2⁻²³ (float32's ulp at 1.0).
 
-    Why this form and size: renders of the same scene on two machines (Mesa 22.3.6 deb12u1 on one CPU, deb12u2
-    on another) differ by up to 1.19e-7 on [0, 1] values, that is 1 ulp just above 1.0, 2 just below. Such
-    differences come from how llvmpipe orders and fuses float32 operations on intermediates of order 1 (the
-    vector width, FMA, rcp/rsqrt refinement), so they grow with the value (relative part) but do not shrink
-    with it below the ulp of those intermediates (absolute part, at 1.0). 4 ulps (4.8e-7) is twice what was
-    measured and far below any change a source edit makes to the images (a texel, a formula, a scene value):
-    those move pixels by 1e-4 and more. NaN matches NaN, ±inf matches only itself.
+    Why this form and size: the committed references (Mesa 22.3.6-1+deb12u1, on another CPU) and this
+    project's renders on an AVX-512 machine with deb12u2 differ by up to 1.19e-7 on [0, 1] values: one eps, that
+    is 1 ulp just above 1.0 and 2 just below. Such differences come from how llvmpipe orders and fuses float32
+    operations on intermediates of order 1 (vector width, FMA, rcp/rsqrt refinement), so they grow with the value
+    (the relative part) but do not shrink with it below the ulp of those intermediates (the absolute part, at
+    1.0). 4 eps (4.8e-7) is four times what was measured; a real change (a formula, a texel, a scene value) moves
+    some pixel by far more, and the tests show a single value off by 1e-5 reported. NaN matches NaN, ±inf only
+    itself.
     """
 
     ulps: float = 4.0
@@ -94,20 +96,15 @@ def _scenes(assignment: str, root: Path = ROOT) -> list[Path]:
     return sorted((root / "autograder" / "scenes" / assignment).glob("*.toml"))
 
 
-def _scene_digest(scene: Path, root: Path) -> str:
+def _scene_digest(scene: Scene, root: Path) -> str:
     """The scene as the framework reads it: its dataclasses' repr, with the paths relative to root."""
-    from framework.scene import load_scene
-
-    return _digest(repr(load_scene(scene)).replace(str(root.resolve()), "").encode())
+    return _digest(repr(scene).replace(str(root.resolve()), "").encode())
 
 
-def _scene_files(scene: Path) -> list[Path]:
+def _scene_files(scene: Scene) -> list[Path]:
     """The files a scene reads: texture images and OBJ models (procedural textures are code: RENDER_CODE)."""
-    from framework.scene import load_scene
-
-    objects = load_scene(scene).objects
-    textures = [o.material.texture for o in objects if o.material.texture is not None]
-    return [p for p in [o.file for o in objects] + [t.image for t in textures] if p is not None]
+    textures = [o.material.texture for o in scene.objects if o.material.texture is not None]
+    return [p for p in [o.file for o in scene.objects] + [t.image for t in textures] if p is not None]
 
 
 def _key(path: Path, root: Path) -> str:
@@ -118,14 +115,14 @@ def _key(path: Path, root: Path) -> str:
 def sources(assignment: str, root: Path = ROOT) -> dict[str, str]:
     """path → digest of what the references are made from: the assignment's autograder scenes (as read), the
     files they read, the solution's hook files and RENDER_CODE. `root` is the repository (or a copy of it)."""
-    scenes = _scenes(assignment, root)
-    files = {f for s in scenes for f in _scene_files(s)}
+    scenes = {path: load_scene(path) for path in _scenes(assignment, root)}
+    files = {f for scene in scenes.values() for f in _scene_files(scene)}
     files |= {p for p in (root / "solutions" / assignment).iterdir() if p.is_file() and p.suffix in CODE_SUFFIXES}
     for rel in RENDER_CODE:
         path = root / rel
         files |= {path} if path.is_file() else {p for p in path.rglob("*") if p.suffix in CODE_SUFFIXES}
     digests = {_key(p, root): _digest(p.read_bytes()) for p in files}
-    digests |= {_key(s, root): _scene_digest(s, root) for s in scenes}
+    digests |= {_key(path, root): _scene_digest(scene, root) for path, scene in scenes.items()}
     return dict(sorted(digests.items()))
 
 
@@ -202,7 +199,7 @@ def write(assignment: str, sandbox: Sandbox, folder: Path | None = None) -> list
             old.unlink()
     np.savez_compressed(folder / "probes.npz", **probe_all(assignment, sandbox))
     written.append(folder / "probes.npz")
-    record = manifest(assignment, [p.name for p in written if p.suffix == ".exr"], list(probe_sets(assignment)))
+    record = manifest(assignment, [f"{name}.exr" for name in images], list(probe_sets(assignment)))
     (folder / "manifest.json").write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
     return written
 
