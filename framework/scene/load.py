@@ -8,7 +8,7 @@ keys of a section are in `_CHECKS`. A later feature adds a field to a dataclass,
 
 from __future__ import annotations
 
-import tomllib
+import sys
 from dataclasses import MISSING, Field, fields
 from pathlib import Path
 from typing import Any, Callable
@@ -18,6 +18,11 @@ from framework.geometry import MAX_VERTICES, vertex_count
 from framework.scene import schema as s
 from framework.scene.params import Params
 from framework.scene.values import File, Invalid, Kind, type_name
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # Python 3.10 (Gradescope's Ubuntu 22.04): tomli, which became tomllib, with the same API
+    import tomli as tomllib
 
 MAX_SCENE_BYTES = 1 << 20  # a scene is a few hundred lines; a larger file is not one
 _MISSING = object()
