@@ -82,9 +82,9 @@ def test_a_changed_schema_default_makes_every_scene_stale(repo_copy, monkeypatch
     from framework.scene import schema
 
     before = references.sources("01_mapping", repo_copy)
-    defaults = schema.Camera.__init__.__defaults__
-    assert defaults[-1] == 100.0  # far
-    monkeypatch.setattr(schema.Camera.__init__, "__defaults__", (*defaults[:-1], 50.0))
+    far = schema.Camera.__dataclass_fields__["far"]  # the loader fills in a missing key from its field's default
+    assert far.default == 100.0
+    monkeypatch.setattr(far, "default", 50.0)
     scenes = ("cylinder", "cylinder_atan", "planar", "sphere", "tiling")
     assert references.stale(before, references.sources("01_mapping", repo_copy)) == [
         f"autograder/scenes/01_mapping/{n}.toml changed" for n in scenes]
