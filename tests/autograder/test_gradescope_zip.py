@@ -36,7 +36,7 @@ def _python310() -> Path | None:
 def _others_can_run(path: Path) -> bool:
     """Whether a user other than the owner (the worker's `nobody`) can reach and run `path`."""
     path = path.resolve()
-    return bool(path.stat().st_mode & 0o005 == 0o005) and all(p.stat().st_mode & 0o001 for p in path.parents)
+    return (path.stat().st_mode & 0o005) == 0o005 and all(p.stat().st_mode & 0o001 for p in path.parents)
 
 
 PYTHON310 = _python310()
@@ -73,13 +73,12 @@ def autograder(request, tmp_path_factory):
     for script in gradescope.SCRIPTS:  # zipfile drops the mode bits
         (root / "source" / script).chmod(0o755)
     (root / "results").mkdir()
-    path = SYSTEM_PATH
-    env = {"PATH": path, "HOME": os.environ.get("HOME", "/root"), "LANG": "C.UTF-8", "AUTOGRADER": str(root),
+    env = {"PATH": SYSTEM_PATH, "HOME": os.environ.get("HOME", "/root"), "LANG": "C.UTF-8", "AUTOGRADER": str(root),
            "PYTHONNOUSERSITE": "1"}
     if request.param == "python3.10":
         first = tmp_path_factory.mktemp("python310")
         (first / "python3").symlink_to(PYTHON310)
-        env["PATH"] = f"{first}:{path}"
+        env["PATH"] = f"{first}:{SYSTEM_PATH}"
         if not _others_can_run(PYTHON310):
             # pyenv's 3.10 lives under /root (mode 700), where the worker's user cannot run it (Ubuntu's
             # /usr/bin/python3.10 is out of that trouble): that pass grades without dropping privileges
