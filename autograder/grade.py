@@ -26,6 +26,8 @@ class GradeResult:
     timings: dict[str, float] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
     pytest_exit: int = 0
+    isolation: str = ""  # the sandbox level the student's code ran under (autograder.isolation)
+    broken: dict[str, str] = field(default_factory=dict)  # hook file → its compiler message (once, at the top)
 
     @property
     def score(self) -> float:
@@ -83,21 +85,24 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
     if code not in (0, 1) and not outcomes:  # collection or usage error: show pytest's words
         raise RuntimeError(f"pytest could not run the tests of {assignment} (exit {code}):\n{buf.getvalue()[-3000:]}")
     warnings = list(sb.warnings) if sb else []
+    if sb is not None and sb.submission is not None:
+        warnings += [f"submission: {note}" for note in sb.submission.notes]
     if hidden and not hidden_file.is_file():  # the student package ships the public tests only
         warnings.append(f"no hidden tests for {assignment} here ({hidden_file.name} is not shipped to students): "
                         "the public tests only")
     return GradeResult(assignment, str(grading.submission_for(assignment)), outcomes, time.perf_counter() - t0,
-                       dict(grading.timings), warnings, int(code))
+                       dict(grading.timings), warnings, int(code), sb.level if sb else "", dict(grading.broken))
 
 
 def table(result: GradeResult) -> str:
     label = {"passed": "passed", "failed": "FAILED", "not_implemented": "not implemented", "error": "ERROR"}
-    rows = [f"{'test':62} {'status':16} {'score':>9}"]
+    rows = [f"{file} does not compile:\n{message}\n" for file, message in result.broken.items()]
+    rows.append(f"{'test':62} {'status':16} {'score':>9}")
     for o in result.outcomes:
         name = o.nodeid.split("::", 1)[-1] + (" (hidden)" if o.hidden else "")
         rows.append(f"{name[:62]:62} {label[o.status]:16} {o.score:4.3g}/{o.points:<4g}")
     rows.append(f"{result.assignment}: {result.score:.4g} / {result.max_score:g} ({result.percent:.1f} %) "
-                f"for {result.submission} in {result.seconds:.2f} s")
+                f"for {result.submission} in {result.seconds:.2f} s (isolation: {result.isolation or 'not started'})")
     for w in result.warnings:
         rows.append(f"warning: {w}")
     failed = [o for o in result.outcomes if o.status in ("failed", "error")]

@@ -80,6 +80,7 @@ class Grading:
         self.artifacts = Path(artifacts) if artifacts else None
         self.outcomes: dict[str, Outcome] = {}
         self.timings: dict[str, float] = defaultdict(float)
+        self.broken: dict[str, str] = {}  # hook file → its compiler message, reported once at the top
         self._loaded_for: str | None = None
 
     def submission_for(self, assignment: str) -> Path:
@@ -218,18 +219,23 @@ def submission(grading, assignment) -> Path:
 
 
 @contextlib.contextmanager
-def _worker_call(grading, name: str, where: str):
-    """A hook run by the worker (a probe or a numpy call), timed as "probe": a stub (NotImplementedError) makes
-    the test "not implemented"; any other HookError names `where`."""
+def _worker_call(grading, name: str, where: str, timing: str = "probe"):
+    """A hook run by the worker (a probe, a numpy call, a render), timed under `timing`: a stub
+    (NotImplementedError) makes the test "not implemented"; a file that does not compile is recorded once for
+    the top of the report, and the test says so; any other HookError names `where`."""
     t = time.perf_counter()
     try:
         yield
     except HookError as error:
         if error.kind == "NotImplementedError":
             raise HookNotImplemented(f"{name}: not implemented ({error})") from None
-        raise HookError(f"{where}: {error}") from None
+        if error.kind == "ShaderError" and error.file:
+            grading.broken.setdefault(error.file, str(error))
+            raise HookError(f"{where}: {error.file} does not compile (the compiler's message is at the top of "
+                            "the report)", error.kind, error.file) from None
+        raise HookError(f"{where}: {error}", error.kind, error.file) from None
     finally:
-        grading.timings["probe"] += time.perf_counter() - t
+        grading.timings[timing] += time.perf_counter() - t
 
 
 @pytest.fixture
@@ -265,11 +271,8 @@ def render(grading, assignment):
 
     def run(scene: str, size: tuple[int, int] = DEFAULT_SIZE) -> np.ndarray:
         sandbox = grading.sandbox(assignment)
-        t = time.perf_counter()
-        try:
+        with _worker_call(grading, scene, f"render {scene}", "render"):
             return sandbox.render(SCENES / assignment / f"{scene}.toml", size)
-        finally:
-            grading.timings["render"] += time.perf_counter() - t
 
     return run
 

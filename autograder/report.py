@@ -5,6 +5,8 @@ from __future__ import annotations
 import base64
 import html
 import json
+import os
+import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -25,19 +27,39 @@ def results_json(result: GradeResult) -> dict:
             "output_format": "text", "tags": [result.assignment] + (["hidden"] if o.hidden else []),
             "visibility": o.visibility,
             "extra_data": {"nodeid": o.nodeid, "texgl_status": o.status, "seconds": round(o.seconds, 4),
+                           "isolation": result.isolation,
                            "images": [dict(name=i.name, **i.comparison.metrics()) for i in o.images]},
         })
-    output = f"{result.assignment}: {result.score:.4g} / {result.max_score:g}"
+    output = "".join(f"{file} does not compile:\n{message}\n\n" for file, message in result.broken.items())
+    output += (f"{result.assignment}: {result.score:.4g} / {result.max_score:g} "
+               f"(isolation: {result.isolation or 'not started'})")
     if result.warnings:
         output += "\n" + "\n".join(f"warning: {w}" for w in result.warnings)
     return {"score": round(result.score, 4), "execution_time": round(result.seconds, 3), "output": output,
             "output_format": "text", "visibility": "visible", "stdout_visibility": "hidden", "tests": tests,
-            "leaderboard": []}
+            "leaderboard": [], "extra_data": {"isolation": result.isolation}}
+
+
+def write_atomic(path: Path, data: bytes) -> None:
+    """Write `path` whole or not at all: a temporary file beside it, then a rename over it. A reader (Gradescope)
+    never sees half a file, and a file that was there is replaced, not written through (a link planted at the
+    path is replaced too, never followed)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
 
 
 def write_results(result: GradeResult, path: Path) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(results_json(result), indent=2, default=float) + "\n")
+    write_atomic(path, (json.dumps(results_json(result), indent=2, default=float) + "\n").encode())
 
 
 def write_junit(result: GradeResult, path: Path) -> None:
@@ -59,10 +81,9 @@ def write_junit(result: GradeResult, path: Path) -> None:
             ET.SubElement(case, "failure", type="not_implemented", message="not implemented").text = o.message
         elif o.status == "error":
             ET.SubElement(case, "error", message=o.message.splitlines()[0] if o.message else "error").text = o.message
-    path.parent.mkdir(parents=True, exist_ok=True)
     root = ET.Element("testsuites")
     root.append(suite)
-    ET.ElementTree(root).write(path, encoding="utf-8", xml_declaration=True)
+    write_atomic(path, ET.tostring(root, encoding="utf-8", xml_declaration=True))
 
 
 def _png_uri(pixels: np.ndarray, scale: int = 2) -> str:
@@ -104,6 +125,10 @@ def write_html(result: GradeResult, path: Path) -> None:
              f" ({result.percent:.1f} %)</div><p>{sum(o.status == 'passed' for o in result.outcomes)} of "
              f"{len(result.outcomes)} tests passed in {result.seconds:.2f} s. Failures first. Hover the student "
              "image to see the reference in its place.</p>"]
+    parts.append(f"<p>Isolation: {html.escape(result.isolation or 'not started')}.</p>")
+    for file, message in result.broken.items():
+        parts.append(f"<div class='test failed'><b>{html.escape(file)} does not compile</b>"
+                     f"<pre>{html.escape(message)}</pre></div>")
     for w in result.warnings:
         parts.append(f"<p><b>warning:</b> {html.escape(w)}</p>")
     for o in sorted(result.outcomes, key=lambda o: (STATUS_ORDER[o.status], o.nodeid)):
@@ -130,5 +155,4 @@ def write_html(result: GradeResult, path: Path) -> None:
                          f"<figure><table class='m'>{rows}</table>{html.escape(img.name)}</figure></div>")
         parts.append("</div>")
     parts.append("</body></html>")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text("".join(parts))
+    write_atomic(path, "".join(parts).encode())

@@ -1,53 +1,50 @@
-"""Runs the student's hooks in a worker process with limits, and checks what comes back.
+"""Runs the student's hooks in boxed worker processes, and checks what comes back.
 
-One `Sandbox` serves a whole grading run (and can serve several submissions, one `load` each): starting a
-process, importing numpy and moderngl and making a GL context cost ~0.4 s, so it is done once, not per test.
+Two processes, never one: the GL worker (`worker.py`: prober and renderer, no student Python) and the
+numpy-hook runner (`pyrunner.py`: numpy and the student's .py file). A render that needs a numpy hook (03's
+builders) asks the grader, which has the runner compute it and hands the checked arrays back, so student
+Python can neither patch the prober nor rewrite the GLSL hooks the GL worker holds. Each runs in a box
+(`autograder.isolation`: bubblewrap, else a fresh UID, else limits only; `level` says which).
 
-Limits: address space (RLIMIT_AS), CPU time, file size, no core dumps, and a wall clock per request after
-which the whole process group is killed (llvmpipe ends a runaway shader loop only after 65535 iterations, and
-a frame can still take minutes). When the grader runs as root (Gradescope, CI containers) the worker drops to
-an unprivileged user (`TEXGL_SANDBOX_USER`, default `nobody`); if that user cannot run the interpreter the
-worker stays as the current user and `Sandbox.warnings` says so (`TEXGL_SANDBOX_STRICT=1` makes it an error).
-The worker gets the submission's file contents, a fresh folder of its own, no references, no tests.
+One `Sandbox` serves a whole grading run and can serve several submissions, one `load` each: the GL worker
+(~0.4 s to start: imports and a GL context) is kept, the numpy runner is started afresh for each submission.
+Deadlines: one per request (`request_timeout`) on the pipe in both directions, and one for the whole run
+(`run_timeout`, from `load`; TEXGL_RUN_TIMEOUT): after it every request fails at once with the reason.
 """
 
 from __future__ import annotations
 
 import os
-import select
-import signal
-import subprocess
-import sys
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from autograder.protocol import ProtocolError, decode_body, decode_lengths, encode
+from autograder.channel import Channel, WorkerError
+from autograder.isolation import GRADER_ROOT, IsolationError, choose, make_box
+from autograder.protocol import ProtocolError, unflatten
+from autograder.submission import EXPECTED, Submission, from_files, read_folder
+from framework.hookspec import HOOKS, PYTHON_HOOKS
 
-GRADER_ROOT = Path(__file__).resolve().parent.parent  # the scenes the grader asks the worker to render are here
+__all__ = ["GRADER_ROOT", "HookError", "Probed", "Sandbox", "WorkerError"]
 
-MEMORY_LIMIT = 1536 << 20  # bytes of address space: llvmpipe + numpy + a 1024² float frame fit in ~400 MB
-CPU_LIMIT = 300  # seconds of CPU for the worker's whole life (llvmpipe's threads add up)
-FILE_LIMIT = 64 << 20  # the worker writes only its copy of the submission
 START_TIMEOUT = 30.0
 REQUEST_TIMEOUT = 20.0  # one probe or one 128² render takes well under a second on llvmpipe
-SUBMISSION_SUFFIXES = (".glsl", ".py")
-MAX_FILE = 1 << 20  # a hook file over 1 MiB is not a hook file
-
-
-class WorkerError(Exception):
-    """The worker crashed, timed out, or answered nonsense. The test that asked fails (not the run)."""
+RUN_TIMEOUT = float(os.environ.get("TEXGL_RUN_TIMEOUT", "300"))  # a whole submission: about 10 s when healthy
+BUILDERS = {h.split("/")[1]: set() for h in PYTHON_HOOKS.values()}
+for _name, _hook in PYTHON_HOOKS.items():
+    BUILDERS[_hook.split("/")[1]].add(_name)  # the numpy hooks a render may ask for, by file
 
 
 class HookError(Exception):
-    """The worker ran the request and reports an error in the student's code (a compile error...)."""
+    """The worker ran the request and reports an error in the student's code (a compile error...), or a hook
+    file could not be taken from the submission. `file` names the hook file when known."""
 
-    def __init__(self, message: str, kind: str = "") -> None:
+    def __init__(self, message: str, kind: str = "", file: str | None = None) -> None:
         super().__init__(message)
         self.kind = kind
+        self.file = file
 
 
 @dataclass
@@ -56,256 +53,193 @@ class Probed:
     not_implemented: np.ndarray  # (N,) bool
 
 
-def submission_files(folder: Path) -> dict[str, str]:
-    """The hook files of a submission folder (top level, .glsl and .py, at most 1 MiB each)."""
-    files = {}
-    for path in sorted(folder.iterdir()):
-        if path.is_file() and path.suffix in SUBMISSION_SUFFIXES and not path.name.startswith("."):
-            if path.stat().st_size > MAX_FILE:
-                continue
-            files[path.name] = path.read_text(errors="replace")
-    return files
-
-
-def _limits(user: tuple[int, int] | None):
-    import resource
-
-    def apply() -> None:
-        resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
-        resource.setrlimit(resource.RLIMIT_CPU, (CPU_LIMIT, CPU_LIMIT + 5))
-        resource.setrlimit(resource.RLIMIT_FSIZE, (FILE_LIMIT, FILE_LIMIT))
-        resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
-        if user is not None:
-            uid, gid = user
-            os.setgroups([])
-            os.setgid(gid)
-            os.setuid(uid)
-
-    return apply
-
-
-def _drop_to() -> tuple[tuple[int, int] | None, str | None]:
-    """(uid, gid) to drop to when root, or None, and a warning when dropping is not possible."""
-    if os.geteuid() != 0:
-        return None, None
-    import pwd
-
-    name = os.environ.get("TEXGL_SANDBOX_USER", "nobody")
-    if not name:
-        return None, "TEXGL_SANDBOX_USER is empty: the worker runs as root"
-    try:
-        entry = pwd.getpwnam(name)
-    except KeyError:
-        return None, f"no user {name!r}: the worker runs as root"
-    return (entry.pw_uid, entry.pw_gid), None
-
-
-def _env() -> dict[str, str]:
-    keep = ("PATH", "LANG", "LC_ALL", "TEXGL_BACKEND", "LP_NUM_THREADS", "VIRTUAL_ENV", "LIBGL_ALWAYS_SOFTWARE",
-            "MESA_LOADER_DRIVER_OVERRIDE", "EGL_PLATFORM", "GALLIUM_DRIVER", "PYTHONPATH")
-    env = {k: v for k, v in os.environ.items() if k in keep}
-    env["HOME"] = "/tmp"
-    env["PYTHONDONTWRITEBYTECODE"] = "1"
-    return env
-
-
 class Sandbox:
-    def __init__(self, request_timeout: float = REQUEST_TIMEOUT) -> None:
+    def __init__(self, request_timeout: float = REQUEST_TIMEOUT, run_timeout: float = RUN_TIMEOUT) -> None:
         self.request_timeout = request_timeout
-        self.proc: subprocess.Popen | None = None
-        self.warnings: list[str] = []
+        self.run_timeout = run_timeout
+        try:
+            self.level, self.warnings = choose()
+        except IsolationError as error:
+            raise WorkerError(str(error)) from None
         self.ready: dict = {}
         self.started = 0
         self.compile_s = 0.0  # the worker's own account, for benchmarks only (never for verdicts)
-        self._files: dict[str, str] | None = None
-        self._log = tempfile.TemporaryFile()  # the worker's stderr, opened by the grader, written through the fd
-        self._user, warning = _drop_to()
-        if warning:
-            if os.environ.get("TEXGL_SANDBOX_STRICT") == "1":
-                raise WorkerError(warning)
-            self.warnings.append(warning)
+        self.submission: Submission | None = None
+        self._gl: Channel | None = None
+        self._py: Channel | None = None
+        self._py_loaded = False
+        self._run_end = time.monotonic() + run_timeout
 
-    # process
-    def start(self) -> None:
-        self.close()
-        t0 = time.perf_counter()
+    # processes
+    @property
+    def proc(self):
+        """The GL worker's process (None when it is not running)."""
+        return self._gl.proc if self._gl is not None else None
+
+    def _start(self, kind: str) -> Channel:
+        channel = Channel(make_box(self.level, kind))
+        deadline = time.monotonic() + START_TIMEOUT
         try:
-            self._spawn()
-            self.ready = self._receive(START_TIMEOUT, "start")[0]
-        except (OSError, WorkerError) as error:
-            if self._user is None:
-                raise WorkerError(f"the worker did not start: {error}") from None
-            # that user cannot reach the interpreter or the project (a pyenv under /root, mode 700, say)
-            warning = (f"the worker could not run as user {os.environ.get('TEXGL_SANDBOX_USER', 'nobody')!r} "
-                       f"({error}); it runs as the current user: install Python and texgl where that user "
-                       "can read them")
-            if os.environ.get("TEXGL_SANDBOX_STRICT") == "1":
-                raise WorkerError(warning) from None
-            self.warnings.append(warning)
-            self._user = None
-            self.close()
-            self._spawn()
-            self.ready = self._receive(START_TIMEOUT, "start")[0]
-        self.started += 1
+            ready, _ = channel.receive(deadline, f"the {kind} worker's start", f"{START_TIMEOUT:g} s")
+        except WorkerError as error:
+            channel.close()
+            raise WorkerError(f"the worker did not start ({self.level}): {error}") from None
+        if ready.get("ready") is not True:
+            channel.close()
+            raise WorkerError("the worker did not start: it did not say it was ready")
+        if kind == "gl":
+            self.ready = {**ready, "level": self.level}
+            self.started += 1
+        return channel
+
+    def start(self) -> None:
+        """(Re)start the GL worker and give it the current submission."""
+        if self._gl is not None:
+            self._gl.close()
+        t0 = time.perf_counter()
+        self._gl = self._start("gl")
         self.ready["start_s"] = time.perf_counter() - t0
-        if self._files is not None:
-            self._request({"op": "load", "files": self._files}, {}, "load")
+        if self.submission is not None:
+            self._ask(self._gl, self._load_message(), {}, "load")
+
+    def _gl_channel(self) -> Channel:
+        if self._gl is None or not self._gl.alive:
+            self.start()
+        return self._gl
+
+    def _py_channel(self) -> Channel:
+        if self._py is None or not self._py.alive:
+            if self._py is not None:
+                self._py.close()
+            self._py = self._start("py")
+            self._py_loaded = False
+        if not self._py_loaded:
+            self._ask(self._py, {"op": "load", "files": self.submission.files if self.submission else {}}, {}, "load")
+            self._py_loaded = True
+        return self._py
 
     def close(self) -> None:
-        proc, self.proc = self.proc, None
-        if proc is None:
-            return
-        try:
-            if proc.poll() is None:
-                proc.stdin.write(encode({"op": "exit"}))
-                proc.stdin.flush()
-                proc.wait(timeout=2)
-        except (OSError, subprocess.TimeoutExpired):
-            pass
-        self._kill(proc)
-
-    def _kill(self, proc: subprocess.Popen) -> None:
-        if proc.poll() is None:
-            try:
-                os.killpg(proc.pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-            proc.wait()
-        for f in (proc.stdin, proc.stdout):
-            try:
-                f.close()
-            except OSError:
-                pass
+        for channel in (self._gl, self._py):
+            if channel is not None:
+                channel.close()
+        self._gl = self._py = None
 
     def __enter__(self) -> "Sandbox":
         return self
 
     def __exit__(self, *exc) -> None:
         self.close()
-        self._log.close()
 
-    def log_tail(self, n: int = 1500) -> str:
-        self._log.seek(0, os.SEEK_END)
-        size = self._log.tell()
-        self._log.seek(max(0, size - n))
-        return self._log.read().decode(errors="replace")
-
-    def _spawn(self) -> None:
-        self.proc = subprocess.Popen(
-            [sys.executable, "-m", "autograder.worker", str(GRADER_ROOT)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-            stderr=self._log, cwd="/", env=_env(), preexec_fn=_limits(self._user), start_new_session=True)
+    def log_tail(self, n: int = 400) -> str:
+        return self._gl.last_words(n) if self._gl is not None else ""
 
     # messages
-    def _read_exact(self, fd: int, n: int, deadline: float, what: str) -> bytes:
-        chunks, got = [], 0
-        while got < n:
-            left = deadline - time.monotonic()
-            if left <= 0:
-                raise TimeoutError
-            ready, _, _ = select.select([fd], [], [], left)
-            if not ready:
-                raise TimeoutError
-            chunk = os.read(fd, min(n - got, 1 << 20))
-            if not chunk:
-                raise WorkerError(f"the worker died during {what}" + self._exit_reason())
-            chunks.append(chunk)
-            got += len(chunk)
-        return b"".join(chunks)
+    def _deadline(self, what: str) -> tuple[float, str]:
+        now = time.monotonic()
+        if now >= self._run_end:
+            raise WorkerError(f"{what}: not run: the run's deadline of {self.run_timeout:g} s has passed "
+                              "(hooks that hang?)")
+        if now + self.request_timeout <= self._run_end:
+            return now + self.request_timeout, f"{self.request_timeout:g} s"
+        return self._run_end, f"the run's deadline of {self.run_timeout:g} s"
 
-    def _exit_reason(self) -> str:
-        if self.proc is None:
-            return ""
-        try:
-            code = self.proc.wait(timeout=1)
-        except subprocess.TimeoutExpired:
-            return ""
-        reason = {-signal.SIGXCPU: " (CPU time limit)", -signal.SIGKILL: " (killed)",
-                  -signal.SIGSEGV: " (segmentation fault)"}.get(code, f" (exit code {code})")
-        tail = self.log_tail(400).strip()
-        return reason + (f"; its last words: {tail}" if tail else "")
-
-    def _receive(self, timeout: float, what: str) -> tuple[dict, dict[str, np.ndarray]]:
-        fd = self.proc.stdout.fileno()
-        deadline = time.monotonic() + timeout
-        try:
-            n_head, n_body = decode_lengths(self._read_exact(fd, 8, deadline, what))
-            head = self._read_exact(fd, n_head, deadline, what)
-            body = self._read_exact(fd, n_body, deadline, what) if n_body else b""
-            return decode_body(head, body)
-        except TimeoutError:
-            proc, self.proc = self.proc, None
-            self._kill(proc)
-            raise WorkerError(f"{what} took longer than {timeout:g} s: the worker was killed "
-                              "(an endless loop in a hook?)") from None
-        except ProtocolError as error:
-            proc, self.proc = self.proc, None
-            self._kill(proc)
-            raise WorkerError(f"the worker's answer to {what} was malformed: {error}") from None
-
-    def _request(self, header: dict, arrays: dict, what: str) -> tuple[dict, dict[str, np.ndarray]]:
-        if self.proc is None or self.proc.poll() is not None:
-            self.start()
-        try:
-            self.proc.stdin.write(encode(header, arrays))
-            self.proc.stdin.flush()
-        except (BrokenPipeError, OSError):
-            raise WorkerError(f"the worker died before {what}" + self._exit_reason()) from None
-        answer, out = self._receive(self.request_timeout, what)
+    def _ask(self, channel: Channel, header: dict, arrays: dict, what: str) -> tuple[dict, dict[str, np.ndarray]]:
+        deadline, limit = self._deadline(what)
+        channel.send(header, arrays, deadline, what)
+        while True:
+            answer, out = channel.receive(deadline, what, limit)
+            if channel is self._gl and answer.get("need") == "call":  # a render needs a numpy hook
+                channel.send(*self._forward(answer, out), deadline, what)
+                continue
+            break
         if isinstance(answer.get("compiled"), int) and answer["compiled"] > 0 and isinstance(answer.get("seconds"), float):
             self.compile_s += answer["seconds"]  # requests that compiled a program: compile + first draw
         if answer.get("ok") is not True:
-            raise HookError(str(answer.get("error", "unknown error"))[:4000], str(answer.get("kind", "")))
+            file = answer.get("file") if isinstance(answer.get("file"), str) else None
+            raise HookError(str(answer.get("error", "unknown error"))[:4000], str(answer.get("kind", ""))[:100], file)
         return answer, out
+
+    def _forward(self, need: dict, arrays: dict) -> tuple[dict, dict]:
+        """The GL worker's request for a numpy hook, run by the numpy runner; the answer it gets back."""
+        file, function, nargs = need.get("file"), need.get("function"), need.get("nargs")
+        if function not in BUILDERS.get(file, ()) or not isinstance(nargs, int) or not 0 <= nargs <= 4:
+            return {"ok": False, "error": "the grader runs only the assignment's numpy hooks"}, {}
+        try:
+            meta, out = self._call_raw(file, function, [arrays.get(f"arg{k}") for k in range(nargs)], {})
+        except HookError as error:
+            return {"ok": False, "error": str(error), "kind": error.kind}, {}
+        except WorkerError as error:
+            return {"ok": False, "error": f"{file}:{function}: {error}", "kind": "WorkerError"}, {}
+        return {"ok": True, **meta}, out
 
     # requests
     def load(self, folder: Path | None = None, files: dict[str, str] | None = None) -> None:
-        """Give the worker a submission: a folder's hook files, or the files themselves."""
-        self._files = dict(files if files is not None else submission_files(Path(folder)))
-        if self.proc is not None and self.proc.poll() is None:
-            self._request({"op": "load", "files": self._files}, {}, "load")
+        """Give the workers a submission: a folder's hook files (read by `submission.read_folder`), or the
+        files themselves. A new submission is a new run: its deadline starts now, and a fresh numpy runner."""
+        self.submission = from_files(files) if files is not None else read_folder(Path(folder))
+        self._run_end = time.monotonic() + self.run_timeout
+        if self._py is not None:
+            self._py.close()
+            self._py = None
+        if self._gl is not None and self._gl.alive:
+            self._ask(self._gl, self._load_message(), {}, "load")
+
+    def _load_message(self) -> dict:
+        sub = self.submission
+        return {"op": "load", "files": sub.files,
+                "problems": {name: sub.reason(name) for name in EXPECTED if name not in sub.files}}
+
+    def _refuse(self, file: str) -> None:
+        reason = self.submission.reason(file) if self.submission is not None else f"{file}: no submission loaded"
+        if reason:
+            raise HookError(reason, "SubmissionProblem", file)
 
     def probe(self, hook: str, args: list[np.ndarray], texture: np.ndarray | None = None,
               mipmaps: bool = False) -> Probed:
+        self._refuse(HOOKS[hook].file)
         n = len(args[0])
         arrays = {f"arg{k}": np.asarray(a, dtype=np.float32) for k, a in enumerate(args)}
         if texture is not None:  # an integer texture (03's uint64 summed-area table) keeps its type: the prober
             texture = np.asarray(texture)  # uploads it as two RGBA32UI textures, u_probe_sat_lo / u_probe_sat_hi
             arrays["texture"] = texture if texture.dtype.kind in "iu" else texture.astype(np.float32)
-        _, out = self._request({"op": "probe", "hook": hook, "nargs": len(args), "mipmaps": mipmaps}, arrays,
-                               f"probe {hook}")
+        _, out = self._ask(self._gl_channel(), {"op": "probe", "hook": hook, "nargs": len(args), "mipmaps": mipmaps},
+                           arrays, f"probe {hook}")
         values, flags = out.get("values"), out.get("not_implemented")
         if (not isinstance(values, np.ndarray) or values.shape != (n, 4) or values.dtype != np.float32
                 or not isinstance(flags, np.ndarray) or flags.shape != (n,) or flags.dtype != np.bool_):
             raise WorkerError(f"probe {hook}: the worker's arrays have the wrong shape or type")
         return Probed(values, flags)
 
-    def call(self, assignment: str, file: str, function: str, args: list[np.ndarray], **kwargs) -> list[np.ndarray]:
-        """A numpy hook (`function` in the submission's `file`, else the stub's) on arrays; its array results.
-        Only numeric arrays come back (allow_pickle=False): the caller checks shapes against its oracle. A
-        list of lists (build_rip_map's table) comes back as a list of lists of arrays."""
+    def _call_raw(self, file: str, function: str, args: list, kwargs: dict) -> tuple[dict, dict[str, np.ndarray]]:
+        self._refuse(file)
         arrays = {f"arg{k}": np.asarray(a) for k, a in enumerate(args)}
-        answer, out = self._request({"op": "call", "assignment": assignment, "file": file, "function": function,
-                                     "nargs": len(args), "kwargs": kwargs}, arrays, f"{file}:{function}")
-        count = answer.get("count")
-        if not isinstance(count, int) or sorted(out) != sorted(f"out{k}" for k in range(count)):
-            raise WorkerError(f"{file}:{function}: the worker's answer is malformed")
-        if any(a.dtype == object or a.dtype.kind not in "biuf" for a in out.values()):
-            raise WorkerError(f"{file}:{function}: returned something other than numeric arrays")
-        flat = [out[f"out{k}"] for k in range(count)]
-        rows = answer.get("rows")
-        if rows is None:
-            return flat
-        if (not isinstance(rows, list) or not all(isinstance(r, int) and r >= 0 for r in rows)
-                or sum(rows) != count):
-            raise WorkerError(f"{file}:{function}: the worker's answer is malformed")
-        starts = np.concatenate([[0], np.cumsum(rows)]).astype(int)
-        return [flat[a:b] for a, b in zip(starts[:-1], starts[1:])]
+        answer, out = self._ask(self._py_channel(), {"op": "call", "file": file, "function": function,
+                                                     "nargs": len(args), "kwargs": kwargs}, arrays, f"{file}:{function}")
+        meta = {k: answer.get(k) for k in ("shape", "count", "rows") if k in answer}
+        try:
+            unflatten(meta, out)
+        except ProtocolError as error:
+            raise WorkerError(f"{file}:{function}: the worker's answer is malformed ({error})") from None
+        return meta, out
+
+    def call(self, assignment: str, file: str, function: str, args: list[np.ndarray], **kwargs) -> list:
+        """A numpy hook (`function` in the submission's `file`) on arrays, run by the numpy runner: its array
+        results, as a list; a list of lists (build_rip_map's table) as a list of lists of arrays. Only plain
+        numeric arrays come back (protocol.py checks them): the caller checks shapes against its oracle."""
+        meta, out = self._call_raw(file, function, args, kwargs)
+        result = unflatten(meta, out)
+        return [result] if meta["shape"] == "array" else list(result)
 
     def render(self, scene: Path, size: tuple[int, int]) -> np.ndarray:
-        _, out = self._request({"op": "render", "scene": str(Path(scene).resolve()), "size": list(size)}, {},
-                               f"render {Path(scene).name}")
+        path = Path(scene).resolve()
+        try:
+            rel = path.relative_to(GRADER_ROOT)
+        except ValueError:
+            raise WorkerError(f"render {path}: the worker renders the grader's scenes only") from None
+        _, out = self._ask(self._gl_channel(), {"op": "render", "scene": str(rel), "size": list(size)}, {},
+                           f"render {path.name}")
         pixels = out.get("pixels")
         w, h = size
         if not isinstance(pixels, np.ndarray) or pixels.shape != (h, w, 4) or pixels.dtype != np.float32:
-            raise WorkerError(f"render {Path(scene).name}: the worker's image has the wrong shape or type")
+            raise WorkerError(f"render {path.name}: the worker's image has the wrong shape or type")
         return pixels

@@ -41,10 +41,10 @@ def _light_uniforms(lights: tuple[Light, ...]) -> dict[str, object]:
 
 
 class Renderer:
-    def __init__(self, context: Context, hooks: HookResolver | None = None) -> None:
+    def __init__(self, context: Context, hooks: HookResolver | None = None, python_hooks=None) -> None:
         self.context = context
         self.gl = context.gl
-        self.resources = Resources(self.gl, hooks)
+        self.resources = Resources(self.gl, hooks, python_hooks)
 
     def render(self, scene: Scene, plan: RenderPlan | None = None) -> Image:
         plan = plan or make_plan(scene)

@@ -11,6 +11,7 @@ before upload, so a wrong size gets a message, not a garbled texture. A stub (No
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -164,20 +165,22 @@ def _check_scale(scale, path: Path) -> tuple[float, float, float, float]:
 
 
 def build(gl: moderngl.Context, kind: str, image_gl: np.ndarray, hook_file: Path,
-          debug_levels: list[np.ndarray] | None = None) -> Prefiltered:
+          debug_levels: list[np.ndarray] | None = None, call: Callable = call_python) -> Prefiltered:
     """Run the student's builder for `kind` on the image (GL layout) and upload its result.
-    debug_levels: a pyramid given outright (the mip_debug texture), which replaces build_mip_pyramid."""
+    debug_levels: a pyramid given outright (the mip_debug texture), which replaces build_mip_pyramid.
+    call: how the builder runs (`call_python`'s signature); the grader's GL worker passes one that asks the
+    separate numpy-hook process, so no student Python runs beside GL."""
     h, w = image_gl.shape[:2]
     scale = (1.0, 1.0, 1.0, 1.0)
     tex_hi = None
     try:
         if kind == "mip_pyramid":
-            levels = debug_levels if debug_levels is not None else call_python(hook_file, KINDS[kind], image_gl.copy())
+            levels = debug_levels if debug_levels is not None else call(hook_file, KINDS[kind], image_gl.copy())
             tex = upload_pyramid(gl, list(levels), hook_file)
         elif kind == "rip_map":
-            tex = upload_rip(gl, call_python(hook_file, KINDS[kind], image_gl.copy()), w, h, hook_file)
+            tex = upload_rip(gl, call(hook_file, KINDS[kind], image_gl.copy()), w, h, hook_file)
         elif kind == "sat":
-            result = call_python(hook_file, KINDS[kind], image_gl.copy())
+            result = call(hook_file, KINDS[kind], image_gl.copy())
             if not (isinstance(result, tuple) and len(result) == 2):
                 raise TexglError("build_sat must return (table, scale)", file=hook_file)
             scale = _check_scale(result[1], hook_file)

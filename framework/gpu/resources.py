@@ -65,9 +65,11 @@ def mip_debug_levels(plan: TexturePlan) -> list[np.ndarray] | None:
 
 
 class Resources:
-    def __init__(self, gl: moderngl.Context, hooks: HookResolver | None = None) -> None:
+    def __init__(self, gl: moderngl.Context, hooks: HookResolver | None = None,
+                 python_hooks: Callable | None = None) -> None:
         self.gl = gl
         self.hooks = hooks
+        self.python_hooks = python_hooks  # how numpy hooks run (prefiltered.build's `call`); None: in process
         self.built: Counter[str] = Counter()
         self._cache: dict[tuple, object] = {}
         self._composed: dict[tuple, tuple[Source, Source, tuple]] = {}
@@ -145,7 +147,8 @@ class Resources:
         key = (plan.prefiltered, self._content(pixels), str(path), _stamp(path))
         debug = mip_debug_levels(plan) if plan.prefiltered == "mip_pyramid" else None
         return self._cached(key, lambda: prefiltered.build(self.gl, plan.prefiltered,
-                                                           np.ascontiguousarray(pixels[::-1]), path, debug))
+                                                           np.ascontiguousarray(pixels[::-1]), path, debug,
+                                                           self.python_hooks or prefiltered.call_python))
 
     def sampler(self, plan: TexturePlan) -> moderngl.Sampler:
         # 02's hook filters read texels with texelFetch: the sampler's state does not reach them. 03's read the

@@ -1,6 +1,6 @@
 """The autograder on known submissions: solutions 100 %, stubs 0 % and all "not implemented", correct
 alternatives 100 %; reports valid (results.json against Gradescope's schema, JUnit, HTML); references current;
-the sandbox's timeout and limits."""
+the sandbox's own tests are in test_sandbox.py."""
 
 from __future__ import annotations
 
@@ -12,7 +12,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from autograder.sandbox import GRADER_ROOT
 from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
@@ -39,7 +38,8 @@ def test_stubs_score_0_not_implemented(graded, assignment):
 def test_prefiltering_partial_stub_is_not_implemented_only_where_stubbed(graded):
     """03 with its GLSL hooks done and its numpy hooks still stubs: probes pass, builders and the renders that
     need them are "not implemented", not failed."""
-    r = graded("03_prefiltering", files={"prefilter.glsl": (SOLUTIONS / "03_prefiltering" / "prefilter.glsl").read_text()})
+    r = graded("03_prefiltering", files={"prefilter.glsl": (SOLUTIONS / "03_prefiltering" / "prefilter.glsl").read_text(),
+                                         "prefilter.py": (ASSIGNMENTS / "03_prefiltering" / "prefilter.py").read_text()})
     by = r.by_name()
     assert by["test_mip_level_random"].status == "passed" and by["test_sample_trilinear[repeat]"].status == "passed"
     assert by["test_build_mip_pyramid_square"].status == "not_implemented"
@@ -108,52 +108,6 @@ def test_compile_error_is_a_failure_naming_the_line(graded):
     assert o.status == "failed" and "mapping.glsl" in o.message
 
 
-def test_endless_loop_is_killed_on_the_wall_clock(sandbox):
-    from autograder.sandbox import Sandbox, WorkerError
-
-    text = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
-    spin = text.replace("return (p.xy + 1.0) * 0.5;",
-                        "vec2 q = p.xy; for (int k = 0; k < 2000000000; k++) { q = sin(q * 1.0001); } return q;")
-    with Sandbox(request_timeout=3.0) as sb:
-        sb.load(files={"mapping.glsl": spin})
-        with pytest.raises(WorkerError, match="longer than 3 s"):
-            sb.probe("planar_uv", [np.zeros((1 << 16, 3), np.float32)])
-        sb.load(files={"mapping.glsl": text})  # a fresh worker serves the next request
-        assert not sb.probe("planar_uv", [np.zeros((4, 3), np.float32)]).not_implemented.any()
-        assert sb.started == 2
-
-
-def test_worker_runs_with_limits(sandbox):
-    sandbox.load(files={})
-    assert sandbox.probe("planar_uv", [np.zeros((2, 3), np.float32)]).not_implemented.all()  # the stub
-    assert sandbox.ready["ready"] and sandbox.proc is not None
-    limits = Path(f"/proc/{sandbox.proc.pid}/limits").read_text()
-    assert "1610612736" in limits  # RLIMIT_AS, 1.5 GiB
-
-
-def test_worker_is_unprivileged_when_grader_is_root(sandbox):
-    """As root the worker runs as `nobody`, or the run says (in its warnings) why it could not."""
-    import os
-
-    sandbox.load(files={})
-    sandbox.probe("planar_uv", [np.zeros((1, 3), np.float32)])
-    if os.geteuid() != 0:
-        assert sandbox.ready["uid"] == os.geteuid()
-    elif _reachable_by_others(Path(sys.executable).resolve()) and _reachable_by_others(GRADER_ROOT / "scenes"):
-        assert sandbox.ready["uid"] != 0 and not sandbox.warnings  # nothing stops the drop: it must happen
-    else:
-        assert sandbox.ready["uid"] == 0 and "could not run as user" in sandbox.warnings[0]
-
-
-def _reachable_by_others(path: Path) -> bool:
-    """Whether a user with no rights of its own can reach `path` (o+x on every folder above it, o+r on it)."""
-    import stat
-
-    if not path.stat().st_mode & stat.S_IROTH:
-        return False
-    return all(p.stat().st_mode & stat.S_IXOTH for p in path.parents)
-
-
 def test_grade_cli_exit_codes(tmp_path):
     import subprocess
     import sys
@@ -167,26 +121,6 @@ def test_grade_cli_exit_codes(tmp_path):
     assert run("01_mapping") == 1  # the stubs
     assert run("no_such_assignment") == 2
     assert run("01_mapping", "--submission", str(tmp_path / "missing")) == 2
-
-
-def test_numpy_hook_call_and_stub(sandbox):
-    from autograder.sandbox import HookError, WorkerError
-
-    code = ("import numpy as np\n"
-            "def double(a):\n    return 2 * a, a.sum()\n"
-            "def todo(a):\n    raise NotImplementedError('build_sat')\n"
-            "def sneaky(a):\n    return np.array([object()])\n"
-            "def table(a):\n    return [[a, a[:1]], [a[:2]]]\n")
-    sandbox.load(files={"hooks.py": code})
-    out = sandbox.call("01_mapping", "hooks.py", "double", [np.arange(4.0)])
-    assert np.array_equal(out[0], [0, 2, 4, 6]) and out[1] == 6
-    rows = sandbox.call("01_mapping", "hooks.py", "table", [np.arange(4.0)])  # a list of lists: the RIP map's
-    assert [len(r) for r in rows] == [2, 1] and np.array_equal(rows[1][0], [0, 1])
-    with pytest.raises(HookError) as info:
-        sandbox.call("01_mapping", "hooks.py", "todo", [np.arange(4.0)])
-    assert info.value.kind == "NotImplementedError"
-    with pytest.raises(WorkerError, match="malformed"):  # a pickled object array is refused (allow_pickle=False)
-        sandbox.call("01_mapping", "hooks.py", "sneaky", [np.arange(4.0)])
 
 
 def test_gradescope_zip(tmp_path):

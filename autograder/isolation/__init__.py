@@ -1,0 +1,173 @@
+"""How a worker process is boxed: the isolation level, the command that starts it, and the cleanup after it.
+
+Levels, strongest first (the results and the report say which one ran):
+  "bwrap"         namespaces (bubblewrap, `bwrap.py`), plus a fresh UID when the grader is root;
+  "uid-fallback"  no namespaces but the grader is root: a fresh UID, mode bits, kill by UID (`fallback.py`);
+  "none"          neither: the worker runs as the grader's own user, with rlimits only, and a warning.
+`TEXGL_SANDBOX_LEVEL` = auto (default), bwrap, uid-fallback or none forces one (a level that cannot run here is
+an error, not a silent downgrade); `TEXGL_SANDBOX_STRICT=1` refuses "none".
+
+Two kinds of box: "gl", the prober and renderer (runs no student Python), and "py", the numpy-hook runner
+(numpy and the student's file only).
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import shutil
+import signal
+import subprocess
+import sys
+import sysconfig
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from autograder.isolation import bwrap, fallback
+
+LEVELS = ("bwrap", "uid-fallback", "none")
+GRADER_ROOT = Path(__file__).resolve().parent.parent.parent
+# What each kind of box needs of texgl (relative to the repository): files, and folders with what to hide in them.
+CODE = {
+    "gl": ["autograder/__init__.py", "autograder/protocol.py", "autograder/worker.py", "framework",
+           "scenes", "autograder/scenes"],
+    "py": ["autograder/__init__.py", "autograder/protocol.py", "autograder/pyrunner.py", "framework/__init__.py",
+           "framework/errors.py", "framework/hooks.py"],
+}
+HIDDEN = {"gl": ["framework/oracles"], "py": []}
+MEMORY = {"gl": 1536 << 20, "py": 1024 << 20}  # RLIMIT_AS: llvmpipe + a 1024² float frame fit in ~400 MB
+CPU_LIMIT = 300  # seconds of CPU for a box's whole life (llvmpipe's threads add up)
+FILE_LIMIT = 64 << 20
+ENV_KEEP = ("LANG", "LC_ALL", "TEXGL_BACKEND", "LP_NUM_THREADS", "LIBGL_ALWAYS_SOFTWARE",
+            "MESA_LOADER_DRIVER_OVERRIDE", "EGL_PLATFORM", "GALLIUM_DRIVER")
+
+
+class IsolationError(Exception):
+    """The requested isolation level cannot run here."""
+
+
+def choose() -> tuple[str, list[str]]:
+    """(level, warnings) for this machine and environment."""
+    wanted = os.environ.get("TEXGL_SANDBOX_LEVEL", "auto") or "auto"
+    if wanted not in ("auto", *LEVELS):
+        raise IsolationError(f"TEXGL_SANDBOX_LEVEL={wanted!r}; allowed: auto, {', '.join(LEVELS)}")
+    root = os.geteuid() == 0
+    why_not = bwrap.works(fallback.UID_BASE if root else None) if wanted in ("auto", "bwrap") else None
+    if wanted == "bwrap" and why_not:
+        raise IsolationError(f"TEXGL_SANDBOX_LEVEL=bwrap, but {why_not}")
+    if wanted == "uid-fallback" and not root:
+        raise IsolationError("TEXGL_SANDBOX_LEVEL=uid-fallback needs the grader to run as root")
+    if wanted != "auto":
+        level = wanted
+    else:
+        level = "bwrap" if not why_not else "uid-fallback" if root else "none"
+    warnings = []
+    if level != "bwrap" and why_not:
+        warnings.append(f"isolation level {level}: {why_not}")
+    if level == "none":
+        if os.environ.get("TEXGL_SANDBOX_STRICT") == "1":
+            raise IsolationError("no isolation is possible here (no bwrap, not root) and TEXGL_SANDBOX_STRICT=1")
+        warnings.append("isolation level none: the student's code runs as the grader's own user, with limits only")
+    return level, warnings
+
+
+def _limits(kind: str, uid: int | None):
+    def apply() -> None:
+        resource.setrlimit(resource.RLIMIT_AS, (MEMORY[kind], MEMORY[kind]))
+        resource.setrlimit(resource.RLIMIT_CPU, (CPU_LIMIT, CPU_LIMIT + 5))
+        resource.setrlimit(resource.RLIMIT_FSIZE, (FILE_LIMIT, FILE_LIMIT))
+        resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+        if uid is not None:
+            os.setgroups([])
+            os.setgid(uid)
+            os.setuid(uid)
+
+    return apply
+
+
+def _env(extra: dict[str, str]) -> dict[str, str]:
+    env = {k: v for k, v in os.environ.items() if k in ENV_KEEP}
+    env.update(PATH="/usr/bin:/bin", PYTHONDONTWRITEBYTECODE="1", OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
+    env.update(extra)
+    return env
+
+
+def _site_packages() -> list[Path]:
+    paths = {Path(sysconfig.get_paths()[k]).resolve() for k in ("purelib", "platlib")}
+    return sorted(p for p in paths if p.is_dir())
+
+
+@dataclass
+class Box:
+    """One boxed process's recipe: how to start it, and what to clean up after it (call `cleanup`)."""
+
+    level: str
+    kind: str
+    argv: list[str]
+    env: dict[str, str]
+    cwd: str
+    uid: int | None
+    private: Path | None = None  # the grader-made folder the box writes (fallback levels)
+    removed: list[str] = field(default_factory=list)  # what cleanup found and removed
+
+    def popen(self, stderr) -> subprocess.Popen:
+        return subprocess.Popen(self.argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=stderr,
+                                cwd=self.cwd, env=self.env, preexec_fn=_limits(self.kind, self.uid),
+                                start_new_session=True)
+
+    def kill(self, proc: subprocess.Popen) -> None:
+        """Every process of the box, gone: its process group, the box's PID namespace with it (bwrap), and
+        every process of its UID (a fresh one: nothing else runs as it)."""
+        if proc.poll() is None:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        proc.wait()
+        if self.uid is not None:
+            fallback.kill_uid(self.uid)
+
+    def cleanup(self) -> None:
+        if self.uid is not None and self.level != "bwrap":  # inside bwrap, /tmp was the box's own tmpfs
+            self.removed += fallback.remove_files_of(self.uid)
+        if self.private is not None:
+            shutil.rmtree(self.private, ignore_errors=True)
+            self.private = None
+
+
+def _bwrap_box(kind: str, uid: int | None) -> Box:
+    inside = bwrap.BOX_ROOT
+    binds = [(GRADER_ROOT / rel, f"{inside}/{rel}") for rel in CODE[kind] if (GRADER_ROOT / rel).exists()]
+    hidden = [f"{inside}/{rel}" for rel in HIDDEN[kind] if (GRADER_ROOT / rel).exists()]
+    prefix = Path(sys.base_prefix).resolve()
+    extra = [] if prefix == Path("/usr") or Path("/usr") in prefix.parents else [prefix]
+    if kind == "gl":
+        extra += _site_packages()
+        pythonpath = ":".join([inside, *map(str, _site_packages())])
+    else:  # numpy alone, bound under the box's own site folder
+        import numpy
+
+        site = Path(numpy.__file__).resolve().parent.parent
+        binds += [(site / name, f"{inside}/site/{name}") for name in ("numpy", "numpy.libs") if (site / name).exists()]
+        pythonpath = f"{inside}:{inside}/site"
+    python = str(Path(sys.executable).resolve())
+    module = "autograder.worker" if kind == "gl" else "autograder.pyrunner"
+    argv = bwrap.command(python, module, binds, hidden, extra)
+    return Box("bwrap", kind, argv, _env({"PYTHONPATH": pythonpath, "HOME": "/tmp", "TMPDIR": "/tmp"}), "/", uid)
+
+
+def _plain_box(level: str, kind: str, uid: int | None) -> Box:
+    private = fallback.private_dir(uid)
+    module = "autograder.worker" if kind == "gl" else "autograder.pyrunner"
+    env = _env({"PYTHONPATH": str(GRADER_ROOT), "HOME": str(private), "TMPDIR": str(private)})
+    return Box(level, kind, [sys.executable, "-B", "-m", module, str(GRADER_ROOT)], env, str(private), uid, private)
+
+
+def make_box(level: str, kind: str) -> Box:
+    """A box of `kind` ("gl" or "py") at `level`, with a fresh UID when the grader is root."""
+    uid = fallback.fresh_uid() if os.geteuid() == 0 and level != "none" else None
+    if level == "bwrap":
+        return _bwrap_box(kind, uid)
+    if level == "uid-fallback":
+        fallback.lock(GRADER_ROOT)
+    return _plain_box(level, kind, uid)
