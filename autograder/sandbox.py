@@ -69,6 +69,7 @@ class Sandbox:
         self._py: Channel | None = None
         self._py_loaded = False
         self._run_end = time.monotonic() + run_timeout
+        self.uids: set[int] = set()  # the UIDs its boxes ran as (fresh ones when the grader is root)
 
     # processes
     @property
@@ -77,7 +78,10 @@ class Sandbox:
         return self._gl.proc if self._gl is not None else None
 
     def _start(self, kind: str) -> Channel:
-        channel = Channel(make_box(self.level, kind))
+        box = make_box(self.level, kind)
+        if box.uid is not None:
+            self.uids.add(box.uid)
+        channel = Channel(box)
         deadline = time.monotonic() + START_TIMEOUT
         try:
             ready, _ = channel.receive(deadline, f"the {kind} worker's start", f"{START_TIMEOUT:g} s")

@@ -1,0 +1,242 @@
+"""The sandbox's parts: what a submission is (submission.py), what the grader decodes (protocol.py), the levels
+(isolation/), the two workers and their limits and deadlines (sandbox.py, channel.py), the reports' atomic
+writes. The hostile submissions are in test_adversarial.py."""
+
+from __future__ import annotations
+
+import io
+import os
+import stat
+import struct
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from autograder.protocol import MAX_PAYLOAD, ProtocolError, decode_arrays, encode, flatten, unflatten
+from autograder.submission import MAX_FILE, check_glsl, from_files, read_folder
+from framework.hooks import ASSIGNMENTS, SOLUTIONS
+from sandbox_support import forced_level, level_params, processes_of
+
+MAPPING = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
+
+
+# what a submission is
+def test_folder_reader_takes_exact_names_only_and_names_the_rest(tmp_path):
+    (tmp_path / "mapping.glsl").write_text(MAPPING)
+    (tmp_path / "Mapping.glsl").write_text(MAPPING)
+    (tmp_path / "old\\prefilter.glsl").write_text("x")
+    (tmp_path / "README.md").write_text("hi")
+    sub = read_folder(tmp_path)
+    assert set(sub.files) == {"mapping.glsl"} and not sub.problems
+    notes = "\n".join(sub.notes)
+    assert "Mapping.glsl: not a hook file name (expected mapping.glsl" in notes
+    assert "old\\prefilter.glsl: not a hook file name (expected prefilter.glsl" in notes
+    assert "README.md" in notes
+
+
+def test_missing_file_is_missing_with_the_expected_names_never_the_stub(tmp_path):
+    (tmp_path / "Mapping.glsl").write_text(MAPPING)
+    sub = read_folder(tmp_path)
+    reason = sub.reason("mapping.glsl")
+    assert "mapping.glsl is missing from the submission (expected for 01_mapping: mapping.glsl)" in reason
+    assert "found Mapping.glsl" in reason
+    assert "prefilter.glsl, prefilter.py" in sub.reason("prefilter.py")
+
+
+@pytest.mark.parametrize("kind", ["symlink", "fifo", "folder", "too_large", "not_utf8"])
+def test_folder_reader_refuses_what_is_not_a_small_regular_text_file(tmp_path, kind):
+    target = tmp_path / "mapping.glsl"
+    if kind == "symlink":
+        target.symlink_to(SOLUTIONS / "01_mapping" / "mapping.glsl")
+        expected = "is a symbolic link: refused, not followed"
+    elif kind == "fifo":
+        os.mkfifo(target)  # opening it for reading would block forever without O_NONBLOCK
+        expected = "is a FIFO"
+    elif kind == "folder":
+        target.mkdir()
+        expected = "is a folder"
+    elif kind == "too_large":
+        target.write_text("// x\n" * (MAX_FILE // 5 + 10))
+        expected = "over the 1024 KiB limit"
+    else:
+        target.write_bytes(b"\xff\xfe vec2 planar_uv")
+        expected = "is not UTF-8 text"
+    sub = read_folder(tmp_path)
+    assert "mapping.glsl" not in sub.files and expected in sub.reason("mapping.glsl")
+
+
+@pytest.mark.parametrize("line, directive", [('#include "../../solutions/01_mapping/mapping.glsl"', "include"),
+                                             ("  #  version 460", "version"), ("#line 1 7", "line"),
+                                             ("#extension GL_ARB_shading_language_include : require", "extension"),
+                                             ("#inc\\\nlude \"/etc/passwd\"", "include")])
+def test_glsl_directives_are_refused_naming_the_line(line, directive):
+    text = "// a hook\n\n" + line + "\nvec2 planar_uv(vec3 p) { return p.xy; }\n"
+    assert check_glsl("mapping.glsl", text).startswith(f"mapping.glsl:3: #{directive} is not allowed")
+    assert "mapping.glsl" not in from_files({"mapping.glsl": text}).files
+
+
+def test_the_support_pieces_may_be_included_by_name():
+    stub = (ASSIGNMENTS / "03_prefiltering" / "prefilter.glsl").read_text()
+    assert '#include "prefilter_support.glsl"' in stub and check_glsl("prefilter.glsl", stub) is None
+    assert check_glsl("x.glsl", '#include "nope_support.glsl"\n')  # not a piece of the framework
+
+
+# what the grader decodes
+def _zip(members: dict[str, bytes], compress=zipfile.ZIP_STORED) -> bytes:
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", compress) as z:
+        for name, data in members.items():
+            z.writestr(name, data)
+    return buf.getvalue()
+
+
+def _npy(array: np.ndarray) -> bytes:
+    buf = io.BytesIO()
+    np.save(buf, array)
+    return buf.getvalue()
+
+
+def test_decoder_refuses_bombs_lies_and_objects():
+    ok = decode_arrays(_zip({"a.npy": _npy(np.arange(3.0))}))
+    assert np.array_equal(ok["a"], [0, 1, 2])
+    bomb = _zip({"a.npy": _npy(np.zeros(1 << 22, np.uint8))}, zipfile.ZIP_DEFLATED)  # 4 MiB in ~4 KiB
+    with pytest.raises(ProtocolError, match="compressed members are refused"):
+        decode_arrays(bomb)
+    liar = _npy(np.zeros(4, np.float64)).replace(b"'shape': (4,)", b"'shape': (9,)")
+    with pytest.raises(ProtocolError, match="its data is 32 bytes"):
+        decode_arrays(_zip({"a.npy": liar}))
+    with pytest.raises(ProtocolError, match="not a plain numeric type"):
+        decode_arrays(_zip({"a.npy": _npy(np.array(["text"]))}))
+    with pytest.raises(ProtocolError, match="bad payload"):
+        decode_arrays(b"PK\x03\x04 not a zip")
+
+
+def test_decoder_bounds_the_total_size_before_reading():
+    big = zipfile.ZipInfo("a.npy")
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w") as z:
+        z.writestr(big, b"")
+    data = bytearray(buf.getvalue())
+    # claim a member of MAX_PAYLOAD + 1 bytes in the central directory: refused from the directory alone
+    cd = data.rfind(b"PK\x01\x02")
+    data[cd + 24:cd + 28] = struct.pack("<I", MAX_PAYLOAD + 1)
+    with pytest.raises(ProtocolError):
+        decode_arrays(bytes(data))
+
+
+def test_results_flatten_and_unflatten():
+    a = np.arange(4.0)
+    for value in (a, [a, a[:2]], (a, np.ones(4)), [[a], [a, a]]):
+        meta, arrays = flatten(value)
+        back = unflatten(meta, arrays)
+        assert type(back) is type(value)
+    with pytest.raises(ProtocolError):
+        unflatten({"shape": "rows", "rows": [5], "count": 1}, {"out0": a})
+
+
+# the workers
+@pytest.fixture(scope="module", params=level_params())
+def boxed(request):
+    from autograder.sandbox import Sandbox
+
+    with forced_level(request.param):
+        with Sandbox(request_timeout=5.0) as sb:
+            yield sb
+
+
+def test_level_is_recorded_and_the_worker_is_someone_else(boxed):
+    boxed.load(files={"mapping.glsl": MAPPING})
+    assert not boxed.probe("planar_uv", [np.zeros((2, 3), np.float32)]).not_implemented.any()
+    assert boxed.ready["level"] == boxed.level
+    if os.geteuid() == 0:  # a fresh UID per box, never root, never another submission's
+        assert boxed.ready["uid"] >= 60000 and boxed.ready["uid"] in boxed.uids
+
+
+def test_numpy_hook_call_shapes_and_stub(boxed):
+    from autograder.sandbox import HookError, WorkerError
+
+    code = ("import numpy as np\n"
+            "def build_mip_pyramid(a):\n    return [2 * a, a[:1]]\n"
+            "def build_sat(a):\n    raise NotImplementedError('build_sat')\n"
+            "def build_rip_map(a):\n    return [[a, a[:1]], [a[:2]]]\n"
+            "def sneaky(a):\n    return np.array([object()])\n")
+    boxed.load(files={"prefilter.py": code})
+    out = boxed.call("03_prefiltering", "prefilter.py", "build_mip_pyramid", [np.arange(4.0)])
+    assert np.array_equal(out[0], [0, 2, 4, 6]) and len(out) == 2
+    rows = boxed.call("03_prefiltering", "prefilter.py", "build_rip_map", [np.arange(4.0)])
+    assert [len(r) for r in rows] == [2, 1] and np.array_equal(rows[1][0], [0, 1])
+    with pytest.raises(HookError) as info:
+        boxed.call("03_prefiltering", "prefilter.py", "build_sat", [np.arange(4.0)])
+    assert info.value.kind == "NotImplementedError"
+    with pytest.raises(WorkerError, match="malformed"):  # an object array is refused before it is decoded
+        boxed.call("03_prefiltering", "prefilter.py", "sneaky", [np.arange(4.0)])
+
+
+def test_worker_limits(boxed):
+    boxed.load(files={"mapping.glsl": MAPPING})
+    boxed.probe("planar_uv", [np.zeros((2, 3), np.float32)])
+    limits = {Path(f"/proc/{pid}/limits").read_text() for pid in processes_of(boxed.uids)
+              if Path(f"/proc/{pid}/cmdline").read_bytes().find(b"autograder.worker") >= 0}
+    assert limits and all("1610612736" in text for text in limits)  # RLIMIT_AS, 1.5 GiB
+
+
+def test_endless_loop_is_killed_on_the_wall_clock_and_the_next_request_is_served(boxed):
+    from autograder.sandbox import WorkerError
+
+    spin = MAPPING.replace("return (p.xy + 1.0) * 0.5;",
+                           "vec2 q = p.xy; for (int k = 0; k < 2000000000; k++) { q = sin(q * 1.0001); } return q;")
+    boxed.load(files={"mapping.glsl": spin})
+    started = boxed.started
+    with pytest.raises(WorkerError, match="longer than 5 s"):
+        boxed.probe("planar_uv", [np.zeros((1 << 16, 3), np.float32)])
+    boxed.load(files={"mapping.glsl": MAPPING})
+    assert not boxed.probe("planar_uv", [np.zeros((4, 3), np.float32)]).not_implemented.any()
+    assert boxed.started == started + 1
+
+
+def test_render_asks_the_numpy_runner_for_the_builders(boxed):
+    """03's renders need build_rip_map: the GL worker asks, the runner computes, the GL worker uploads."""
+    from autograder.plugin import SCENES
+
+    boxed.load(SOLUTIONS / "03_prefiltering")
+    pixels = boxed.render(SCENES / "03_prefiltering" / "rip_plane.toml", (32, 32))
+    assert pixels.shape == (32, 32, 4) and np.isfinite(pixels).all() and pixels[..., :3].max() > 0
+
+
+def test_uid_fallback_locks_the_grader_files(tmp_path):
+    from autograder.isolation import fallback
+
+    (tmp_path / "solutions" / "01").mkdir(parents=True)
+    (tmp_path / "solutions" / "01" / "mapping.glsl").write_text("x")
+    (tmp_path / "framework").mkdir()
+    (tmp_path / "framework" / "camera.py").write_text("x")
+    assert fallback.lock(tmp_path) == ["solutions"]
+    assert not (tmp_path / "solutions" / "01" / "mapping.glsl").stat().st_mode & 0o077
+    assert (tmp_path / "framework" / "camera.py").stat().st_mode & stat.S_IROTH  # the code stays readable
+
+
+def test_reports_are_written_atomically(tmp_path):
+    from autograder.grade import GradeResult
+    from autograder.report import write_results
+
+    target = tmp_path / "results.json"
+    target.symlink_to(tmp_path / "elsewhere.json")  # planted: replaced, never written through
+    write_results(GradeResult("01_mapping", "x", [], 0.0, isolation="bwrap"), target)
+    assert not target.is_symlink() and not (tmp_path / "elsewhere.json").exists()
+    assert '"isolation": "bwrap"' in target.read_text()
+    assert [p.name for p in tmp_path.iterdir()] == ["results.json"]
+
+
+def test_levels_are_checked_and_none_is_refused_when_strict(monkeypatch):
+    from autograder.isolation import IsolationError, choose
+
+    monkeypatch.setenv("TEXGL_SANDBOX_LEVEL", "bogus")
+    with pytest.raises(IsolationError, match="allowed: auto, bwrap, uid-fallback, none"):
+        choose()
+    monkeypatch.setenv("TEXGL_SANDBOX_LEVEL", "none")
+    assert choose()[0] == "none" and "runs as the grader's own user" in choose()[1][0]
+    monkeypatch.setenv("TEXGL_SANDBOX_STRICT", "1")
+    with pytest.raises(IsolationError, match="TEXGL_SANDBOX_STRICT"):
+        choose()
