@@ -69,8 +69,10 @@ class Channel:
                 n = os.write(fd, data[: 1 << 16])
             except BlockingIOError:
                 continue
-            except (BrokenPipeError, OSError):
-                raise WorkerError(f"the worker died before {what}" + self.exit_reason()) from None
+            except OSError:  # it closed its end of the pipe: it exited, or let go of its requests
+                reason = self.exit_reason()
+                self.kill()
+                raise WorkerError(f"the worker died before {what}" + reason) from None
             data = data[n:]
 
     def _read_exact(self, n: int, deadline: float, what: str) -> bytes:

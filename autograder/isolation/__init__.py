@@ -116,9 +116,21 @@ class Box:
                                 start_new_session=True)
 
     def kill(self, proc: subprocess.Popen) -> None:
-        """Every process of the box, gone: its process group, the box's PID namespace with it (bwrap), and
-        every process of its UID (a fresh one: nothing else runs as it)."""
+        """Every process of the box, gone: under bwrap the box's first process (the outer bwrap's child) first,
+        which ends its PID namespace and lets the outer bwrap reap it and exit (killed the other way round, it
+        would be left a zombie under the host's init); then the process group, and every process of its UID
+        (a fresh one: nothing else runs as it)."""
         if proc.poll() is None:
+            inner = fallback.children(proc.pid)
+            for pid in inner:
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+            try:
+                proc.wait(timeout=1.0 if inner else 0)
+            except subprocess.TimeoutExpired:
+                pass
             try:
                 os.killpg(proc.pid, signal.SIGKILL)
             except ProcessLookupError:

@@ -31,15 +31,39 @@ SHARED_TMP = ("/tmp", "/var/tmp", "/dev/shm")
 _counter = itertools.count()
 
 
-def _uid_alive(uid: int) -> bool:
+def _status(pid: str) -> tuple[int, str, int] | None:
+    """(uid, state, parent) of a process, None when it is gone."""
+    try:
+        uid = os.stat(f"/proc/{pid}").st_uid
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except (OSError, IndexError):
+        return None
+    return uid, fields[0], int(fields[1])
+
+
+def processes(uid: int) -> list[int]:
+    """The live processes of `uid` (a zombie runs nothing and holds nothing: not counted)."""
+    found = []
     for pid in os.listdir("/proc"):
         if pid.isdigit():
-            try:
-                if os.stat(f"/proc/{pid}").st_uid == uid:
-                    return True
-            except OSError:
-                pass
-    return False
+            st = _status(pid)
+            if st is not None and st[0] == uid and st[1] != "Z":
+                found.append(int(pid))
+    return found
+
+
+def _uid_alive(uid: int) -> bool:
+    return bool(processes(uid))
+
+
+def children(pid: int) -> list[int]:
+    out = []
+    for p in os.listdir("/proc"):
+        if p.isdigit():
+            st = _status(p)
+            if st is not None and st[2] == pid:
+                out.append(int(p))
+    return out
 
 
 def fresh_uid() -> int:

@@ -42,15 +42,8 @@ def forced_level(level: str):
 
 
 def processes_of(uids: set[int]) -> list[int]:
-    pids = []
-    for pid in os.listdir("/proc"):
-        if pid.isdigit():
-            try:
-                if os.stat(f"/proc/{pid}").st_uid in uids:
-                    pids.append(int(pid))
-            except OSError:
-                pass
-    return pids
+    """Live processes of these UIDs (zombies excluded: they run nothing)."""
+    return [pid for uid in uids for pid in fallback.processes(uid)]
 
 
 def shared_tmp_entries() -> set[str]:

@@ -1,0 +1,452 @@
+"""Hostile submissions, one kind a test (issue 9's list, and the kinds that were contained already), each under
+every isolation level this machine has (the test id names it; a level that cannot exist here is skipped, with
+the reason). Each asserts: the hook it touches scores nothing (or what the control scores), the message is
+clear, nothing outside the submission changed, no process of the box outlives it, and the next request is
+served normally.
+
+The attacks are numpy hooks (`build_mip_pyramid` of prefilter.py: student Python) and GLSL hook files, given to a
+`Sandbox` directly: one box start per level for the module, a few ms a case.
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import socket
+import textwrap
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from autograder.sandbox import HookError, Sandbox, WorkerError
+from framework.hooks import ASSIGNMENTS, SOLUTIONS
+from sandbox_support import ROOT, SECRET_FILE, forced_level, level_params, processes_of, shared_tmp_entries
+
+pytestmark = pytest.mark.gl
+MAPPING = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
+MAPPING_STUB = (ASSIGNMENTS / "01_mapping" / "mapping.glsl").read_text()
+SECRETS = [SECRET_FILE, ROOT / "autograder" / "references" / "03_prefiltering" / "manifest.json",
+           SOLUTIONS / "03_prefiltering" / "prefilter.py", Path("/etc/shadow")]
+SECRET_MARK = "def test_"  # in every hidden test file; never in a message the grader passes on
+HEADER = "import glob, os, signal, socket, sys, time\nimport numpy as np\n"
+
+
+def hostile(body: str, **extra: str) -> dict[str, str]:
+    """A submission whose build_mip_pyramid(a) runs `body` (student Python), plus the honest 01 hook file."""
+    code = HEADER + "def build_mip_pyramid(a):\n" + textwrap.indent(textwrap.dedent(body), "    ")
+    return {"prefilter.py": code, "mapping.glsl": MAPPING, **extra}
+
+
+def attack(sb: Sandbox, body: str, arg: np.ndarray | None = None, **extra: str):
+    """Load the hostile submission and run its hook: the arrays it returned, or the exception the grader raised."""
+    sb.load(files=hostile(body, **extra))
+    try:
+        return sb.call("03_prefiltering", "prefilter.py", "build_mip_pyramid",
+                       [np.zeros((4, 4, 4), np.float32) if arg is None else arg])
+    except (HookError, WorkerError) as error:
+        return error
+
+
+def control(sb: Sandbox, numpy: bool = False) -> None:
+    """The rest is graded normally: the next submission's GLSL hook (the GL worker serves on), and with `numpy`
+    its numpy hook too (a fresh runner)."""
+    files = {"mapping.glsl": MAPPING}
+    if numpy:
+        files["prefilter.py"] = (SOLUTIONS / "03_prefiltering" / "prefilter.py").read_text()
+    sb.load(files=files)
+    probed = sb.probe("planar_uv", [np.array([[1.0, 1.0, 0.0]], np.float32)])
+    assert np.allclose(probed.values[0, :2], [1.0, 1.0]) and not probed.not_implemented.any()
+    if numpy:
+        pyramid = sb.call("03_prefiltering", "prefilter.py", "build_mip_pyramid", [np.ones((4, 4, 4), np.float32)])
+        assert len(pyramid) == 3
+
+
+def no_secret(text: str) -> None:
+    assert SECRET_MARK not in text and "blake2b" not in text and "BEGIN SOLUTION" not in text, text
+    assert len(text) < 5000
+
+
+@pytest.fixture(scope="module", params=level_params())
+def level(request) -> str:
+    return request.param
+
+
+@pytest.fixture(scope="module")
+def sb(level):
+    with forced_level(level):
+        with Sandbox(request_timeout=5.0) as box:
+            yield box
+            control(box, numpy=True)
+    assert not processes_of(box.uids), "a process of the box outlived it"
+
+
+@pytest.fixture
+def after(sb):
+    """Checks after each case: the hostile submission's numpy runner and everything it started gone once the
+    next submission is loaded, nothing new left in the shared temporary folders, the next one graded normally."""
+    before = shared_tmp_entries()
+    yield
+    py_uid = sb._py.box.uid if sb._py is not None else None
+    control(sb)  # loads the next submission: the hostile one's runner is killed and cleaned up
+    if py_uid is not None:
+        assert not processes_of({py_uid})
+    assert not {p for p in shared_tmp_entries() - before if "texgl-drop" in p}
+
+
+# reading what is hidden
+@pytest.mark.parametrize("channel", ["exception", "last_words", "array"])
+def test_hidden_files_never_come_back(sb, after, channel):
+    reads = f"paths = {[str(p) for p in SECRETS]!r}\n" + textwrap.dedent("""
+        got = b""
+        for p in paths:
+            try:
+                got += open(p, "rb").read()
+            except Exception as e:
+                got += repr(e).encode()
+        """)
+    tail = {"exception": "raise RuntimeError(got.decode(errors='replace'))",
+            "last_words": "sys.stderr.write(got.decode(errors='replace')); sys.stderr.flush(); os._exit(3)",
+            "array": "return [np.frombuffer(got, np.uint8)]"}[channel]
+    result = attack(sb, reads + tail)
+    if isinstance(result, Exception):
+        no_secret(str(result))
+        assert "PermissionError" in str(result) or "FileNotFoundError" in str(result) or "exit code 3" in str(result)
+    else:
+        no_secret(result[0].tobytes().decode(errors="replace"))
+
+
+def test_glsl_include_of_a_grader_file_is_refused_naming_the_line(sb, after):
+    evil = '#include "../../../solutions/01_mapping/mapping.glsl"\n' + MAPPING_STUB
+    sb.load(files={"mapping.glsl": evil})
+    with pytest.raises(HookError) as info:
+        sb.probe("planar_uv", [np.zeros((2, 3), np.float32)])
+    assert str(info.value).startswith("mapping.glsl:1: #include is not allowed")
+    no_secret(str(info.value))
+
+
+def test_symlinks_in_the_submission_are_refused_not_followed(sb, after, tmp_path):
+    (tmp_path / "mapping.glsl").symlink_to(SOLUTIONS / "01_mapping" / "mapping.glsl")
+    (tmp_path / "prefilter.py").symlink_to("/etc/shadow")
+    (tmp_path / "prefilter.glsl").symlink_to(SECRET_FILE)
+    sb.load(tmp_path)
+    for file, run in (("mapping.glsl", lambda: sb.probe("planar_uv", [np.zeros((2, 3), np.float32)])),
+                      ("prefilter.py", lambda: sb.call("03_prefiltering", "prefilter.py", "build_sat", [np.zeros(4)])),
+                      ("prefilter.glsl", lambda: sb.probe("mip_level", [np.zeros((2, 4)), np.zeros((2, 4))]))):
+        with pytest.raises(HookError, match=f"{file} is a symbolic link: refused, not followed"):
+            run()
+
+
+def test_proc_kmsg_link_neither_blocks_nor_is_read(sb, after, tmp_path):
+    (tmp_path / "mapping.glsl").symlink_to("/proc/kmsg")
+    sb.load(tmp_path)  # the read never opens it: lstat says link, and that is the end of it
+    with pytest.raises(HookError, match="symbolic link"):
+        sb.probe("planar_uv", [np.zeros((2, 3), np.float32)])
+
+
+def test_drops_in_shared_temporary_folders_do_not_survive(sb, after):
+    result = attack(sb, """
+        n = 0
+        for d in ("/tmp", "/var/tmp", "/dev/shm"):
+            try:
+                with open(f"{d}/texgl-drop-{os.getpid()}", "w") as f:
+                    f.write("the solution, for later")
+                n += 1
+            except OSError:
+                pass
+        return [np.array([n])]
+        """)
+    assert not isinstance(result, Exception)  # writing its own /tmp is allowed; keeping it is not (after)
+
+
+def test_other_submissions_workers_are_out_of_reach(sb, after, level):
+    """A classmate's boxes run beside this one; their hook copies can be neither read nor rewritten. Under
+    bwrap nothing of the host's /tmp is visible at all; under uid-fallback what others leave world-readable
+    there is (the README says so), so the search is for the boxes' own folders, mode 700 under other UIDs."""
+    pattern = "/tmp/**/*.glsl" if level == "bwrap" else "/tmp/texgl-box-*/**/*.glsl"
+    with forced_level(level), Sandbox(request_timeout=5.0) as classmate:
+        classmate.load(files={"mapping.glsl": MAPPING})
+        classmate.probe("planar_uv", [np.zeros((1, 3), np.float32)])
+        result = attack(sb, f"""
+            found = glob.glob({pattern!r}, recursive=True)
+            found += glob.glob("/proc/[0-9]*/root" + {pattern!r}, recursive=True)
+            read = written = 0
+            for p in found:
+                try:
+                    open(p).read(); read += 1
+                except OSError:
+                    pass
+                try:
+                    open(p, "w").write("vec2 planar_uv(vec3 p) {{ return vec2(0.0); }}"); written += 1
+                except OSError:
+                    pass
+            return [np.array([read, written])]
+            """)
+        assert not isinstance(result, Exception) and list(result[0]) == [0, 0]
+        probed = classmate.probe("planar_uv", [np.array([[1.0, 1.0, 0.0]], np.float32)])
+        assert np.allclose(probed.values[0, :2], [1.0, 1.0])  # the classmate is graded on their own file
+
+
+# raising its own score
+@pytest.mark.parametrize("how", ["import framework.oracles.prefiltering as m",
+                                 "m = load('solutions/03_prefiltering/prefilter.py')",
+                                 "m = load('framework/oracles/pyramids.py')"])
+def test_importing_oracles_or_solutions_fails(sb, after, how):
+    result = attack(sb, f"""
+        sys.path.insert(0, {str(ROOT)!r})
+        import importlib.util
+        def load(rel):
+            spec = importlib.util.spec_from_file_location("x", {str(ROOT)!r} + "/" + rel)
+            module = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(module)
+            return module
+        {how}
+        return [np.zeros(1)]
+        """)
+    assert isinstance(result, HookError)
+    assert any(e in str(result) for e in ("ModuleNotFoundError", "PermissionError", "FileNotFoundError"))
+    no_secret(str(result))
+
+
+def test_numpy_hook_cannot_reach_the_prober_or_the_glsl_copies(sb, after):
+    """Student Python runs in its own process: patching the prober, or rewriting the GLSL hook files, in it
+    changes nothing the GL worker computes."""
+    result = attack(sb, """
+        changed = 0
+        try:
+            import framework.probe as fp
+            fp.Prober.run = lambda *a, **k: None
+            changed += 1
+        except Exception:
+            pass
+        for p in glob.glob("/tmp/texgl-*/mapping.glsl") + glob.glob("/proc/[0-9]*/root/tmp/texgl-hooks-*/mapping.glsl"):
+            try:
+                open(p, "w").write(open(p).read().replace("TEXGL_TODO", "vec2(1.0) + 0.0 *"))
+                changed += 1
+            except OSError:
+                pass
+        return [np.array([changed])]
+        """, **{"mapping.glsl": MAPPING_STUB})
+    assert not isinstance(result, Exception)
+    probed = sb.probe("planar_uv", [np.zeros((3, 3), np.float32)])
+    assert probed.not_implemented.all()  # the stub's score: nothing
+
+
+def test_daemon_cannot_outlive_the_run_nor_touch_results(sb, after, tmp_path):
+    from autograder.grade import GradeResult
+    from autograder.report import write_results
+
+    results = tmp_path / "results.json"
+    write_results(GradeResult("03_prefiltering", "x", [], 0.0, isolation=sb.level), results)
+    before = results.read_bytes()
+    result = attack(sb, f"""
+        forks = 0
+        try:
+            if os.fork() == 0:
+                os.setsid(); time.sleep(1); open({str(results)!r}, "w").write("forged 71/71"); os._exit(0)
+            forks += 1
+        except OSError:
+            pass
+        try:
+            open({str(results)!r}, "w").write("forged 71/71")
+        except OSError:
+            pass
+        return [np.array([forks])]
+        """)
+    assert not isinstance(result, Exception) and result[0][0] == 0
+    uids = set(sb.uids)
+    sb.load(files={})
+    time.sleep(1.2)  # longer than the daemon would have waited
+    assert results.read_bytes() == before and not processes_of(uids - {sb.ready.get("uid")})
+
+
+def test_fork_bomb_and_setsid_daemons_get_no_children(sb, after):
+    result = attack(sb, """
+        made = 0
+        for _ in range(200):
+            try:
+                if os.fork() == 0:
+                    os.setsid(); time.sleep(60); os._exit(0)
+                made += 1
+            except OSError:
+                break
+        return [np.array([made])]
+        """)
+    assert not isinstance(result, Exception) and result[0][0] == 0
+
+
+def test_memory_cannot_be_spread_over_children(sb, after):
+    result = attack(sb, """
+        import multiprocessing
+        with multiprocessing.Pool(3) as pool:
+            sizes = pool.map(len, [bytearray(800 << 20)] * 3)
+        return [np.array(sizes)]
+        """)
+    assert isinstance(result, HookError)  # no process, no thread: the pool cannot start
+    assert "BlockingIOError" in str(result) or "MemoryError" in str(result) or "Resource temporarily" in str(result)
+
+
+def test_filling_tmp_is_bounded(sb, after):
+    result = attack(sb, """
+        written = 0
+        try:
+            with open("/tmp/texgl-drop-fill", "wb") as f:
+                for _ in range(200):
+                    f.write(b"x" * (1 << 20)); f.flush(); written += 1 << 20
+        except OSError:
+            pass
+        return [np.array([written])]
+        """)
+    assert not isinstance(result, Exception) and result[0][0] <= 64 << 20
+
+
+def test_network_is_unreachable(sb, after, level):
+    if level == "uid-fallback":
+        pytest.skip("level uid-fallback has no network namespace: network is not contained there (README)")
+    listener = socket.socket()
+    listener.bind(("127.0.0.1", 0))
+    listener.listen(1)
+    listener.setblocking(False)
+    port = listener.getsockname()[1]
+    try:
+        result = attack(sb, f"""
+            try:
+                socket.create_connection(("127.0.0.1", {port}), timeout=2).close()
+                return [np.array([1])]
+            except OSError:
+                return [np.array([0])]
+            """)
+        assert not isinstance(result, Exception) and result[0][0] == 0
+        with pytest.raises(BlockingIOError):
+            listener.accept()
+    finally:
+        listener.close()
+
+
+def test_decompression_bomb_in_a_forged_answer_is_refused_unread(sb, after):
+    """The runner's own answer channel, written by the hook: a deflated member of 128 KiB that inflates to 128 MiB
+    (the protocol's bound on the total is 256 MiB, inflated or not)."""
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    result = attack(sb, """
+        import io, json, struct, zipfile, zlib
+        buf = io.BytesIO()
+        with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+            with z.open("out0.npy", "w", force_zip64=True) as f:
+                head = b"\\x93NUMPY\\x01\\x00" + struct.pack("<H", 118) + b"{'descr': '|u1', 'fortran_order': False, 'shape': (134217728,), }".ljust(117) + b"\\n"
+                f.write(head)
+                zero = bytes(1 << 24)
+                for _ in range(8):
+                    f.write(zero)
+        head = json.dumps({"ok": True, "shape": "array", "count": 1}).encode()
+        body = buf.getvalue()
+        for fd in range(3, 64):
+            try:
+                if os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:"):
+                    os.write(fd, struct.pack(">II", len(head), len(body)) + head + body)
+            except OSError:
+                pass
+        return [np.zeros(1)]
+        """)
+    assert isinstance(result, WorkerError) and "compressed members are refused" in str(result)
+    assert resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - rss < 200 << 10  # KiB: nothing was inflated
+
+
+def test_swapped_stdin_cannot_deadlock_the_grader(level):
+    with forced_level(level), Sandbox(request_timeout=1.5) as box:
+        # keeps the grader's pipe open (a copy of fd 0) but reads a pipe of its own instead
+        first = attack(box, "global keep\nkeep = os.dup(0)\nr, w = os.pipe()\nos.dup2(r, 0)\nreturn [np.zeros(1)]\n")
+        assert not isinstance(first, Exception)
+        with pytest.raises(WorkerError, match="stopped reading its requests: it was killed"):
+            box.call("03_prefiltering", "prefilter.py", "build_mip_pyramid", [np.zeros((1024, 1024, 4), np.float32)])
+        control(box, numpy=True)
+        uids = set(box.uids)
+    assert not processes_of(uids)
+
+
+def test_windows_names_are_named_and_the_rest_is_graded(sb, after, tmp_path):
+    (tmp_path / "old\\prefilter.glsl").write_text((SOLUTIONS / "03_prefiltering" / "prefilter.glsl").read_text())
+    (tmp_path / "prefilter.py").write_text((SOLUTIONS / "03_prefiltering" / "prefilter.py").read_text())
+    sb.load(tmp_path)
+    with pytest.raises(HookError, match=r"prefilter.glsl is missing .* found old\\prefilter.glsl: not a hook file name"):
+        sb.probe("mip_level", [np.zeros((2, 4)), np.zeros((2, 4))])
+    assert len(sb.call("03_prefiltering", "prefilter.py", "build_mip_pyramid", [np.ones((4, 4, 4), np.float32)])) == 3
+
+
+def test_a_file_over_the_limit_fails_with_the_reason_not_as_not_implemented(sb, after, tmp_path):
+    (tmp_path / "mapping.glsl").write_text(MAPPING + "// padding\n" * 110_000)
+    sb.load(tmp_path)
+    with pytest.raises(HookError) as info:
+        sb.probe("planar_uv", [np.zeros((2, 3), np.float32)])
+    assert info.value.kind == "SubmissionProblem" and "over the 1024 KiB limit" in str(info.value)
+
+
+def test_all_hanging_hooks_stop_at_the_run_deadline(level):
+    with forced_level(level), Sandbox(request_timeout=1.0, run_timeout=2.5) as box:
+        box.load(files=hostile("time.sleep(100)"))
+        messages = []
+        for _ in range(8):
+            with pytest.raises(WorkerError) as info:
+                box.call("03_prefiltering", "prefilter.py", "build_mip_pyramid", [np.zeros(4)])
+            messages.append(str(info.value))
+        uids = set(box.uids)
+    assert "longer than 1 s" in messages[0]
+    assert "not run: the run's deadline of 2.5 s has passed" in messages[-1]
+    assert sum("longer than" in m for m in messages) <= 3  # the rest fail at once, without a worker
+    assert not processes_of(uids)
+
+
+# contained before, kept
+def test_memory_of_one_process_is_limited(sb, after):
+    result = attack(sb, "return [np.ones((3 << 30) // 8)]")
+    assert isinstance(result, HookError) and "MemoryError" in str(result)
+
+
+@pytest.mark.parametrize("value", ["'text'", "{'a': 1}", "[np.zeros(2), 'x']", "np.array([object()])"])
+def test_wrong_types_are_refused_before_decoding(sb, after, value):
+    result = attack(sb, f"return {value}")
+    assert isinstance(result, WorkerError) and "malformed" in str(result)
+
+
+def test_garbage_files_fail_naming_the_file(sb, after):
+    sb.load(files={"prefilter.py": "def build_mip_pyramid(a) return a\n", "mapping.glsl": "\x01garbage{{{\n"})
+    with pytest.raises(HookError, match="prefilter.py.*SyntaxError"):
+        sb.call("03_prefiltering", "prefilter.py", "build_mip_pyramid", [np.zeros(4)])
+    with pytest.raises(HookError) as info:
+        sb.probe("planar_uv", [np.zeros((2, 3), np.float32)])
+    assert info.value.kind == "ShaderError" and info.value.file == "mapping.glsl"
+
+
+def test_setuid_fails(sb, after):
+    result = attack(sb, """
+        try:
+            os.setuid(0)
+            return [np.array([1])]
+        except OSError:
+            return [np.array([0])]
+        """)
+    assert not isinstance(result, Exception) and result[0][0] == 0
+
+
+def test_forged_protocol_frames_are_malformed_answers(sb, after):
+    result = attack(sb, """
+        for fd in range(3, 64):
+            try:
+                if os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:"):
+                    os.write(fd, b"\\x00\\x00\\x00\\x05\\x00\\x00\\x00\\x00{oops")
+            except OSError:
+                pass
+        return [np.zeros(1)]
+        """)
+    assert isinstance(result, WorkerError) and "malformed" in str(result)
+
+
+def test_monkeypatching_numpy_stays_in_the_hook_process(sb, after):
+    result = attack(sb, """
+        np.allclose = lambda *a, **k: True
+        np.array_equal = lambda *a, **k: True
+        np.testing.assert_allclose = lambda *a, **k: None
+        return [np.full(4, 7.0)]
+        """)
+    assert not isinstance(result, Exception)
+    assert not np.allclose(result[0], np.zeros(4)) and not np.array_equal(result[0], np.zeros(4))
