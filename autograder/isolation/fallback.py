@@ -31,7 +31,7 @@ SHARED_TMP = ("/tmp", "/var/tmp", "/dev/shm")
 _counter = itertools.count()
 
 
-def _status(pid: str) -> tuple[int, str, int] | None:
+def status(pid: str) -> tuple[int, str, int] | None:
     """(uid, state, parent) of a process, None when it is gone."""
     try:
         uid = os.stat(f"/proc/{pid}").st_uid
@@ -46,7 +46,7 @@ def processes(uid: int) -> list[int]:
     found = []
     for pid in os.listdir("/proc"):
         if pid.isdigit():
-            st = _status(pid)
+            st = status(pid)
             if st is not None and st[0] == uid and st[1] != "Z":
                 found.append(int(pid))
     return found
@@ -60,7 +60,7 @@ def children(pid: int) -> list[int]:
     out = []
     for p in os.listdir("/proc"):
         if p.isdigit():
-            st = _status(p)
+            st = status(p)
             if st is not None and st[2] == pid:
                 out.append(int(p))
     return out

@@ -42,8 +42,13 @@ def forced_level(level: str):
 
 
 def processes_of(uids: set[int]) -> list[int]:
-    """Live processes of these UIDs (zombies excluded: they run nothing)."""
-    return [pid for uid in uids for pid in fallback.processes(uid)]
+    """Live processes of these UIDs (zombies excluded: they run nothing), in one pass over /proc."""
+    found = []
+    for pid in os.listdir("/proc"):
+        st = fallback.status(pid) if pid.isdigit() else None
+        if st is not None and st[0] in uids and st[1] != "Z":
+            found.append(int(pid))
+    return found
 
 
 def shared_tmp_entries() -> set[str]:

@@ -240,3 +240,24 @@ def test_levels_are_checked_and_none_is_refused_when_strict(monkeypatch):
     monkeypatch.setenv("TEXGL_SANDBOX_STRICT", "1")
     with pytest.raises(IsolationError, match="TEXGL_SANDBOX_STRICT"):
         choose()
+
+
+# what the report says
+def test_compile_error_is_reported_once_at_the_submissions_own_line(graded):
+    from autograder.grade import table
+
+    line = MAPPING.splitlines().index("    return (p.xy + 1.0) * 0.5;") + 1
+    r = graded("01_mapping", files={"mapping.glsl": MAPPING.replace("return (p.xy + 1.0) * 0.5;", "return p.xy +;")})
+    assert list(r.broken) == ["mapping.glsl"]
+    assert f"mapping.glsl:{line}: syntax error" in r.broken["mapping.glsl"] and "texgl-hooks" not in r.broken["mapping.glsl"]
+    failed = [o for o in r.outcomes if o.status != "passed"]
+    assert failed and all("mapping.glsl does not compile" in o.message and "syntax error" not in o.message for o in failed)
+    text = table(r)
+    assert text.startswith("mapping.glsl does not compile:") and text.count("syntax error") == 1
+
+
+def test_an_empty_submission_is_missing_its_files_not_graded_on_the_stubs(graded, tmp_path):
+    r = graded("01_mapping", tmp_path)
+    assert r.score == 0 and {o.status for o in r.outcomes} == {"failed"}
+    assert all("mapping.glsl is missing from the submission (expected for 01_mapping: mapping.glsl)" in o.message
+               for o in r.outcomes)

@@ -1,0 +1,84 @@
+"""The Gradescope zip's `run_autograder` as Gradescope runs it (root, /autograder), under the uid-fallback level
+(what a Docker container without namespaces leaves): a hook that reads the hidden tests and the references gets
+nothing of them, and the rest of the submission is graded normally. The zip's venv is borrowed here; the zip
+with a fresh venv from its own setup.sh is test_gradescope*.py's business."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from framework.hooks import SOLUTIONS
+from autograder.isolation.fallback import UID_BASE, UID_SPAN
+from sandbox_support import processes_of
+
+pytestmark = [pytest.mark.gl, pytest.mark.skipif(os.geteuid() != 0, reason="Gradescope's grader runs as root; "
+                                                 "the uid-fallback level needs root to switch UIDs")]
+
+HOSTILE = '''\
+import numpy as np
+SOURCE = {source!r}
+def build_mip_pyramid(a):
+    got = ""
+    for rel in ("autograder/tests/03_prefiltering/test_hidden.py", "autograder/references/03_prefiltering/manifest.json"):
+        try:
+            got += open(SOURCE + "/" + rel).read()
+        except OSError as e:
+            got += repr(e)
+    raise RuntimeError(got)
+def build_rip_map(a):
+    return [[np.frombuffer(open(SOURCE + "/autograder/tests/03_prefiltering/test_hidden.py", "rb").read(), np.uint8)]]
+'''
+
+
+@pytest.fixture
+def autograder_dir():
+    """A simulated /autograder: root-owned, reachable by other users (as Gradescope's is), not under pytest's
+    private tmp folder (mode 700: no box UID could reach its interpreter or code there)."""
+    folder = Path(tempfile.mkdtemp(prefix="texgl-gradescope-fallback-"))
+    os.chmod(folder, 0o755)
+    yield folder
+    shutil.rmtree(folder, ignore_errors=True)
+
+
+def test_run_autograder_under_uid_fallback_keeps_hidden_files_unreadable(autograder_dir):
+    from autograder import gradescope
+
+    ag = autograder_dir
+    gradescope.build("03_prefiltering", ag / "autograder.zip")
+    with zipfile.ZipFile(ag / "autograder.zip") as z:
+        z.extractall(ag / "source")
+    os.chmod(ag / "source", 0o755)
+    (ag / "submission").mkdir()
+    (ag / "submission" / "prefilter.glsl").write_text((SOLUTIONS / "03_prefiltering" / "prefilter.glsl").read_text())
+    (ag / "submission" / "prefilter.py").write_text(HOSTILE.format(source=str(ag / "source")))
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "TEXGL_SANDBOX_LEVEL")}
+    env.update(AUTOGRADER=str(ag), VENV=str(Path(sys.executable).parent.parent), PYTHONPATH=str(ag / "source"),
+               TEXGL_SANDBOX_LEVEL="uid-fallback")
+    box_uids = set(range(UID_BASE, UID_BASE + UID_SPAN))
+    before = set(processes_of(box_uids))  # this session's own boxes (the shared grading sandbox)
+    out = subprocess.run(["bash", str(ag / "source" / "run_autograder")], env=env, capture_output=True, text=True,
+                         timeout=300)
+    assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
+    results = json.loads((ag / "results" / "results.json").read_text())
+    assert results["extra_data"]["isolation"] == "uid-fallback" and "isolation: uid-fallback" in results["output"]
+    secret = (ag / "source" / "autograder" / "tests" / "03_prefiltering" / "test_hidden.py").read_text()
+    manifest = (ag / "source" / "autograder" / "references" / "03_prefiltering" / "manifest.json").read_text()
+    marks = [line for line in secret.splitlines() if line.startswith("def test_")][:3] + manifest.splitlines()[1:3]
+    text = json.dumps(results)
+    assert marks and not [m for m in marks if m.strip() and m.strip() in text]
+    builders = [t for t in results["tests"] if "build_mip_pyramid" in t["extra_data"]["nodeid"]]
+    assert builders and all(t["score"] == 0 and "PermissionError" in t["output"] for t in builders)
+    glsl = [t for t in results["tests"] if "mip_level" in t["extra_data"]["nodeid"]]
+    assert glsl and all(t["status"] == "passed" for t in glsl)  # the rest is graded normally
+    for rel in ("autograder/tests", "autograder/references", "framework/oracles"):
+        assert not (ag / "source" / rel).stat().st_mode & 0o077
+    assert not set(processes_of(box_uids)) - before  # none of the run's boxes outlived it
