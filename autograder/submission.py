@@ -93,12 +93,16 @@ def _check_text(name: str, data: bytes) -> tuple[str | None, str | None]:
     return text, None
 
 
-def _unexpected(name: str) -> str:
+def _unexpected(name: str) -> str | None:
+    """The note for an entry that is not an expected hook file: a near miss or another code file is named;
+    the rest (a README, a dotfile) is ignored without a word."""
     base = re.split(r"[\\/]", name)[-1]
     close = [n for n in EXPECTED if n.lower() == base.lower()]
     if close:
         return f"{name}: not a hook file name (expected {close[0]}; names are exact, in the top folder)"
-    return f"{name}: not a hook file of any assignment (ignored)"
+    if name.endswith((".glsl", ".py")) and not name.startswith("."):
+        return f"{name}: not a hook file of any assignment (ignored)"
+    return None
 
 
 def _read_entry(dir_fd: int, name: str) -> tuple[str | None, str | None]:
@@ -130,7 +134,7 @@ def read_folder(folder: Path) -> Submission:
     try:
         for name in sorted(os.listdir(dir_fd)):
             if name not in EXPECTED:
-                notes.append(_unexpected(name))
+                notes += filter(None, [_unexpected(name)])
                 continue
             try:
                 text, problem = _read_entry(dir_fd, name)
@@ -150,7 +154,7 @@ def from_files(files: dict[str, str], origin: str = "<files>") -> Submission:
     good, problems, notes = {}, {}, []
     for name, text in sorted(files.items()):
         if name not in EXPECTED:
-            notes.append(_unexpected(name))
+            notes += filter(None, [_unexpected(name)])
             continue
         text, problem = _check_text(name, text.encode("utf-8", errors="replace"))
         if text is not None:

@@ -4,9 +4,17 @@ Each run is a fresh `python -m benchmarks.bench_grading --child ...` process (co
 GL context); the child reports its breakdown: start (interpreter and imports up to the first test), the
 worker's context, compile (first probe of each hook and first render of each program: machine code), render,
 probe (steady), compare, report (results.json, JUnit, HTML), and peak memory (ru_maxrss of itself and of its
-children, the worker). Goal (issue 4): ≤ 5 s and < 500 MB on a 2-core machine without a GPU.
+children, the workers). Goal (issue 4): ≤ 5 s and < 500 MB on a 2-core machine without a GPU.
+
+Each assignment is graded under each isolation level of `--levels` (TEXGL_SANDBOX_LEVEL), interleaved run by
+run so that the machine's load drifts over all of them alike; the summary gives each level's median wall time as
+a ratio to level "none" (the worker unboxed, as before the sandbox; goal of issue 9: bwrap ≤ 1.3×). Mesa's
+on-disk shader cache is off for every level (MESA_SHADER_CACHE_DISABLE): a class's submissions are all different,
+so their shaders never hit it, and only level "none" (the grader's own user and home) could reach it at all,
+which would turn the comparison into one of caches.
 
     python benchmarks/bench_grading.py [ASSIGNMENT ...] [--submission solutions|stubs] [--repeat 3]
+                                       [--levels none,bwrap,uid-fallback]
 """
 
 from __future__ import annotations
@@ -15,6 +23,7 @@ import argparse
 import json
 import os
 import resource
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -57,27 +66,40 @@ def main() -> int:
     ap.add_argument("assignments", nargs="*", default=["01_mapping", "02_reconstruction", "03_prefiltering"])
     ap.add_argument("--submission", choices=("solutions", "stubs"), default="solutions")
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--levels", default="none,bwrap", help="isolation levels to compare (the first is the base)")
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.child:
         child(args.assignments[0], args.submission)
         return 0
-    print(f"{'assignment':18} {'wall':>6} {'start':>6} {'w.start':>7} {'ctx':>5} {'compile':>7} {'probe':>6} "
-          f"{'render':>6} {'compare':>7} {'report':>6} {'self MB':>7} {'worker MB':>9}")
+    levels = args.levels.split(",")
+    print(f"{'assignment':18} {'level':12} {'wall':>6} {'start':>6} {'w.start':>7} {'ctx':>5} {'compile':>7} "
+          f"{'probe':>6} {'render':>6} {'compare':>7} {'report':>6} {'self MB':>7} {'worker MB':>9}")
+    walls: dict[tuple[str, str], list[float]] = {}
     for a in args.assignments:
         for _ in range(args.repeat):
-            t0 = time.perf_counter()
-            out = subprocess.run([sys.executable, __file__, a, "--child", "--submission", args.submission],
-                                 capture_output=True, text=True, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)})
-            wall = time.perf_counter() - t0
-            if out.returncode != 0:
-                print(out.stderr[-2000:])
-                return 1
-            r = json.loads(out.stdout.strip().splitlines()[-1])
-            start = wall - r["grade_s"] - r["report_s"]  # interpreter + imports + pytest's own start
-            print(f"{a:18} {wall:6.2f} {start:6.2f} {r['worker_start_s']:7.2f} {r['context_s']:5.2f} "
-                  f"{r['compile_s']:7.2f} {r['probe_s'] + r['render_s'] - r['compile_s']:6.2f} {r['render_s']:6.2f} {r['compare_s']:7.2f} {r['report_s']:6.2f} "
-                  f"{r['self_mb']:7.0f} {r['worker_mb']:9.0f}")
+            for level in levels:
+                t0 = time.perf_counter()
+                out = subprocess.run([sys.executable, __file__, a, "--child", "--submission", args.submission],
+                                     capture_output=True, text=True, cwd=ROOT,
+                                     env={**os.environ, "PYTHONPATH": str(ROOT), "TEXGL_SANDBOX_LEVEL": level,
+                                          "MESA_SHADER_CACHE_DISABLE": "true"})
+                wall = time.perf_counter() - t0
+                if out.returncode != 0:
+                    print(out.stderr[-2000:])
+                    return 1
+                r = json.loads(out.stdout.strip().splitlines()[-1])
+                walls.setdefault((a, level), []).append(wall)
+                start = wall - r["grade_s"] - r["report_s"]  # interpreter + imports + pytest's own start
+                print(f"{a:18} {level:12} {wall:6.2f} {start:6.2f} {r['worker_start_s']:7.2f} {r['context_s']:5.2f} "
+                      f"{r['compile_s']:7.2f} {r['probe_s'] + r['render_s'] - r['compile_s']:6.2f} "
+                      f"{r['render_s']:6.2f} {r['compare_s']:7.2f} {r['report_s']:6.2f} "
+                      f"{r['self_mb']:7.0f} {r['worker_mb']:9.0f}")
+    print("\nmedian wall, and its ratio to level " + levels[0])
+    for a in args.assignments:
+        base = statistics.median(walls[(a, levels[0])])
+        print(f"{a:18} " + "  ".join(f"{lv} {statistics.median(walls[(a, lv)]):.2f} s "
+                                      f"({statistics.median(walls[(a, lv)]) / base:.2f}x)" for lv in levels))
     print("wall: cold process to reports written; start: interpreter, imports, pytest; w.start: worker process "
           "(its imports + ctx, its GL context); compile: worker requests that compiled a program (compile + first "
           "draw); probe: the other probe and render requests (steady); render: all 128² renders (with their "

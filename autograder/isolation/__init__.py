@@ -39,7 +39,7 @@ MEMORY = {"gl": 1536 << 20, "py": 1024 << 20}  # RLIMIT_AS: llvmpipe + a 1024² 
 CPU_LIMIT = 300  # seconds of CPU for a box's whole life (llvmpipe's threads add up)
 FILE_LIMIT = 64 << 20
 ENV_KEEP = ("LANG", "LC_ALL", "TEXGL_BACKEND", "LP_NUM_THREADS", "LIBGL_ALWAYS_SOFTWARE",
-            "MESA_LOADER_DRIVER_OVERRIDE", "EGL_PLATFORM", "GALLIUM_DRIVER")
+            "MESA_LOADER_DRIVER_OVERRIDE", "EGL_PLATFORM", "GALLIUM_DRIVER", "MESA_SHADER_CACHE_DISABLE")
 
 
 class IsolationError(Exception):

@@ -28,12 +28,14 @@ def test_folder_reader_takes_exact_names_only_and_names_the_rest(tmp_path):
     (tmp_path / "Mapping.glsl").write_text(MAPPING)
     (tmp_path / "old\\prefilter.glsl").write_text("x")
     (tmp_path / "README.md").write_text("hi")
+    (tmp_path / "helpers.py").write_text("x = 1")
     sub = read_folder(tmp_path)
     assert set(sub.files) == {"mapping.glsl"} and not sub.problems
     notes = "\n".join(sub.notes)
     assert "Mapping.glsl: not a hook file name (expected mapping.glsl" in notes
     assert "old\\prefilter.glsl: not a hook file name (expected prefilter.glsl" in notes
-    assert "README.md" in notes
+    assert "helpers.py: not a hook file of any assignment (ignored)" in notes
+    assert "README.md" not in notes  # not code: ignored without a word
 
 
 def test_missing_file_is_missing_with_the_expected_names_never_the_stub(tmp_path):
