@@ -22,7 +22,13 @@ def grade_command(args: argparse.Namespace) -> int:
     from autograder.report import write_html, write_junit, write_results
     from autograder.sandbox import WorkerError
 
+    from autograder.isolation import IsolationError, choose
+
     _check_assignment(args.assignment)
+    try:
+        choose()  # a level asked for that cannot run here is bad input, said before any test runs
+    except IsolationError as error:
+        raise TexglError(str(error), where="TEXGL_SANDBOX_LEVEL") from None
     submission = Path(args.submission) if args.submission else None
     if submission is not None and not submission.is_dir():
         raise TexglError(f"submission folder not found (resolved to {submission.resolve()})", where="--submission")

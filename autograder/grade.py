@@ -27,7 +27,7 @@ class GradeResult:
     warnings: list[str] = field(default_factory=list)
     pytest_exit: int = 0
     isolation: str = ""  # the sandbox level the student's code ran under (autograder.isolation)
-    broken: dict[str, str] = field(default_factory=dict)  # hook file → its compiler message (once, at the top)
+    broken: dict[str, str] = field(default_factory=dict)  # "mapping.glsl does not compile" → message (once, at the top)
 
     @property
     def score(self) -> float:
@@ -81,6 +81,8 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
         grading.timings.setdefault("worker_import", sb.ready.get("import_s", 0.0))
         grading.timings.setdefault("worker_context", sb.ready.get("context_s", 0.0))
         grading.timings["compile"] = sb.compile_s
+        for kind, kb in sb.peak_kb.items():  # MB, the workers' own account (benchmarks)
+            grading.timings[f"{kind}_worker_mb"] = kb / 1024
     outcomes = sorted(grading.outcomes.values(), key=lambda o: o.nodeid)
     if code not in (0, 1) and not outcomes:  # collection or usage error: show pytest's words
         raise RuntimeError(f"pytest could not run the tests of {assignment} (exit {code}):\n{buf.getvalue()[-3000:]}")
@@ -96,7 +98,7 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
 
 def table(result: GradeResult) -> str:
     label = {"passed": "passed", "failed": "FAILED", "not_implemented": "not implemented", "error": "ERROR"}
-    rows = [f"{file} does not compile:\n{message}\n" for file, message in result.broken.items()]
+    rows = [f"{title}:\n{message}\n" for title, message in result.broken.items()]
     rows.append(f"{'test':62} {'status':16} {'score':>9}")
     for o in result.outcomes:
         name = o.nodeid.split("::", 1)[-1] + (" (hidden)" if o.hidden else "")

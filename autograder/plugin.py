@@ -80,7 +80,7 @@ class Grading:
         self.artifacts = Path(artifacts) if artifacts else None
         self.outcomes: dict[str, Outcome] = {}
         self.timings: dict[str, float] = defaultdict(float)
-        self.broken: dict[str, str] = {}  # hook file → its compiler message, reported once at the top
+        self.broken: dict[str, str] = {}  # "mapping.glsl does not compile" → the message, reported once at the top
         self._loaded_for: str | None = None
 
     def submission_for(self, assignment: str) -> Path:
@@ -218,6 +218,9 @@ def submission(grading, assignment) -> Path:
     return grading.submission_for(assignment)
 
 
+BROKEN = {"ShaderError": "does not compile", "HookLoadError": "does not load"}  # a file's error, once at the top
+
+
 @contextlib.contextmanager
 def _worker_call(grading, name: str, where: str, timing: str = "probe"):
     """A hook run by the worker (a probe, a numpy call, a render), timed under `timing`: a stub
@@ -229,10 +232,10 @@ def _worker_call(grading, name: str, where: str, timing: str = "probe"):
     except HookError as error:
         if error.kind == "NotImplementedError":
             raise HookNotImplemented(f"{name}: not implemented ({error})") from None
-        if error.kind == "ShaderError" and error.file:
-            grading.broken.setdefault(error.file, str(error))
-            raise HookError(f"{where}: {error.file} does not compile (the compiler's message is at the top of "
-                            "the report)", error.kind, error.file) from None
+        if error.kind in BROKEN and error.file:
+            grading.broken.setdefault(f"{error.file} {BROKEN[error.kind]}", str(error))
+            raise HookError(f"{where}: {error.file} {BROKEN[error.kind]} (the message is at the top of the report)",
+                            error.kind, error.file) from None
         raise HookError(f"{where}: {error}", error.kind, error.file) from None
     finally:
         grading.timings[timing] += time.perf_counter() - t

@@ -12,6 +12,7 @@ from __future__ import annotations
 import io
 import json
 import os
+import resource
 import struct
 import zipfile
 
@@ -169,6 +170,7 @@ def serve(handle, first: dict) -> None:
     def send(header: dict, arrays: dict | None = None) -> None:
         if "error" in header:
             header = {**header, "error": str(header["error"])[:MAX_ERROR]}
+        header = {**header, "maxrss_kb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}  # for benchmarks
         out.write(encode(header, arrays))
 
     def receive():

@@ -26,7 +26,7 @@ def main() -> int:
 
     from autograder.protocol import flatten, serve
     from framework.errors import TexglError
-    from framework.hooks import NotImplementedHook, call_python
+    from framework.hooks import NotImplementedHook, call_python, load_python
 
     folder = Path(tempfile.mkdtemp(prefix="texgl-hooks-"))
     resource.setrlimit(resource.RLIMIT_NPROC, (0, 0))
@@ -50,6 +50,11 @@ def main() -> int:
                 if "/" in name or not name.endswith(".py") or not (folder / name).is_file():
                     raise TexglError(f"no hook file {name!r} was loaded")
                 args = [arrays[f"arg{k}"] for k in range(int(req["nargs"]))]
+                try:  # a file that does not load is reported once, apart from what its functions do
+                    load_python(folder / name)
+                except TexglError as error:
+                    send({"ok": False, "error": own(str(error)), "kind": "HookLoadError", "file": name})
+                    return
                 result = call_python(folder / name, str(req["function"]), *args, **dict(req.get("kwargs", {})))
                 meta, out = flatten(result)
                 send({"ok": True, "seconds": time.perf_counter() - t, **meta}, out)

@@ -30,7 +30,7 @@ def results_json(result: GradeResult) -> dict:
                            "isolation": result.isolation,
                            "images": [dict(name=i.name, **i.comparison.metrics()) for i in o.images]},
         })
-    output = "".join(f"{file} does not compile:\n{message}\n\n" for file, message in result.broken.items())
+    output = "".join(f"{title}:\n{message}\n\n" for title, message in result.broken.items())
     output += (f"{result.assignment}: {result.score:.4g} / {result.max_score:g} "
                f"(isolation: {result.isolation or 'not started'})")
     if result.warnings:
@@ -126,8 +126,8 @@ def write_html(result: GradeResult, path: Path) -> None:
              f"{len(result.outcomes)} tests passed in {result.seconds:.2f} s. Failures first. Hover the student "
              "image to see the reference in its place.</p>"]
     parts.append(f"<p>Isolation: {html.escape(result.isolation or 'not started')}.</p>")
-    for file, message in result.broken.items():
-        parts.append(f"<div class='test failed'><b>{html.escape(file)} does not compile</b>"
+    for title, message in result.broken.items():
+        parts.append(f"<div class='test failed'><b>{html.escape(title)}</b>"
                      f"<pre>{html.escape(message)}</pre></div>")
     for w in result.warnings:
         parts.append(f"<p><b>warning:</b> {html.escape(w)}</p>")

@@ -70,6 +70,7 @@ class Sandbox:
         self._py_loaded = False
         self._run_end = time.monotonic() + run_timeout
         self.uids: set[int] = set()  # the UIDs its boxes ran as (fresh ones when the grader is root)
+        self.peak_kb: dict[str, int] = {}  # each kind of worker's own account of its peak RSS (benchmarks only)
 
     # processes
     @property
@@ -156,6 +157,9 @@ class Sandbox:
                 channel.send(*self._forward(answer, out), deadline, what)
                 continue
             break
+        if isinstance(answer.get("maxrss_kb"), int):
+            kind = channel.box.kind
+            self.peak_kb[kind] = max(self.peak_kb.get(kind, 0), answer["maxrss_kb"])
         if isinstance(answer.get("compiled"), int) and answer["compiled"] > 0 and isinstance(answer.get("seconds"), float):
             self.compile_s += answer["seconds"]  # requests that compiled a program: compile + first draw
         if answer.get("ok") is not True:

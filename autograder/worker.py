@@ -45,6 +45,9 @@ def main() -> int:
     class SubmissionProblem(TexglError):
         """A hook file the grader could not take from the submission (missing, refused, too large)."""
 
+    class HookLoadError(TexglError):
+        """The numpy hook file a render needs does not load (the runner's kind, passed on)."""
+
     t_import = time.perf_counter() - t0
     ctx = create_context()
     t_context = time.perf_counter() - t0 - t_import
@@ -75,6 +78,8 @@ def main() -> int:
             error = str(answer.get("error", "the numpy hook failed"))
             if answer.get("kind") == "NotImplementedError":
                 raise NotImplementedHook(error)
+            if answer.get("kind") == "HookLoadError":
+                raise HookLoadError(error, file=Path(path).name)
             raise TexglError(error)
         return unflatten(answer, arrays)
 

@@ -57,7 +57,9 @@ def child(assignment: str, submission: str) -> None:
         "worker_start_s": t.get("start", 0.0), "worker_import_s": t.get("worker_import", 0.0),
         "context_s": t.get("worker_context", 0.0), "compile_s": t.get("compile", 0.0), "probe_s": t.get("probe", 0.0), "render_s": t.get("render", 0.0),
         "compare_s": t.get("compare", 0.0), "grade_s": result.seconds, "report_s": report_s,
-        "total_in_process_s": time.perf_counter() - T_PROCESS, "self_mb": self_kb / 1024, "worker_mb": child_kb / 1024,
+        "total_in_process_s": time.perf_counter() - T_PROCESS, "self_mb": self_kb / 1024,
+        # the largest worker: its own ru_maxrss (a box's worker is no child of ours under bwrap), or our children's
+        "worker_mb": max(t.get("gl_worker_mb", 0.0), t.get("py_worker_mb", 0.0), child_kb / 1024),
     }))
 
 

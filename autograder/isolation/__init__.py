@@ -46,22 +46,49 @@ class IsolationError(Exception):
     """The requested isolation level cannot run here."""
 
 
+def _reachable(path: Path) -> bool:
+    """Whether a user with no rights of its own can reach `path`: o+x on every folder above it, o+r on it."""
+    try:
+        if not path.stat().st_mode & 0o004:
+            return False
+        return all(p.stat().st_mode & 0o001 for p in path.parents)
+    except OSError:
+        return False
+
+
+def unreachable() -> Path | None:
+    """The first thing a box needs that a fresh UID could not reach (a pyenv under /root, a checkout in a
+    mode-700 folder), or None."""
+    needed = [Path(sys.executable).resolve(), *_site_packages(), GRADER_ROOT / "framework" / "hooks.py",
+              GRADER_ROOT / "autograder" / "worker.py", GRADER_ROOT / "scenes"]
+    return next((p for p in needed if p.exists() and not _reachable(p)), None)
+
+
+def fresh_uids() -> bool:
+    """Whether each box gets a UID of its own: the grader is root and the boxes can reach what they need."""
+    return os.geteuid() == 0 and unreachable() is None
+
+
 def choose() -> tuple[str, list[str]]:
     """(level, warnings) for this machine and environment."""
     wanted = os.environ.get("TEXGL_SANDBOX_LEVEL", "auto") or "auto"
     if wanted not in ("auto", *LEVELS):
         raise IsolationError(f"TEXGL_SANDBOX_LEVEL={wanted!r}; allowed: auto, {', '.join(LEVELS)}")
-    root = os.geteuid() == 0
-    why_not = bwrap.works(fallback.UID_BASE if root else None) if wanted in ("auto", "bwrap") else None
+    root, uids = os.geteuid() == 0, fresh_uids()
+    why_not = bwrap.works(fallback.UID_BASE if uids else None) if wanted in ("auto", "bwrap") else None
     if wanted == "bwrap" and why_not:
         raise IsolationError(f"TEXGL_SANDBOX_LEVEL=bwrap, but {why_not}")
-    if wanted == "uid-fallback" and not root:
-        raise IsolationError("TEXGL_SANDBOX_LEVEL=uid-fallback needs the grader to run as root")
+    if wanted == "uid-fallback" and not uids:
+        raise IsolationError("TEXGL_SANDBOX_LEVEL=uid-fallback needs the grader to run as root, and other users to "
+                             f"reach the interpreter and texgl ({unreachable() or 'not root'})")
     if wanted != "auto":
         level = wanted
     else:
-        level = "bwrap" if not why_not else "uid-fallback" if root else "none"
+        level = "bwrap" if not why_not else "uid-fallback" if uids else "none"
     warnings = []
+    if root and not uids and level != "none":
+        warnings.append(f"isolation level {level} without a UID of its own: {unreachable()} cannot be reached by "
+                        "other users (install Python and texgl where they can)")
     if level != "bwrap" and why_not:
         warnings.append(f"isolation level {level}: {why_not}")
     if level == "none":
@@ -177,7 +204,7 @@ def _plain_box(level: str, kind: str, uid: int | None) -> Box:
 
 def make_box(level: str, kind: str) -> Box:
     """A box of `kind` ("gl" or "py") at `level`, with a fresh UID when the grader is root."""
-    uid = fallback.fresh_uid() if os.geteuid() == 0 and level != "none" else None
+    uid = fallback.fresh_uid() if level != "none" and fresh_uids() else None
     if level == "bwrap":
         return _bwrap_box(kind, uid)
     if level == "uid-fallback":

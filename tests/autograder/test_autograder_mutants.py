@@ -113,7 +113,8 @@ ALL = [(a, name, FILE[a], old, new, says) for a, name, old, new, says in MUTANTS
 def test_mutant_is_killed(graded, assignment, name, file, old, new, says):
     text = (SOLUTIONS / assignment / file).read_text()
     assert text.count(old) >= 1, f"the mutation no longer applies: {old!r}"
-    r = graded(assignment, files={file: text.replace(old, new)})
+    files = {p.name: p.read_text() for p in (SOLUTIONS / assignment).iterdir() if p.suffix in (".glsl", ".py")}
+    r = graded(assignment, files={**files, file: text.replace(old, new)})  # the other hook files: the solution's
     failed = [o for o in r.outcomes if o.status in ("failed", "error")]
     pointed = [o for o in failed if says in o.message]
     KILLS.setdefault(assignment, []).append(bool(pointed))

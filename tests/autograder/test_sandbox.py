@@ -151,7 +151,7 @@ def boxed(request):
 def test_level_is_recorded_and_the_worker_is_someone_else(boxed):
     boxed.load(files={"mapping.glsl": MAPPING})
     assert not boxed.probe("planar_uv", [np.zeros((2, 3), np.float32)]).not_implemented.any()
-    assert boxed.ready["level"] == boxed.level
+    assert boxed.ready["level"] == boxed.level and boxed.ready["backend"] in ("egl", "osmesa")  # GL in the box
     if os.geteuid() == 0:  # a fresh UID per box, never root, never another submission's
         assert boxed.ready["uid"] >= 60000 and boxed.ready["uid"] in boxed.uids
 
@@ -250,12 +250,21 @@ def test_compile_error_is_reported_once_at_the_submissions_own_line(graded):
 
     line = MAPPING.splitlines().index("    return (p.xy + 1.0) * 0.5;") + 1
     r = graded("01_mapping", files={"mapping.glsl": MAPPING.replace("return (p.xy + 1.0) * 0.5;", "return p.xy +;")})
-    assert list(r.broken) == ["mapping.glsl"]
-    assert f"mapping.glsl:{line}: syntax error" in r.broken["mapping.glsl"] and "texgl-hooks" not in r.broken["mapping.glsl"]
+    assert list(r.broken) == ["mapping.glsl does not compile"]
+    message = r.broken["mapping.glsl does not compile"]
+    assert f"mapping.glsl:{line}: syntax error" in message and "texgl-hooks" not in message
     failed = [o for o in r.outcomes if o.status != "passed"]
     assert failed and all("mapping.glsl does not compile" in o.message and "syntax error" not in o.message for o in failed)
     text = table(r)
     assert text.startswith("mapping.glsl does not compile:") and text.count("syntax error") == 1
+
+
+def test_a_python_file_that_does_not_load_is_reported_once(graded):
+    glsl = (SOLUTIONS / "03_prefiltering" / "prefilter.glsl").read_text()
+    r = graded("03_prefiltering", files={"prefilter.glsl": glsl, "prefilter.py": "def build_sat(a) return a\n"})
+    assert list(r.broken) == ["prefilter.py does not load"] and "SyntaxError" in r.broken["prefilter.py does not load"]
+    builders = [o for o in r.outcomes if "build_" in o.nodeid]
+    assert builders and all("prefilter.py does not load" in o.message for o in builders)
 
 
 def test_an_empty_submission_is_missing_its_files_not_graded_on_the_stubs(graded, tmp_path):
