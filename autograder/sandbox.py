@@ -32,9 +32,9 @@ __all__ = ["GRADER_ROOT", "HookError", "Probed", "Sandbox", "WorkerError"]
 START_TIMEOUT = 30.0
 REQUEST_TIMEOUT = 20.0  # one probe or one 128² render takes well under a second on llvmpipe
 RUN_TIMEOUT = float(os.environ.get("TEXGL_RUN_TIMEOUT", "300"))  # a whole submission: about 10 s when healthy
-BUILDERS = {h.split("/")[1]: set() for h in PYTHON_HOOKS.values()}
-for _name, _hook in PYTHON_HOOKS.items():
-    BUILDERS[_hook.split("/")[1]].add(_name)  # the numpy hooks a render may ask for, by file
+# the numpy hooks a render may ask for, by file: {"prefilter.py": {"build_mip_pyramid", ...}}
+BUILDERS = {f: {name for name, hook in PYTHON_HOOKS.items() if hook.endswith("/" + f)}
+            for f in {hook.split("/")[1] for hook in PYTHON_HOOKS.values()}}
 
 
 class HookError(Exception):
@@ -134,9 +134,6 @@ class Sandbox:
 
     def __exit__(self, *exc) -> None:
         self.close()
-
-    def log_tail(self, n: int = 400) -> str:
-        return self._gl.last_words(n) if self._gl is not None else ""
 
     # messages
     def _deadline(self, what: str) -> tuple[float, str]:

@@ -97,11 +97,12 @@ def main() -> int:
                       f"{r['compile_s']:7.2f} {r['probe_s'] + r['render_s'] - r['compile_s']:6.2f} "
                       f"{r['render_s']:6.2f} {r['compare_s']:7.2f} {r['report_s']:6.2f} "
                       f"{r['self_mb']:7.0f} {r['worker_mb']:9.0f}")
-    print("\nmedian wall, and its ratio to level " + levels[0])
-    for a in args.assignments:
-        base = statistics.median(walls[(a, levels[0])])
-        print(f"{a:18} " + "  ".join(f"{lv} {statistics.median(walls[(a, lv)]):.2f} s "
-                                      f"({statistics.median(walls[(a, lv)]) / base:.2f}x)" for lv in levels))
+    for name, stat in (("median", statistics.median), ("best", min)):  # best of N: the least disturbed by load
+        print(f"\n{name} wall, and its ratio to level {levels[0]}")
+        for a in args.assignments:
+            base = stat(walls[(a, levels[0])])
+            print(f"{a:18} " + "  ".join(f"{lv} {stat(walls[(a, lv)]):.2f} s ({stat(walls[(a, lv)]) / base:.2f}x)"
+                                          for lv in levels))
     print("wall: cold process to reports written; start: interpreter, imports, pytest; w.start: worker process "
           "(its imports + ctx, its GL context); compile: worker requests that compiled a program (compile + first "
           "draw); probe: the other probe and render requests (steady); render: all 128² renders (with their "

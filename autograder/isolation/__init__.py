@@ -20,7 +20,7 @@ import signal
 import subprocess
 import sys
 import sysconfig
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 from autograder.isolation import bwrap, fallback
@@ -135,7 +135,6 @@ class Box:
     cwd: str
     uid: int | None
     private: Path | None = None  # the grader-made folder the box writes (fallback levels)
-    removed: list[str] = field(default_factory=list)  # what cleanup found and removed
 
     def popen(self, stderr) -> subprocess.Popen:
         return subprocess.Popen(self.argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=stderr,
@@ -168,7 +167,7 @@ class Box:
 
     def cleanup(self) -> None:
         if self.uid is not None and self.level != "bwrap":  # inside bwrap, /tmp was the box's own tmpfs
-            self.removed += fallback.remove_files_of(self.uid)
+            fallback.remove_files_of(self.uid)
         if self.private is not None:
             shutil.rmtree(self.private, ignore_errors=True)
             self.private = None

@@ -15,6 +15,7 @@ bounded by RLIMIT_FSIZE and removed after it).
 
 from __future__ import annotations
 
+import functools
 import itertools
 import os
 import shutil
@@ -76,7 +77,8 @@ def fresh_uid() -> int:
     raise OSError("no free UID in the sandbox's range")
 
 
-def lock(root: Path) -> list[str]:
+@functools.lru_cache(maxsize=None)  # once per grader process and root
+def lock(root: Path) -> tuple[str, ...]:
     """Make the grader's secret folders under `root` unreadable to other users (go-rwx); the folders locked."""
     done = []
     for rel in SECRET:
@@ -88,7 +90,7 @@ def lock(root: Path) -> list[str]:
             if not stat.S_ISLNK(st.st_mode):
                 os.chmod(path, stat.S_IMODE(st.st_mode) & ~0o077)
         done.append(rel)
-    return done
+    return tuple(done)
 
 
 def private_dir(uid: int | None) -> Path:
@@ -118,9 +120,8 @@ def kill_uid(uid: int) -> None:
         time.sleep(0.01)
 
 
-def remove_files_of(uid: int, folders=SHARED_TMP) -> list[str]:
-    """Remove what `uid` left at the top of the shared temporary folders; the paths removed."""
-    removed = []
+def remove_files_of(uid: int, folders: tuple[str, ...] = SHARED_TMP) -> None:
+    """Remove what `uid` left at the top of the shared temporary folders."""
     for folder in folders:
         try:
             names = os.listdir(folder)
@@ -138,5 +139,3 @@ def remove_files_of(uid: int, folders=SHARED_TMP) -> list[str]:
                 shutil.rmtree(path, ignore_errors=True)  # rmtree never follows symlinks
             else:
                 os.unlink(path)
-            removed.append(path)
-    return removed

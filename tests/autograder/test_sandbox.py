@@ -190,9 +190,11 @@ def test_endless_loop_is_killed_on_the_wall_clock_and_the_next_request_is_served
     spin = MAPPING.replace("return (p.xy + 1.0) * 0.5;",
                            "vec2 q = p.xy; for (int k = 0; k < 2000000000; k++) { q = sin(q * 1.0001); } return q;")
     boxed.load(files={"mapping.glsl": spin})
-    started = boxed.started
+    boxed.probe("planar_uv", [np.zeros((1, 3), np.float32)])  # compiles: the endless loop runs per input
+    started, private = boxed.started, boxed._gl.box.private
     with pytest.raises(WorkerError, match="longer than 5 s"):
         boxed.probe("planar_uv", [np.zeros((1 << 16, 3), np.float32)])
+    assert private is None or not private.exists()  # a killed worker's folder goes with it (bwrap: its tmpfs)
     boxed.load(files={"mapping.glsl": MAPPING})
     assert not boxed.probe("planar_uv", [np.zeros((4, 3), np.float32)]).not_implemented.any()
     assert boxed.started == started + 1
@@ -214,7 +216,7 @@ def test_uid_fallback_locks_the_grader_files(tmp_path):
     (tmp_path / "solutions" / "01" / "mapping.glsl").write_text("x")
     (tmp_path / "framework").mkdir()
     (tmp_path / "framework" / "camera.py").write_text("x")
-    assert fallback.lock(tmp_path) == ["solutions"]
+    assert fallback.lock(tmp_path) == ("solutions",)
     assert not (tmp_path / "solutions" / "01" / "mapping.glsl").stat().st_mode & 0o077
     assert (tmp_path / "framework" / "camera.py").stat().st_mode & stat.S_IROTH  # the code stays readable
 
