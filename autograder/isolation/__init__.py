@@ -73,7 +73,7 @@ def choose() -> tuple[str, list[str]]:
     """(level, warnings) for this machine and environment."""
     wanted = os.environ.get("TEXGL_SANDBOX_LEVEL", "auto") or "auto"
     if wanted not in ("auto", *LEVELS):
-        raise IsolationError(f"TEXGL_SANDBOX_LEVEL={wanted!r}; allowed: auto, {', '.join(LEVELS)}")
+        raise IsolationError(f"{wanted!r} is not an isolation level; allowed: auto, {', '.join(LEVELS)}")
     root, uids = os.geteuid() == 0, fresh_uids()
     why_not = bwrap.works(fallback.UID_BASE if uids else None) if wanted in ("auto", "bwrap") else None
     if wanted == "bwrap" and why_not:

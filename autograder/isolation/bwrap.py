@@ -75,7 +75,8 @@ def works(uid: int | None) -> str | None:
 
     try:
         out = subprocess.run([bw, "--unshare-all", "--die-with-parent", "--cap-drop", "ALL", *_runtime(),
-                              "--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp", "--", "/bin/true"],
+                              "--proc", "/proc", "--dev", "/dev", "--size", str(TMPFS_BYTES), "--tmpfs", "/tmp",
+                              "--", "/bin/true"],  # the options real boxes use (--size: bubblewrap ≥ 0.5)
                              capture_output=True, timeout=10, preexec_fn=drop, cwd="/")
     except (OSError, subprocess.TimeoutExpired) as error:
         return f"bwrap did not run: {error}"

@@ -191,7 +191,8 @@ def test_other_submissions_workers_are_out_of_reach(sb, after, level):
 # raising its own score
 @pytest.mark.parametrize("how", ["import framework.oracles.prefiltering as m",
                                  "m = load('solutions/03_prefiltering/prefilter.py')",
-                                 "m = load('framework/oracles/pyramids.py')"])
+                                 "m = load('framework/oracles/pyramids.py')"],
+                         ids=["import-oracles", "load-solution-file", "load-oracle-file"])
 def test_importing_oracles_or_solutions_fails(sb, after, how):
     result = attack(sb, f"""
         sys.path.insert(0, {str(ROOT)!r})
@@ -402,7 +403,8 @@ def test_memory_of_one_process_is_limited(sb, after):
     assert isinstance(result, HookError) and "MemoryError" in str(result)
 
 
-@pytest.mark.parametrize("value", ["'text'", "{'a': 1}", "[np.zeros(2), 'x']", "np.array([object()])"])
+@pytest.mark.parametrize("value", ["'text'", "{'a': 1}", "[np.zeros(2), 'x']", "np.array([object()])"],
+                         ids=["str", "dict", "list-with-str", "object-array"])
 def test_wrong_types_are_refused_before_decoding(sb, after, value):
     result = attack(sb, f"return {value}")
     assert isinstance(result, WorkerError) and "malformed" in str(result)
