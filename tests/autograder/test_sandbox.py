@@ -14,10 +14,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from autograder.protocol import MAX_PAYLOAD, ProtocolError, decode_arrays, encode, flatten, unflatten
+from autograder.protocol import MAX_PAYLOAD, ProtocolError, decode_arrays, flatten, unflatten
 from autograder.submission import MAX_FILE, check_glsl, from_files, read_folder
 from framework.hooks import ASSIGNMENTS, SOLUTIONS
-from sandbox_support import forced_level, level_params, processes_of
+from sandbox_support import forced_level, level_params
 
 MAPPING = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
 
@@ -179,9 +179,14 @@ def test_numpy_hook_call_shapes_and_stub(boxed):
 def test_worker_limits(boxed):
     boxed.load(files={"mapping.glsl": MAPPING})
     boxed.probe("planar_uv", [np.zeros((2, 3), np.float32)])
-    limits = {Path(f"/proc/{pid}/limits").read_text() for pid in processes_of(boxed.uids)
-              if Path(f"/proc/{pid}/cmdline").read_bytes().find(b"autograder.worker") >= 0}
-    assert limits and all("1610612736" in text for text in limits)  # RLIMIT_AS, 1.5 GiB
+    from autograder.isolation.fallback import children
+
+    box, todo = [], [boxed.proc.pid]  # the GL box: its process and all below it (bwrap's, then the worker)
+    while todo:
+        box.append(todo.pop())
+        todo += children(box[-1])
+    limits = {Path(f"/proc/{pid}/limits").read_text() for pid in box}
+    assert len(box) >= 1 and all("1610612736" in text for text in limits)  # RLIMIT_AS, 1.5 GiB, for each
 
 
 def test_endless_loop_is_killed_on_the_wall_clock_and_the_next_request_is_served(boxed):
