@@ -7,7 +7,7 @@
 # in source/). Then it renders once (`texgl info`), so that a machine that cannot grade fails here, at build time.
 set -euo pipefail
 AG="${AUTOGRADER:-/autograder}"
-PACKAGES="python3 python3-venv libegl1 libgl1-mesa-dri libosmesa6"
+PACKAGES="python3 python3-venv libegl1 libgl1-mesa-dri libosmesa6 bubblewrap"  # bubblewrap: the boxes, where the container allows namespaces
 missing=$(for p in $PACKAGES; do
     [ "$(dpkg-query -W -f='${db:Status-Abbrev}' "$p" 2>/dev/null)" = "ii " ] || echo "$p"
 done)
