@@ -40,7 +40,7 @@ def grade_command(args: argparse.Namespace) -> int:
 
 
 def references_command(args: argparse.Namespace) -> int:
-    from autograder import references
+    from autograder import recording, references
     from autograder.sandbox import Sandbox
 
     names = args.assignments or references.assignments()
@@ -55,7 +55,10 @@ def references_command(args: argparse.Namespace) -> int:
                 problems += references.check(name, sandbox)
             else:
                 written = references.write(name, sandbox)
-                print(f"autograder/references/{name}: {len(written) - 1} image(s), probes.npz, manifest.json")
+                print(f"autograder/references/{name}: {len(written)} file(s): images, the oracles' recordings, "
+                      "probes.npz, manifest.json")
+                for v in recording.violations(name):
+                    print(f"warning: oracle contract: {v}")
     for p in problems:
         print(p)
     return 1 if problems else 0

@@ -65,7 +65,7 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
     hidden_file = folder / "test_hidden.py"
     paths = [str(folder / "test_public.py")] + ([str(hidden_file)] if hidden and hidden_file.is_file() else [])
     grading = Grading(submission, sandbox=sandbox, artifacts=artifacts, files=files)
-    args = [*paths, "-p", "autograder.plugin", "-p", "no:cacheprovider", "--import-mode=importlib",
+    args = [*paths, "-p", "autograder.plugin", "-p", "autograder.recording", "-p", "no:cacheprovider", "--import-mode=importlib",
             "-c", str(TESTS / "pytest.ini"), "--rootdir", str(TESTS), "-q", "--no-header", "-p", "no:randomly"]
     buf = io.StringIO()
     if quiet:

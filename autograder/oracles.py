@@ -4,13 +4,16 @@ In the instructor's repository this is `framework.oracles.<name>`, the float64 o
 only on inputs they build themselves (grids, seeds, constants), never on the student's output: whatever
 depends on the student's values is the judge's (`autograder/expect.py`), so that every oracle result can be
 recorded and replayed where the oracles are not shipped (the student package).
+
+`load` returns the module itself in the instructor's repository, a recording proxy while `texgl references`
+records (autograder/recording.py), and a replay of the recordings where framework/oracles/ has no such module.
 """
 
 from __future__ import annotations
 
-import importlib
-from types import ModuleType
+from autograder import recording
 
 
-def load(name: str) -> ModuleType:
-    return importlib.import_module(f"framework.oracles.{name}")
+def load(name: str):
+    """The oracle module `framework.oracles.<name>`, or what stands for it (see the module's docstring)."""
+    return recording.door(name)

@@ -9,11 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from autograder import grids
+from autograder import grids, oracles
 from autograder.expect import ProbeFailure
-from framework.oracles import prefiltering as oracle
-from framework.oracles import pyramids
 from framework.oracles.expect import Expectation, accepts
+
+oracle = oracles.load("prefiltering")
+pyramids = oracles.load("pyramids")
 
 SAMPLER_TOL = 1e-4  # float32 bilinear weights (frac of st·size, |st·size| < 400) and GL's own pyramid: < 2e-5
 LEVEL_HINT = ("λ = log2 ρ + bias with ρ = max(|(u_x, v_x)|, |(u_y, v_y)|) in texels (dst_dx · size), "

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from autograder import recording
 from autograder.plugin import DEFAULT_SIZE, REFERENCES, SCENES
 from autograder.sandbox import Sandbox
 from framework.hooks import SOLUTIONS
@@ -88,6 +89,8 @@ def write(assignment: str, sandbox: Sandbox) -> list[Path]:
         write_image(path, pixels)
         manifest["images"][path.name] = _digest(np.ascontiguousarray(pixels).tobytes())
         written.append(path)
+    recording.record(assignment, folder, SOLUTIONS / assignment)
+    written += [folder / recording.NPZ, folder / recording.INDEX]
     probes = probe_all(assignment, sandbox)
     np.savez_compressed(folder / "probes.npz", **probes)
     manifest["probes"] = {k: _digest(v.tobytes()) for k, v in sorted(probes.items())}
@@ -108,7 +111,7 @@ def check(assignment: str, sandbox: Sandbox) -> list[str]:
     if not manifest_file.is_file():
         return [f"{assignment}: no manifest: run `texgl references {assignment}`"]
     manifest = json.loads(manifest_file.read_text())
-    problems = []
+    problems = recording.check(assignment, SOLUTIONS / assignment)
     fresh = probe_all(assignment, sandbox)
     if manifest.get("probes") != {k: _digest(v.tobytes()) for k, v in sorted(fresh.items())}:
         problems.append(f"{folder / 'probes.npz'}: the solution's probe values differ from the recorded ones")

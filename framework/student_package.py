@@ -1,12 +1,16 @@
 """`texgl package-student DIR`: the student repository, built from this one.
 
 What students need, and nothing that gives the solutions away:
-- framework/ (the renderer, the hooks' machinery, the oracles the public tests judge with), scenes/,
-  assignments/ (the stubs, generated from solutions/), pyproject.toml, Makefile, README.md, .gitignore;
+- framework/ (the renderer and the hooks' machinery) without the oracles: of framework/oracles/ only the
+  acceptance model (expect.py: intervals, periods, messages; no hook's formula); scenes/, assignments/ (the
+  stubs, generated from solutions/), pyproject.toml, Makefile, .gitignore, and the student README (en, fr)
+  from framework/student_readme/;
 - autograder/: the plugin, the worker and sandbox, the reports, schemas/, and per assignment the PUBLIC tests
-  (test_public.py), the scenes they render and the reference images of those scenes only.
-Left out: solutions/, tests/ and benchmarks/ (the project's own, which hold solution code and mutants),
-test_hidden*.py, the scenes and references only hidden tests use, and each assignment's probes.npz and
+  (test_public.py), the scenes they render, the reference images of those scenes only, and the oracles'
+  recordings (expectations.npz, expectations.json: what `texgl references` recorded the public tests asking
+  the oracles; `autograder.oracles.load` replays them where framework/oracles/ has no oracle).
+Left out: solutions/, tests/ and benchmarks/ (the project's own, which hold solution code and mutants), the
+oracles, test_hidden*.py, the scenes and references only hidden tests use, and each assignment's probes.npz and
 manifest.json (the solution's recorded probe values, digests of hidden references and of the solution files).
 
 A scene (or reference) is public when its name is a string in the assignment's test_public.py.
@@ -20,14 +24,24 @@ import ast
 import shutil
 from pathlib import Path
 
+from autograder import recording
 from framework.errors import TexglError
 from framework.hooks import ROOT
 
-TOP_FILES = ["pyproject.toml", "Makefile", "README.md", ".gitignore"]
+TOP_FILES = ["pyproject.toml", "Makefile", ".gitignore"]
 TOP_FOLDERS = ["framework", "scenes", "assignments"]
+STUDENT_README = "framework/student_readme"  # README.md and README.fr.md: the package's top-level READMEs
+ORACLES = "framework/oracles/"
+ORACLES_SHIPPED = {"framework/oracles/__init__.py", "framework/oracles/expect.py"}  # the acceptance model
 SKIP_PARTS = {"__pycache__", ".pytest_cache"}
 SKIP_SUFFIXES = {".pyc", ".pyo"}
 AUTOGRADER_PRIVATE = {"probes.npz", "manifest.json"}  # per assignment, under references/
+RECORDINGS = {recording.NPZ, recording.INDEX}  # per assignment, under references/: public
+
+
+def _shipped(rel: str) -> bool:
+    """framework/oracles/ ships its acceptance model only: no oracle, since each is a hook's reference."""
+    return not rel.startswith(ORACLES) or rel in ORACLES_SHIPPED
 
 
 def _is_hidden_test(path: Path) -> bool:
@@ -47,14 +61,17 @@ def plan(root: Path = ROOT) -> dict[str, Path]:
     def add_tree(folder: Path, keep=lambda p: True) -> None:
         for p in sorted(folder.rglob("*")):
             rel = p.relative_to(root)
-            if p.is_file() and not SKIP_PARTS & set(rel.parts) and p.suffix not in SKIP_SUFFIXES and keep(p):
+            if (p.is_file() and not SKIP_PARTS & set(rel.parts) and p.suffix not in SKIP_SUFFIXES and keep(p)
+                    and _shipped(rel.as_posix())):
                 files[rel.as_posix()] = p
 
     for name in TOP_FILES:
         if (root / name).is_file():
             files[name] = root / name
     for name in TOP_FOLDERS:
-        add_tree(root / name)
+        add_tree(root / name, keep=lambda p: not p.is_relative_to(root / STUDENT_README))
+    for p in sorted((root / STUDENT_README).glob("README*.md")):
+        files[p.name] = p
     ag = root / "autograder"
     for p in sorted(ag.iterdir()):  # the plugin's modules and their folders, not tests/scenes/references yet
         if p.name in ("tests", "scenes", "references") or p.name in SKIP_PARTS:
@@ -73,7 +90,7 @@ def plan(root: Path = ROOT) -> dict[str, Path]:
         add_tree(folder, keep=lambda p: not _is_hidden_test(p))
         add_tree(ag / "scenes" / folder.name, keep=lambda p, n=names: p.stem in n)
         add_tree(ag / "references" / folder.name,
-                 keep=lambda p, n=names: p.name not in AUTOGRADER_PRIVATE and p.stem in n)
+                 keep=lambda p, n=names: p.name in RECORDINGS or (p.name not in AUTOGRADER_PRIVATE and p.stem in n))
     return files
 
 

@@ -3,9 +3,10 @@
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder import grids, oracles
 from autograder.rules import SEAM
-from framework.oracles import mapping as oracle
+
+oracle = oracles.load("mapping")
 
 pytestmark = pytest.mark.hidden
 

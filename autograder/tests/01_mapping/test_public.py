@@ -3,9 +3,10 @@
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder import grids, oracles
 from autograder.rules import DISCONTINUOUS, SEAM
-from framework.oracles import mapping as oracle
+
+oracle = oracles.load("mapping")
 
 Y_NEG = "the y < 0 branch: u = 1 − arccos(x/r)/2π there"
 NORMALISE = "a forgotten normalisation: arccos(x/r) with r = √(x² + y²), not arccos(x)"

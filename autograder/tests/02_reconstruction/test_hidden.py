@@ -3,9 +3,10 @@
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder import grids, oracles
 from autograder.rules import CONTINUOUS
-from framework.oracles import reconstruction as oracle
+
+oracle = oracles.load("reconstruction")
 
 pytestmark = pytest.mark.hidden
 

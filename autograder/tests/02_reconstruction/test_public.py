@@ -4,9 +4,10 @@ then magnified renders of a checkerboard."""
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder import grids, oracles
 from autograder.rules import CONTINUOUS, DISCONTINUOUS
-from framework.oracles import reconstruction as oracle
+
+oracle = oracles.load("reconstruction")
 
 W, H = 5, 4
 TEX = grids.texture(W, H)

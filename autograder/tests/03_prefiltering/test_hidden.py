@@ -4,9 +4,10 @@
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder import grids, oracles
 from autograder import prefiltering as checks
-from framework.oracles import prefiltering as oracle
+
+oracle = oracles.load("prefiltering")
 
 pytestmark = pytest.mark.hidden
 

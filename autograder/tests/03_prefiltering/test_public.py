@@ -5,11 +5,12 @@ at float32 precision, the SAT lookups, then renders of the grazing plane."""
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder import grids, oracles
 from autograder import prefiltering as checks
 from autograder.rules import LEVEL_COLOURS, NEAREST_PLANE, PREFILTERED, TRILINEAR_PLANE
-from framework.oracles import prefiltering as oracle
-from framework.oracles import pyramids
+
+oracle = oracles.load("prefiltering")
+pyramids = oracles.load("pyramids")
 
 LEVELS = oracle.level_probes()
 N_RANDOM = 2000  # level_probes: 2000 random footprints, then the special derivatives
