@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from framework.errors import TexglError
-from framework.hooks import SOLUTIONS
+from framework.hooks import ASSIGNMENTS, SOLUTIONS
 
 
 def _check_assignment(name: str) -> None:
@@ -15,6 +15,12 @@ def _check_assignment(name: str) -> None:
     known = sorted(p.name for p in TESTS.iterdir() if p.is_dir() and not p.name.startswith(("_", ".")))
     if name not in known:
         raise TexglError(f'no assignment "{name}"; there are: {", ".join(known)}', where="ASSIGNMENT")
+
+
+def _shown(folder: Path) -> str:
+    """A folder as the person at the terminal would write it: relative to where they are, when inside it."""
+    folder = folder.resolve()
+    return folder.relative_to(Path.cwd()).as_posix() if folder.is_relative_to(Path.cwd()) else str(folder)
 
 
 def grade_command(args: argparse.Namespace) -> int:
@@ -26,6 +32,8 @@ def grade_command(args: argparse.Namespace) -> int:
     submission = Path(args.submission) if args.submission else None
     if submission is not None and not submission.is_dir():
         raise TexglError(f"submission folder not found (resolved to {submission.resolve()})", where="--submission")
+    print(f"grading {_shown(submission)} (--submission)" if submission is not None
+          else f"grading {_shown(ASSIGNMENTS / args.assignment)} (your hooks)")
     try:
         result = grade(args.assignment, submission, hidden=args.hidden,
                        artifacts=Path(args.artifacts) if args.artifacts else Path("out/grade"))

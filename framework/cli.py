@@ -52,17 +52,47 @@ def _load(args: argparse.Namespace, path: Path):
     return scene
 
 
-def _renderer(args: argparse.Namespace):
+def _hooks(args: argparse.Namespace):
     from framework.hooks import resolver
+
+    if args.solution:
+        require_instructor("--solution", "option", "compare with the reference instead: texgl render NAME --compare")
+    return resolver(Path(args.hooks) if args.hooks else None, solution=args.solution)
+
+
+def _renderer(args: argparse.Namespace):
     from framework.renderer import Renderer
 
-    hooks = resolver(Path(args.hooks) if args.hooks else None, solution=args.solution)
-    return Renderer(_context(args), hooks)
+    return Renderer(_context(args), _hooks(args))
+
+
+def _render_compare(args: argparse.Namespace) -> int:
+    """SCENE (a public test's scene) rendered at its reference's size, beside the reference and their diff."""
+    from autograder.side_by_side import find, side_by_side
+    from framework.scene import load_scene
+    from framework.textures.image_file import read_image, write_image
+
+    if args.size is not None or args.plan:
+        raise TexglError("--compare renders at the reference image's size, and renders: leave out "
+                         f"{'--size' if args.size is not None else '--plan'}", where="--compare")
+    scene_file, reference_file = find(args.scene)
+    reference = read_image(reference_file)
+    scene = dataclasses.replace(load_scene(scene_file), size=(reference.shape[1], reference.shape[0]))
+    renderer = _renderer(args)
+    image, measures = side_by_side(renderer.render(scene).pixels, reference)
+    out = Path(args.output) if args.output else Path("out") / f"{scene_file.stem}_compare.png"
+    if out.suffix.lower() not in (".png", ".exr"):
+        raise TexglError(f'"{out}": --compare writes .png or .exr', where="-o")
+    write_image(out, image)
+    print(f"{out}: your render | the reference | the difference ×16  ({measures})")
+    return 0
 
 
 def cmd_render(args: argparse.Namespace) -> int:
     from framework.plan import make_plan
 
+    if args.compare:
+        return _render_compare(args)
     scene = _load(args, Path(args.scene))
     plan = make_plan(scene)
     if args.plan:
@@ -78,10 +108,9 @@ def cmd_render(args: argparse.Namespace) -> int:
 
 
 def cmd_view(args: argparse.Namespace) -> int:
-    from framework.hooks import resolver
     from framework.viewer import view
 
-    hooks = resolver(Path(args.hooks) if args.hooks else None, solution=args.solution)
+    hooks = _hooks(args)
     screenshot = Path(args.screenshot) if args.screenshot else None
     return view(Path(args.scene), hooks, frames=args.frames, screenshot=screenshot)
 
@@ -101,6 +130,7 @@ def cmd_handout(args: argparse.Namespace) -> int:
     from framework import handout
     from framework.hooks import ASSIGNMENTS, SOLUTIONS
 
+    require_instructor("texgl handout")
     names = args.assignments or sorted(p.name for p in SOLUTIONS.iterdir() if p.is_dir())
     for name in names:
         if not (SOLUTIONS / name).is_dir():
@@ -115,6 +145,7 @@ def cmd_package_student(args: argparse.Namespace) -> int:
     from framework import student_package
 
     require_repository("package-student")
+    require_instructor("texgl package-student")
     written = student_package.write(Path(args.dir), force=args.force)
     print(f"{args.dir}: the student repository, {len(written)} files (public tests and references only; "
           "no solutions/, hidden tests or hidden references)")
@@ -134,6 +165,15 @@ def require_repository(command: str) -> None:
                          "`pip install -e .` in it (a plain `pip install .` copies only the Python code)")
 
 
+def require_instructor(what: str, kind: str = "command", instead: str = "") -> None:
+    """The student package has no solutions/: say that `what` is the instructors', in one line (exit 2)."""
+    from framework.hooks import SOLUTIONS
+
+    if not SOLUTIONS.is_dir():
+        raise TexglError(f"{what} is an instructors' {kind}; it needs the instructor's repository (this is the "
+                         f"student package, without solutions/){'; ' + instead if instead else ''}")
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     from framework import bench
 
@@ -151,12 +191,14 @@ def cmd_references(args: argparse.Namespace) -> int:
     from autograder import cli as grader
 
     require_repository("references")
+    require_instructor("texgl references")
     return grader.references_command(args)
 
 
 def cmd_gradescope(args: argparse.Namespace) -> int:
     from autograder import cli as grader
 
+    require_instructor("texgl gradescope")
     return grader.gradescope_command(args)
 
 
@@ -181,6 +223,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("scene")
     p.add_argument("-o", "--output", help="output image (.png, .exr, ...); default out/SCENE.png")
     p.add_argument("--plan", action="store_true", help="print the render plan as JSON and stop")
+    p.add_argument("--compare", action="store_true",
+                   help="SCENE is a public test's scene (its name: texgl render sphere --compare): your render, the "
+                        "reference image and their diff, side by side in one PNG (default out/SCENE_compare.png)")
     hook_options(p)
     p.set_defaults(run=cmd_render)
 

@@ -1,0 +1,68 @@
+"""`texgl render SCENE --compare`: a render of a public test's scene beside its reference image, and their diff.
+
+The scenes with a reference are those of autograder/scenes/ASSIGNMENT/ that the public tests render (their
+reference images, autograder/references/ASSIGNMENT/NAME.exr, ship with the student package). SCENE names one:
+`NAME`, `ASSIGNMENT/NAME` (where two assignments have a NAME) or the scene file's path. It is rendered at the
+reference's size; the PNG holds, left to right, the render, the reference and |render − reference| × 16 (the
+grader's diff image). The numbers printed are the grader's measures; whether they pass is the public test's
+rule (`texgl grade` judges).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from autograder.compare import Rule, compare
+from autograder.plugin import REFERENCES, SCENES
+from framework.errors import TexglError
+
+GAP = 4  # pixels of background between the three panels
+PIXEL_STEP = 1 / 255  # a pixel "differs" when a channel differs by more than one 8-bit step
+
+
+def scenes_with_references() -> dict[str, tuple[Path, Path]]:
+    """"ASSIGNMENT/NAME" → (scene file, reference image), for every scene that has both."""
+    return {f"{scene.parent.name}/{scene.stem}": (scene, REFERENCES / scene.parent.name / f"{scene.stem}.exr")
+            for scene in sorted(SCENES.glob("*/*.toml"))
+            if (REFERENCES / scene.parent.name / f"{scene.stem}.exr").is_file()}
+
+
+def find(name: str) -> tuple[Path, Path]:
+    """(scene file, reference image) for SCENE as the command line gives it."""
+    known = scenes_with_references()
+    path = Path(name)
+    if path.suffix == ".toml":
+        key = f"{path.resolve().parent.name}/{path.stem}"
+        if key in known and known[key][0].resolve() == path.resolve():
+            return known[key]
+    elif name in known:
+        return known[name]
+    else:
+        matches = [k for k in known if k.split("/", 1)[1] == name]
+        if len(matches) == 1:
+            return known[matches[0]]
+        if matches:
+            raise TexglError(f'"{name}" is a scene of {" and ".join(m.split("/")[0] for m in matches)}: '
+                             f'give {" or ".join(matches)}', where="--compare")
+    raise TexglError(f'"{name}" has no reference image: --compare takes a scene of the public tests, by name '
+                     f'(autograder/scenes/): {", ".join(known) or "none here"}', where="--compare")
+
+
+def panels(render: np.ndarray, reference: np.ndarray, diff: np.ndarray) -> np.ndarray:
+    """The three images side by side, GAP pixels of black between them."""
+    h = render.shape[0]
+    gap = np.zeros((h, GAP, 4), np.float32)
+    gap[..., 3] = 1.0
+    return np.concatenate([render, gap, reference, gap, diff], axis=1)
+
+
+def side_by_side(render: np.ndarray, reference: np.ndarray) -> tuple[np.ndarray, str]:
+    """(the three panels, a line of the grader's measures)."""
+    result = compare(render, reference, Rule(failthresh=PIXEL_STEP, failpercent=100.0))
+    text = (f"{result.nfail} of {result.npixels} pixels differ by more than 1/255 ({result.failpercent:.3g} %), "
+            f"max error {result.maxerror:.3g} at ({result.maxx}, {result.maxy}), mean {result.meanerror:.3g}")
+    if result.sentinel_pixels:
+        text += f"; {result.sentinel_pixels} magenta pixels: a hook this scene uses is not written yet"
+    return panels(render, reference, result.diff), text
