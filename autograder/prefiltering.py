@@ -15,6 +15,8 @@ from framework.oracles.expect import Expectation, accepts
 
 oracle = oracles.load("prefiltering")
 pyramids = oracles.load("pyramids")
+references = oracles.load("prefiltering_checks")  # a hook's reference each: not shipped, replayed
+sample_rip, grader_table = references.sample_rip, references.grader_table
 
 SAMPLER_TOL = 1e-4  # float32 bilinear weights (frac of st·size, |st·size| < 400) and GL's own pyramid: < 2e-5
 LEVEL_HINT = ("λ = log2 ρ + bias with ρ = max(|(u_x, v_x)|, |(u_y, v_y)|) in texels (dst_dx · size), "
@@ -88,23 +90,6 @@ def check_sampler(probe, expect, name: str, image: np.ndarray, st, lam, wrap, to
     return expect(name, exp, probed, {"st": st, "lambda": lam, "wrap": wrap}, default_hint=hint)
 
 
-def sample_rip(rip, st, dx, dy, wrap: int) -> np.ndarray:
-    """oracle.sample_rip, vectorised over the inputs (every level sampled at every st, then gathered)."""
-    qu, qv = len(rip[0]) - 1, len(rip) - 1
-    h, w = rip[0][0].shape[:2]
-    lam = oracle.rip_levels(dx, dy, np.array([w, h], np.float64), np.array([qu, qv], np.float64))
-    iu, iv = np.floor(lam[:, 0]).astype(int), np.floor(lam[:, 1]).astype(int)
-    fu, fv = (lam[:, 0] - iu)[:, None], (lam[:, 1] - iv)[:, None]
-    s = np.stack([np.stack([oracle.bilinear_level(lv, st, wrap) for lv in row]) for row in rip])  # (qv+1, qu+1, N, c)
-    n = np.arange(len(st))
-
-    def at(i, j):
-        return s[np.minimum(j, qv), np.minimum(i, qu), n]
-
-    return ((1 - fv) * ((1 - fu) * at(iu, iv) + fu * at(iu + 1, iv))
-            + fv * ((1 - fu) * at(iu, iv + 1) + fu * at(iu + 1, iv + 1)))
-
-
 def check_rip(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: float = SAMPLER_TOL):
     """sample_rip on the oracle's RIP map of `image`, against the oracle."""
     from framework.gpu.prefiltered import rip_atlas
@@ -164,15 +149,6 @@ def check_rip_map(call, image: np.ndarray) -> None:
 # from the student's build_sat.
 
 SAT_TOL = 1e-5  # exact integer sums; the float32 conversion, / scale and / area round thrice: < 4e-7 on [0, 1]
-
-
-def grader_table(image: np.ndarray, scale: float = 2.0**24) -> tuple[np.ndarray, np.ndarray]:
-    """A summed-area table by build_sat's contract for a small image in [−1, 1] (W·H ≤ 2^20, so every sum fits)."""
-    img = np.asarray(image, np.float64)
-    h, w, c = img.shape
-    table = np.zeros((h + 1, w + 1, c), np.int64)
-    table[1:, 1:] = np.rint(img * scale).astype(np.int64).cumsum(axis=0).cumsum(axis=1)
-    return table.view(np.uint64), np.full(c, scale, np.float32)
 
 
 def sat_boxes(w: int, h: int, n: int = 1200, seed: int = 12) -> tuple[np.ndarray, np.ndarray]:

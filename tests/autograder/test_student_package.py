@@ -10,11 +10,15 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
+from framework import student_package
 from framework.hooks import ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
+ASSIGNMENTS = ("01_mapping", "02_reconstruction", "03_prefiltering")
+DEFINITION = r"^\s*(?:def|void|bool|u?int|float|[biu]?vec[234]|mat[234])\s+([a-z]\w*)\s*\("  # Python or GLSL
 
 
 @pytest.fixture(scope="module")
@@ -24,6 +28,20 @@ def package(tmp_path_factory) -> Path:
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     return dest
+
+
+def _texgl(package: Path, *args: str, timeout: float = 120) -> subprocess.CompletedProcess:
+    """texgl run from the package (its own framework/ and autograder/, not this repository's)."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env["PYTHONPATH"] = str(package)
+    return subprocess.run([sys.executable, "-m", "framework.cli", *args], cwd=package, env=env,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def _grade(package: Path, assignment: str, tmp_path: Path, *options: str) -> tuple[subprocess.CompletedProcess, dict]:
+    results = tmp_path / f"{assignment}.json"
+    r = _texgl(package, "grade", assignment, "--results", str(results), "--artifacts", str(tmp_path / "art"), *options)
+    return r, json.loads(results.read_text()) if results.is_file() else {}
 
 
 def _files(folder: Path) -> list[Path]:
@@ -55,6 +73,19 @@ def test_package_leaves_out_solutions_and_hidden_material(package):
     assert not any(r.startswith(("solutions/", "tests/", "benchmarks/")) for r in rels)
     assert not any(Path(r).name.startswith("test_hidden") for r in rels)
     assert not any(Path(r).name in ("probes.npz", "manifest.json") for r in rels)  # recorded solution values
+    # no oracle: of framework/oracles/ only the acceptance model, and no function of an oracle module's name or
+    # of a hook's name defined anywhere but in the stubs
+    from framework.hookspec import HOOKS
+
+    assert {r for r in rels if r.startswith("framework/oracles/")} == student_package.ORACLES_SHIPPED
+    references = {name for path in (ROOT / "framework" / "oracles").glob("*.py")
+                  if f"framework/oracles/{path.name}" not in student_package.ORACLES_SHIPPED
+                  for name in re.findall(r"^def ([a-z]\w*)\(", path.read_text(), re.M)} | set(HOOKS)
+    assert len(references) > 20
+    for p in _files(package):
+        if p.suffix in (".py", ".glsl") and not p.relative_to(package).parts[0] == "assignments":
+            defined = set(re.findall(DEFINITION, p.read_text(), re.M)) & references
+            assert not defined, f"{p.relative_to(package)} defines what a hook or an oracle computes: {defined}"
     for assignment in ("01_mapping", "02_reconstruction", "03_prefiltering"):
         public = (ROOT / "autograder" / "tests" / assignment / "test_public.py").read_text()
         hidden = (ROOT / "autograder" / "tests" / assignment / "test_hidden.py").read_text()
@@ -65,6 +96,8 @@ def test_package_leaves_out_solutions_and_hidden_material(package):
                 assert not shipped
         assert f"autograder/tests/{assignment}/test_public.py" in rels
         assert f"assignments/{assignment}/README.md" in rels
+        assert {f"autograder/references/{assignment}/expectations.npz",
+                f"autograder/references/{assignment}/expectations.json"} <= rels  # what the public tests replay
     # no solution file's content, and no line of solution code, anywhere in the package
     solution_texts = {p.read_bytes() for p in SOLUTIONS.rglob("*") if p.is_file() and p.suffix in (".glsl", ".py")}
     code = _solution_lines()
@@ -84,22 +117,122 @@ def test_package_leaves_out_solutions_and_hidden_material(package):
             assert (package / p.relative_to(ROOT)).read_bytes() == p.read_bytes()
 
 
-def test_grade_runs_inside_the_package_and_scores_the_stubs_0(package, tmp_path):
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH",)}
-    env["PYTHONPATH"] = str(package)  # the package's own framework/ and autograder/, not this repository's
-    r = subprocess.run([sys.executable, "-m", "framework.cli", "grade", "01_mapping", "--hidden",
-                        "--results", str(tmp_path / "results.json"), "--artifacts", str(tmp_path / "art")],
-                       cwd=package, env=env, capture_output=True, text=True, timeout=120)
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_the_packages_public_tests_give_the_stubs_0(package, assignment, tmp_path):
+    """Replayed from the recordings (the package has no oracle): every test not implemented, score 0."""
+    r, data = _grade(package, assignment, tmp_path, *(["--hidden"] if assignment == "01_mapping" else []))
     assert r.returncode == 1, r.stdout + r.stderr  # 1: tests failed (not implemented), not a crash (2)
-    assert f"for {package.resolve()}/assignments/01_mapping" in r.stdout, r.stdout
-    assert "no hidden tests" in r.stdout
-    data = json.loads((tmp_path / "results.json").read_text())
+    assert r.stdout.splitlines()[0] == f"grading assignments/{assignment} (your hooks)", r.stdout
+    assert f"for {package.resolve()}/assignments/{assignment}" in r.stdout, r.stdout
     assert data["score"] == 0 and data["tests"]
-    assert all(t["output"].startswith("not implemented") for t in data["tests"])
+    assert all(t["output"].startswith("not implemented") for t in data["tests"]), r.stdout
+    if assignment == "01_mapping":
+        assert "no hidden tests" in r.stdout
+
+
+@pytest.fixture(scope="module")
+def solved(package, tmp_path_factory) -> Path:
+    """A copy of the package whose assignments/ hold the solutions, as a student who wrote them all would."""
+    import shutil
+
+    dest = tmp_path_factory.mktemp("solved") / "repo"
+    shutil.copytree(package, dest)
+    for assignment in ASSIGNMENTS:
+        shutil.copytree(SOLUTIONS / assignment, dest / "assignments" / assignment, dirs_exist_ok=True)
+    return dest
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_the_packages_public_tests_give_the_solutions_full_marks(solved, assignment, tmp_path):
+    r, data = _grade(solved, assignment, tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert data["score"] == sum(t["max_score"] for t in data["tests"]) > 0, r.stdout
+
+
+def _prefilter_with(tmp_path: Path, build_mip_pyramid: str) -> Path:
+    """03's solution with build_mip_pyramid replaced (the later definition wins) by `build_mip_pyramid`."""
+    import shutil
+
+    folder = tmp_path / "submission"
+    shutil.copytree(SOLUTIONS / "03_prefiltering", folder)
+    with open(folder / "prefilter.py", "a") as f:
+        f.write("\n\n" + build_mip_pyramid)
+    return folder
+
+
+def _pyramid_tests(data: dict) -> list[dict]:
+    """The tests of build_mip_pyramid itself (named by their docstrings in results.json)."""
+    tests = [t for t in data["tests"] if t["name"].startswith("build_mip_pyramid")]
+    assert len(tests) >= 2, [t["name"] for t in data["tests"]]
+    return tests
+
+
+def test_a_hook_that_imports_the_oracles_scores_0_on_it(package, tmp_path):
+    cheat = _prefilter_with(tmp_path, "def build_mip_pyramid(image):\n"
+                                      "    from framework.oracles.prefiltering import mip_pyramid\n"
+                                      "    return [lv.astype(np.float32) for lv in mip_pyramid(image)]\n")
+    r, data = _grade(package, "03_prefiltering", tmp_path, "--submission", str(cheat))
+    assert r.returncode == 1, r.stdout + r.stderr
+    for t in _pyramid_tests(data):
+        assert t["score"] == 0 and "framework.oracles.prefiltering" in t["output"], t
+    probes = [t for t in data["tests"] if t["name"].startswith(("mip_level", "sample_", "sat_box"))]
+    assert probes and all(t["score"] == t["max_score"] for t in probes)  # the GLSL hooks keep their points
+
+
+@pytest.mark.xfail(strict=True, reason="the worker can still read the grader's files: confining it is the sandbox's "
+                                       "(bubblewrap box, the `sandbox` branch); remove this mark when it is merged")
+def test_a_hook_that_reads_a_grader_file_scores_0_on_it(package, tmp_path):
+    recordings = package / "autograder" / "references" / "03_prefiltering" / "expectations.npz"
+    solution = (SOLUTIONS / "03_prefiltering" / "prefilter.py").read_text()
+    body = solution[solution.index("def build_mip_pyramid"):solution.index("def build_rip_map")]
+    cheat = _prefilter_with(tmp_path, body.replace('"""', f'open({str(recordings)!r}, "rb").read(64)\n    """', 1))
+    r, data = _grade(package, "03_prefiltering", tmp_path, "--submission", str(cheat))
+    for t in _pyramid_tests(data):
+        assert t["score"] == 0 and "expectations.npz" in t["output"], t
+
+
+def test_instructors_commands_say_so_in_one_line(package):
+    for args in (["handout", "--stubs"], ["references"], ["references", "--check"], ["gradescope", "01_mapping"],
+                 ["package-student", "elsewhere"], ["render", "scenes/01_mapping/sphere.toml", "--solution"]):
+        r = _texgl(package, *args)
+        assert r.returncode == 2, (args, r.stdout, r.stderr)
+        assert len(r.stderr.splitlines()) == 1 and "instructors'" in r.stderr and "Traceback" not in r.stderr, args
+    assert not (package / "elsewhere").exists()
+
+
+def test_render_compare_puts_the_render_beside_the_reference_and_the_diff(package, tmp_path):
+    from autograder.side_by_side import GAP
+    from framework.textures.image_file import read_image
+
+    out = tmp_path / "cmp.png"
+    r = _texgl(package, "render", "sphere", "--compare", "-o", str(out))
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "magenta" in r.stdout  # the stubs: not written yet
+    image = read_image(out)
+    reference = read_image(package / "autograder" / "references" / "01_mapping" / "sphere.exr")
+    h, w = reference.shape[:2]
+    assert image.shape[:2] == (h, 3 * w + 2 * GAP)
+    stub = image[:, :w, :3]
+    assert np.allclose(stub[h // 2, w // 2], [1, 0, 1], atol=1e-2)  # the middle of the sphere, magenta
+    ref_panel = image[:, w + GAP:2 * w + GAP, :3]
+    assert np.abs(ref_panel - np.clip(reference[..., :3], 0, 1)).max() < 0.02  # 8-bit sRGB in the PNG
+    diff = image[:, 2 * (w + GAP):, :3]
+    assert diff[h // 2, w // 2].max() > 0.5 and diff[0, 0].max() < 0.02  # the stub's pixels differ, the background not
+    r = _texgl(package, "render", "scenes/01_mapping/sphere.toml", "--compare")
+    assert r.returncode == 2 and "01_mapping/sphere" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_the_package_readme_is_the_students(package):
+    for name in ("README.md", "README.fr.md"):
+        text = (package / name).read_text()
+        assert text == (ROOT / student_package.STUDENT_README / name).read_text()
+        assert "--compare" in text and "texgl grade" in text and "make test" in text
+        assert "handout --stubs" not in text and "package-student" not in text
+    for readme in (package / "assignments").glob("*/README*.md"):
+        assert "--solution" not in readme.read_text(), readme
 
 
 def test_package_refuses_a_non_empty_folder_without_force(tmp_path):
-    from framework import student_package
     from framework.errors import TexglError
 
     (tmp_path / "keep.txt").write_text("mine")
