@@ -49,7 +49,8 @@ ROOT = HERE.parent
 TESTS = HERE / "tests"
 REFERENCES = HERE / "references"
 NPZ, INDEX = "expectations.npz", "expectations.json"
-MODE_ENV = "TEXGL_ORACLES"  # "record": set by the recording process; "replay": force replay (tests)
+MODE_ENV = "TEXGL_ORACLES"  # "record": set by the recording process; "replay": replay even beside the oracles
+# (`TEXGL_ORACLES=replay texgl grade A` grades here as the student package does)
 ARG_ULPS = 8
 TREE = "_tree"  # the npz member holding the calls' JSON tree (array members are named by digest)
 INLINE = 16  # arrays of at most this many elements are written into the JSON index
@@ -203,8 +204,8 @@ def _site() -> str:
                                                                                 HERE / "oracles.py"):
         frame = frame.f_back
     path = Path(frame.f_code.co_filename).resolve()
-    rel = path.relative_to(TESTS) if path.is_relative_to(TESTS) else path.relative_to(ROOT) if path.is_relative_to(ROOT) else path
-    return f"{rel.as_posix()}:{frame.f_lineno}"
+    base = next((b for b in (TESTS, ROOT) if path.is_relative_to(b)), None)
+    return f"{(path.relative_to(base) if base else path).as_posix()}:{frame.f_lineno}"
 
 
 def _context() -> tuple[str, str | None]:
@@ -469,13 +470,16 @@ def replay_call(qualname: str, *args, **kwargs):
 
 
 def sources(assignment: str, submission: Path) -> dict[str, str]:
-    """Digests of what a recording is made from: the public tests, their helpers, the oracles, the hooks."""
-    files = [TESTS / assignment / "test_public.py", HERE / "grids.py", HERE / "prefiltering.py",
-             *sorted((ROOT / "framework" / "oracles").glob("*.py")),
-             *sorted(p for p in Path(submission).iterdir() if p.suffix in (".glsl", ".py"))]
+    """Digests of what a recording is made from (in the recording process, after the run): the public tests and
+    the grids, every module that holds an oracle (the tests, their helpers), the oracle modules imported, the
+    hook files."""
+    used = {Path(m.__file__).resolve() for m in list(sys.modules.values())
+            if getattr(m, "__file__", None) and (m.__name__.startswith("framework.oracles")
+                                                 or any(isinstance(v, Recording) for v in vars(m).values()))}
+    files = sorted(used | {TESTS / assignment / "test_public.py", HERE / "grids.py"}
+                   | {p.resolve() for p in Path(submission).iterdir() if p.suffix in (".glsl", ".py")})
     return {(p.relative_to(ROOT) if p.is_relative_to(ROOT) else p).as_posix():
             hashlib.blake2b(p.read_bytes(), digest_size=16).hexdigest() for p in files if p.is_file()}
-
 
 
 def record_here(assignment: str, folder: Path, submission: Path) -> list[str]:
@@ -525,7 +529,8 @@ def compare(stored: Path, fresh: Path) -> list[str]:
         problems.append(f"{stored / NPZ}: made from other sources ({', '.join(changed)} changed since)")
     for section in ("tests", "sites"):
         if old[section].keys() != new[section].keys():
-            gone, added = sorted(old[section].keys() - new[section].keys()), sorted(new[section].keys() - old[section].keys())
+            gone = sorted(old[section].keys() - new[section].keys())
+            added = sorted(new[section].keys() - old[section].keys())
             problems.append(f"{stored / NPZ}: {section} recorded for {gone[:3]} but not now, {added[:3]} now only")
             continue
         for key, calls in new[section].items():

@@ -111,3 +111,28 @@ def test_committed_recordings_keep_the_contract(assignment):
     """01 and 02 call their oracles on the tests' own inputs only (03's diagnoses are being moved into the judge:
     `texgl references` lists them)."""
     assert recording.violations(assignment) == []
+
+
+@pytest.mark.gl
+def test_grading_here_with_replay_forced_answers_the_public_tests_only(tmp_path):
+    """TEXGL_ORACLES=replay: this repository grades as the student package does, from the committed recordings:
+    the solution's public tests pass; the hidden tests, never recorded, fail naming the oracle and the test."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    from framework.hooks import ROOT, SOLUTIONS
+
+    env = {**os.environ, recording.MODE_ENV: "replay", "PYTHONPATH": str(ROOT)}
+    r = subprocess.run([sys.executable, "-m", "framework.cli", "grade", "01_mapping", "--hidden", "--submission",
+                        str(SOLUTIONS / "01_mapping"), "--results", str(tmp_path / "r.json"), "--artifacts",
+                        str(tmp_path)], cwd=ROOT, env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 1, r.stdout + r.stderr
+    tests = json.loads((tmp_path / "r.json").read_text())["tests"]
+    hidden = [t for t in tests if t["visibility"] != "visible"]
+    public = [t for t in tests if t["visibility"] == "visible"]
+    assert public and all(t["score"] == t["max_score"] for t in public)
+    probes = [t for t in hidden if "render" not in t["name"]]
+    assert probes and all(t["score"] == 0 and "mapping.expect_" in t["output"] and "no recording" in t["output"]
+                          and "test_hidden.py::" in t["output"] for t in probes), probes
