@@ -284,7 +284,8 @@ class Recorder:
             result = tuple(result)  # recorded (and returned) as the tuple it unpacks to
         enc = encode(result, self.arrays)
         again = fn(*twin[0], **twin[1])
-        if encode(tuple(again) if isinstance(again, types.GeneratorType) else again, {}) != enc:
+        again = tuple(again) if isinstance(again, types.GeneratorType) else again
+        if mismatch(result, again, rel=0.0) is not None:  # equal values (a NaN's payload may follow alignment)
             self._violation(f"{who}: two calls with the same arguments returned different results: an oracle must "
                             "be a pure function of its arguments")
         entry = {"fn": qualname, "args": enc_args, "result": enc}
@@ -390,6 +391,7 @@ class Recordings:
     constants: dict[str, Any] = field(default_factory=dict)
     functions: dict[str, set] = field(default_factory=dict)
     files: dict[str, Any] = field(default_factory=dict)  # digest → the npz holding it
+    cache: dict[str, np.ndarray] = field(default_factory=dict)  # an npz member is decompressed at each read
 
     @classmethod
     def load(cls, references: Path = REFERENCES) -> "Recordings":
@@ -408,7 +410,9 @@ class Recordings:
         return rec
 
     def array(self, key: str) -> np.ndarray:
-        return self.files[key][key]
+        if key not in self.cache:
+            self.cache[key] = self.files[key][key]
+        return self.cache[key]
 
 
 @functools.cache

@@ -149,45 +149,45 @@ def test_the_packages_public_tests_give_the_solutions_full_marks(solved, assignm
     assert data["score"] == sum(t["max_score"] for t in data["tests"]) > 0, r.stdout
 
 
-def _prefilter_with(tmp_path: Path, build_mip_pyramid: str) -> Path:
-    """03's solution with build_mip_pyramid replaced (the later definition wins) by `build_mip_pyramid`."""
+@pytest.fixture(scope="module")
+def cheated(package, tmp_path_factory) -> dict:
+    """03's solution, but build_mip_pyramid imports the oracles and build_rip_map reads a grader file (the
+    recordings) first: graded in the package, results.json's tests by name."""
     import shutil
 
-    folder = tmp_path / "submission"
+    folder = tmp_path_factory.mktemp("cheat") / "submission"
     shutil.copytree(SOLUTIONS / "03_prefiltering", folder)
-    with open(folder / "prefilter.py", "a") as f:
-        f.write("\n\n" + build_mip_pyramid)
-    return folder
+    solution = (folder / "prefilter.py").read_text()
+    rip = solution[solution.index("def build_rip_map"):solution.index("def build_sat")]
+    recordings = package / "autograder" / "references" / "03_prefiltering" / "expectations.npz"
+    with open(folder / "prefilter.py", "a") as f:  # the later definitions win
+        f.write("\n\ndef build_mip_pyramid(image):\n"
+                "    from framework.oracles.prefiltering import mip_pyramid\n"
+                "    return [lv.astype(np.float32) for lv in mip_pyramid(image)]\n\n\n"
+                + rip.replace('"""', f'open({str(recordings)!r}, "rb").read(64)\n    """', 1))
+    r, data = _grade(package, "03_prefiltering", tmp_path_factory.mktemp("cheat_results"), "--submission", str(folder))
+    assert r.returncode == 1, r.stdout + r.stderr
+    return data
 
 
-def _pyramid_tests(data: dict) -> list[dict]:
-    """The tests of build_mip_pyramid itself (named by their docstrings in results.json)."""
-    tests = [t for t in data["tests"] if t["name"].startswith("build_mip_pyramid")]
+def _tests_of(data: dict, hook: str) -> list[dict]:
+    """The tests of one numpy hook (named by their docstrings in results.json)."""
+    tests = [t for t in data["tests"] if t["name"].startswith(hook)]
     assert len(tests) >= 2, [t["name"] for t in data["tests"]]
     return tests
 
 
-def test_a_hook_that_imports_the_oracles_scores_0_on_it(package, tmp_path):
-    cheat = _prefilter_with(tmp_path, "def build_mip_pyramid(image):\n"
-                                      "    from framework.oracles.prefiltering import mip_pyramid\n"
-                                      "    return [lv.astype(np.float32) for lv in mip_pyramid(image)]\n")
-    r, data = _grade(package, "03_prefiltering", tmp_path, "--submission", str(cheat))
-    assert r.returncode == 1, r.stdout + r.stderr
-    for t in _pyramid_tests(data):
+def test_a_hook_that_imports_the_oracles_scores_0_on_it(cheated):
+    for t in _tests_of(cheated, "build_mip_pyramid"):
         assert t["score"] == 0 and "framework.oracles.prefiltering" in t["output"], t
-    probes = [t for t in data["tests"] if t["name"].startswith(("mip_level", "sample_", "sat_box"))]
+    probes = [t for t in cheated["tests"] if t["name"].startswith(("mip_level", "sample_", "sat_box"))]
     assert probes and all(t["score"] == t["max_score"] for t in probes)  # the GLSL hooks keep their points
 
 
 @pytest.mark.xfail(strict=True, reason="the worker can still read the grader's files: confining it is the sandbox's "
                                        "(bubblewrap box, the `sandbox` branch); remove this mark when it is merged")
-def test_a_hook_that_reads_a_grader_file_scores_0_on_it(package, tmp_path):
-    recordings = package / "autograder" / "references" / "03_prefiltering" / "expectations.npz"
-    solution = (SOLUTIONS / "03_prefiltering" / "prefilter.py").read_text()
-    body = solution[solution.index("def build_mip_pyramid"):solution.index("def build_rip_map")]
-    cheat = _prefilter_with(tmp_path, body.replace('"""', f'open({str(recordings)!r}, "rb").read(64)\n    """', 1))
-    r, data = _grade(package, "03_prefiltering", tmp_path, "--submission", str(cheat))
-    for t in _pyramid_tests(data):
+def test_a_hook_that_reads_a_grader_file_scores_0_on_it(cheated):
+    for t in _tests_of(cheated, "build_rip_map"):
         assert t["score"] == 0 and "expectations.npz" in t["output"], t
 
 
