@@ -72,9 +72,10 @@ def _render_compare(args: argparse.Namespace) -> int:
     from framework.scene import load_scene
     from framework.textures.image_file import read_image, write_image
 
-    if args.size is not None or args.plan:
-        raise TexglError("--compare renders at the reference image's size, and renders: leave out "
-                         f"{'--size' if args.size is not None else '--plan'}", where="--compare")
+    if args.size is not None:
+        raise TexglError("the render has the reference image's size: leave out --size", where="--compare")
+    if args.plan:
+        raise TexglError("renders and compares, it prints no plan: leave out --plan", where="--compare")
     scene_file, reference_file = find(args.scene)
     reference = read_image(reference_file)
     scene = dataclasses.replace(load_scene(scene_file), size=(reference.shape[1], reference.shape[0]))
