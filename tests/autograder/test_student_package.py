@@ -255,3 +255,28 @@ def test_a_bare_install_says_texgl_is_used_from_its_repository(tmp_path):
     r = subprocess.run([sys.executable, "-m", "framework.cli", "grade", "01_mapping"], cwd=tmp_path, env=env,
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "pip install -e ." in r.stderr, r.stdout + r.stderr
+
+
+def _dispatched_simd() -> list[str]:
+    """The SIMD targets numpy dispatches to on this CPU (NPY_DISABLE_CPU_FEATURES takes their names)."""
+    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+
+    return [f for f in __cpu_dispatch__ if __cpu_features__.get(f)]
+
+
+def test_replay_holds_on_another_simd_path(solved, tmp_path):
+    """Grading the package with numpy's dispatched SIMD code turned off, as on a CPU without it (AVX2, AVX-512):
+    every call still finds its recording. (Recorded that way, 03's seam quads move by 2 float64 ulps: the
+    tolerance of the arguments' check, 8 ulps, and of `--check`'s comparison are sized for that.)"""
+    features = _dispatched_simd()
+    if not features:
+        pytest.skip("numpy runs its baseline code only on this CPU: there is no other SIMD path to take")
+    env = {"NPY_DISABLE_CPU_FEATURES": " ".join(features), "PYTHONWARNINGS": "ignore"}
+    results = tmp_path / "r.json"
+    r = subprocess.run([sys.executable, "-m", "framework.cli", "grade", "03_prefiltering", "--results", str(results),
+                        "--artifacts", str(tmp_path)], cwd=solved, capture_output=True, text=True, timeout=180,
+                       env={**{k: v for k, v in os.environ.items() if k != "PYTHONPATH"}, **env,
+                            "PYTHONPATH": str(solved)})
+    assert r.returncode == 0, r.stdout + r.stderr
+    data = json.loads(results.read_text())
+    assert data["score"] == sum(t["max_score"] for t in data["tests"]) > 0
