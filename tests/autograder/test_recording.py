@@ -1,4 +1,4 @@
-"""autograder/recording.py: what an oracle returns survives the round trip, arguments are matched within a few
+"""autograder/recording.py and codec.py: what an oracle returns survives the round trip, arguments are matched within a few
 ulps (not bit for bit), and a call the recordings cannot answer or that breaks the oracles' contract says so."""
 
 from __future__ import annotations
@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from autograder import recording
-from autograder.recording import ARG_ULPS, Recorder, Recordings, ReplayError, decode, encode, mismatch
+from autograder.codec import ARG_ULPS, decode, encode, mismatch
+from autograder.recording import Recorder, Recordings, ReplayError
 from framework.oracles.expect import Expectation
 
 
