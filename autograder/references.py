@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from autograder import recording
 from autograder.plugin import DEFAULT_SIZE, REFERENCES, SCENES
 from autograder.sandbox import Sandbox
 from framework.hooks import ROOT, SOLUTIONS
@@ -194,6 +195,8 @@ def write(assignment: str, sandbox: Sandbox, folder: Path | None = None) -> list
     for name, pixels in images.items():
         write_image(folder / f"{name}.exr", pixels)
         written.append(folder / f"{name}.exr")
+    recording.record(assignment, folder, SOLUTIONS / assignment)
+    written += [folder / recording.NPZ, folder / recording.INDEX]
     for old in folder.glob("*.exr"):
         if old.stem not in images:
             old.unlink()
@@ -215,7 +218,8 @@ def check(assignment: str, sandbox: Sandbox, folder: Path | None = None) -> list
         return [f"{manifest_file}: written by another version of `texgl references` (format "
                 f"{recorded.get('format', 1)}, this one reads {FORMAT}): run `texgl references {assignment}`"]
     return [*_check_sources(assignment, recorded, folder), *_check_images(assignment, sandbox, recorded, folder),
-            *_check_probes(assignment, sandbox, recorded, folder)]
+            *_check_probes(assignment, sandbox, recorded, folder),
+            *recording.check(assignment, SOLUTIONS / assignment)]
 
 
 def _check_sources(assignment: str, recorded: dict, folder: Path) -> list[str]:
