@@ -184,8 +184,6 @@ def test_a_hook_that_imports_the_oracles_scores_0_on_it(cheated):
     assert probes and all(t["score"] == t["max_score"] for t in probes)  # the GLSL hooks keep their points
 
 
-@pytest.mark.xfail(strict=True, reason="the worker can still read the grader's files: confining it is the sandbox's "
-                                       "(bubblewrap box, the `sandbox` branch); remove this mark when it is merged")
 def test_a_hook_that_reads_a_grader_file_scores_0_on_it(cheated):
     for t in _tests_of(cheated, "build_rip_map"):
         assert t["score"] == 0 and "expectations.npz" in t["output"], t
