@@ -1,5 +1,7 @@
 """Probe verdicts: an oracle's `Expectation` and the worker's values → accepted rows and a message that names
-the input, the output, the expected value or range, and a hint tied to the hook."""
+the input, the output, the expected value or range, which component is wrong, and the mistake the output
+matches (diagnosis: the expectation's `mistakes`, the known wrong formulas evaluated on the same inputs), or a
+neutral hint when it matches none."""
 
 from __future__ import annotations
 
@@ -7,9 +9,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from framework.oracles.expect import Expectation, accepts, describe
+from framework.oracles.expect import Expectation, accepts, describe, mistake_matches
 
-MAX_EXAMPLES = 5  # failing inputs shown in a message, one per hint first
+MAX_EXAMPLES = 5  # failing inputs shown in a message, one per diagnosed mistake first
 
 
 class HookNotImplemented(Exception):
@@ -25,9 +27,19 @@ class ImageFailure(AssertionError):
 
 
 @dataclass(frozen=True)
+class ClassResult:
+    """One input class of a probe (e.g. "y < 0", "signed zeros", "clamp"): how many rows, how many wrong."""
+    name: str
+    rows: int
+    wrong: int
+
+
+@dataclass(frozen=True)
 class Verdict:
     accepted: np.ndarray  # (N,) bool
     message: str
+    classes: tuple[ClassResult, ...] = ()
+    diagnosis: tuple[str, ...] = ()  # the hints of the mistakes that matched rejected rows, most rows first
 
     @property
     def fraction(self) -> float:
@@ -45,43 +57,73 @@ def _fmt(v) -> str:
     return "(" + ", ".join(f"{x:.7g}" for x in v) + ")"
 
 
+def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, list[tuple[str, int]]]:
+    """(N,) index of the first mistake each rejected row matches (−1: none, or accepted), and the matched
+    mistakes' hints with how many rejected rows each explains, most first."""
+    which = np.full(len(ok), -1)
+    for k, m in enumerate(exp.mistakes):
+        hit = ~ok & (which < 0) & mistake_matches(exp, m, values)
+        which[hit] = k
+    counts = [(exp.mistakes[k].hint, int((which == k).sum())) for k in range(len(exp.mistakes))]
+    return which, sorted([c for c in counts if c[1]], key=lambda c: -c[1])
+
+
+def _classes(classes, ok: np.ndarray) -> tuple[ClassResult, ...]:
+    if classes is None:
+        return ()
+    labels = np.asarray(classes).astype(str)
+    if labels.shape != ok.shape:
+        raise ValueError(f"classes has shape {labels.shape}, expected {ok.shape}")
+    names = list(dict.fromkeys(labels.tolist()))  # in order of first appearance
+    return tuple(ClassResult(c, int((labels == c).sum()), int((~ok & (labels == c)).sum())) for c in names)
+
+
 def judge(hook: str, exp: Expectation, values: np.ndarray, not_implemented: np.ndarray,
           inputs: dict[str, np.ndarray], hints: list[tuple[np.ndarray, str]] = (),
-          default_hint: str = "") -> Verdict:
-    """Raises HookNotImplemented when any input hit a stub; otherwise a verdict (never raises on failure)."""
+          default_hint: str = "", classes: np.ndarray | None = None) -> Verdict:
+    """Raises HookNotImplemented when any input hit a stub; otherwise a verdict (never raises on failure).
+
+    A rejected row gets the hint of the first of `exp.mistakes` its output matches; failing that, the text of
+    the first `hints` mask that covers it (a location hint, for tests without mistakes), else `default_hint`
+    (neutral). `classes`: (N,) a class name per row, for partial credit by class."""
     if np.asarray(not_implemented).any():
         n = int(np.asarray(not_implemented).sum())
         raise HookNotImplemented(f"{hook}: not implemented (the stub's TEXGL_TODO ran for {n} of "
                                  f"{len(not_implemented)} inputs)")
+    values = np.asarray(values)
     ok = accepts(exp, values)
+    result = _classes(classes, ok)
     if ok.all():
-        return Verdict(ok, f"{hook}: all {len(ok)} inputs accepted")
+        return Verdict(ok, f"{hook}: all {len(ok)} inputs accepted", result)
+    which, matched = diagnose(exp, values, ok)
+    masks = [(np.asarray(m, dtype=bool), t) for m, t in hints]
+
+    def hint(i: int) -> str:
+        if which[i] >= 0:
+            return exp.mistakes[which[i]].hint
+        return next((t for m, t in masks if m[i]), default_hint)
+
     bad = np.flatnonzero(~ok)
-    order: list[tuple[int, str]] = []
-    seen: set[int] = set()
-    for mask, text in hints:  # the first failing input of each hint, in the hints' order
-        hit = np.flatnonzero(~ok & np.asarray(mask, dtype=bool))
-        if hit.size and len(order) < MAX_EXAMPLES:
-            order.append((int(hit[0]), text))
-            seen.add(int(hit[0]))
-    unhinted = np.ones(len(ok), dtype=bool)
-    for mask, _ in hints:
-        unhinted &= ~np.asarray(mask, dtype=bool)
-    if default_hint:  # one input that no hint covers, with the default hint, before more of the same
-        hit = np.flatnonzero(~ok & unhinted)
-        if hit.size and int(hit[0]) not in seen:
-            order.append((int(hit[0]), default_hint))
-            seen.add(int(hit[0]))
-    for i in bad:
-        if len(order) >= MAX_EXAMPLES:
-            break
-        if int(i) not in seen:
-            text = next((t for m, t in hints if np.asarray(m, dtype=bool)[i]), default_hint)
-            order.append((int(i), text))
-            seen.add(int(i))
+    order: list[int] = []
+    for text, _ in matched:  # one example per diagnosed mistake, then per location hint, then the rest
+        order.append(int(np.flatnonzero(which == [m.hint for m in exp.mistakes].index(text))[0]))
+    undiagnosed = ~ok & (which < 0)
+    for m, _ in masks:
+        hit = np.flatnonzero(undiagnosed & m)
+        if hit.size:
+            order.append(int(hit[0]))
+    if undiagnosed.any():
+        order.append(int(np.flatnonzero(undiagnosed)[0]))
+    order = list(dict.fromkeys(order + [int(i) for i in bad]))[:MAX_EXAMPLES]
     lines = [f"{hook}: {len(bad)} of {len(ok)} inputs wrong"]
-    for i, text in order:
+    failing = [c for c in result if c.wrong]
+    if failing:
+        lines[0] += " (in " + ", ".join(f"{c.name}: {c.wrong} of {c.rows}" for c in failing) + ")"
+    if matched:
+        top, count = matched[0]
+        lines.append(f"  likely mistake ({count} of {len(bad)} wrong inputs match it): {top}")
+    for i in order:
         where = ", ".join(f"{name}={_fmt(np.asarray(a)[i])}" for name, a in inputs.items())
-        line = f"  {hook} at {where}: {describe(exp, values, i)}"
-        lines.append(line + (f": {text}" if text else ""))
-    return Verdict(ok, "\n".join(lines))
+        text = hint(i)
+        lines.append(f"  {hook} at {where}: {describe(exp, values, i)}" + (f": {text}" if text else ""))
+    return Verdict(ok, "\n".join(lines), result, tuple(t for t, _ in matched))

@@ -312,14 +312,16 @@ def compare_images(request, grading, assignment):
 
 @pytest.fixture
 def expect(request, grading):
-    """expect(hook, expectation, probed, inputs, hints=[(mask, text)], default_hint="") → Verdict.
-    Not implemented → HookNotImplemented; a failure raises ProbeFailure, except in a partial_credit test,
+    """expect(hook, expectation, probed, inputs, hints=[(mask, text)], default_hint="", classes=None) → Verdict
+    (autograder.expect.judge: hints come from the expectation's mistakes first; `classes`, a class name per
+    input row, for partial credit by class). Not implemented → HookNotImplemented; a failure raises ProbeFailure, except in a partial_credit test,
     where the verdicts add up and the test fails at the end with the fraction as its score."""
     partial = request.node.get_closest_marker("partial_credit") is not None
 
-    def run(hook, exp, probed, inputs, hints=(), default_hint=""):
+    def run(hook, exp, probed, inputs, hints=(), default_hint="", classes=None):
         t = time.perf_counter()
-        verdict = judge(hook, exp, probed.values, probed.not_implemented, inputs, list(hints), default_hint)
+        verdict = judge(hook, exp, probed.values, probed.not_implemented, inputs, list(hints), default_hint,
+                        classes)
         grading.timings["compare"] += time.perf_counter() - t
         request.node.stash.setdefault(VERDICTS, []).append(verdict)
         if not verdict.passed and not partial:

@@ -5,7 +5,9 @@ A probe's result is accepted per input row when each component lies in [low, hig
 period where it has one (u wraps at 1: at the seam 0 and 1 are the same point), inside `bounds` where the
 hook's contract restricts the range (a texel index must be a valid index), and anywhere finite where the
 oracle marks the component `free` (u on a cylinder's axis or at a sphere's pole). NaN and ±inf are never
-accepted. Intervals come from `tolerance_from_float32`: the spread of the exact formula over float32-sized
+accepted. An expectation also carries `mistakes`: the outputs of known wrong formulas on the same inputs, each
+with the interval a float32 implementation of that wrong formula lands in, so that the judge can name the
+mistake a rejected output matches (diagnosis, not the input's location). Intervals come from `tolerance_from_float32`: the spread of the exact formula over float32-sized
 perturbations of its inputs, so ill-conditioned spots (acos near ±1, a texel boundary) get a wider interval
 automatically, as conformance suites (Khronos dEQP) accept a range where the spec allows one.
 """
@@ -23,6 +25,17 @@ Period = float | np.ndarray | None  # a float, one per row (shape (N,)), or none
 
 
 @dataclass(frozen=True)
+class Mistake:
+    """A known wrong formula's output on the expectation's inputs. A component whose interval is (−inf, inf)
+    is not compared (the mistake is about the other components); NaN in `value` means the wrong formula
+    gives NaN there (an unguarded division), which a NaN output matches."""
+    hint: str  # what was done wrong and what is right, in words
+    value: np.ndarray  # (N, k) float64
+    low: np.ndarray  # (N, k) inclusive
+    high: np.ndarray
+
+
+@dataclass(frozen=True)
 class Expectation:
     value: np.ndarray  # (N, k) float64: the oracle's value (for messages)
     low: np.ndarray  # (N, k) accepted interval, inclusive
@@ -31,6 +44,8 @@ class Expectation:
     free: np.ndarray | None = None  # (N, k) bool: any finite value accepted
     bounds: tuple[np.ndarray, np.ndarray] | None = None  # (N, k) each: the got value itself must lie in these
     # (before any periodic comparison), e.g. a texel index in [0, n − 1]; None: no such restriction
+    components: tuple[str, ...] = ()  # the components' names for messages ("u", "v"); missing: "component c"
+    mistakes: tuple[Mistake, ...] = ()  # known wrong formulas, most specific first
 
     @property
     def width(self) -> int:
@@ -66,6 +81,51 @@ def component_ok(exp: Expectation, got: np.ndarray) -> np.ndarray:
     if exp.free is not None:
         ok |= exp.free
     return ok & finite
+
+
+def component_name(exp: Expectation, c: int) -> str:
+    return exp.components[c] if c < len(exp.components) else f"component {c}"
+
+
+def _period(exp: Expectation, c: int) -> Period:
+    return exp.period[c] if c < len(exp.period) else None
+
+
+def mistake(exp: Expectation, hint: str, value: np.ndarray, compared: Sequence[int] | None = None,
+            slack: float | np.ndarray = 0.0) -> Mistake:
+    """A wrong formula's `value` (N, k), accepted with the same slack as the right one (the expectation's
+    interval, moved onto the wrong value) plus `slack`; `compared`: the components the mistake is about
+    (None: all), the others match anything."""
+    value = np.asarray(value, dtype=np.float64).reshape(exp.value.shape)
+    below = np.where(np.isfinite(exp.low), exp.value - exp.low, 0.0) + slack
+    above = np.where(np.isfinite(exp.high), exp.high - exp.value, 0.0) + slack
+    low, high = value - below, value + above
+    if compared is not None:
+        ignored = np.array([c not in compared for c in range(exp.width)])
+        low = np.where(ignored, -np.inf, low)
+        high = np.where(ignored, np.inf, high)
+    return Mistake(hint=hint, value=value, low=low, high=high)
+
+
+def mistake_matches(exp: Expectation, m: Mistake, got: np.ndarray) -> np.ndarray:
+    """(N,) bool: the rows where `got` is what the wrong formula gives (compared modulo the expectation's
+    periods; NaN matches a NaN of the formula; an uncompared component matches anything)."""
+    g = np.asarray(got, dtype=np.float64)[:, : exp.width]
+    n, k = exp.value.shape
+    ok = np.ones((n, k), dtype=bool)
+    for c in range(k):
+        p = _period(exp, c)
+        gc, lo, hi = g[:, c], m.low[:, c], m.high[:, c]
+        anything = np.isneginf(lo) & np.isposinf(hi)
+        if p is not None:
+            p = np.broadcast_to(np.asarray(p, dtype=np.float64), (n,))
+            mid = np.where(np.isfinite(lo + hi), 0.5 * (lo + hi), 0.0)
+            with np.errstate(invalid="ignore"):
+                gc = gc + p * np.round((mid - gc) / p)
+        with np.errstate(invalid="ignore"):
+            inside = (gc >= lo) & (gc <= hi)
+        ok[:, c] = anything | inside | (np.isnan(m.value[:, c]) & np.isnan(g[:, c]))
+    return ok.all(axis=1)
 
 
 def accepts(exp: Expectation, got: np.ndarray) -> np.ndarray:
@@ -126,15 +186,36 @@ def tolerance_from_float32(f: Callable[..., np.ndarray], args: Sequence[np.ndarr
     return value, value + lo - widen, value + hi + widen
 
 
+def wrong_components(exp: Expectation, got: np.ndarray, row: int) -> str:
+    """'u is wrong, v is right' for one row (names from `components`)."""
+    if exp.width == 1:
+        return ""
+    ok = component_ok(exp, got)[row]
+    wrong = [component_name(exp, c) for c in range(exp.width) if not ok[c]]
+    right = [component_name(exp, c) for c in range(exp.width) if ok[c]]
+    text = " and ".join(wrong) + (" are" if len(wrong) > 1 else " is") + " wrong"
+    if right:
+        text += ", " + " and ".join(right) + (" are" if len(right) > 1 else " is") + " right"
+    return text
+
+
 def describe(exp: Expectation, got: np.ndarray, row: int) -> str:
-    """'got (a, b), expected (c, d) in [lo, hi]…' for one row, for messages."""
+    """'got (a, b), expected (c, d) (accepted … , u modulo 1): u is wrong, v is right' for one row."""
     fmt = lambda v: "(" + ", ".join(f"{x:.7g}" for x in v) + ")"  # noqa: E731
     k = exp.width
     text = f"got {fmt(np.asarray(got)[row, :k])}, expected {fmt(exp.value[row])}"
     text += f" (accepted {fmt(exp.low[row])} … {fmt(exp.high[row])}"
-    periodic = [c for c, p in enumerate(exp.period) if p is not None]
+    periodic = []
+    for c in range(k):
+        p = _period(exp, c)
+        if p is not None:
+            pv = float(np.broadcast_to(np.asarray(p, dtype=np.float64), (len(exp.value),))[row])
+            periodic.append(f"{component_name(exp, c)} modulo {pv:g}")
     if periodic:
-        text += ", component " + " and ".join(str(c) for c in periodic) + " modulo its period"
+        text += ", " + " and ".join(periodic)
     if exp.free is not None and exp.free[row].any():
-        text += "; free: any finite value"
-    return text + ")"
+        text += "; " + " and ".join(component_name(exp, c) for c in range(k) if exp.free[row, c]) + \
+            " free: any finite value"
+    text += ")"
+    which = wrong_components(exp, got, row)
+    return text + (": " + which if which else "")

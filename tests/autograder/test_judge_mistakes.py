@@ -1,0 +1,71 @@
+"""The judge names the wrong formula a rejected output matches (an expectation's `mistakes`), a neutral hint
+when none matches, and which component is wrong in words. No GL: expectations and outputs are built here."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from autograder.expect import judge
+from framework.oracles.expect import Expectation, mistake, mistake_matches
+
+VALUE = np.array([[0.1, 0.5], [0.6, 0.25], [0.9, 0.75]])
+TOL = 1e-4
+
+
+def expectation() -> Expectation:
+    exp = Expectation(value=VALUE, low=VALUE - TOL, high=VALUE + TOL, period=(1.0, None), components=("u", "v"))
+    flipped_v = mistake(exp, "v measured from the top: v = 1 − θ/π", np.stack([VALUE[:, 0], 1 - VALUE[:, 1]], 1))
+    u_only = mistake(exp, "u mirrored", np.stack([1 - VALUE[:, 0], VALUE[:, 1]], 1), compared=(0,))
+    nan_u = mistake(exp, "NaN: guard the division", np.stack([np.full(3, np.nan), VALUE[:, 1]], 1), compared=(0,))
+    return Expectation(value=exp.value, low=exp.low, high=exp.high, period=exp.period, components=exp.components,
+                       mistakes=(flipped_v, u_only, nan_u))
+
+
+def verdict(got):
+    return judge("sphere_uv", expectation(), np.asarray(got, float), np.zeros(3, bool), {"p": np.arange(3.0)},
+                 default_hint="v = θ/π, 0 at the north pole")
+
+
+def test_each_mistake_gets_its_hint_and_no_other():
+    exp = expectation()
+    for k, m in enumerate(exp.mistakes):
+        got = np.where(np.isinf(m.low), VALUE, m.value)  # the wrong formula where compared, right elsewhere
+        v = verdict(got)
+        assert not v.passed
+        assert v.diagnosis[0] == m.hint, (m.hint, v.message)
+        others = [o.hint for j, o in enumerate(exp.mistakes) if j != k]
+        assert not any(o in v.message for o in others), v.message
+
+
+def test_unmatched_output_gets_the_neutral_hint():
+    got = VALUE + [0.0, 0.2]
+    v = verdict(got)
+    assert v.diagnosis == ()
+    assert "v = θ/π, 0 at the north pole" in v.message
+    assert not any(m.hint in v.message for m in expectation().mistakes)
+
+
+def test_components_are_named_in_words():
+    got = VALUE.copy()
+    got[:, 1] += 0.2
+    assert "v is wrong, u is right" in verdict(got).message
+    got[:, 0] += 0.3
+    assert "u and v are wrong" in verdict(got).message
+    assert "u modulo 1" in verdict(got).message and "component 0" not in verdict(got).message
+
+
+def test_a_mistake_matches_modulo_the_period_and_only_where_it_applies():
+    exp = expectation()
+    u_only = exp.mistakes[1]
+    got = np.stack([1 - VALUE[:, 0] + 1.0, VALUE[:, 1] + 0.3], 1)  # one turn further, v anything
+    assert mistake_matches(exp, u_only, got).all()
+    assert not mistake_matches(exp, exp.mistakes[0], got).any()
+
+
+def test_classes_count_the_wrong_rows():
+    got = VALUE.copy()
+    got[2, 1] = 0.0
+    v = judge("sphere_uv", expectation(), got, np.zeros(3, bool), {"p": np.arange(3.0)},
+              classes=np.array(["north", "north", "south"]))
+    assert [(c.name, c.rows, c.wrong) for c in v.classes] == [("north", 2, 0), ("south", 1, 1)]
+    assert "south: 1 of 1" in v.message
