@@ -58,12 +58,19 @@ def _fmt(v) -> str:
 
 
 def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, list[tuple[str, int]]]:
-    """(N,) index of the first mistake each rejected row matches (−1: none, or accepted), and the matched
-    mistakes' hints with how many rejected rows each explains, most first."""
+    """(N,) index of the mistake each rejected row is put down to (−1: none, or accepted), and the matched
+    mistakes' hints with how many rejected rows each explains, most first.
+
+    Mistakes are ranked by the rejected rows they explain less the accepted rows that contradict them (rows
+    where the wrong formula gives another value and the output was right after all), so the formula the
+    submission follows wins over one that agrees with it only on the rejected rows (a missing y < 0 branch
+    over a mirrored u); ties keep the oracle's order, most specific first."""
+    matches = [mistake_matches(exp, m, values) for m in exp.mistakes]
+    differs = [~mistake_matches(exp, m, exp.value) for m in exp.mistakes]
+    score = [int((~ok & hit).sum()) - int((ok & d & ~hit).sum()) for hit, d in zip(matches, differs)]
     which = np.full(len(ok), -1)
-    for k, m in enumerate(exp.mistakes):
-        hit = ~ok & (which < 0) & mistake_matches(exp, m, values)
-        which[hit] = k
+    for k in sorted(range(len(exp.mistakes)), key=lambda k: -score[k]):
+        which[~ok & (which < 0) & matches[k]] = k
     counts = [(exp.mistakes[k].hint, int((which == k).sum())) for k in range(len(exp.mistakes))]
     return which, sorted([c for c in counts if c[1]], key=lambda c: -c[1])
 

@@ -14,6 +14,7 @@ automatically, as conformance suites (Khronos dEQP) accept a range where the spe
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from dataclasses import dataclass
 from typing import Callable, Sequence
@@ -33,6 +34,8 @@ class Mistake:
     value: np.ndarray  # (N, k) float64
     low: np.ndarray  # (N, k) inclusive
     high: np.ndarray
+    periodic: bool = True  # compared modulo the expectation's periods; False for a mistake that is right
+    # modulo the period and wrong only by lying outside the bounds (a negative index, atan's negative half)
 
 
 @dataclass(frozen=True)
@@ -92,7 +95,7 @@ def _period(exp: Expectation, c: int) -> Period:
 
 
 def mistake(exp: Expectation, hint: str, value: np.ndarray, compared: Sequence[int] | None = None,
-            slack: float | np.ndarray = 0.0) -> Mistake:
+            slack: float | np.ndarray = 0.0, periodic: bool = True) -> Mistake:
     """A wrong formula's `value` (N, k), accepted with the same slack as the right one (the expectation's
     interval, moved onto the wrong value) plus `slack`; `compared`: the components the mistake is about
     (None: all), the others match anything."""
@@ -104,7 +107,7 @@ def mistake(exp: Expectation, hint: str, value: np.ndarray, compared: Sequence[i
         ignored = np.array([c not in compared for c in range(exp.width)])
         low = np.where(ignored, -np.inf, low)
         high = np.where(ignored, np.inf, high)
-    return Mistake(hint=hint, value=value, low=low, high=high)
+    return Mistake(hint=hint, value=value, low=low, high=high, periodic=periodic)
 
 
 def mistake_matches(exp: Expectation, m: Mistake, got: np.ndarray) -> np.ndarray:
@@ -114,7 +117,7 @@ def mistake_matches(exp: Expectation, m: Mistake, got: np.ndarray) -> np.ndarray
     n, k = exp.value.shape
     ok = np.ones((n, k), dtype=bool)
     for c in range(k):
-        p = _period(exp, c)
+        p = _period(exp, c) if m.periodic else None
         gc, lo, hi = g[:, c], m.low[:, c], m.high[:, c]
         anything = np.isneginf(lo) & np.isposinf(hi)
         if p is not None:
@@ -186,6 +189,14 @@ def tolerance_from_float32(f: Callable[..., np.ndarray], args: Sequence[np.ndarr
     return value, value + lo - widen, value + hi + widen
 
 
+def _words(names: list[str]) -> str:
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def with_mistakes(exp: Expectation, mistakes: Sequence[Mistake]) -> Expectation:
+    return dataclasses.replace(exp, mistakes=tuple(mistakes))
+
+
 def wrong_components(exp: Expectation, got: np.ndarray, row: int) -> str:
     """'u is wrong, v is right' for one row (names from `components`)."""
     if exp.width == 1:
@@ -193,9 +204,9 @@ def wrong_components(exp: Expectation, got: np.ndarray, row: int) -> str:
     ok = component_ok(exp, got)[row]
     wrong = [component_name(exp, c) for c in range(exp.width) if not ok[c]]
     right = [component_name(exp, c) for c in range(exp.width) if ok[c]]
-    text = " and ".join(wrong) + (" are" if len(wrong) > 1 else " is") + " wrong"
+    text = _words(wrong) + (" are" if len(wrong) > 1 else " is") + " wrong"
     if right:
-        text += ", " + " and ".join(right) + (" are" if len(right) > 1 else " is") + " right"
+        text += ", " + _words(right) + (" are" if len(right) > 1 else " is") + " right"
     return text
 
 

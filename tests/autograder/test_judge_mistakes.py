@@ -69,3 +69,18 @@ def test_classes_count_the_wrong_rows():
               classes=np.array(["north", "north", "south"]))
     assert [(c.name, c.rows, c.wrong) for c in v.classes] == [("north", 2, 0), ("south", 1, 1)]
     assert "south: 1 of 1" in v.message
+
+
+def test_the_formula_followed_everywhere_wins_over_one_that_agrees_only_where_it_is_wrong():
+    """A missing y < 0 branch and a mirrored u give the same u for y < 0; only the first is right for y ≥ 0."""
+    u = np.array([0.1, 0.3, 0.6, 0.8])  # y ≥ 0 for the first two
+    a = np.where(u < 0.5, u, 1 - u)  # arccos(x/r)/2π
+    value = np.stack([u, np.full(4, 0.5)], 1)
+    exp = Expectation(value=value, low=value - TOL, high=value + TOL, period=(1.0, None), components=("u", "v"))
+    mirrored = mistake(exp, "mirrored", np.stack([1 - u, value[:, 1]], 1), compared=(0,))
+    branch = mistake(exp, "no y < 0 branch", np.stack([a, value[:, 1]], 1), compared=(0,))
+    exp = Expectation(value=value, low=exp.low, high=exp.high, period=exp.period, mistakes=(mirrored, branch))
+    for got, named in ((np.stack([a, value[:, 1]], 1), "no y < 0 branch"),
+                       (np.stack([1 - u, value[:, 1]], 1), "mirrored")):
+        v = judge("cylinder_uv", exp, got, np.zeros(4, bool), {"p": np.arange(4.0)})
+        assert v.diagnosis == (named,), v.message
