@@ -12,6 +12,8 @@ import numpy as np
 from framework.oracles.expect import Expectation, accepts, describe, mistake_matches
 
 MAX_EXAMPLES = 5  # failing inputs shown in a message, one per diagnosed mistake first
+MIN_SHARE = 0.25  # a mistake is named when it explains this share of the wrong inputs: fewer is coincidence
+# (a wrong formula agrees with another one here and there), and a neutral hint misleads less
 
 
 class HookNotImplemented(Exception):
@@ -61,18 +63,25 @@ def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> tuple[np.n
     """(N,) index of the mistake each rejected row is put down to (−1: none, or accepted), and the matched
     mistakes' hints with how many rejected rows each explains, most first.
 
-    Mistakes are ranked by the rejected rows they explain less the accepted rows that contradict them (rows
+    A mistake claims only rows where it gives another value than the right formula (elsewhere it agrees
+    with the right value, so matching it there says nothing). Mistakes are ranked by the rejected rows they explain less the accepted rows that contradict them (rows
     where the wrong formula gives another value and the output was right after all), so the formula the
     submission follows wins over one that agrees with it only on the rejected rows (a missing y < 0 branch
     over a mirrored u); ties keep the oracle's order, most specific first."""
-    matches = [mistake_matches(exp, m, values) for m in exp.mistakes]
-    differs = [~mistake_matches(exp, m, exp.value) for m in exp.mistakes]
+    differs = [~mistake_matches(exp, m, exp.value) for m in exp.mistakes]  # where the formula shows
+    matches = [mistake_matches(exp, m, values) & d for m, d in zip(exp.mistakes, differs)]  # only there
     score = [int((~ok & hit).sum()) - int((ok & d & ~hit).sum()) for hit, d in zip(matches, differs)]
     which = np.full(len(ok), -1)
     for k in sorted(range(len(exp.mistakes)), key=lambda k: -score[k]):
         which[~ok & (which < 0) & matches[k]] = k
-    counts = [(exp.mistakes[k].hint, int((which == k).sum())) for k in range(len(exp.mistakes))]
-    return which, sorted([c for c in counts if c[1]], key=lambda c: -c[1])
+    wrong = max(int((~ok).sum()), 1)
+    for k in range(len(exp.mistakes)):
+        if (which == k).sum() < MIN_SHARE * wrong:
+            which[which == k] = -1
+    counts: dict[str, int] = {}  # by hint: one mistake may have several formulas (the integer % by GPU)
+    for k, m in enumerate(exp.mistakes):
+        counts[m.hint] = counts.get(m.hint, 0) + int((which == k).sum())
+    return which, sorted([c for c in counts.items() if c[1]], key=lambda c: -c[1])
 
 
 def _classes(classes, ok: np.ndarray) -> tuple[ClassResult, ...]:
@@ -112,8 +121,9 @@ def judge(hook: str, exp: Expectation, values: np.ndarray, not_implemented: np.n
 
     bad = np.flatnonzero(~ok)
     order: list[int] = []
+    hints_of = np.array([m.hint for m in exp.mistakes] + [""])[which]  # which = −1 → ""
     for text, _ in matched:  # one example per diagnosed mistake, then per location hint, then the rest
-        order.append(int(np.flatnonzero(which == [m.hint for m in exp.mistakes].index(text))[0]))
+        order.append(int(np.flatnonzero(hints_of == text)[0]))
     undiagnosed = ~ok & (which < 0)
     for m, _ in masks:
         hit = np.flatnonzero(undiagnosed & m)

@@ -3,6 +3,8 @@ y = ±0, negatives, large coordinates, texel boundaries). float32, as the probe 
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 
 F = np.float32
@@ -105,6 +107,131 @@ def sample_points(w: int = 5, h: int = 4, extent: float = 1.0, seed: int = 3) ->
     rows = [np.stack([u, np.resize(v, u.size)], 1), np.stack([np.resize(u[::-1], v.size), v], 1),
             rng.uniform(-extent, 1 + extent, size=(64, 2))]
     return np.concatenate(rows).astype(F)
+
+
+# --- input classes (01, 02): each probe row gets a class name; partial credit counts the classes without a
+# wrong row, so a hook wrong on a whole class (a quadrant, negatives, one wrap mode) loses at least half.
+
+def quadrants(p: np.ndarray) -> np.ndarray:
+    """(N,) class names: the quadrant of (x, y), or on an axis line (x = 0 or y = 0, zeros of either sign)."""
+    x, y = p[:, 0], p[:, 1]
+    names = np.where(x > 0, np.where(y > 0, "x > 0, y > 0", "x > 0, y < 0"),
+                     np.where(y > 0, "x < 0, y > 0", "x < 0, y < 0"))
+    return np.where((x == 0) | (y == 0), "on x = 0 or y = 0", names)
+
+
+def signed_zeros(nonzero=(-0.6, 1.3)) -> np.ndarray:
+    """Points with every non-empty set of axes at +0 or −0, the other axes at each of `nonzero`: every sign of
+    zero on every axis, in every combination with nonzero others."""
+    pts = []
+    for zeroed in itertools.product((False, True), repeat=3):
+        if not any(zeroed):
+            continue
+        choices = [(0.0, -0.0) if z else nonzero for z in zeroed]
+        pts.extend(itertools.product(*choices))
+    return np.array(pts, dtype=F)
+
+
+# Just below 0 by more than a denormal (a GPU flushes those to −0): where REPEAT's mod(x, n) and fract(x) round
+# up to n and 1 in float32.
+JUST_BELOW_ZERO = np.array([-np.finfo(F).tiny, -1e-30, -1e-9, -2.0**-24], dtype=F)
+
+
+def ulp_either_side(x) -> np.ndarray:
+    """float32 x and its neighbours one ulp below and above, (3·len(x),)."""
+    x = np.asarray(x, dtype=F)
+    return np.concatenate([np.nextafter(x, F(-np.inf)), x, np.nextafter(x, F(np.inf))])
+
+
+def around_seam_and_axes(radii=(1.0, 3.0), zs=(-0.5, 0.25)) -> np.ndarray:
+    """One float32 ulp either side of every place where u's formula switches: y = 0 on both sides of the axis
+    (the seam, x > 0; and x < 0), x = 0 (y > 0 and y < 0), and the smallest normal y."""
+    tiny = np.array([0.0, np.finfo(F).tiny, -np.finfo(F).tiny], dtype=F)
+    off = ulp_either_side(tiny)
+    pts = []
+    for r in radii:
+        for z in zs:
+            for d in off:
+                pts += [[r, d, z], [-r, d, z], [d, r, z], [d, -r, z]]
+    return np.array(pts, dtype=F)
+
+
+def tile_edges(ns=((4, 4), (8, 2), (16, 16)), ss=((1, 1), (2, 0.5), (4, 4))):
+    """(uv, s, n): u·s·n one ulp either side of every integer k in −2n … 2n (texel edges; k a multiple of n:
+    tile edges; 0: the wrap point), with powers of two so that k/(s·n) is exact, and just below 0; the other
+    coordinate inside a texel (a third of one); then the same along v."""
+    uv, s, n = [], [], []
+    for nn, sv in zip(ns, ss):
+        nn, sv = np.asarray(nn, np.float64), np.asarray(sv, np.float64)
+        for axis in (0, 1):
+            k = np.arange(-2 * nn[axis], 2 * nn[axis] + 1)
+            edges = np.concatenate([ulp_either_side(k / (sv[axis] * nn[axis])), JUST_BELOW_ZERO])
+            block = np.empty((edges.size, 2))
+            block[:, axis] = edges
+            block[:, 1 - axis] = (np.arange(edges.size) % 5 + 1 / 3) / (sv[1 - axis] * nn[1 - axis])
+            uv.append(block)
+            s.append(np.broadcast_to(sv, block.shape))
+            n.append(np.broadcast_to(nn, block.shape))
+    return np.concatenate(uv).astype(F), np.concatenate(s).astype(F), np.concatenate(n).astype(F)
+
+
+def wrap_cases(sizes=(1, 3, 4, 7)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(i, n, mode): i from −2n − 1 to 2n + 1 along one axis, the other inside, for both axes, sizes and modes."""
+    i, n, m = [], [], []
+    for size in sizes:
+        nn = np.array([size, size + 1])
+        for axis in (0, 1):
+            k = np.arange(-2 * nn[axis] - 1, 2 * nn[axis] + 2)
+            block = np.empty((k.size, 2))
+            block[:, axis] = k
+            block[:, 1 - axis] = np.arange(k.size) % nn[1 - axis]
+            for mode in (0, 1):
+                i.append(block)
+                n.append(np.broadcast_to(nn, block.shape))
+                m.append(np.full(k.size, mode))
+    return np.concatenate(i).astype(F), np.concatenate(n).astype(F), np.concatenate(m).astype(F)
+
+
+def tile_classes(uv, s, n) -> np.ndarray:
+    """(N,) classes of tile_index inputs: negative u·s·n (either axis), within an ulp below a multiple of n,
+    on other texel edges, elsewhere."""
+    x = uv.astype(np.float64) * s * n
+    k = np.round(x)
+    near = np.abs(x - k) <= 4 * np.spacing(np.abs(x).astype(F)).astype(np.float64) + 1e-30
+    below_tile = (near & (x < k) & (np.mod(k, n) == 0)).any(axis=1)
+    names = np.where(near.any(axis=1), "one ulp around a texel edge", "inside texels")
+    names = np.where(below_tile, "just below a multiple of n", names)
+    return np.where((x < 0).any(axis=1), np.char.add("negative, ", names), names)
+
+
+def wrap_classes(i, n, mode) -> np.ndarray:
+    """(N,) classes of wrap_texel inputs: the mode, and below 0, inside, at or past n (either axis)."""
+    where = np.where((i < 0).any(axis=1), "i < 0", np.where((i >= n).any(axis=1), "i ≥ n", "0 ≤ i < n"))
+    return np.char.add(np.where(mode == 1, "clamp, ", "repeat, "), where)
+
+
+def sample_edges(w: int, h: int) -> np.ndarray:
+    """st one float32 ulp either side of every texel edge and centre from −1 to 2 (REPEAT's wrap points just
+    below 0 and 1 among them), signed zeros: (±0, t), (s, ±0), and just below 0 and 1 by more than an ulp."""
+    u = ulp_either_side(np.arange(-w, 2 * w + 1) / w)
+    uc = ulp_either_side((np.arange(-w, 2 * w) + 0.5) / w)
+    v = ulp_either_side(np.arange(-h, 2 * h + 1) / h)
+    vc = ulp_either_side((np.arange(-h, 2 * h) + 0.5) / h)
+    zeros = np.array([[0.0, 0.3], [-0.0, 0.3], [0.55, 0.0], [0.55, -0.0], [0.0, -0.0], [-0.0, 0.0], [-0.0, -0.0]])
+    below = np.concatenate([JUST_BELOW_ZERO, 1.0 + JUST_BELOW_ZERO])
+    zeros = np.concatenate([zeros, np.stack([below, np.full(below.size, 0.3)], 1),
+                            np.stack([np.full(below.size, 0.55), below], 1)])
+    rows = [np.stack([u, np.resize(vc, u.size)], 1), np.stack([uc, np.resize(v, uc.size)], 1),
+            np.stack([np.resize(u[::-1], v.size), v], 1), zeros]
+    return np.concatenate(rows).astype(F)
+
+
+def sample_classes(st: np.ndarray, w: int, h: int, mode: np.ndarray) -> np.ndarray:
+    """(N,) classes of sampler inputs: the wrap mode, and inside [0, 1]², below 0, above 1 (either axis);
+    signed zeros apart."""
+    where = np.where((st < 0).any(axis=1), "st < 0", np.where((st > 1).any(axis=1), "st > 1", "0 ≤ st ≤ 1"))
+    where = np.where((st == 0).any(axis=1), "signed zeros", where)
+    return np.char.add(np.where(mode == 1, "clamp, ", "repeat, "), where)
 
 
 # --- 03_prefiltering ---------------------------------------------------------------------------------------

@@ -3,7 +3,7 @@
 Load it with `-p autograder.plugin` (`texgl grade` does). Tests live in `autograder/tests/<assignment>/`:
 
     @pytest.mark.points(2)
-    @pytest.mark.partial_credit            # score the fraction of inputs accepted
+    @pytest.mark.partial_credit            # by input class, at most half while one fails (autograder/credit.py)
     def test_seam(probe, expect):
         p = ...
         expect("cylinder_uv", expect_cylinder_uv(p), probe("cylinder_uv", p), {"p": p},
@@ -31,8 +31,10 @@ import numpy as np
 import pytest
 
 from autograder.compare import Comparison, Rule, compare
+from autograder.credit import partial_credit
 from autograder.expect import HookNotImplemented, ImageFailure, ProbeFailure, judge
 from autograder.sandbox import HookError, Sandbox, WorkerError
+from autograder.scene_hooks import uses_text
 
 ROOT = Path(__file__).resolve().parent.parent
 TESTS = Path(__file__).resolve().parent / "tests"
@@ -120,7 +122,7 @@ def pytest_configure(config: pytest.Config) -> None:
     for line in ("points(n): the test's points (default 1)",
                  "visibility(v): Gradescope visibility: visible, hidden, after_due_date, after_published",
                  "hidden: a hidden test (not shipped to students)",
-                 "partial_credit: score the fraction of probe inputs accepted"):
+                 "partial_credit: a failing test keeps a share of its points (autograder.credit)"):
         config.addinivalue_line("markers", line)
     if GRADING not in config.stash:
         sub = config.getoption("--submission", None)
@@ -153,6 +155,9 @@ def _outcome(item: pytest.Item) -> Outcome:
         raise pytest.UsageError(f"{item.nodeid}: visibility {visibility!r}; allowed: {', '.join(VISIBILITIES)}")
     doc = (getattr(item, "function", None).__doc__ or "").strip().splitlines() if hasattr(item, "function") else []
     name = doc[0] if doc else item.name
+    callspec = getattr(item, "callspec", None)
+    if callspec is not None:  # one name per parametrised test on Gradescope
+        name += f" [{callspec.id}]"
     return Outcome(nodeid=item.nodeid, name=name, assignment=assignment_of(item),
                    points=float(_marker_value(item, "points", 1)), visibility=visibility, hidden=hidden,
                    partial=item.get_closest_marker("partial_credit") is not None)
@@ -192,10 +197,9 @@ def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo):
     else:
         out.message = str(rep.longrepr)
     if out.partial and verdicts and not isinstance(exc, (WorkerError, HookError)) and exc is None:
-        accepted = sum(int(v.accepted.sum()) for v in verdicts)
-        total = sum(v.accepted.size for v in verdicts)
-        out.score = out.points * accepted / max(total, 1)
-        out.message = f"partial credit: {accepted} of {total} inputs accepted\n" + out.message
+        fraction, summary = partial_credit(verdicts)
+        out.score = out.points * fraction
+        out.message = summary + "\n" + out.message
     else:
         out.score = 0.0
 
@@ -300,11 +304,13 @@ def compare_images(request, grading, assignment):
             write_image(Path(record.diff_path), result.diff)
         request.node.stash.setdefault(IMAGES, []).append(record)
         grading.timings["compare"] += time.perf_counter() - t
+        uses = uses_text(SCENES / assignment / f"{name}.toml")
         if result.sentinel_pixels:
             raise HookNotImplemented(f"{name}: {result.sentinel_pixels} magenta pixels: a hook this scene "
-                                     "uses is still a stub")
+                                     "uses is still a stub" + (f" ({uses})" if uses else ""))
         if not result.passed:
-            raise ImageFailure(f"{name}: the render differs from the reference: {result.summary()}")
+            raise ImageFailure(f"{name}: the render differs from the reference: {result.summary()}"
+                               + (f"; {uses}: their probe tests say which is wrong" if uses else ""))
         return result
 
     return run

@@ -110,6 +110,13 @@ def mistake(exp: Expectation, hint: str, value: np.ndarray, compared: Sequence[i
     return Mistake(hint=hint, value=value, low=low, high=high, periodic=periodic)
 
 
+def unsigned_rem(i, n):
+    """GLSL's integer % on a negative operand, as llvmpipe computes it: the remainder of i as a 32-bit
+    unsigned integer (undefined in GLSL; C's fmod is the other common result)."""
+    i = np.asarray(i, dtype=np.float64)
+    return np.mod(np.where(i < 0, i + 2.0**32, i), n)
+
+
 def mistake_matches(exp: Expectation, m: Mistake, got: np.ndarray) -> np.ndarray:
     """(N,) bool: the rows where `got` is what the wrong formula gives (compared modulo the expectation's
     periods; NaN matches a NaN of the formula; an uncompared component matches anything)."""

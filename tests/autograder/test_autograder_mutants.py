@@ -1,5 +1,8 @@
 """Mutant suite: typical mistakes applied to a copy of the solutions; each must fail a test with a message
-that points at it. The kill rate per assignment is printed (pytest -s) and asserted to be 100 %."""
+that names it (the oracle's `mistakes`: the judge's diagnosis). 01 and 02's mutants must be caught by a PUBLIC
+test, by the input class the mistake shows on (signed zeros, one ulp around an edge, negatives, one wrap mode,
+a quadrant); a mistake on a whole class costs at least half of the hook's points. The kill rate per
+assignment is printed (pytest -s) and asserted to be 100 %."""
 
 from __future__ import annotations
 
@@ -11,46 +14,121 @@ pytestmark = pytest.mark.gl
 
 # (assignment, mutant, old text, new text, what a failing message must say)
 MUTANTS = [
-    ("01_mapping", "y<0 branch ignored", "p.y >= 0.0 ? a : 1.0 - a", "a", "the y < 0 branch"),
-    ("01_mapping", "y<0 branch inverted", "p.y >= 0.0 ? a : 1.0 - a", "p.y < 0.0 ? a : 1.0 - a", "the y < 0 branch"),
+    # 01: cylinder_uv (arccos form)
+    ("01_mapping", "y<0 branch ignored", "p.y >= 0.0 ? a : 1.0 - a", "a", "the y < 0 branch is missing"),
+    ("01_mapping", "y<0 branch inverted", "p.y >= 0.0 ? a : 1.0 - a", "p.y < 0.0 ? a : 1.0 - a",
+     "u runs the wrong way round"),
     ("01_mapping", "forgotten normalisation (x, not x/r)", "clamp(p.x / r, -1.0, 1.0)", "clamp(p.x, -1.0, 1.0)",
      "forgotten normalisation"),
     ("01_mapping", "axis not guarded (NaN)", "float c = r > 0.0 ? clamp(p.x / r, -1.0, 1.0) : 1.0;",
-     "float c = p.x / r;", "on the axis"),
+     "float c = p.x / r;", "NaN on the axis"),
+    ("01_mapping", "u in half turns (/π)", "float a = acos(c) / (2.0 * PI);", "float a = acos(c) / PI;",
+     "half turns"),
     ("01_mapping", "cylinder v = z/2", "return vec2(p.y >= 0.0 ? a : 1.0 - a, (p.z + 1.0) * 0.5);",
-     "return vec2(p.y >= 0.0 ? a : 1.0 - a, p.z * 0.5);", "v = (z + 1)/2"),
+     "return vec2(p.y >= 0.0 ? a : 1.0 - a, p.z * 0.5);", "v = z/2"),
+    ("01_mapping", "cylinder v = z", "return vec2(p.y >= 0.0 ? a : 1.0 - a, (p.z + 1.0) * 0.5);",
+     "return vec2(p.y >= 0.0 ? a : 1.0 - a, p.z);", "v = z:"),
+    ("01_mapping", "cylinder v upside down", "return vec2(p.y >= 0.0 ? a : 1.0 - a, (p.z + 1.0) * 0.5);",
+     "return vec2(p.y >= 0.0 ? a : 1.0 - a, (1.0 - p.z) * 0.5);", "v upside down"),
+    ("01_mapping", "cylinder u and v swapped", "return vec2(p.y >= 0.0 ? a : 1.0 - a, (p.z + 1.0) * 0.5);",
+     "return vec2((p.z + 1.0) * 0.5, p.y >= 0.0 ? a : 1.0 - a);", "u and v are swapped"),
+    # 01: cylinder_uv_atan
     ("01_mapping", "atan: negative half not moved", "u < 0.0 ? u + 1.0 : u", "u", "add one turn"),
-    ("01_mapping", "atan(y/x), half the circle", "atan(p.y, p.x)", "atan(p.y / p.x)", "cylinder_uv_atan"),
+    ("01_mapping", "atan: a quarter turn not moved (x > 0, y < 0)", "u < 0.0 ? u + 1.0 : u",
+     "u < -0.25 ? u + 1.0 : u", "add one turn"),
+    ("01_mapping", "atan: moved by the sign of y (−0 on the left)", "u < 0.0 ? u + 1.0 : u",
+     "p.y < 0.0 ? u + 1.0 : u", "add one turn"),
+    ("01_mapping", "atan(y/x), half the circle", "atan(p.y, p.x)", "atan(p.y / p.x)", "half the circle"),
+    ("01_mapping", "atan(x, y): arguments swapped", "atan(p.y, p.x)", "atan(p.x, p.y)", "takes y first"),
+    ("01_mapping", "atan: u in radians", "atan(p.y, p.x) / (2.0 * PI)", "atan(p.y, p.x)", "radians"),
+    # 01: sphere_uv
     ("01_mapping", "sphere v = acos(z), not normalised", "atan(length(p.xy), p.z)", "acos(clamp(p.z, -1.0, 1.0))",
      "arccos(z/r)"),
-    ("01_mapping", "sphere v upside down", "theta / PI", "1.0 - theta / PI", "sphere_uv"),
+    ("01_mapping", "sphere v upside down", "theta / PI", "1.0 - theta / PI", "v measured from the south pole"),
+    ("01_mapping", "sphere v = θ/2π", "theta / PI", "theta / (2.0 * PI)", "θ/2π"),
+    ("01_mapping", "sphere v by acos(z/√(x²+y²))", "atan(length(p.xy), p.z)",
+     "acos(clamp(p.z / length(p.xy), -1.0, 1.0))", "not √(x² + y²)"),
+    ("01_mapping", "sphere u from x/|p|", "return vec2(cylinder_uv(p).x, theta / PI);",
+     "float c3 = length(p) > 0.0 ? clamp(p.x / length(p), -1.0, 1.0) : 1.0;\n"
+     "    float a3 = acos(c3) / (2.0 * PI);\n    return vec2(p.y >= 0.0 ? a3 : 1.0 - a3, theta / PI);",
+     "the distance to the axis"),
+    ("01_mapping", "sphere u without the y<0 branch", "return vec2(cylinder_uv(p).x, theta / PI);",
+     "float r3 = length(p.xy);\n    float c3 = r3 > 0.0 ? clamp(p.x / r3, -1.0, 1.0) : 1.0;\n"
+     "    return vec2(acos(c3) / (2.0 * PI), theta / PI);", "the y < 0 branch is missing"),
+    # 01: planar_uv
     ("01_mapping", "planar u and v swapped", "return (p.xy + 1.0) * 0.5;", "return (p.yx + 1.0) * 0.5;",
-     "u = (x + 1)/2 from x"),
+     "u and v are swapped"),
+    ("01_mapping", "planar not remapped", "return (p.xy + 1.0) * 0.5;", "return p.xy;", "u = x, v = y"),
+    ("01_mapping", "planar v from z", "return (p.xy + 1.0) * 0.5;", "return (p.xz + 1.0) * 0.5;",
+     "a projection along z"),
+    ("01_mapping", "planar v upside down", "return (p.xy + 1.0) * 0.5;",
+     "return vec2(p.x + 1.0, 1.0 - p.y) * 0.5;", "v upside down"),
+    # 01: tile_index
     ("01_mapping", "tiling: C's fmod (trunc) for negatives", "ivec2(mod(floor(uv * s * size), size))",
-     "ivec2(floor(uv * s * size - size * trunc(uv * s * size / size)))", "the modulo must be positive"),
+     "ivec2(floor(uv * s * size - size * trunc(uv * s * size / size)))", "C's fmod"),
     ("01_mapping", "tiling: integer % for negatives", "ivec2(mod(floor(uv * s * size), size))",
-     "ivec2(floor(uv * s * size)) % n", "the modulo must be positive"),
-    ("01_mapping", "tiling: s forgotten", "floor(uv * s * size)", "floor(uv * size)", "tile_index"),
+     "ivec2(floor(uv * s * size)) % n", "integer %"),
+    ("01_mapping", "tiling: s forgotten", "floor(uv * s * size)", "floor(uv * size)", "s is forgotten"),
+    ("01_mapping", "tiling: round, not floor", "floor(uv * s * size)", "round(uv * s * size)", "round(u·s·n)"),
+    ("01_mapping", "tiling: n_x and n_y swapped", "vec2 size = vec2(n);", "vec2 size = vec2(n.yx);",
+     "n_x and n_y swapped"),
+    ("01_mapping", "tiling: modulo before floor (rounds up to n)", "ivec2(mod(floor(uv * s * size), size))",
+     "ivec2(floor(mod(uv * s * size, size)))", "rounds up to n"),
+    ("01_mapping", "tiling: int cast of the modulo (rounds up to n)", "ivec2(mod(floor(uv * s * size), size))",
+     "ivec2(mod(uv * s * size, size))", "rounds up to n"),
+    # 02: wrap_texel
+    ("02_reconstruction", "repeat by integer %", "return ivec2(mod(vec2(i), vec2(n)));", "return i % n;",
+     "integer % is undefined"),
+    ("02_reconstruction", "repeat by (i + n) % n", "return ivec2(mod(vec2(i), vec2(n)));", "return (i + n) % n;",
+     "(i + n) % n"),
+    ("02_reconstruction", "repeat by |i| % n", "return ivec2(mod(vec2(i), vec2(n)));", "return abs(i) % n;",
+     "|i| mod n"),
+    ("02_reconstruction", "wrap modes swapped", "if (mode == WRAP_CLAMP)", "if (mode == WRAP_REPEAT)",
+     "wrap modes are swapped"),
+    ("02_reconstruction", "clamp missing", "if (mode == WRAP_CLAMP) return clamp(i, ivec2(0), n - 1);", "",
+     "WRAP_CLAMP repeats here"),
+    ("02_reconstruction", "repeat clamps", "return ivec2(mod(vec2(i), vec2(n)));",
+     "return clamp(i, ivec2(0), n - 1);", "WRAP_REPEAT clamps here"),
+    ("02_reconstruction", "clamp one past the edge", "clamp(i, ivec2(0), n - 1)", "clamp(i, ivec2(0), n)",
+     "not [0, n]"),
+    ("02_reconstruction", "clamp without its lower bound", "clamp(i, ivec2(0), n - 1)", "min(i, n - 1)",
+     "lower bound is missing"),
+    # 02: sample_nearest
+    ("02_reconstruction", "nearest rounds instead of floor", "ivec2(floor(st * vec2(n)))", "ivec2(round(st * vec2(n)))",
+     "not round(u)"),
+    ("02_reconstruction", "nearest truncates (int cast)", "ivec2(floor(st * vec2(n)))", "ivec2(st * vec2(n))",
+     "truncates towards 0"),
+    ("02_reconstruction", "nearest with bilinear's −½", "ivec2(floor(st * vec2(n)))",
+     "ivec2(floor(st * vec2(n) - 0.5))", "with no −½"),
+    ("02_reconstruction", "nearest not wrapped", "wrap_texel(ivec2(floor(st * vec2(n))), n, wrap)",
+     "ivec2(floor(st * vec2(n)))", "without wrap_texel"),
+    ("02_reconstruction", "nearest: the other wrap mode", "wrap_texel(ivec2(floor(st * vec2(n))), n, wrap)",
+     "wrap_texel(ivec2(floor(st * vec2(n))), n, 1 - wrap)", "the wrap mode is the wrong one"),
+    ("02_reconstruction", "nearest: rows flipped", "ivec2(floor(st * vec2(n)))",
+     "ivec2(floor(vec2(st.x, 1.0 - st.y) * vec2(n)))", "rows are flipped"),
+    # 02: blend_texels (bilinear and Hermite)
     ("02_reconstruction", "half a texel off (no −½)", "vec2 u = st * vec2(n) - 0.5;", "vec2 u = st * vec2(n);",
      "half integers"),
-    ("02_reconstruction", "Hermite weights not eased", "if (hermite) a = a * a * (3.0 - 2.0 * a);", "",
-     "Hermite eases"),
-    ("02_reconstruction", "repeat by integer %", "return ivec2(mod(vec2(i), vec2(n)));", "return i % n;",
-     "positive modulo"),
-    ("02_reconstruction", "wrap modes swapped", "if (mode == WRAP_CLAMP)", "if (mode == WRAP_REPEAT)", "clamp"),
-    ("02_reconstruction", "clamp missing", "if (mode == WRAP_CLAMP) return clamp(i, ivec2(0), n - 1);", "",
-     "clamp: i clamped"),
-    ("02_reconstruction", "clamp one past the edge", "clamp(i, ivec2(0), n - 1)", "clamp(i, ivec2(0), n)",
-     "clamp: i clamped"),
-    ("02_reconstruction", "nearest rounds instead of floor", "ivec2(floor(st * vec2(n)))", "ivec2(round(st * vec2(n)))",
-     "(⌊u⌋, ⌊v⌋)"),
-    ("02_reconstruction", "nearest not wrapped", "wrap_texel(ivec2(floor(st * vec2(n))), n, wrap)",
-     "ivec2(floor(st * vec2(n)))", "wrap_texel"),
     ("02_reconstruction", "bilinear α and β swapped", "mix(mix(c00, c10, a.x), mix(c01, c11, a.x), a.y)",
-     "mix(mix(c00, c10, a.y), mix(c01, c11, a.y), a.x)", "α = frac(u − ½)"),
+     "mix(mix(c00, c10, a.y), mix(c01, c11, a.y), a.x)", "α and β swapped"),
+    ("02_reconstruction", "bilinear weights reversed", "mix(mix(c00, c10, a.x), mix(c01, c11, a.x), a.y)",
+     "mix(mix(c11, c01, a.x), mix(c10, c00, a.x), a.y)", "weights are reversed"),
     ("02_reconstruction", "slides' corner weight (frac u, not u − ½) with floor(u − ½)", "vec2 a = u - corner;",
-     "vec2 a = fract(u + 0.5);", "half integers"),
-    ("02_reconstruction", "Hermite eased the wrong way", "a * a * (3.0 - 2.0 * a)", "a * (2.0 - a)", "Hermite eases"),
+     "vec2 a = fract(u + 0.5);", "from the texel's corner"),
+    ("02_reconstruction", "blend truncates (int cast)", "vec2 corner = floor(u);", "vec2 corner = trunc(u);",
+     "truncates towards 0"),
+    ("02_reconstruction", "blend not wrapped", "ivec2 i = ivec2(corner);",
+     "ivec2 i = ivec2(corner);\n#define wrap_texel(i, n, w) (i)", "without wrap_texel"),
+    ("02_reconstruction", "blend: the other wrap mode", "ivec2 i = ivec2(corner);",
+     "ivec2 i = ivec2(corner);\n    wrap = 1 - wrap;", "the wrap mode is the wrong one"),
+    ("02_reconstruction", "Hermite weights not eased", "if (hermite) a = a * a * (3.0 - 2.0 * a);", "",
+     "Hermite eases the bilinear weights"),
+    ("02_reconstruction", "Hermite eased the wrong way", "a * a * (3.0 - 2.0 * a)", "a * (2.0 - a)",
+     "Hermite eases"),
+    ("02_reconstruction", "Hermite sign flipped", "a * a * (3.0 - 2.0 * a)", "a * a * (2.0 * a - 3.0)",
+     "not 2α³ − 3α²"),
+    ("02_reconstruction", "Hermite eases α only", "if (hermite) a = a * a * (3.0 - 2.0 * a);",
+     "if (hermite) a.x = a.x * a.x * (3.0 - 2.0 * a.x);", "only one is eased"),
 ]
 FILE = {"01_mapping": "mapping.glsl", "02_reconstruction": "reconstruction.glsl"}
 
@@ -109,17 +187,48 @@ ALL = [(a, name, FILE[a], old, new, says) for a, name, old, new, says in MUTANTS
       [("03_prefiltering", *m) for m in MUTANTS_03]
 
 
+PUBLIC_KILL = {"01_mapping", "02_reconstruction"}  # their mistakes must show in the shipped tests
+
+
 @pytest.mark.parametrize("assignment,name,file,old,new,says", ALL, ids=[m[1] for m in ALL])
 def test_mutant_is_killed(graded, assignment, name, file, old, new, says):
     text = (SOLUTIONS / assignment / file).read_text()
     assert text.count(old) >= 1, f"the mutation no longer applies: {old!r}"
     r = graded(assignment, files={file: text.replace(old, new)})
     failed = [o for o in r.outcomes if o.status in ("failed", "error")]
-    pointed = [o for o in failed if says in o.message]
+    pointed = [o for o in failed if says in o.message and (assignment not in PUBLIC_KILL or not o.hidden)]
     KILLS.setdefault(assignment, []).append(bool(pointed))
     assert failed, f"mutant {name!r} survived: every test passed"
-    assert pointed, f"mutant {name!r} failed {[o.nodeid for o in failed]}, but no message says {says!r}:\n" + \
-        "\n".join(o.message for o in failed)
+    assert pointed, f"mutant {name!r} failed {[o.nodeid for o in failed]}, but no public test's message says " \
+        f"{says!r}:\n" + "\n".join(o.message for o in failed)
+
+
+# A mistake on a whole class of valid inputs (issue 8: a quadrant, negative coordinates, one wrap mode, the
+# border): the hook's tests keep at most half of their points. (mutant, file, old, new, the hook's tests)
+WHOLE_CLASS = [
+    ("01_mapping", "atan: a quarter turn not moved (x > 0, y < 0)", "mapping.glsl", "u < 0.0 ? u + 1.0 : u",
+     "u < -0.25 ? u + 1.0 : u", ["test_cylinder_uv_atan"]),
+    ("01_mapping", "y<0 branch ignored", "mapping.glsl", "p.y >= 0.0 ? a : 1.0 - a", "a",
+     ["test_cylinder_uv_circle", "test_cylinder_uv_seam_and_axis", "test_cylinder_uv_large"]),
+    ("01_mapping", "tiling: integer % for negatives", "mapping.glsl", "ivec2(mod(floor(uv * s * size), size))",
+     "ivec2(floor(uv * s * size)) % n", ["test_tile_index", "test_tile_index_large"]),
+    ("02_reconstruction", "clamp missing", "reconstruction.glsl",
+     "if (mode == WRAP_CLAMP) return clamp(i, ivec2(0), n - 1);", "", ["test_wrap_texel"]),
+    ("02_reconstruction", "blend: clamp repeats", "reconstruction.glsl", "ivec2 i = ivec2(corner);",
+     "ivec2 i = ivec2(corner);\n    wrap = WRAP_REPEAT;", ["test_sample_blended[sample_bilinear]"]),
+    ("02_reconstruction", "blend not wrapped (the border)", "reconstruction.glsl", "ivec2 i = ivec2(corner);",
+     "ivec2 i = ivec2(corner);\n#define wrap_texel(i, n, w) (i)", ["test_sample_blended[sample_hermite]"]),
+]
+
+
+@pytest.mark.parametrize("assignment,name,file,old,new,tests", WHOLE_CLASS, ids=[m[1] for m in WHOLE_CLASS])
+def test_whole_class_mistake_loses_half(graded, assignment, name, file, old, new, tests):
+    text = (SOLUTIONS / assignment / file).read_text()
+    assert text.count(old) >= 1, f"the mutation no longer applies: {old!r}"
+    by = graded(assignment, files={file: text.replace(old, new)}).by_name()
+    score, points = sum(by[t].score for t in tests), sum(by[t].points for t in tests)
+    assert any(by[t].status == "failed" for t in tests)
+    assert score <= 0.5 * points, [(t, by[t].score, by[t].points, by[t].message[:300]) for t in tests]
 
 
 def test_kill_rate_printed():

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder import grids, oracles
 from autograder.rules import SEAM
-from framework.oracles import mapping as oracle
 
+oracle = oracles.load("mapping")
 pytestmark = pytest.mark.hidden
 
 
@@ -15,7 +15,7 @@ def test_cylinder_uv_large(probe, expect):
     """cylinder_uv far out: radius 1e3 and 1e-3"""
     p = grids.circle(n=32, radii=(1e3, 1e-3), zs=(-1.0, 0.5))
     expect("cylinder_uv", oracle.expect_cylinder_uv(p), probe("cylinder_uv", p), {"p": p},
-           hints=[(p[:, 1] < 0, "the y < 0 branch"), (np.ones(len(p), bool), "normalise by r = √(x² + y²)")])
+           default_hint="normalise by r = √(x² + y²): u depends on the direction of (x, y), not its length")
 
 
 @pytest.mark.points(1)
@@ -23,7 +23,7 @@ def test_sphere_uv_near_poles(probe, expect):
     """sphere_uv just off the poles (float32 acos loses precision there)"""
     p = np.concatenate([grids.near_poles(), grids.sphere(n=8, rings=3, radii=(5.0,))])
     expect("sphere_uv", oracle.expect_sphere_uv(p), probe("sphere_uv", p), {"p": p},
-           hints=[(np.ones(len(p), bool), "near the poles use θ = atan(√(x² + y²), z), stable where acos is not")])
+           default_hint="near the poles use θ = atan(√(x² + y²), z), stable where acos is not")
 
 
 @pytest.mark.points(1)
@@ -32,10 +32,9 @@ def test_tile_index_large(probe, expect):
     rng = np.random.default_rng(11)
     uv = rng.uniform(-300, 300, size=(128, 2)).astype(np.float32)
     s = np.tile(np.float32([1.0, 2.0]), (128, 1))
-    n = np.tile(np.float32([8, 4]), (128, 1))
+    n = np.tile(np.float32([6, 5]), (128, 1))  # not powers of two: an unsigned % is wrong too
     expect("tile_index", oracle.expect_tile_index(uv, s, n), probe("tile_index", uv, s, n),
-           {"uv": uv, "s": s, "n": n},
-           hints=[((uv < 0).any(axis=1), "a negative coordinate: the modulo must be positive")])
+           {"uv": uv, "s": s, "n": n}, default_hint="i = ⌊(u·s·n_x) mod n_x⌋ with a positive modulo")
 
 
 @pytest.mark.points(1)

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder import grids, oracles
 from autograder.rules import CONTINUOUS
-from framework.oracles import reconstruction as oracle
 
+oracle = oracles.load("reconstruction")
 pytestmark = pytest.mark.hidden
 
 
@@ -15,12 +15,12 @@ pytestmark = pytest.mark.hidden
 def test_odd_texture_far(hook, probe, expect):
     """a 3×7 texture, st up to ±20"""
     tex = grids.texture(3, 7, seed=5)
-    st = grids.sample_points(3, 7, extent=20.0, seed=9)
+    st = np.concatenate([grids.sample_points(3, 7, extent=20.0, seed=9), grids.sample_edges(3, 7)])
     mode = (np.arange(len(st)) % 2).astype(np.float32)  # both modes, alternating
     exp = getattr(oracle, "expect_" + hook)(tex, st, mode.astype(int))
     expect(hook, exp, probe(hook, st, mode, texture=tex), {"st": st, "wrap": mode},
-           hints=[(mode == 0, "repeat far from [0, 1] (a positive modulo), or the texel centres (half integers)"),
-                  (mode == 1, "clamp to the edge texels, or the texel centres (half integers)")])
+           default_hint="wrap every texel index with the scene's mode; texel centres at half integers for the "
+                        "blends, the texel containing st·n for nearest")
 
 
 @pytest.mark.points(1)

@@ -1,67 +1,60 @@
-"""02_reconstruction, public tests: wrap, nearest, bilinear and Hermite probed on a small float texture,
-then magnified renders of a checkerboard."""
+"""02_reconstruction, public tests: wrap, nearest, bilinear and Hermite probed on a small float texture, on
+input classes (both wrap modes, inside and outside [0, 1], one float32 ulp either side of every texel edge
+and centre, signed zeros), then magnified renders of a checkerboard. A failure names the mistake the output
+matches (the oracle's `mistakes`)."""
 
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder import grids, oracles
 from autograder.rules import CONTINUOUS, DISCONTINUOUS
-from framework.oracles import reconstruction as oracle
+
+oracle = oracles.load("reconstruction")
 
 W, H = 5, 4
 TEX = grids.texture(W, H)
-ST = grids.sample_points(W, H)
-HALF = "texel centres are at half integers: i0 = ⌊u − ½⌋, α = frac(u − ½) (GL's bilinear, not the slides' corner)"
-WRAP_HINT = "coordinates outside [0, 1] go through wrap_texel with the scene's mode"
+ST = np.concatenate([grids.sample_points(W, H), grids.sample_edges(W, H)])
+MODES = {"repeat": 0, "clamp": 1}
+WRAP = "repeat: i mod n with a positive modulo (−1 → n − 1); clamp: i clamped to [0, n − 1]"
+NEAREST = "the texel containing (u, v) = st·n is (⌊u⌋, ⌊v⌋), wrapped with the scene's mode"
+BILINEAR = ("i0 = ⌊u − ½⌋, α = frac(u − ½) (texel centres at half integers), the four texels wrapped, "
+            "c = (1 − α)(1 − β) c_ij + α(1 − β) c_(i+1)j + (1 − α)β c_i(j+1) + αβ c_(i+1)(j+1)")
+HERMITE = "Hermite eases the bilinear weights: α'' = 3α² − 2α³ (and β''); " + BILINEAR
 
 
-def outside(st):
-    return ((st < 0) | (st > 1)).any(axis=1)
+def both_modes(st):
+    """st once per wrap mode, and the mode per row."""
+    return np.concatenate([st, st]), np.repeat(np.float32([0, 1]), len(st))
 
 
 @pytest.mark.points(2)
 @pytest.mark.partial_credit
 def test_wrap_texel(probe, expect):
-    """wrap_texel: repeat and clamp, negative indices"""
-    i, n, mode = grids.wrap_indices()
-    hints = [((mode == 0) & (i < 0).any(axis=1), "repeat: a positive modulo, −1 → n − 1 "
-                                                 "(the integer % is undefined for negative operands)"),
-             (mode == 1, "clamp: i clamped to [0, n − 1]"), (mode == 0, "repeat: i mod n")]
+    """wrap_texel: repeat and clamp, negative indices and indices past n, along each axis"""
+    i, n, mode = (np.concatenate(a) for a in zip(grids.wrap_indices(), grids.wrap_cases()))
     expect("wrap_texel", oracle.expect_wrap_texel(i, n, mode), probe("wrap_texel", i, n, mode),
-           {"i": i, "n": n, "mode": mode}, hints=hints)
+           {"i": i, "n": n, "mode": mode}, default_hint=WRAP, classes=grids.wrap_classes(i, n, mode))
 
 
 @pytest.mark.points(2)
 @pytest.mark.parametrize("wrap", ["repeat", "clamp"])
 def test_sample_nearest(wrap, probe, expect):
-    """sample_nearest on texel edges and outside [0, 1]"""
-    mode = np.full(len(ST), {"repeat": 0, "clamp": 1}[wrap], np.float32)
+    """sample_nearest on texel edges (one ulp either side), signed zeros and outside [0, 1]"""
+    mode = np.full(len(ST), MODES[wrap], np.float32)
     expect("sample_nearest", oracle.expect_sample_nearest(TEX, ST, wrap),
-           probe("sample_nearest", ST, mode, texture=TEX), {"st": ST, "wrap": mode},
-           hints=[(outside(ST), WRAP_HINT)], default_hint="the texel containing (u, v) = st·n is (⌊u⌋, ⌊v⌋)")
+           probe("sample_nearest", ST, mode, texture=TEX), {"st": ST, "wrap": mode}, default_hint=NEAREST)
 
 
-@pytest.mark.points(3)
+@pytest.mark.points(6)
 @pytest.mark.partial_credit
-@pytest.mark.parametrize("wrap", ["repeat", "clamp"])
-def test_sample_bilinear(wrap, probe, expect):
-    """sample_bilinear at centres, edges, thirds, outside [0, 1]"""
-    mode = np.full(len(ST), {"repeat": 0, "clamp": 1}[wrap], np.float32)
-    expect("sample_bilinear", oracle.expect_sample_bilinear(TEX, ST, wrap),
-           probe("sample_bilinear", ST, mode, texture=TEX), {"st": ST, "wrap": mode},
-           hints=[(~outside(ST), HALF), (outside(ST), WRAP_HINT)])
-
-
-@pytest.mark.points(3)
-@pytest.mark.partial_credit
-@pytest.mark.parametrize("wrap", ["repeat", "clamp"])
-def test_sample_hermite(wrap, probe, expect):
-    """sample_hermite: eased weights, exact at texel centres"""
-    mode = np.full(len(ST), {"repeat": 0, "clamp": 1}[wrap], np.float32)
-    expect("sample_hermite", oracle.expect_sample_hermite(TEX, ST, wrap),
-           probe("sample_hermite", ST, mode, texture=TEX), {"st": ST, "wrap": mode},
-           hints=[(~outside(ST), "Hermite eases the bilinear weights: α'' = 3α² − 2α³ (and β''); " + HALF),
-                  (outside(ST), WRAP_HINT)])
+@pytest.mark.parametrize("hook,hint", [("sample_bilinear", BILINEAR), ("sample_hermite", HERMITE)],
+                         ids=["sample_bilinear", "sample_hermite"])
+def test_sample_blended(hook, hint, probe, expect):
+    """bilinear or Hermite, both wrap modes: centres, edges (one ulp either side), thirds, outside [0, 1]"""
+    st, mode = both_modes(ST)
+    exp = getattr(oracle, "expect_" + hook)(TEX, st, mode.astype(int))
+    expect(hook, exp, probe(hook, st, mode, texture=TEX), {"st": st, "wrap": mode}, default_hint=hint,
+           classes=grids.sample_classes(st, W, H, mode))
 
 
 @pytest.mark.points(1)
