@@ -188,6 +188,14 @@ ALL = [(a, name, FILE[a], old, new, says) for a, name, old, new, says in MUTANTS
 
 
 PUBLIC_KILL = {"01_mapping", "02_reconstruction"}  # their mistakes must show in the shipped tests
+DIAGNOSED = {"01_mapping", "02_reconstruction"}  # the judge's diagnosis ("likely mistake") must name it
+
+
+def names_it(assignment: str, message: str, says: str) -> bool:
+    """The message names the mutant's mistake: as its likely mistake where the judge diagnosed one (so no
+    other mistake's hint is given first), else anywhere (a neutral hint, a render)."""
+    likely = [line for line in message.splitlines() if "likely mistake" in line]
+    return says in (likely[0] if likely and assignment in DIAGNOSED else message)
 
 
 @pytest.mark.parametrize("assignment,name,file,old,new,says", ALL, ids=[m[1] for m in ALL])
@@ -196,7 +204,8 @@ def test_mutant_is_killed(graded, assignment, name, file, old, new, says):
     assert text.count(old) >= 1, f"the mutation no longer applies: {old!r}"
     r = graded(assignment, files={file: text.replace(old, new)})
     failed = [o for o in r.outcomes if o.status in ("failed", "error")]
-    pointed = [o for o in failed if says in o.message and (assignment not in PUBLIC_KILL or not o.hidden)]
+    pointed = [o for o in failed if names_it(assignment, o.message, says)
+               and (assignment not in PUBLIC_KILL or not o.hidden)]
     KILLS.setdefault(assignment, []).append(bool(pointed))
     assert failed, f"mutant {name!r} survived: every test passed"
     assert pointed, f"mutant {name!r} failed {[o.nodeid for o in failed]}, but no public test's message says " \
