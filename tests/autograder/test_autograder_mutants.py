@@ -244,3 +244,34 @@ def test_kill_rate_printed():
     """Runs after the mutants (file order): the kill rate per assignment."""
     for assignment, kills in sorted(KILLS.items()):
         print(f"\nkill rate {assignment}: {sum(kills)}/{len(kills)} ({100 * sum(kills) / len(kills):.0f} %)")
+
+
+def _mutant(name: str) -> tuple[str, str, str, str]:
+    assignment, _, old, new, _ = next(m for m in MUTANTS if m[1] == name)
+    return assignment, FILE[assignment], old, new
+
+
+def _graded_mutant(graded, name: str):
+    assignment, file, old, new = _mutant(name)
+    return graded(assignment, files={file: (SOLUTIONS / assignment / file).read_text().replace(old, new)}).by_name()
+
+
+def test_the_south_sphere_render_sees_the_y_negative_branch(graded):
+    """sphere.toml sees mostly y ≥ 0 (the missing branch failed 0.97 % of its pixels, 0.5 % allowed)."""
+    by = _graded_mutant(graded, "sphere u without the y<0 branch")
+    assert by["test_render_curved[sphere_south]"].status == "failed"
+
+
+def test_a_render_failure_names_the_hooks_of_its_scene(graded):
+    by = _graded_mutant(graded, "planar u and v swapped")
+    assert by["test_render_flat[planar]"].status == "failed"
+    assert "the scene renders through planar_uv" in by["test_render_flat[planar]"].message
+    by = _graded_mutant(graded, "Hermite weights not eased")
+    assert "the scene renders through sample_hermite, blend_texels, wrap_texel" in \
+        by["test_render_smooth[hermite_repeat]"].message
+
+
+@pytest.mark.parametrize("assignment", sorted(FILE))
+def test_gradescope_names_are_unique(graded, assignment):
+    names = [o.name for o in graded(assignment, SOLUTIONS / assignment).outcomes]
+    assert len(names) == len(set(names)), sorted(n for n in names if names.count(n) > 1)
