@@ -60,28 +60,28 @@ def _fmt(v) -> str:
 
 
 def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, list[tuple[str, int]]]:
-    """(N,) index of the mistake each rejected row is put down to (−1: none, or accepted), and the matched
+    """(N,) index of the mistake each rejected row is put down to (−1: none, or accepted), and the named
     mistakes' hints with how many rejected rows each explains, most first.
 
-    A mistake claims only rows where it gives another value than the right formula (elsewhere it agrees
-    with the right value, so matching it there says nothing). Mistakes are ranked by the rejected rows they explain less the accepted rows that contradict them (rows
-    where the wrong formula gives another value and the output was right after all), so the formula the
-    submission follows wins over one that agrees with it only on the rejected rows (a missing y < 0 branch
-    over a mirrored u); ties keep the oracle's order, most specific first."""
+    A mistake claims only rows where it gives another value than the right formula (elsewhere matching it
+    says nothing). Mistakes are ranked by the rejected rows they explain less the accepted rows that
+    contradict them (the wrong formula gives another value there and the output was right after all), so the
+    formula the submission follows wins over one that agrees with it only on the rejected rows (a missing
+    y < 0 branch over a mirrored u); ties keep the oracle's order, most specific first. A hint that explains
+    less than MIN_SHARE of the rejected rows is not named."""
     differs = [~mistake_matches(exp, m, exp.value) for m in exp.mistakes]  # where the formula shows
     matches = [mistake_matches(exp, m, values) & d for m, d in zip(exp.mistakes, differs)]  # only there
     score = [int((~ok & hit).sum()) - int((ok & d & ~hit).sum()) for hit, d in zip(matches, differs)]
     which = np.full(len(ok), -1)
     for k in sorted(range(len(exp.mistakes)), key=lambda k: -score[k]):
         which[~ok & (which < 0) & matches[k]] = k
-    wrong = max(int((~ok).sum()), 1)
-    for k in range(len(exp.mistakes)):
-        if (which == k).sum() < MIN_SHARE * wrong:
-            which[which == k] = -1
+    hints = np.array([m.hint for m in exp.mistakes] + [""])[which]  # which = −1 → ""
     counts: dict[str, int] = {}  # by hint: one mistake may have several formulas (the integer % by GPU)
-    for k, m in enumerate(exp.mistakes):
-        counts[m.hint] = counts.get(m.hint, 0) + int((which == k).sum())
-    return which, sorted([c for c in counts.items() if c[1]], key=lambda c: -c[1])
+    for text in hints[which >= 0]:
+        counts[text] = counts.get(text, 0) + 1
+    weak = [t for t, c in counts.items() if c < MIN_SHARE * max(int((~ok).sum()), 1)]
+    which[np.isin(hints, weak)] = -1
+    return which, sorted([c for c in counts.items() if c[0] not in weak], key=lambda c: -c[1])
 
 
 def _classes(classes, ok: np.ndarray) -> tuple[ClassResult, ...]:
@@ -121,7 +121,7 @@ def judge(hook: str, exp: Expectation, values: np.ndarray, not_implemented: np.n
 
     bad = np.flatnonzero(~ok)
     order: list[int] = []
-    hints_of = np.array([m.hint for m in exp.mistakes] + [""])[which]  # which = −1 → ""
+    hints_of = np.array([m.hint for m in exp.mistakes] + [""])[which]
     for text, _ in matched:  # one example per diagnosed mistake, then per location hint, then the rest
         order.append(int(np.flatnonzero(hints_of == text)[0]))
     undiagnosed = ~ok & (which < 0)

@@ -310,7 +310,7 @@ def compare_images(request, grading, assignment):
                                      "uses is still a stub" + (f" ({uses})" if uses else ""))
         if not result.passed:
             raise ImageFailure(f"{name}: the render differs from the reference: {result.summary()}"
-                               + (f"; {uses}: their probe tests say which is wrong" if uses else ""))
+                               + (f"; {uses}; the probe tests name the mistake" if uses else ""))
         return result
 
     return run

@@ -129,8 +129,8 @@ def mistake_matches(exp: Expectation, m: Mistake, got: np.ndarray) -> np.ndarray
         anything = np.isneginf(lo) & np.isposinf(hi)
         if p is not None:
             p = np.broadcast_to(np.asarray(p, dtype=np.float64), (n,))
-            mid = np.where(np.isfinite(lo + hi), 0.5 * (lo + hi), 0.0)
-            with np.errstate(invalid="ignore"):
+            with np.errstate(invalid="ignore"):  # −inf + inf: an uncompared component
+                mid = np.where(np.isfinite(lo + hi), 0.5 * (lo + hi), 0.0)
                 gc = gc + p * np.round((mid - gc) / p)
         with np.errstate(invalid="ignore"):
             inside = (gc >= lo) & (gc <= hi)
