@@ -156,10 +156,11 @@ def around_seam_and_axes(radii=(1.0, 3.0), zs=(-0.5, 0.25)) -> np.ndarray:
     return np.array(pts, dtype=F)
 
 
-def tile_edges(ns=((4, 4), (8, 2), (16, 16)), ss=((1, 1), (2, 0.5), (4, 4))):
+def tile_edges(ns=((4, 4), (8, 2), (16, 16), (6, 3)), ss=((1, 1), (2, 0.5), (4, 4), (0.5, 1))):
     """(uv, s, n): u·s·n one ulp either side of every integer k in −2n … 2n (texel edges; k a multiple of n:
-    tile edges; 0: the wrap point), with powers of two so that k/(s·n) is exact, and just below 0; the other
-    coordinate inside a texel (a third of one); then the same along v."""
+    tile edges; 0: the wrap point), with powers of two so that k/(s·n) is exact (and n = 6 × 3, where it is
+    within an ulp, and where a modulo that is right only for powers of two shows), and just below 0; the
+    other coordinate inside a texel (a third of one); then the same along v."""
     uv, s, n = [], [], []
     for nn, sv in zip(ns, ss):
         nn, sv = np.asarray(nn, np.float64), np.asarray(sv, np.float64)

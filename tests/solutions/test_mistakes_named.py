@@ -1,6 +1,6 @@
 """A test per hint, without GL: for every known mistake of every 01/02 hook, an output that follows that wrong
-formula on the public tests' inputs is rejected (a targeted input class shows it) and the judge names that
-mistake first, not another one."""
+formula is rejected on the public tests' targeted inputs alone (their random rows left out: a mistake must not
+be caught by chance) and the judge names that mistake first, not another one."""
 
 from __future__ import annotations
 
@@ -13,12 +13,12 @@ from framework.oracles import mapping, reconstruction
 from framework.oracles.expect import Expectation
 
 TEX = grids.texture(5, 4)
-ST = np.concatenate([grids.sample_points(5, 4), grids.sample_edges(5, 4)])
+ST = grids.sample_edges(5, 4)  # sample_points' last rows are random
 ST2, MODE2 = np.concatenate([ST, ST]), np.repeat([0, 1], len(ST))
 CIRCLE = np.concatenate([grids.circle(radii=(1.0, 2.5)), grids.signed_zeros(), grids.around_seam_and_axes(),
                          grids.seam(), grids.axis()])
 SPHERE = np.concatenate([grids.sphere(radii=(1.0, 2.0)), grids.signed_zeros(), grids.around_seam_and_axes()])
-TILES = [np.concatenate(a) for a in zip(grids.tiling(), grids.tile_edges())]
+TILES = grids.tile_edges()  # tiling() is half random
 WRAPS = [np.concatenate(a) for a in zip(grids.wrap_indices(), grids.wrap_cases())]
 
 CASES = {
