@@ -320,8 +320,9 @@ def compare_images(request, grading, assignment):
 def expect(request, grading):
     """expect(hook, expectation, probed, inputs, hints=[(mask, text)], default_hint="", classes=None) → Verdict
     (autograder.expect.judge: hints come from the expectation's mistakes first; `classes`, a class name per
-    input row, for partial credit by class). Not implemented → HookNotImplemented; a failure raises ProbeFailure, except in a partial_credit test,
-    where the verdicts add up and the test fails at the end with the fraction as its score."""
+    input row, for partial credit by class). Not implemented → HookNotImplemented; a failure raises
+    ProbeFailure, except in a partial_credit test, where the verdicts add up and the test fails at the end
+    with the share autograder.credit gives it as its score."""
     partial = request.node.get_closest_marker("partial_credit") is not None
 
     def run(hook, exp, probed, inputs, hints=(), default_hint="", classes=None):

@@ -7,9 +7,10 @@ hook's contract restricts the range (a texel index must be a valid index), and a
 oracle marks the component `free` (u on a cylinder's axis or at a sphere's pole). NaN and ±inf are never
 accepted. An expectation also carries `mistakes`: the outputs of known wrong formulas on the same inputs, each
 with the interval a float32 implementation of that wrong formula lands in, so that the judge can name the
-mistake a rejected output matches (diagnosis, not the input's location). Intervals come from `tolerance_from_float32`: the spread of the exact formula over float32-sized
-perturbations of its inputs, so ill-conditioned spots (acos near ±1, a texel boundary) get a wider interval
-automatically, as conformance suites (Khronos dEQP) accept a range where the spec allows one.
+mistake a rejected output matches (diagnosis, not the input's location). Intervals come from
+`tolerance_from_float32`: the spread of the exact formula over float32-sized perturbations of its inputs, so
+ill-conditioned spots (acos near ±1, a texel boundary) get a wider interval automatically, as conformance
+suites (Khronos dEQP) accept a range where the spec allows one.
 """
 
 from __future__ import annotations
@@ -95,13 +96,13 @@ def _period(exp: Expectation, c: int) -> Period:
 
 
 def mistake(exp: Expectation, hint: str, value: np.ndarray, compared: Sequence[int] | None = None,
-            slack: float | np.ndarray = 0.0, periodic: bool = True) -> Mistake:
+            periodic: bool = True) -> Mistake:
     """A wrong formula's `value` (N, k), accepted with the same slack as the right one (the expectation's
-    interval, moved onto the wrong value) plus `slack`; `compared`: the components the mistake is about
-    (None: all), the others match anything."""
+    interval, moved onto the wrong value: a float32 implementation of the wrong formula rounds as one of the
+    right one does); `compared`: the components the mistake is about (None: all), the others match anything."""
     value = np.asarray(value, dtype=np.float64).reshape(exp.value.shape)
-    below = np.where(np.isfinite(exp.low), exp.value - exp.low, 0.0) + slack
-    above = np.where(np.isfinite(exp.high), exp.high - exp.value, 0.0) + slack
+    below = np.where(np.isfinite(exp.low), exp.value - exp.low, 0.0)
+    above = np.where(np.isfinite(exp.high), exp.high - exp.value, 0.0)
     low, high = value - below, value + above
     if compared is not None:
         ignored = np.array([c not in compared for c in range(exp.width)])
@@ -211,6 +212,8 @@ def wrong_components(exp: Expectation, got: np.ndarray, row: int) -> str:
     ok = component_ok(exp, got)[row]
     wrong = [component_name(exp, c) for c in range(exp.width) if not ok[c]]
     right = [component_name(exp, c) for c in range(exp.width) if ok[c]]
+    if not wrong:
+        return ""
     text = _words(wrong) + (" are" if len(wrong) > 1 else " is") + " wrong"
     if right:
         text += ", " + _words(right) + (" are" if len(right) > 1 else " is") + " right"

@@ -241,7 +241,8 @@ def _nearest_mistakes(image, st, wrap, other) -> list[tuple[str, np.ndarray]]:
             (N_HALF, _nearest(image, st, wrap, index=lambda x: np.floor(x - 0.5))),
             (N_FLIPPED, _nearest(image, st, wrap, flip=True)),
             (S_WRAP_SWAPPED, _nearest(image, st, other)),
-            (S_REPEAT, _nearest(image, st, wrap, repeat=unsigned_rem)), (S_REPEAT, _nearest(image, st, wrap, repeat=np.fmod)),
+            (S_REPEAT, _nearest(image, st, wrap, repeat=unsigned_rem)),
+            (S_REPEAT, _nearest(image, st, wrap, repeat=np.fmod)),
             (S_UNWRAPPED, _nearest(image, st, wrap, wrapped=False))]
 
 
