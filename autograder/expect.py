@@ -12,6 +12,7 @@ import numpy as np
 from framework.oracles.expect import Expectation, accepts, describe, mistake_matches
 
 MAX_EXAMPLES = 5  # failing inputs shown in a message, one per diagnosed mistake first
+MAX_CLASSES = 4  # failing input classes named in a message's first line
 MIN_SHARE = 0.25  # a mistake is named when it explains this share of the wrong inputs: fewer is coincidence
 # (a wrong formula agrees with another one here and there), and a neutral hint misleads less
 
@@ -131,15 +132,23 @@ def judge(hook: str, exp: Expectation, values: np.ndarray, not_implemented: np.n
             order.append(int(hit[0]))
     if undiagnosed.any():
         order.append(int(np.flatnonzero(undiagnosed)[0]))
-    order = list(dict.fromkeys(order + [int(i) for i in bad]))[:MAX_EXAMPLES]
+    seen: set[tuple] = set()  # one example per distinct input (a grid may repeat a pole, say)
+    examples = []
+    for i in dict.fromkeys(order + [int(i) for i in bad]):
+        key = tuple(np.asarray(a)[i].tobytes() for a in inputs.values())
+        if key not in seen and len(examples) < MAX_EXAMPLES:
+            seen.add(key)
+            examples.append(i)
     lines = [f"{hook}: {len(bad)} of {len(ok)} inputs wrong"]
     failing = [c for c in result if c.wrong]
     if failing:
-        lines[0] += " (in " + ", ".join(f"{c.name}: {c.wrong} of {c.rows}" for c in failing) + ")"
+        shown = "; ".join(f"{c.name}: {c.wrong} of {c.rows}" for c in failing[:MAX_CLASSES])
+        more = f" and {len(failing) - MAX_CLASSES} more" if len(failing) > MAX_CLASSES else ""
+        lines[0] += f" ({len(failing)} of {len(result)} input classes: {shown}{more})"
     if matched:
         top, count = matched[0]
         lines.append(f"  likely mistake ({count} of {len(bad)} wrong inputs match it): {top}")
-    for i in order:
+    for i in examples:
         where = ", ".join(f"{name}={_fmt(np.asarray(a)[i])}" for name, a in inputs.items())
         text = hint(i)
         lines.append(f"  {hook} at {where}: {describe(exp, values, i)}" + (f": {text}" if text else ""))

@@ -84,3 +84,11 @@ def test_the_formula_followed_everywhere_wins_over_one_that_agrees_only_where_it
                        (np.stack([1 - u, value[:, 1]], 1), "mirrored")):
         v = judge("cylinder_uv", exp, got, np.zeros(4, bool), {"p": np.arange(4.0)})
         assert v.diagnosis == (named,), v.message
+
+
+def test_repeated_inputs_are_shown_once():
+    value = np.zeros((6, 2))
+    exp = Expectation(value=value, low=value - TOL, high=value + TOL, components=("u", "v"))
+    p = np.array([[0.0, 0.0, 1.0]] * 5 + [[1.0, 0.0, 0.0]])  # the pole five times
+    v = judge("sphere_uv", exp, np.ones((6, 2)), np.zeros(6, bool), {"p": p})
+    assert v.message.count("at p=(0, 0, 1)") == 1 and v.message.count("at p=(1, 0, 0)") == 1
