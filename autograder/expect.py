@@ -132,12 +132,14 @@ def judge(hook: str, exp: Expectation, values: np.ndarray, not_implemented: np.n
             order.append(int(hit[0]))
     if undiagnosed.any():
         order.append(int(np.flatnonzero(undiagnosed)[0]))
-    seen: set[tuple] = set()  # one example per distinct input (a grid may repeat a pole, say)
+    def where(i: int) -> str:
+        return ", ".join(f"{name}={_fmt(np.asarray(a)[i])}" for name, a in inputs.items())
+
+    seen: set[tuple[str, str]] = set()  # one example per input and hint as shown (a grid may repeat a pole)
     examples = []
     for i in dict.fromkeys(order + [int(i) for i in bad]):
-        key = tuple(np.asarray(a)[i].tobytes() for a in inputs.values())
-        if key not in seen and len(examples) < MAX_EXAMPLES:
-            seen.add(key)
+        if (where(i), hint(i)) not in seen and len(examples) < MAX_EXAMPLES:
+            seen.add((where(i), hint(i)))
             examples.append(i)
     lines = [f"{hook}: {len(bad)} of {len(ok)} inputs wrong"]
     failing = [c for c in result if c.wrong]
@@ -149,7 +151,6 @@ def judge(hook: str, exp: Expectation, values: np.ndarray, not_implemented: np.n
         top, count = matched[0]
         lines.append(f"  likely mistake ({count} of {len(bad)} wrong inputs match it): {top}")
     for i in examples:
-        where = ", ".join(f"{name}={_fmt(np.asarray(a)[i])}" for name, a in inputs.items())
         text = hint(i)
-        lines.append(f"  {hook} at {where}: {describe(exp, values, i)}" + (f": {text}" if text else ""))
+        lines.append(f"  {hook} at {where(i)}: {describe(exp, values, i)}" + (f": {text}" if text else ""))
     return Verdict(ok, "\n".join(lines), result, tuple(t for t, _ in matched))
