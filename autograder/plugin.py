@@ -3,7 +3,7 @@
 Load it with `-p autograder.plugin` (`texgl grade` does). Tests live in `autograder/tests/<assignment>/`:
 
     @pytest.mark.points(2)
-    @pytest.mark.partial_credit            # score the fraction of inputs accepted
+    @pytest.mark.partial_credit            # by input class, at most half while one fails (autograder/credit.py)
     def test_seam(probe, expect):
         p = ...
         expect("cylinder_uv", expect_cylinder_uv(p), probe("cylinder_uv", p), {"p": p},
@@ -31,8 +31,10 @@ import numpy as np
 import pytest
 
 from autograder.compare import Comparison, Rule, compare
+from autograder.credit import partial_credit
 from autograder.expect import HookNotImplemented, ImageFailure, ProbeFailure, judge
 from autograder.sandbox import HookError, Sandbox, WorkerError
+from autograder.scene_hooks import uses_text
 
 ROOT = Path(__file__).resolve().parent.parent
 TESTS = Path(__file__).resolve().parent / "tests"
@@ -121,7 +123,7 @@ def pytest_configure(config: pytest.Config) -> None:
     for line in ("points(n): the test's points (default 1)",
                  "visibility(v): Gradescope visibility: visible, hidden, after_due_date, after_published",
                  "hidden: a hidden test (not shipped to students)",
-                 "partial_credit: score the fraction of probe inputs accepted"):
+                 "partial_credit: a failing test keeps a share of its points (autograder.credit)"):
         config.addinivalue_line("markers", line)
     if GRADING not in config.stash:
         sub = config.getoption("--submission", None)
@@ -154,6 +156,9 @@ def _outcome(item: pytest.Item) -> Outcome:
         raise pytest.UsageError(f"{item.nodeid}: visibility {visibility!r}; allowed: {', '.join(VISIBILITIES)}")
     doc = (getattr(item, "function", None).__doc__ or "").strip().splitlines() if hasattr(item, "function") else []
     name = doc[0] if doc else item.name
+    callspec = getattr(item, "callspec", None)
+    if callspec is not None:  # one name per parametrised test on Gradescope
+        name += f" [{callspec.id}]"
     return Outcome(nodeid=item.nodeid, name=name, assignment=assignment_of(item),
                    points=float(_marker_value(item, "points", 1)), visibility=visibility, hidden=hidden,
                    partial=item.get_closest_marker("partial_credit") is not None)
@@ -193,10 +198,9 @@ def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo):
     else:
         out.message = str(rep.longrepr)
     if out.partial and verdicts and not isinstance(exc, (WorkerError, HookError)) and exc is None:
-        accepted = sum(int(v.accepted.sum()) for v in verdicts)
-        total = sum(v.accepted.size for v in verdicts)
-        out.score = out.points * accepted / max(total, 1)
-        out.message = f"partial credit: {accepted} of {total} inputs accepted\n" + out.message
+        fraction, summary = partial_credit(verdicts)
+        out.score = out.points * fraction
+        out.message = summary + "\n" + out.message
     else:
         out.score = 0.0
 
@@ -306,11 +310,13 @@ def compare_images(request, grading, assignment):
             write_image(Path(record.diff_path), result.diff)
         request.node.stash.setdefault(IMAGES, []).append(record)
         grading.timings["compare"] += time.perf_counter() - t
+        uses = uses_text(SCENES / assignment / f"{name}.toml")
         if result.sentinel_pixels:
             raise HookNotImplemented(f"{name}: {result.sentinel_pixels} magenta pixels: a hook this scene "
-                                     "uses is still a stub")
+                                     "uses is still a stub" + (f" ({uses})" if uses else ""))
         if not result.passed:
-            raise ImageFailure(f"{name}: the render differs from the reference: {result.summary()}")
+            raise ImageFailure(f"{name}: the render differs from the reference: {result.summary()}"
+                               + (f"; {uses}; the probe tests name the mistake" if uses else ""))
         return result
 
     return run
@@ -318,14 +324,17 @@ def compare_images(request, grading, assignment):
 
 @pytest.fixture
 def expect(request, grading):
-    """expect(hook, expectation, probed, inputs, hints=[(mask, text)], default_hint="") → Verdict.
-    Not implemented → HookNotImplemented; a failure raises ProbeFailure, except in a partial_credit test,
-    where the verdicts add up and the test fails at the end with the fraction as its score."""
+    """expect(hook, expectation, probed, inputs, hints=[(mask, text)], default_hint="", classes=None) → Verdict
+    (autograder.expect.judge: hints come from the expectation's mistakes first; `classes`, a class name per
+    input row, for partial credit by class). Not implemented → HookNotImplemented; a failure raises
+    ProbeFailure, except in a partial_credit test, where the verdicts add up and the test fails at the end
+    with the share autograder.credit gives it as its score."""
     partial = request.node.get_closest_marker("partial_credit") is not None
 
-    def run(hook, exp, probed, inputs, hints=(), default_hint=""):
+    def run(hook, exp, probed, inputs, hints=(), default_hint="", classes=None):
         t = time.perf_counter()
-        verdict = judge(hook, exp, probed.values, probed.not_implemented, inputs, list(hints), default_hint)
+        verdict = judge(hook, exp, probed.values, probed.not_implemented, inputs, list(hints), default_hint,
+                        classes)
         grading.timings["compare"] += time.perf_counter() - t
         request.node.stash.setdefault(VERDICTS, []).append(verdict)
         if not verdict.passed and not partial:
