@@ -47,15 +47,16 @@ def command(python: str, module: str, binds: list[tuple[Path, str]], hidden: lis
     if bw is None:
         raise OSError("bwrap is not installed")
     args = [bw, "--unshare-all", "--die-with-parent", "--new-session", "--cap-drop", "ALL", *_runtime()]
+    # the private /tmp first: a venv or checkout that lives under /tmp (a CI job's) is then bound on top of it
+    args += ["--proc", "/proc", "--dev", "/dev", "--size", str(TMPFS_BYTES), "--tmpfs", "/tmp",
+             "--size", str(TMPFS_BYTES), "--tmpfs", "/dev/shm"]
     for folder in extra_ro:
         args += ["--ro-bind", str(folder), str(folder)]
     for src, dst in binds:
         args += ["--ro-bind", str(src), dst]
     for dst in hidden:
         args += ["--tmpfs", dst]
-    args += ["--proc", "/proc", "--dev", "/dev", "--size", str(TMPFS_BYTES), "--tmpfs", "/tmp",
-             "--size", str(TMPFS_BYTES), "--tmpfs", "/dev/shm", "--chdir", "/tmp",
-             "--", python, "-S", "-B", "-m", module, BOX_ROOT]
+    args += ["--chdir", "/tmp", "--", python, "-S", "-B", "-m", module, BOX_ROOT]
     return args
 
 
