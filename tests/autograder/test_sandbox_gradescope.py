@@ -72,7 +72,8 @@ def test_run_autograder_under_uid_fallback_keeps_hidden_files_unreadable(autogra
     assert results["extra_data"]["isolation"] == "uid-fallback" and "isolation: uid-fallback" in results["output"]
     secret = (ag / "source" / "autograder" / "tests" / "03_prefiltering" / "test_hidden.py").read_text()
     manifest = (ag / "source" / "autograder" / "references" / "03_prefiltering" / "manifest.json").read_text()
-    marks = [line for line in secret.splitlines() if line.startswith("def test_")][:3] + manifest.splitlines()[1:3]
+    digests = list(json.loads(manifest)["sources"].values())[:2]  # what only the manifest holds (its keys are common words)
+    marks = [line for line in secret.splitlines() if line.startswith("def test_")][:3] + digests
     text = json.dumps(results)
     assert marks and not [m for m in marks if m.strip() and m.strip() in text]
     builders = [t for t in results["tests"] if "build_mip_pyramid" in t["extra_data"]["nodeid"]]
