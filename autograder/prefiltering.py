@@ -87,11 +87,21 @@ def check_sampler(probe, expect, name: str, image: np.ndarray, st, lam, wrap, to
     return expect(name, exp, probed, {"st": st, "lambda": lam, "wrap": wrap}, default_hint=hint)
 
 
-def sample_rip(rip, st, dx, dy, wrap: int) -> np.ndarray:
-    """oracle.sample_rip, vectorised over the inputs (every level sampled at every st, then gathered)."""
+def rip_levels_nan_dropped(dx, dy, size, max_levels) -> np.ndarray:
+    """The levels of a sample_rip that tests isnan after max(): GLSL's max() drops a NaN operand (llvmpipe's does),
+    so a NaN in one of u_x, u_y leaves the other's level (NaN only when both are)."""
+    with np.errstate(all="ignore"):
+        m = np.fmax(np.abs(np.asarray(dx, np.float64)), np.abs(np.asarray(dy, np.float64))) * size
+        lam = np.log2(m)
+    return np.clip(np.where(np.isnan(lam), max_levels, lam), 0, max_levels)
+
+
+def sample_rip(rip, st, dx, dy, wrap: int, levels=None) -> np.ndarray:
+    """oracle.sample_rip, vectorised over the inputs (every level sampled at every st, then gathered); `levels`
+    replaces oracle.rip_levels to give a known mistake's output."""
     qu, qv = len(rip[0]) - 1, len(rip) - 1
     h, w = rip[0][0].shape[:2]
-    lam = oracle.rip_levels(dx, dy, np.array([w, h], np.float64), np.array([qu, qv], np.float64))
+    lam = (levels or oracle.rip_levels)(dx, dy, np.array([w, h], np.float64), np.array([qu, qv], np.float64))
     iu, iv = np.floor(lam[:, 0]).astype(int), np.floor(lam[:, 1]).astype(int)
     fu, fv = (lam[:, 0] - iu)[:, None], (lam[:, 1] - iv)[:, None]
     s = np.stack([np.stack([oracle.bilinear_level(lv, st, wrap) for lv in row]) for row in rip])  # (qv+1, qu+1, N, c)
@@ -122,7 +132,17 @@ def check_rip(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: float = S
     hints = [(np.zeros(len(st), bool), "")]
     if not probed.not_implemented.any():
         bad = ~accepts(exp, probed.values)
-        if bad.any() and len(np.unique(wrap)) == 1:  # a usual mistake: u's and v's levels swapped
+        if bad.any() and len(np.unique(wrap)) == 1:  # NaN tested after max(), which dropped it
+            dropped = sample_rip(rip, np.asarray(st, np.float64)[bad], np.asarray(dx, np.float64)[bad],
+                                 np.asarray(dy, np.float64)[bad], int(wrap[0]), levels=rip_levels_nan_dropped)
+            same = np.abs(dropped - probed.values[bad][:, :4]).max(axis=1) <= tol
+            if same.mean() > 0.8:
+                mask = np.zeros(len(st), bool)
+                mask[np.flatnonzero(bad)[same]] = True
+                hints = [(mask, "a NaN derivative was dropped: GLSL's max() may drop a NaN operand (llvmpipe's does), "
+                                "so test isnan on dst_dx and dst_dy before max(); NaN in u_x or u_y gives λ_u the "
+                                "last level (the same for v)")]
+        if bad.any() and len(np.unique(wrap)) == 1 and not hints[0][0].any():  # u's and v's levels swapped
             swapped = sample_rip(rip, np.asarray(st, np.float64)[bad], np.asarray(dx, np.float64)[bad][:, ::-1],
                                         np.asarray(dy, np.float64)[bad][:, ::-1], int(wrap[0]))
             if np.mean(np.abs(swapped - probed.values[bad]).max(axis=1) <= tol) > 0.8:
@@ -183,9 +203,9 @@ def sat_boxes(w: int, h: int, n: int = 1200, seed: int = 12) -> tuple[np.ndarray
     edges = [((0, 0), (1, 1)), ((w - 1, h - 1), (w, h)), ((0, h - 1), (1, h)), ((w - 1, 0), (w, 1)),
              ((0, 0), (w, h)), ((0, 0), (w, 1)), ((0, 0), (1, h)), ((0, h - 1), (w, h)), ((w - 1, 0), (w, h)),
              ((1, 1), (w - 1, h - 1)), ((0, 2), (3, h)), ((2, 0), (w, 3))]
-    lo = np.vstack([lo, [e[0] for e in edges]])
-    hi = np.vstack([hi, [e[1] for e in edges]])
-    return lo, hi
+    e_lo, e_hi = np.array([e[0] for e in edges]), np.array([e[1] for e in edges])
+    fits = (e_lo >= 0).all(axis=1) & (e_hi > e_lo).all(axis=1) & (e_hi <= [w, h]).all(axis=1)  # 1×N, tiny images
+    return np.vstack([lo, e_lo[fits]]), np.vstack([hi, e_hi[fits]])
 
 
 def check_sat_box(probe, expect, image: np.ndarray, lo: np.ndarray, hi: np.ndarray, tol: float = SAT_TOL):
@@ -253,14 +273,15 @@ def check_build_sat(call, image: np.ndarray, tol: float = SAT_TOL, boxes: int = 
     lo, hi = sat_boxes(w, h, n=boxes, seed=w * 7 + h)
     got = oracle.sat_lookup(table, scale, lo, hi)
     exp = np.stack([oracle.box_average(image, tuple(a), tuple(b)) for a, b in zip(lo, hi)])
-    err = np.abs(got.astype(np.float64) - exp).max(axis=1)
+    # relative beyond 1: the device's float32 conversion and divisions round relative to the box's value (HDR)
+    err = (np.abs(got.astype(np.float64) - exp) / np.maximum(1.0, np.abs(exp))).max(axis=1)
     if not np.isfinite(err).all() or err.max() > tol:
         err = np.nan_to_num(err, nan=np.inf)
         i = int(err.argmax())
         raise ProbeFailure(
             f"build_sat on a {w}×{h} image: the box [{lo[i, 0]}, {hi[i, 0]}) × [{lo[i, 1]}, {hi[i, 1]}) averages "
             f"{_vec(got[i])} from your table, expected {_vec(exp[i])}: {int((err > tol).sum())} of {len(lo)} boxes "
-            f"off by more than {tol:g} (worst {err.max():.3g}). table[y, x] = Σ over x' < x, y' < y of "
+            f"off by more than {tol:g}·max(1, |average|) (worst {err.max():.3g}). table[y, x] = Σ over x' < x, y' < y of "
             "rint(image · scale), cumulative sums along both axes in 64-bit integers; scale a power of two, small "
             "enough that no box sum overflows, large enough for the precision")
 

@@ -494,11 +494,19 @@ def sat_footprints(w: int, h: int, n: int = 1200, seed: int = 9):
     dx = rng.normal(size=(n, 2)) * 2.0 ** rng.uniform(-8, 1, (n, 1))
     dy = rng.normal(size=(n, 2)) * 2.0 ** rng.uniform(-8, 1, (n, 1))
     st, dx, dy = (a.astype(np.float32) for a in (st, dx, dy))
-    size = np.array([w, h])
-    c, half = st * size, 0.5 * (np.abs(dx) + np.abs(dy)) * size
-    edge = np.minimum(np.abs((c - half) % 1 - 0.5), np.abs((c + half) % 1 - 0.5)).min(axis=1)
-    keep = edge > 1e-3
+    keep = sat_snap_distance(st, dx, dy, (w, h)) > 1e-3
     return st[keep], dx[keep], dy[keep]
+
+
+def sat_snap_distance(st, dx, dy, size) -> np.ndarray:
+    """How far (in texels) each footprint's corners c ∓ h + ½ lie from the integers where sat_rectangle's floor
+    switches, the nearest over both corners and axes (N,): where float32 rounding may legally pick either texel."""
+    size = np.asarray(size, np.float64)
+    c = np.asarray(st, np.float64) * size
+    dxs, dys = _texel_derivatives(dx, dy, size)
+    with np.errstate(invalid="ignore"):
+        half = np.minimum(np.nan_to_num(0.5 * (np.abs(dxs) + np.abs(dys)), nan=0.0, posinf=1e9), size / 2)
+    return np.minimum(np.abs((c - half) % 1 - 0.5), np.abs((c + half) % 1 - 0.5)).min(axis=1)
 
 
 def level_probes(seed: int = 0):

@@ -62,10 +62,11 @@ vec4 sample_rip(sampler2D atlas, ivec2 size, vec2 st, vec2 dst_dx, vec2 dst_dy, 
     // TODO: λ_u and λ_v (NaN → the last level), the four levels, the blend.
     // STUB: return TEXGL_TODO(vec4(0.0));
     vec2 q = vec2(texgl_rip_count(size) - 1);
+    // NaN tested on the derivatives themselves: max() may drop a NaN operand (llvmpipe does), so λ would not show it
+    bool nan_u = isnan(dst_dx.x) || isnan(dst_dy.x), nan_v = isnan(dst_dx.y) || isnan(dst_dy.y);
     vec2 m = max(abs(dst_dx), abs(dst_dy)) * vec2(size);
-    vec2 lambda = log2(m);
-    lambda = vec2(isnan(lambda.x) ? q.x : lambda.x, isnan(lambda.y) ? q.y : lambda.y);
-    lambda = clamp(lambda, vec2(0.0), q);
+    vec2 lambda = clamp(log2(m), vec2(0.0), q);
+    lambda = vec2(nan_u ? q.x : lambda.x, nan_v ? q.y : lambda.y);
     ivec2 d1 = ivec2(floor(lambda));
     ivec2 d2 = min(d1 + 1, ivec2(q));
     vec2 f = lambda - vec2(d1);

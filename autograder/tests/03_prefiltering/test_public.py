@@ -59,6 +59,33 @@ def test_mip_level_bias(probe, expect):
     checks.check_level(probe, expect, *grids.axis_aligned_levels(ks=range(-2, 10), biases=(-1.5, 0.5, 1.0)))
 
 
+def _level_rows(dx, dy, w: int, h: int, bias: float = 0.0):
+    n = len(dx)
+    return (dx, dy, np.tile([float(w), float(h)], (n, 1)), np.full(n, bias),
+            np.full(n, float(np.floor(np.log2(max(w, h))))))
+
+
+@pytest.mark.points(2)
+@pytest.mark.parametrize("w,h", [(256, 256), (64, 512)])
+def test_mip_level_special_in_each_component(w, h, probe, expect):
+    """mip_level with NaN, ±inf, ±0, tiny and huge values in each of the four derivative components, the others
+    ordinary: NaN anywhere gives max_level (max() would drop it), the others a clamped λ"""
+    dx, dy = grids.special_derivatives()
+    nan = np.isnan(dx).any(axis=1) | np.isnan(dy).any(axis=1)
+    checks.check_level(probe, expect, *_level_rows(dx, dy, w, h),
+                       hints=[(nan, "a NaN in any one component gives max_level: test isnan on dst_dx and dst_dy "
+                                    "before max() or length() (GLSL's max() may drop a NaN operand)"),
+                              (~nan, "λ clamped to [0, max_level]: log2 0 = −∞ and log2 ∞ = ∞ must be clamped")])
+
+
+@pytest.mark.points(1)
+@pytest.mark.parametrize("w,h", [(128, 128), (32, 256)])
+def test_mip_level_oblique(w, h, probe, expect):
+    """mip_level on rotated and sheared footprints (any angle, anisotropic up to 16:1)"""
+    _, dx, dy = grids.oblique_footprints(w, h, seed=w + h)
+    checks.check_level(probe, expect, *_level_rows(dx.astype(np.float64), dy.astype(np.float64), w, h))
+
+
 # --- the mip samplers -------------------------------------------------------------------------------------
 
 MIP_IMAGE = grids.image(32, 16, seed=11)
@@ -90,6 +117,35 @@ def test_sample_rip(wrap, probe, expect):
     checks.check_rip(probe, expect, grids.image(32, 16, seed=4), st, dx, dy, {"repeat": 0, "clamp": 1}[wrap])
 
 
+@pytest.mark.points(1)
+@pytest.mark.parametrize("name", ["sample_mip_nearest", "sample_trilinear"])
+def test_mip_samplers_at_boundaries(name, probe, expect):
+    """the mip samplers one float32 ulp either side of where they switch: λ at k + ½ (nearest-mip: either level is
+    legal exactly there) or at the integers (trilinear), st at texel edges and centres, both wrap modes"""
+    lam = grids.level_boundaries(5, name)
+    st = grids.texel_boundary_st(32, 16)
+    lam = np.resize(lam, len(st))  # every λ with every kind of st, in turn
+    wrap = (np.arange(len(st)) % 2).astype(np.float32)
+    checks.check_sampler(probe, expect, name, MIP_IMAGE, st, lam, wrap)
+
+
+@pytest.mark.points(1)
+def test_sample_rip_special_derivatives(probe, expect):
+    """sample_rip with NaN, ±inf, ±0, tiny and huge values in each derivative component: NaN in an axis's
+    derivatives gives that axis's last level, the rest clamped"""
+    dx, dy = grids.special_derivatives(base=((0.2, -0.01), (0.03, 0.4)))
+    st = np.random.default_rng(61).uniform(-1, 2, (len(dx), 2)).astype(np.float32)
+    checks.check_rip(probe, expect, grids.image(32, 16, seed=4), st, dx.astype(np.float32), dy.astype(np.float32), 0)
+
+
+@pytest.mark.points(1)
+@pytest.mark.parametrize("wrap", ["repeat", "clamp"])
+def test_sample_rip_oblique(wrap, probe, expect):
+    """sample_rip on rotated and sheared footprints: λ_u from max(|u_x|, |u_y|), λ_v from max(|v_x|, |v_y|)"""
+    st, dx, dy = grids.oblique_footprints(32, 16, seed=62)
+    checks.check_rip(probe, expect, grids.image(32, 16, seed=4), st, dx, dy, {"repeat": 0, "clamp": 1}[wrap])
+
+
 # --- the seam -----------------------------------------------------------------------------------------------
 
 
@@ -111,9 +167,9 @@ def test_build_mip_pyramid_square(call):
 
 
 @pytest.mark.points(1)
-@pytest.mark.parametrize("w,h", [(13, 7), (6, 9), (1, 6)])
+@pytest.mark.parametrize("w,h", [(13, 7), (6, 9), (1, 6), (1, 1), (9, 1), (3, 3)])
 def test_build_mip_pyramid_odd_and_non_square(w, h, call):
-    """build_mip_pyramid on odd and non-square sizes: GL's level sizes, no texel dropped"""
+    """build_mip_pyramid on odd, non-square, 1×N, N×1 and 1×1 sizes: GL's level sizes, no texel dropped"""
     checks.check_pyramid(call, grids.image(w, h, seed=w * 31 + h))
 
 
@@ -158,11 +214,47 @@ def test_sample_sat(wrap, probe, expect):
     checks.check_sample_sat(probe, expect, SAT_IMAGE, st, dx, dy, {"repeat": 0, "clamp": 1}[wrap])
 
 
+def _away_from_snaps(st, dx, dy, w: int, h: int):
+    keep = oracle.sat_snap_distance(st, dx, dy, (w, h)) > 1e-3
+    return st[keep], dx[keep], dy[keep]
+
+
+@pytest.mark.points(1)
+@pytest.mark.parametrize("wrap", ["repeat", "clamp"])
+def test_sample_sat_special_derivatives(wrap, probe, expect):
+    """sample_sat with NaN, ±inf, ±0, tiny and huge values in each derivative component: NaN → a one-texel box
+    on that axis (h = 0), infinite → the whole texture"""
+    dx, dy = grids.special_derivatives(base=((0.05, -0.02), (0.01, 0.08)))
+    dx, dy = np.tile(dx, (3, 1)).astype(np.float32), np.tile(dy, (3, 1)).astype(np.float32)
+    st = np.random.default_rng(63).uniform(-1, 2, (len(dx), 2)).astype(np.float32)
+    checks.check_sample_sat(probe, expect, SAT_IMAGE, *_away_from_snaps(st, dx, dy, 48, 40),
+                            {"repeat": 0, "clamp": 1}[wrap])
+
+
+@pytest.mark.points(1)
+@pytest.mark.parametrize("wrap", ["repeat", "clamp"])
+def test_sample_sat_oblique(wrap, probe, expect):
+    """sample_sat on rotated and sheared footprints: half-sizes (|u_x| + |u_y|, |v_x| + |v_y|)/2"""
+    st, dx, dy = grids.oblique_footprints(48, 40, seed=64)
+    checks.check_sample_sat(probe, expect, SAT_IMAGE, *_away_from_snaps(st, dx, dy, 48, 40),
+                            {"repeat": 0, "clamp": 1}[wrap])
+
+
 @pytest.mark.points(2)
 @pytest.mark.parametrize("w,h", [(24, 16), (7, 5)])
 def test_build_sat(w, h, call):
     """build_sat: the table's box averages against the exact ones"""
     checks.check_build_sat(call, grids.image(w, h, seed=w + h))
+
+
+SAT_IMAGES = grids.sat_images()
+
+
+@pytest.mark.points(1)
+@pytest.mark.parametrize("kind", list(SAT_IMAGES))
+def test_build_sat_beyond_unit(kind, call):
+    """build_sat on negative and signed images, every texel just below a power of two, HDR, 1×1, 1×N, N×1"""
+    checks.check_build_sat(call, SAT_IMAGES[kind])
 
 
 # --- renders ------------------------------------------------------------------------------------------------
