@@ -24,24 +24,33 @@ DISCONTINUOUS = Rule(failthresh=0.01, failpercent=0.5,
 SEAM = Rule(failthresh=0.01, failpercent=0.5, reason="the seam: u may round to 0 or 1 on its line")
 
 # 03_prefiltering's renders go through the submission's mip_level, whose λ GL lets lie anywhere in
-# log2(max(m_u, m_v)) … log2(m_u + m_v) (dEQP's bounds, which the probes accept): a legal formula other than the
-# solution's length() moves λ by up to log2 √2 = ½ level on diagonal footprints. The rules below let the two
-# extremes of that interval pass and were measured at 128² against the references (solution's pyramid):
-#                          upper bound (m_u + m_v)   lower bound (max)   λ + 1 (mutant)   no blend / nearest ±1
-#   trilinear_plane        5.3 % > 0.05, max 0.13    0.02 %, 0.06        22 %, 0.34       9.6 %, 0.39
-#   mip_debug_levels       29.5 %, max 0.41          7.0 %, 0.14         46 %, 1.0        30 %, 1.0
-#   mip_nearest_plane      4.2 %                     0.24 %              20 %             25 %
-#   mip_debug_nearest      8.5 %                     0.6 %               38 %             50 %
-# So the images catch gross mistakes (a level off by one, no blend); the probes, which know the legal interval
-# per input, are what name the finer ones.
+# log2(max(m_u, m_v)) … log2(m_u + m_v) (dEQP's bounds, which the probes accept), and nearest-mip may round either
+# way at k + ½. Measured at 128² against the references (solution's λ = log2 of length(), its pyramid) on llvmpipe,
+# by tests/prefiltering/test_variants.py's correct variants at both ends (% of pixels over 0.05, max error) and
+# test_mutants.py's mutants:
+#                        lower end max(m_u,m_v)  upper end m_u + m_v  λ + 1       λ − 1       log2 ρ²     no blend    nearest +1  nearest ⌊λ⌋
+#   trilinear_plane      0.02 %, 0.06            7.8 %, 0.13          22 %, 0.34  16 %, 0.40  17 %, 0.48  9.6 %, 0.39  —           —
+#   mip_debug_levels     7.0 %, 0.14             35.8 %, 0.41         46 %, 1.0   32 %, 1.0   31 %, 1.0   30 %, 1.0    —           —
+#   mip_nearest_plane    0.24 %, 0.24            6.1 %, 0.34          20 %, 0.37  15 %, 0.48  14 %, 0.50  —            24 %, 0.37  7.8 %, 0.46
+#   mip_debug_nearest    0.59 %, 0.65            11.3 %, 1.0          38 %, 1.0   27 %, 1.0   26 %, 1.0   —            50 %, 1.0   15 %, 1.0
+# (⌊λ + ½⌋ and round(λ) for nearest-mip, ½·log2 ρ², the SAT and RIP variants: identical to the references.)
+# The legal upper end covers more pixels of mip_debug_levels than three mutants do: there the pixel count cannot
+# tell them apart, the hard fail does (a legal λ blends two neighbouring colours, < 0.41; a wrong one shows a whole
+# other colour, 1.0). Elsewhere the allowance sits between the legal maximum and the nearest mutant; pixels differ
+# across CPUs and Mesa builds by ~1e-7, which moves a handful of pixels (< 0.1 %), well inside these margins. The
+# probes, which know the legal interval per input, are what name the finer mistakes.
 PREFILTERED = Rule(failthresh=0.05, failpercent=3.0, hardfail=0.5,
                    reason="RIP and SAT planes: no λ freedom (their footprints are fixed by the contract); float32 only")
-TRILINEAR_PLANE = Rule(failthresh=0.05, failpercent=8.0, hardfail=0.25,
-                       reason="a legal λ may differ by up to ½ level: the band where the squares fade differs by < 0.13")
-LEVEL_COLOURS = Rule(failthresh=0.05, failpercent=35.0, hardfail=0.6,
+TRILINEAR_PLANE = Rule(failthresh=0.05, failpercent=9.0, hardfail=0.25,
+                       reason="a legal λ may differ by up to ½ level (7.8 % of pixels, < 0.13); a wrong level or a "
+                              "missing blend moves a colour by > 0.34")
+LEVEL_COLOURS = Rule(failthresh=0.05, failpercent=40.0, hardfail=0.6,
                      reason="mip_debug's colours show λ itself: a legal λ shifts the blend of two neighbouring level "
-                            "colours (< 0.41); a missing blend or a wrong level shows a whole other colour")
-NEAREST_PLANE = Rule(failthresh=0.05, failpercent=10.0,
-                     reason="nearest-mip: the level switches where λ crosses k + ½, which a legal λ moves")
-NEAREST_LEVEL_COLOURS = Rule(failthresh=0.05, failpercent=20.0,
-                             reason="nearest-mip on the level colours: a legal λ moves each colour's border")
+                            "colours (35.8 % of pixels, < 0.41); a missing blend or a wrong level shows a whole other "
+                            "colour (1.0)")
+NEAREST_PLANE = Rule(failthresh=0.05, failpercent=7.0,
+                     reason="nearest-mip: the level switches where λ crosses k + ½, which a legal λ moves (6.1 % of "
+                            "pixels); a level off by one moves 14 % or more")
+NEAREST_LEVEL_COLOURS = Rule(failthresh=0.05, failpercent=13.5,
+                             reason="nearest-mip on the level colours: a legal λ moves each colour's border (11.3 % of "
+                                    "pixels); a level off by one or ⌊λ⌋ for ⌈λ + ½⌉ − 1 moves 15 % or more")

@@ -28,3 +28,14 @@ def prober(gl_context):
     from framework.probe import Prober
 
     return Prober(gl_context.gl)
+
+
+@pytest.fixture(scope="session")
+def grade_03(tmp_path_factory):
+    """grade_03(folder) → GradeResult of 03_prefiltering, public and hidden tests, in one worker for the session."""
+    from autograder.grade import grade
+    from autograder.sandbox import Sandbox
+
+    art = tmp_path_factory.mktemp("artifacts")
+    with Sandbox() as sb:
+        yield lambda folder: grade("03_prefiltering", folder, hidden=True, sandbox=sb, artifacts=art)
