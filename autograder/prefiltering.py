@@ -1,117 +1,52 @@
-"""What the 03_prefiltering tests share: expectations from `framework.oracles.prefiltering`, and hints that
-name the mistake, from its diagnose functions (and `framework.oracles.pyramids` for the numpy hooks).
-
-A diagnosis reads "<the first rejected input>. <the likely mistake>"; `reason` keeps the mistake, which
-becomes the hint of every rejected input (the judge's message names the inputs itself).
+"""What the 03_prefiltering tests share: expectations from the oracles (`oracles.load("prefiltering")`, and
+`oracles.load("pyramids")` for the numpy hooks), on inputs the tests build. An expectation carries the usual
+mistakes' outputs on the same inputs (a level off by one, log2 ρ² for log2 ρ, a missing clamp, a NaN dropped by
+max(), a corner off by one texel, an area not divided…): the judge (autograder/expect.py) names the one a
+rejected output matches, or gives the neutral hint. Each probe also labels its rows by input class (NaN
+derivatives, λ beyond the last level, boxes across the edge…) for partial credit by class.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from autograder import grids
+from autograder import grids, oracles
 from autograder.expect import ProbeFailure
-from framework.oracles import prefiltering as oracle
-from framework.oracles import pyramids
-from framework.oracles.expect import Expectation, accepts
+
+oracle = oracles.load("prefiltering")
+pyramids = oracles.load("pyramids")
 
 SAMPLER_TOL = 1e-4  # float32 bilinear weights (frac of st·size, |st·size| < 400) and GL's own pyramid: < 2e-5
 LEVEL_HINT = ("λ = log2 ρ + bias with ρ = max(|(u_x, v_x)|, |(u_y, v_y)|) in texels (dst_dx · size), "
-              "clamped to [0, max_level]")
-
-
-def reason(diagnosis: str) -> str:
-    """The mistake a diagnosis names, without its first input (the judge shows the inputs)."""
-    head, sep, tail = diagnosis.partition(". ")
-    return tail if sep else diagnosis
+              "clamped to [0, max_level]; GL accepts any λ within log2 max(m_u, m_v) … log2(m_u + m_v)")
 
 
 def check_level(probe, expect, dx, dy, size, bias, max_level, default_hint: str = LEVEL_HINT, hints=()):
-    """mip_level on these inputs against dEQP's legal interval; the hint names the likely mistake."""
+    """mip_level on these inputs against dEQP's legal interval; the judge names the mistake an output matches."""
     a0, a1 = grids.level_inputs(dx, dy, size, bias, max_level)
     dx, dy = a0[:, :2].astype(np.float64), a0[:, 2:].astype(np.float64)  # what the hook is given
+    size, bias, max_level = (a1[:, :2].astype(np.float64), a1[:, 2].astype(np.float64), a1[:, 3].astype(np.float64))
     exp = oracle.mip_lambda_expectation(dx, dy, size, bias, max_level)
     probed = probe("mip_level", a0, a1)
-    hint = default_hint
-    if not probed.not_implemented.any():
-        ok = accepts(exp, probed.values[:, :1])
-        diagnosis = oracle.diagnose_mip_level(dx, dy, size, bias, max_level, probed.values[:, 0], ok)
-        if diagnosis:
-            hint = reason(diagnosis)
     return expect("mip_level", exp, probed, {"dst_dx": dx, "dst_dy": dy, "size": size, "bias": bias,
-                                             "max_level": max_level}, hints=list(hints), default_hint=hint)
-
-
-def sampler_expectation(levels, st, lam, wrap, name: str, tol: float = SAMPLER_TOL) -> Expectation:
-    """The oracle's sample; for nearest-mip at λ within rounding of k + ½ either level is legal."""
-    st, lam = np.asarray(st, np.float64), np.asarray(lam, np.float64)
-    wrap = np.broadcast_to(np.asarray(wrap, int), (len(st),))
-    fn = oracle.sample_mip_nearest if name == "sample_mip_nearest" else oracle.sample_trilinear
-    lows, highs = [], []
-    for shift in ((-1e-5, 1e-5) if name == "sample_mip_nearest" else (0.0,)):
-        v = np.zeros((len(st), 4))
-        for m in np.unique(wrap):
-            sel = wrap == m
-            v[sel] = fn(levels, st[sel], lam[sel] + shift, int(m))
-        lows.append(v)
-        highs.append(v)
-    value = np.zeros((len(st), 4))
-    for m in np.unique(wrap):
-        sel = wrap == m
-        value[sel] = fn(levels, st[sel], lam[sel], int(m))
-    low = np.minimum.reduce(lows) - tol
-    high = np.maximum.reduce(highs) + tol
-    return Expectation(value=value, low=low, high=high)
+                                             "max_level": max_level}, hints=list(hints), default_hint=default_hint,
+                  classes=oracle.level_classes(dx, dy, size, bias, max_level))
 
 
 def check_sampler(probe, expect, name: str, image: np.ndarray, st, lam, wrap, tol: float = SAMPLER_TOL):
     """sample_mip_nearest or sample_trilinear on GL's pyramid of `image` (a power of two: GL's levels are then
-    the exact 2×2 box, the oracle's), against the oracle; the hint names a level off by one or a missing blend."""
+    the exact 2×2 box, the oracle's), against the oracle; for nearest-mip at λ within rounding of k + ½ either
+    level is legal."""
     levels = oracle.mip_pyramid(image)
     wrap = np.broadcast_to(np.asarray(wrap, np.float32), (len(st),)).copy()
-    exp = sampler_expectation(levels, st, lam, wrap.astype(int), name, tol)
+    st64, lam64 = np.asarray(st, np.float32).astype(np.float64), np.asarray(lam, np.float32).astype(np.float64)
+    exp = oracle.sampler_expectation(levels, st64, lam64, wrap.astype(int), name, tol)
     probed = probe(name, st, lam, wrap, texture=image, mipmaps=True)
     hint = ("nearest level d = ⌈λ + ½⌉ − 1 (0 for λ ≤ ½), clamped to q = textureQueryLevels − 1, then bilinear "
             "in level d" if name == "sample_mip_nearest" else
             "λ clamped to [0, q]; bilinear in levels ⌊λ⌋ and min(⌊λ⌋ + 1, q), blended by frac λ")
-    if not probed.not_implemented.any():
-        bad = ~accepts(exp, probed.values)
-        for m in np.unique(wrap.astype(int)):
-            sel = (wrap.astype(int) == m) & bad
-            if sel.any():
-                d = oracle.diagnose_sampler(levels, np.asarray(st, np.float64)[sel], np.asarray(lam, np.float64)[sel],
-                                            int(m), probed.values[sel], tol, name)
-                if d and "differ by more" not in d:
-                    hint = reason(d)
-                    break
-    return expect(name, exp, probed, {"st": st, "lambda": lam, "wrap": wrap}, default_hint=hint)
-
-
-def rip_levels_nan_dropped(dx, dy, size, max_levels) -> np.ndarray:
-    """The levels of a sample_rip that tests isnan after max(): GLSL's max() drops a NaN operand (llvmpipe's does),
-    so a NaN in one of u_x, u_y leaves the other's level (NaN only when both are)."""
-    with np.errstate(all="ignore"):
-        m = np.fmax(np.abs(np.asarray(dx, np.float64)), np.abs(np.asarray(dy, np.float64))) * size
-        lam = np.log2(m)
-    return np.clip(np.where(np.isnan(lam), max_levels, lam), 0, max_levels)
-
-
-def sample_rip(rip, st, dx, dy, wrap: int, levels=None) -> np.ndarray:
-    """oracle.sample_rip, vectorised over the inputs (every level sampled at every st, then gathered); `levels`
-    replaces oracle.rip_levels to give a known mistake's output."""
-    qu, qv = len(rip[0]) - 1, len(rip) - 1
-    h, w = rip[0][0].shape[:2]
-    lam = (levels or oracle.rip_levels)(dx, dy, np.array([w, h], np.float64), np.array([qu, qv], np.float64))
-    iu, iv = np.floor(lam[:, 0]).astype(int), np.floor(lam[:, 1]).astype(int)
-    fu, fv = (lam[:, 0] - iu)[:, None], (lam[:, 1] - iv)[:, None]
-    s = np.stack([np.stack([oracle.bilinear_level(lv, st, wrap) for lv in row]) for row in rip])  # (qv+1, qu+1, N, c)
-    n = np.arange(len(st))
-
-    def at(i, j):
-        return s[np.minimum(j, qv), np.minimum(i, qu), n]
-
-    return ((1 - fv) * ((1 - fu) * at(iu, iv) + fu * at(iu + 1, iv))
-            + fv * ((1 - fu) * at(iu, iv + 1) + fu * at(iu + 1, iv + 1)))
+    return expect(name, exp, probed, {"st": st, "lambda": lam, "wrap": wrap}, default_hint=hint,
+                  classes=oracle.sampler_classes(lam64, len(levels) - 1))
 
 
 def check_rip(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: float = SAMPLER_TOL):
@@ -120,58 +55,112 @@ def check_rip(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: float = S
     h, w = image.shape[:2]
     rip = oracle.rip_map(image)
     wrap = np.broadcast_to(np.asarray(wrap, np.float32), (len(st),)).copy()
-    exp_v = np.zeros((len(st), 4))
-    for m in np.unique(wrap.astype(int)):
-        sel = wrap.astype(int) == m
-        exp_v[sel] = sample_rip(rip, np.asarray(st, np.float64)[sel], np.asarray(dx, np.float64)[sel],
-                                       np.asarray(dy, np.float64)[sel], int(m))
-    exp = Expectation(value=exp_v, low=exp_v - tol, high=exp_v + tol)
+    st, dx, dy = (np.asarray(a, np.float32) for a in (st, dx, dy))
+    exp = oracle.rip_expectation(rip, st.astype(np.float64), dx.astype(np.float64), dy.astype(np.float64),
+                                 wrap.astype(int), tol)
     a2 = np.column_stack([wrap, np.full(len(st), w), np.full(len(st), h)]).astype(np.float32)
-    probed = probe("sample_rip", st, np.hstack([dx, dy]).astype(np.float32), a2,
-                   texture=rip_atlas(rip, w, h))  # the layout the framework uploads
-    hints = [(np.zeros(len(st), bool), "")]
-    if not probed.not_implemented.any():
-        bad = ~accepts(exp, probed.values)
-        if bad.any() and len(np.unique(wrap)) == 1:  # NaN tested after max(), which dropped it
-            dropped = sample_rip(rip, np.asarray(st, np.float64)[bad], np.asarray(dx, np.float64)[bad],
-                                 np.asarray(dy, np.float64)[bad], int(wrap[0]), levels=rip_levels_nan_dropped)
-            same = np.abs(dropped - probed.values[bad][:, :4]).max(axis=1) <= tol
-            if same.mean() > 0.8:
-                mask = np.zeros(len(st), bool)
-                mask[np.flatnonzero(bad)[same]] = True
-                hints = [(mask, "a NaN derivative was dropped: GLSL's max() may drop a NaN operand (llvmpipe's does), "
-                                "so test isnan on dst_dx and dst_dy before max(); NaN in u_x or u_y gives λ_u the "
-                                "last level (the same for v)")]
-        if bad.any() and len(np.unique(wrap)) == 1 and not hints[0][0].any():  # u's and v's levels swapped
-            swapped = sample_rip(rip, np.asarray(st, np.float64)[bad], np.asarray(dx, np.float64)[bad][:, ::-1],
-                                        np.asarray(dy, np.float64)[bad][:, ::-1], int(wrap[0]))
-            if np.mean(np.abs(swapped - probed.values[bad]).max(axis=1) <= tol) > 0.8:
-                hints = [(bad, "λ_u and λ_v are swapped: λ_u = log2 max(|u_x|, |u_y|) with u = s·w, "
-                               "λ_v = log2 max(|v_x|, |v_y|) with v = t·h")]
-    return expect("sample_rip", exp, probed, {"st": st, "dst_dx": dx, "dst_dy": dy, "wrap": wrap}, hints=hints,
+    probed = probe("sample_rip", st, np.hstack([dx, dy]), a2, texture=rip_atlas(rip, w, h))  # the framework's layout
+    return expect("sample_rip", exp, probed, {"st": st, "dst_dx": dx, "dst_dy": dy, "wrap": wrap},
                   default_hint="λ_u = log2 max(|u_x|, |u_y|), λ_v = log2 max(|v_x|, |v_y|) in texels, each clamped "
-                               "to [0, count − 1]; bilinear in the four levels around (λ_u, λ_v), blended by "
-                               "frac λ_u and frac λ_v")
+                               "to [0, count − 1] (NaN → the last level); bilinear in the four levels around "
+                               "(λ_u, λ_v), blended by frac λ_u and frac λ_v",
+                  classes=oracle.derivative_classes(dx, dy))
 
 
 def _levels(result) -> list[np.ndarray]:
-    return [np.asarray(a) for a in result]
+    return [np.asarray(a, np.float64) for a in result]
+
+
+def _sizes(levels) -> list[tuple[int, ...]]:
+    return [tuple(np.shape(lv)) for lv in levels]
+
+
+def _close(got: list[np.ndarray], exp: list[np.ndarray], tol: float) -> list[bool]:
+    return [np.shape(g) == np.shape(e) and bool(np.all(np.abs(g - e) <= tol)) for g, e in zip(got, exp)]
+
+
+def judge_pyramid(exp: list[np.ndarray], mistakes: list[tuple[str, list[np.ndarray]]], levels: list[np.ndarray],
+                  tol: float = pyramids.TOL) -> str:
+    """'' when `levels` is the pyramid `exp` (GL's level sizes) to float32 precision, else one message: the first
+    wrong level, where, and the mistake (of `mistakes`, (hint, levels)) it matches."""
+    h, w = exp[0].shape[:2]
+    sizes, want = _sizes(levels), _sizes(exp)
+    if sizes != want:
+        wrong = next((k for k, (a, b) in enumerate(zip(sizes, want)) if a != b), min(len(sizes), len(want)))
+        got_k = sizes[wrong] if wrong < len(sizes) else "nothing"
+        return (f"build_mip_pyramid on a {w}×{h} image: {len(levels)} levels, expected {len(exp)}; level {wrong} "
+                f"has shape {got_k}, expected {want[wrong] if wrong < len(want) else 'no such level'} (H, W, 4): "
+                "level k+1 is max(1, ⌊w/2⌋) × max(1, ⌊h/2⌋) of level k, down to 1×1 (the longer axis goes on "
+                "halving after the shorter one reaches 1)")
+    if not all(np.isfinite(g).all() for g in levels):
+        k = next(k for k, g in enumerate(levels) if not np.isfinite(g).all())
+        return f"build_mip_pyramid on a {w}×{h} image: level {k} holds NaN or infinite values"
+    ok = _close(levels, exp, tol)
+    if all(ok):
+        return ""
+    k = ok.index(False)
+    err = np.abs(levels[k] - exp[k])
+    y, x, c = np.unravel_index(int(np.argmax(err)), err.shape)
+    head = (f"build_mip_pyramid on a {w}×{h} image: level {k} ({exp[k].shape[1]}×{exp[k].shape[0]}) texel (x={x}, "
+            f"y={y}) channel {c}: got {levels[k][y, x, c]:.6g}, expected {exp[k][y, x, c]:.6g} "
+            f"(max error {err.max():.3g} > {tol:g})")
+    if k == 0:
+        return head + ". Level 0 is the image itself, unchanged"
+    for text, alt in mistakes:
+        if all(_close(levels[1:], alt[1:], 1e-4)):
+            return f"{head}. {text}"
+    if err.max() <= 1e-4:
+        return head + (". Close, but not within float32 precision: compute each level in float64 from the one above, "
+                       "round to float32 once")
+    return (head + ". Each level is the exact box average of the one above: 2×2 texels for even sizes; for an odd "
+            "size n, child i averages [i·n/m, (i+1)·n/m] of the parent (m = ⌊n/2⌋), weighted by the overlaps")
 
 
 def check_pyramid(call, image: np.ndarray) -> list[np.ndarray]:
     """build_mip_pyramid(image) in the worker against the oracle; ProbeFailure naming the mistake."""
     levels = _levels(call("prefilter.py", "build_mip_pyramid", image))
-    message = pyramids.diagnose_pyramid(image, levels)
+    message = judge_pyramid(oracle.mip_pyramid(image), pyramids.pyramid_mistakes(image), levels)
     if message:
         raise ProbeFailure(message)
     return levels
+
+
+def four_thirds(levels: list[np.ndarray]) -> float:
+    """The pyramid's texels over level 0's (4/3 for 2^n × 2^n, less 1/(3·4^n))."""
+    return sum(int(np.prod(np.shape(lv)[:2])) for lv in levels) / max(1, int(np.prod(np.shape(levels[0])[:2])))
+
+
+def judge_rip_map(exp: list[list[np.ndarray]], rip: list[list[np.ndarray]], tol: float = pyramids.TOL) -> str:
+    """'' when `rip` is the RIP map `exp` (rip[j][i]: u halved i times, v j times) to float32 precision."""
+    h, w = exp[0][0].shape[:2]
+    shape_got = [len(row) for row in rip]
+    shape_exp = [len(row) for row in exp]
+    if shape_got != shape_exp:
+        return (f"build_rip_map on a {w}×{h} image: {len(rip)} rows of {sorted(set(shape_got))} levels, expected "
+                f"{len(exp)} rows (⌊log2 h⌋ + 1) of {len(exp[0])} (⌊log2 w⌋ + 1): rip[j][i] has u halved i times "
+                "and v halved j times")
+    for j, (grow, erow) in enumerate(zip(rip, exp)):
+        for i, (g, e) in enumerate(zip(grow, erow)):
+            if np.shape(g) != e.shape:
+                swapped = np.shape(g)[:2] == exp[min(i, len(exp) - 1)][min(j, len(exp[0]) - 1)].shape[:2]
+                return (f"build_rip_map on a {w}×{h} image: rip[{j}][{i}] has shape {np.shape(g)}, expected "
+                        f"{e.shape}: rip[j][i] halves u (the width, axis 1) i times and v (the height, axis 0) "
+                        f"j times" + (": i and j are swapped" if swapped else ""))
+            g = np.asarray(g, np.float64)
+            if not np.all(np.abs(g - e) <= tol):
+                err = np.abs(g - e)
+                y, x, c = np.unravel_index(int(np.nanargmax(np.nan_to_num(err, nan=np.inf))), err.shape)
+                return (f"build_rip_map on a {w}×{h} image: rip[{j}][{i}] texel (x={x}, y={y}) channel {c}: got "
+                        f"{g[y, x, c]:.6g}, expected {e[y, x, c]:.6g}: each halving is the exact box filter of "
+                        "build_mip_pyramid along one axis (odd sizes weighted by the overlaps)")
+    return ""
 
 
 def check_rip_map(call, image: np.ndarray) -> None:
     rip = call("prefilter.py", "build_rip_map", image)
     if not rip or not all(isinstance(row, list) for row in rip):
         raise ProbeFailure("build_rip_map must return a list of rows, each a list of levels (rip[j][i])")
-    message = pyramids.diagnose_rip_map(image, rip)
+    message = judge_rip_map(oracle.rip_map(image), rip)
     if message:
         raise ProbeFailure(message)
 
@@ -211,17 +200,12 @@ def sat_boxes(w: int, h: int, n: int = 1200, seed: int = 12) -> tuple[np.ndarray
 def check_sat_box(probe, expect, image: np.ndarray, lo: np.ndarray, hi: np.ndarray, tol: float = SAT_TOL):
     """sat_box on the grader's table of `image`, against the exact float64 box averages."""
     table, scale = grader_table(image)
-    exp_v = np.stack([oracle.box_average(image, tuple(a), tuple(b)) for a, b in zip(lo, hi)])
-    exp = Expectation(value=exp_v, low=exp_v - tol, high=exp_v + tol)
+    exp = oracle.sat_box_expectation(image, lo, hi, tol, table, scale)
     args = [np.hstack([lo, hi]).astype(np.float32), np.tile(scale, (len(lo), 1))]
     probed = probe("sat_box", *args, texture=table)
-    hint = ("the four corners table[y1, x1] − table[y0, x1] − table[y1, x0] + table[y0, x0], in 64-bit integers "
-            "(carries and borrows), then / scale / the area")
-    if not probed.not_implemented.any():
-        d = oracle.diagnose_sat_box(image, lo, hi, probed.values, tol)
-        if d and "differ by more" not in d:
-            hint = reason(d)
-    return expect("sat_box", exp, probed, {"lo": lo, "hi": hi}, default_hint=hint)
+    return expect("sat_box", exp, probed, {"lo": lo, "hi": hi}, classes=oracle.sat_box_classes(lo),
+                  default_hint="the four corners table[y1, x1] − table[y0, x1] − table[y1, x0] + table[y0, x0], in "
+                               "64-bit integers (carries and borrows), then / scale / the area")
 
 
 sat_footprints = oracle.sat_footprints  # the public tests call checks.sat_footprints
@@ -231,24 +215,35 @@ def check_sample_sat(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: fl
     """sample_sat on the grader's table of `image`, against the oracle's exact average over the snapped box."""
     table, scale = grader_table(image)
     wrap = np.broadcast_to(np.asarray(wrap, np.float32), (len(st),)).copy()
-    exp_v = np.zeros((len(st), 4))
-    for m in np.unique(wrap.astype(int)):
-        sel = wrap.astype(int) == m
-        exp_v[sel] = oracle.sample_sat(image, np.asarray(st, np.float64)[sel], np.asarray(dx, np.float64)[sel],
-                                       np.asarray(dy, np.float64)[sel], int(m))
-    exp = Expectation(value=exp_v, low=exp_v - tol, high=exp_v + tol)
-    probed = probe("sample_sat", st, np.hstack([dx, dy]).astype(np.float32), wrap, np.tile(scale, (len(st), 1)),
-                   texture=table)
+    st, dx, dy = (np.asarray(a, np.float32) for a in (st, dx, dy))
+    st64, dx64, dy64 = (a.astype(np.float64) for a in (st, dx, dy))
+    exp = oracle.sample_sat_expectation(image, st64, dx64, dy64, wrap.astype(int), tol)
+    probed = probe("sample_sat", st, np.hstack([dx, dy]), wrap, np.tile(scale, (len(st), 1)), texture=table)
     size = np.array([image.shape[1], image.shape[0]], np.float64)
-    lo, hi = oracle.sat_rectangle(np.asarray(st, np.float64), np.asarray(dx, np.float64), np.asarray(dy, np.float64), size)
-    crosses = ((lo < 0) | (hi > size)).any(axis=1)
-    edge_hint = {0: "WRAP_REPEAT: move lo into [0, size) and split the box where it crosses the right or top edge "
-                    "(up to four boxes, each weighted by its area)",
-                 1: "WRAP_CLAMP: keep the box's part inside the texture (at least the edge texel)"}
-    hints = [(crosses & (wrap == m), edge_hint[m]) for m in (0, 1)]
-    return expect("sample_sat", exp, probed, {"st": st, "dst_dx": dx, "dst_dy": dy, "wrap": wrap}, hints=hints,
+    return expect("sample_sat", exp, probed, {"st": st, "dst_dx": dx, "dst_dy": dy, "wrap": wrap},
+                  classes=oracle.sample_sat_classes(st64, dx64, dy64, size, wrap.astype(int)),
                   default_hint="the footprint's rectangle: centre st·size, half-sizes (|u_x| + |u_y|, |v_x| + |v_y|)/2 "
-                               "texels (at most size/2), corners ⌊c ∓ h + ½⌋, at least one texel; then sat_box")
+                               "texels (NaN → 0, at most size/2), corners ⌊c ∓ h + ½⌋, at least one texel; then "
+                               "sat_box")
+
+
+def sat_lookup(table: np.ndarray, scale: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """What the GL device computes from build_sat's integer table (H+1, W+1, c) of 64-bit words: the four-corner
+    sum (S[y1,x1] + S[y0,x0]) − (S[y0,x1] + S[y1,x0]) exact modulo 2⁶⁴ (as sat_box's carries do), read as a
+    signed integer, converted to float32 as texgl_int64_to_float does (|value|'s high and low words each rounded,
+    then their sum), then / scale / area in float32. lo, hi: (N, 2) ints. Returns (N, c) float32."""
+    t = np.asarray(table).astype(np.uint64, copy=False)
+    x0, y0, x1, y1 = lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]
+    with np.errstate(over="ignore"):
+        s = ((t[y1, x1] + t[y0, x0]) - (t[y0, x1] + t[y1, x0])).view(np.int64)  # wraps around: exact mod 2⁶⁴
+    negative = s < 0
+    mag = np.where(negative, (~s.view(np.uint64)) + np.uint64(1), s.view(np.uint64))  # |s|, as uint64
+    hi_word = (mag >> np.uint64(32)).astype(np.float32)
+    lo_word = (mag & np.uint64(0xFFFFFFFF)).astype(np.float32)
+    f = hi_word * np.float32(4294967296.0) + lo_word
+    f = np.where(negative, -f, f)
+    area = ((x1 - x0) * (y1 - y0)).astype(np.float32)[:, None]
+    return f / np.asarray(scale, np.float32) / area
 
 
 def check_build_sat(call, image: np.ndarray, tol: float = SAT_TOL, boxes: int = 1500) -> None:
@@ -271,7 +266,7 @@ def check_build_sat(call, image: np.ndarray, tol: float = SAT_TOL, boxes: int = 
         raise ProbeFailure(f"build_sat on a {w}×{h} image: the first row and column of the table must be zero "
                            "(table[y, x] sums the texels x' < x, y' < y)")
     lo, hi = sat_boxes(w, h, n=boxes, seed=w * 7 + h)
-    got = oracle.sat_lookup(table, scale, lo, hi)
+    got = sat_lookup(table, scale, lo, hi)
     exp = np.stack([oracle.box_average(image, tuple(a), tuple(b)) for a, b in zip(lo, hi)])
     # relative beyond 1: the device's float32 conversion and divisions round relative to the box's value (HDR)
     err = (np.abs(got.astype(np.float64) - exp) / np.maximum(1.0, np.abs(exp))).max(axis=1)
@@ -301,12 +296,9 @@ def check_seamless_gradients(probe, expect, quads):
     uv, q = oracle.quad_inputs(quads, MAX_WIDTH)
     exp = oracle.seamless_gradients(uv, MAX_WIDTH)
     probed = probe("seamless_gradients", uv)
-    hints = [(np.zeros(len(uv), bool), "")]
-    if not probed.not_implemented.any():
-        hints = oracle.diagnose_seamless_gradients(uv, MAX_WIDTH, probed.values, accepts(exp, probed.values))
     c00, c10, c01 = oracle.quad_corners(uv, MAX_WIDTH)
+    kinds = np.array(oracle.SEAM_KINDS, dtype=object)[quads["kind"][q]]
     return expect("seamless_gradients", exp, probed,
                   {"uv": uv, "the quad's u at (0,0), (1,0), (0,1)": np.column_stack([c00[:, 0], c10[:, 0], c01[:, 0]]),
-                   "case": np.array(oracle.SEAM_KINDS, dtype=object)[quads["kind"][q]]}, hints=hints,
-                  default_hint="u1 = fract(u), u2 = fract(u + ½) − ½; the dFdx and dFdy of the one whose fwidth is "
-                               "smaller; v's as they are")
+                   "case": kinds}, classes=kinds.astype(str),
+                  default_hint="u1 = fract(u), u2 = fract(u + ½) − ½; " + oracle.SEAM_PICK + "; v's as they are")

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from framework.oracles.expect import EPS32, Expectation
+from framework.oracles.expect import EPS32, Expectation, Mistake
 
 def _t(v, digits: int) -> str:
     """A vector for messages: (0.805, -0.087)."""
@@ -69,25 +69,6 @@ def box_average(image: np.ndarray, lo: tuple[int, int], hi: tuple[int, int]) -> 
     return np.asarray(image[y0:y1, x0:x1], dtype=np.float64).mean(axis=(0, 1))
 
 
-def sat_lookup(table: np.ndarray, scale: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """What the GL device computes from build_sat's integer table (H+1, W+1, c) of 64-bit words: the four-corner
-    sum (S[y1,x1] + S[y0,x0]) − (S[y0,x1] + S[y1,x0]) exact modulo 2⁶⁴ (as sat_box's carries do), read as a
-    signed integer, converted to float32 as texgl_int64_to_float does (|value|'s high and low words each rounded,
-    then their sum), then / scale / area in float32. lo, hi: (N, 2) ints. Returns (N, c) float32."""
-    t = np.asarray(table).astype(np.uint64, copy=False)
-    x0, y0, x1, y1 = lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]
-    with np.errstate(over="ignore"):
-        s = ((t[y1, x1] + t[y0, x0]) - (t[y0, x1] + t[y1, x0])).view(np.int64)  # wraps around: exact mod 2⁶⁴
-    negative = s < 0
-    mag = np.where(negative, (~s.view(np.uint64)) + np.uint64(1), s.view(np.uint64))  # |s|, as uint64
-    hi_word = (mag >> np.uint64(32)).astype(np.float32)
-    lo_word = (mag & np.uint64(0xFFFFFFFF)).astype(np.float32)
-    f = hi_word * np.float32(4294967296.0) + lo_word
-    f = np.where(negative, -f, f)
-    area = ((x1 - x0) * (y1 - y0)).astype(np.float32)[:, None]
-    return f / np.asarray(scale, np.float32) / area
-
-
 def float_sat_lookup(table: np.ndarray, offset: np.ndarray, lo: np.ndarray, hi: np.ndarray,
                      dtype=np.float32) -> np.ndarray:
     """A float table's lookup (the naive table, or one with an offset subtracted): (S[y1,x1] − S[y0,x1] − S[y1,x0]
@@ -118,66 +99,89 @@ def mip_lambda(dx, dy, size, bias, max_level) -> np.ndarray:
     return np.where(bad, max_level, np.clip(np.nan_to_num(lam, nan=0.0, posinf=np.inf), 0.0, max_level))
 
 
-def mip_lambda_expectation(dx, dy, size, bias, max_level, slack: float = 2e-3) -> Expectation:
-    """dEQP's legal interval: log2(max(m_u, m_v)) … log2(m_u + m_v) (+ bias, ± float slack), then clamped."""
+def _level_bounds(dx, dy, size, bias, max_level, k: float = 1.0, shift: float = 0.0, lower: bool = True,
+                  upper: bool = True, slack: float = 2e-3):
+    """(value, low, high), each (N,): λ = k·log2 f + bias + shift over dEQP's legal f (max(m_u, m_v) … m_u + m_v),
+    clamped below to 0 when `lower` and above to max_level when `upper`; NaN derivatives → max_level."""
     dx, dy = _texel_derivatives(dx, dy, size)
-    bias = np.broadcast_to(np.asarray(bias, np.float64), (len(dx),))
-    max_level = np.broadcast_to(np.asarray(max_level, np.float64), (len(dx),))
+    n = len(dx)
+    bias = np.broadcast_to(np.asarray(bias, np.float64), (n,))
+    ml = np.broadcast_to(np.asarray(max_level, np.float64), (n,))
     with np.errstate(all="ignore"):
         mu = np.maximum(np.abs(dx[:, 0]), np.abs(dy[:, 0]))
         mv = np.maximum(np.abs(dx[:, 1]), np.abs(dy[:, 1]))
-        low = np.log2(np.maximum(mu, mv)) + bias - slack
-        high = np.log2(mu + mv) + bias + slack
-    value = mip_lambda(dx / size, dy / size, size, bias, max_level)
-    nan = np.isnan(low) | np.isnan(high)
-    low = np.where(nan, max_level, np.clip(low, 0.0, max_level))
-    high = np.where(nan, max_level, np.clip(high, 0.0, max_level))
-    return Expectation(value=value[:, None], low=low[:, None], high=high[:, None])
+        rho = np.maximum(np.hypot(dx[:, 0], dx[:, 1]), np.hypot(dy[:, 0], dy[:, 1]))
+        value = k * np.log2(rho) + bias + shift
+        low = k * np.log2(np.maximum(mu, mv)) + bias + shift - slack
+        high = k * np.log2(mu + mv) + bias + shift + slack
+    nan = np.isnan(low) | np.isnan(high) | np.isnan(value)
+    lo_c, hi_c = (0.0 if lower else -np.inf), np.where(upper, ml, np.inf)
+    out = [np.where(nan, ml, np.clip(a, lo_c, hi_c)) for a in (value, low, high)]
+    return tuple(out)
 
 
-def diagnose_mip_level(dx, dy, size, bias, max_level, got: np.ndarray, ok: np.ndarray) -> str:
-    """One message naming the most likely mistake behind the rejected rows."""
-    got = np.asarray(got, np.float64).reshape(-1)
-    bad = ~ok
-    if not bad.any():
-        return ""
-    g = got[bad]
-    ml = np.broadcast_to(np.asarray(max_level, np.float64), got.shape)[bad]
-    b = np.broadcast_to(np.asarray(bias, np.float64), got.shape)[bad]
-    i = int(np.flatnonzero(bad)[0])
-    dxi, dyi = np.asarray(dx)[i], np.asarray(dy)[i]
-    exp = mip_lambda(dx, dy, size, bias, max_level)
-    sz = np.broadcast_to(np.asarray(size, np.float64), np.asarray(dx).shape)[i]
-    where = (f"mip_level(dst_dx=({dxi[0]:.6g}, {dxi[1]:.6g}), dst_dy=({dyi[0]:.6g}, {dyi[1]:.6g}), "
-             f"size=({sz[0]:g}, {sz[1]:g}), "
-             f"bias={float(np.broadcast_to(bias, got.shape)[i])}, max_level={float(np.broadcast_to(max_level, got.shape)[i])})"
-             f": got {got[i]:.4g}, expected {exp[i]:.4g}")
-    if np.isnan(g).any():
-        return f"{where}. λ is NaN for {int(np.isnan(g).sum())} input(s): give NaN derivatives a finite level " \
-               "(max_level), and clamp λ"
-    if np.isinf(g).any():
-        return f"{where}. λ is infinite for {int(np.isinf(g).sum())} input(s) (log2 0 = −∞, log2 ∞ = ∞): the clamp " \
-               "is missing"
-    if ((g < -1e-6) | (g > ml + 1e-6)).any():
-        return f"{where}. λ is outside [0, max_level] for {int(((g < -1e-6) | (g > ml + 1e-6)).sum())} input(s): " \
-               "the clamp is missing"
-    nan_in = (np.isnan(np.asarray(dx, np.float64)).any(axis=1) | np.isnan(np.asarray(dy, np.float64)).any(axis=1))[bad]
-    if nan_in.all():
-        return f"{where}. NaN derivatives must give max_level: test isnan on dst_dx and dst_dy first (GLSL's max() " \
-               "and clamp() may drop a NaN operand, so it never reaches a later isnan)"
+def mip_lambda_expectation(dx, dy, size, bias, max_level, slack: float = 2e-3) -> Expectation:
+    """dEQP's legal interval: log2(max(m_u, m_v)) … log2(m_u + m_v) (+ bias, ± float slack), then clamped; with
+    the usual mistakes' outputs on the same inputs (level_mistakes), for the judge to name."""
+    value, low, high = _level_bounds(dx, dy, size, bias, max_level, slack=slack)
+    value = mip_lambda(dx, dy, size, bias, max_level)
+    return Expectation(value=value[:, None], low=low[:, None], high=high[:, None], components=("λ",),
+                       mistakes=level_mistakes(dx, dy, size, bias, max_level, slack))
+
+
+def _mistake(hint: str, value, low, high) -> Mistake:
+    col = lambda a: np.asarray(a, np.float64).reshape(len(a), -1)  # noqa: E731
+    return Mistake(hint=hint, value=col(value), low=col(low), high=col(high))
+
+
+def _envelope(*bounds):
+    """The union of several (value, low, high) as one interval per row (value from the first)."""
+    return bounds[0][0], np.minimum.reduce([b[1] for b in bounds]), np.maximum.reduce([b[2] for b in bounds])
+
+
+LEVEL_NAN_DROPPED = ("NaN derivatives must give max_level: test isnan on dst_dx and dst_dy first (GLSL's max() and "
+                     "clamp() may drop a NaN operand, so it never reaches a later isnan)")
+
+
+def level_mistakes(dx, dy, size, bias, max_level, slack: float = 2e-3) -> tuple[Mistake, ...]:
+    """The usual wrong mip_level formulas, evaluated on the inputs (each over GL's legal f, as the right one):
+    NaN out, no clamp (or half of it), NaN dropped by max(), log2 ρ², off by ±1, the bias not added."""
+    dx, dy = np.asarray(dx, np.float64), np.asarray(dy, np.float64)
+    n = len(dx)
+    b = lambda **kw: _level_bounds(dx, dy, size, bias, max_level, slack=slack, **kw)  # noqa: E731
+    # max() dropping a NaN: the NaN component (or the whole NaN vector, through length()) counts as 0;
+    # a NaN λ clamped by llvmpipe's clamp() gives 0
+    zero_c = lambda a: np.nan_to_num(a, nan=0.0, posinf=np.inf, neginf=-np.inf)  # noqa: E731
+    zero_v = lambda a: np.where(np.isnan(a).any(axis=1, keepdims=True), 0.0, a)  # noqa: E731
+    dropped = _envelope(*(_level_bounds(f(dx), f(dy), size, bias, max_level, slack=slack) for f in (zero_c, zero_v)))
+    nan_in = np.isnan(dx).any(axis=1) | np.isnan(dy).any(axis=1)
+    dropped = (np.where(nan_in, 0.0, dropped[0]), np.where(nan_in, 0.0, dropped[1]), dropped[2])
+    nan = np.full(n, np.nan)
+    return (
+        _mistake("λ is NaN: give NaN derivatives a finite level (max_level), and clamp λ", nan, nan, nan),
+        _mistake("λ is not clamped (log2 0 = −∞, log2 ∞ = ∞): the clamp is missing: clamp λ to [0, max_level]",
+                 *b(lower=False, upper=False)),
+        _mistake("λ below 0 is not clamped (magnification, zero derivatives: log2 0 = −∞): the clamp is missing "
+                 "below 0", *b(lower=False)),
+        _mistake("λ above max_level is not clamped (huge or infinite derivatives): the clamp is missing above "
+                 "max_level", *b(upper=False)),
+        _mistake(LEVEL_NAN_DROPPED, *dropped),
+        _mistake("λ is log2(ρ²), twice log2 ρ: with ρ² = u² + v², λ = ½·log2(ρ²)", *b(k=2.0)),
+        _mistake("λ is off by +1 level everywhere", *b(shift=1.0)),
+        _mistake("λ is off by -1 level everywhere", *b(shift=-1.0)),
+        _mistake("the bias is not added: λ = log2 ρ + bias, then the clamp",
+                 *_level_bounds(dx, dy, size, 0.0, max_level, slack=slack)),
+    )
+
+
+def level_classes(dx, dy, size, bias, max_level) -> np.ndarray:
+    """(N,) the input class of each mip_level row, for partial credit by class."""
     dxs, dys = _texel_derivatives(dx, dy, size)
-    with np.errstate(all="ignore"):
-        rho = np.maximum(np.hypot(dxs[:, 0], dxs[:, 1]), np.hypot(dys[:, 0], dys[:, 1]))[bad]
-        squared = np.clip(2 * np.log2(rho) + b, 0, ml)
-    if np.nanmean(np.abs(g - squared) < 1e-2) > 0.8:
-        return f"{where}. λ is log2(ρ²), twice log2 ρ: with ρ² = u² + v², λ = ½·log2(ρ²)"
-    e = exp[bad]
-    for k in (1, -1):
-        if np.mean(np.abs(g - np.clip(e + k, 0, ml)) < 1e-2) > 0.8:
-            return f"{where}. λ is off by {k:+d} level everywhere"
-    if np.mean(np.abs(g - np.clip(e - b, 0, ml)) < 1e-2) > 0.8:
-        return f"{where}. the bias is not added"
-    return f"{where}. outside GL's legal interval log2(max(m_u, m_v)) … log2(m_u + m_v) for {int(bad.sum())} input(s)"
+    a = np.hstack([dxs, dys])
+    lam = mip_lambda(dx, dy, size, bias, max_level)
+    return np.select([np.isnan(a).any(axis=1), np.isinf(a).any(axis=1), (a == 0).all(axis=1), lam <= 0],
+                     ["NaN derivatives", "infinite derivatives", "zero derivatives", "magnification"],
+                     "minification")
 
 
 # --- sampling the pyramid --------------------------------------------------------------------------------
@@ -228,41 +232,62 @@ def sample_trilinear(levels: list[np.ndarray], st: np.ndarray, lam: np.ndarray, 
     return (1 - f) * s[d1, n] + f * s[d2, n]
 
 
-def _rejected(got, exp: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray, int | None]:
-    """A probe's result (its first 4 components, float64), its rows farther than tol from exp, the first of them
-    (None when every row is within tol)."""
-    got = np.asarray(got, np.float64)[:, :4]
-    bad = np.abs(got - exp).max(axis=1) > tol
-    return got, bad, int(np.flatnonzero(bad)[0]) if bad.any() else None
+def _per_wrap(fn, st, wrap, *args) -> np.ndarray:
+    """fn(st[sel], *args[sel], m) for each wrap mode m of the (N,) wrap, gathered: (N, c)."""
+    st = np.asarray(st, np.float64)
+    wrap = np.broadcast_to(np.asarray(wrap).astype(int), (len(st),))
+    out = None
+    for m in np.unique(wrap):
+        sel = wrap == m
+        v = fn(st[sel], *(np.asarray(a)[sel] for a in args), int(m))
+        out = np.zeros((len(st), v.shape[1])) if out is None else out
+        out[sel] = v
+    return out
 
 
-def diagnose_sampler(levels, st, lam, wrap, got, tol, name: str) -> str:
-    """If a mip sampler's rejected results match another level's bilinear sample, say which."""
+def _sampler_bounds(levels, st, lam, wrap, name: str, tol: float):
+    """(value, low, high) (N, c) of a mip sampler; for nearest-mip at λ within rounding of k + ½ either level."""
+    fn = sample_mip_nearest if name == "sample_mip_nearest" else sample_trilinear
+    lam = np.asarray(lam, np.float64)
+    at = lambda shift: _per_wrap(lambda s, l, m: fn(levels, s, l + shift, m), st, wrap, lam)  # noqa: E731
+    value = at(0.0)
+    alts = [at(-1e-5), at(1e-5)] if name == "sample_mip_nearest" else [value]
+    return value, np.minimum.reduce(alts) - tol, np.maximum.reduce(alts) + tol
+
+
+BLEND_HINT = "blend levels ⌊λ⌋ and ⌊λ⌋ + 1 by frac(λ)"
+
+
+def sampler_expectation(levels, st, lam, wrap, name: str, tol: float) -> Expectation:
+    """sample_mip_nearest or sample_trilinear on the oracle's pyramid, with the usual mistakes' outputs: a level
+    off by one, (trilinear) one level only, the other wrap mode."""
     q = len(levels) - 1
-    exp = (sample_mip_nearest if name == "sample_mip_nearest" else sample_trilinear)(levels, st, lam, wrap)
-    got, bad, i = _rejected(got, exp, tol)
-    if i is None:
-        return ""
-    head = (f"{name}(st={_t(st[i], 5)}, lambda={lam[i]:.4g}, wrap={wrap}): got "
-            f"{_t(got[i], 4)}, expected {_t(exp[i], 4)}")
-    for k in (1, -1):
-        shifted = (sample_mip_nearest if name == "sample_mip_nearest" else sample_trilinear)(
-            levels, st[bad], np.clip(lam[bad] + k, 0, q), wrap)
-        if np.mean(np.abs(got[bad] - shifted).max(axis=1) <= tol) > 0.8:
-            return f"{head}. The results are those of level λ {k:+d}: the level is off by one"
+    lam = np.asarray(lam, np.float64)
+    wrap = np.broadcast_to(np.asarray(wrap).astype(int), (len(lam),))
+    value, low, high = _sampler_bounds(levels, st, lam, wrap, name, tol)
+    mistakes = [_mistake(f"The results are those of level λ {k:+d}: the level is off by one",
+                         *_sampler_bounds(levels, st, np.clip(lam + k, 0, q), wrap, name, tol)) for k in (1, -1)]
     if name == "sample_trilinear":
-        for one in (sample_mip_nearest(levels, st[bad], np.clip(lam[bad], 0, q), wrap),
-                    sample_trilinear(levels, st[bad], np.floor(np.clip(lam[bad], 0, q)), wrap)):
-            if np.mean(np.abs(got[bad] - one).max(axis=1) <= tol) > 0.8:
-                return f"{head}. The results are those of one level: blend levels ⌊λ⌋ and ⌊λ⌋ + 1 by frac(λ)"
-    return f"{head}; {int(bad.sum())} of {len(st)} inputs differ by more than {tol}"
+        mistakes += [
+            _mistake("The results are those of the nearest level alone: " + BLEND_HINT,
+                     *_sampler_bounds(levels, st, np.clip(lam, 0, q), wrap, "sample_mip_nearest", tol)),
+            _mistake("The results are those of level ⌊λ⌋ alone: " + BLEND_HINT,
+                     *_sampler_bounds(levels, st, np.floor(np.clip(lam, 0, q)), wrap, name, tol))]
+    mistakes.append(_mistake("The wrap modes are exchanged: wrap 0 is REPEAT, 1 is CLAMP_TO_EDGE",
+                             *_sampler_bounds(levels, st, lam, 1 - wrap, name, tol)))
+    return Expectation(value=value, low=low, high=high, components=("r", "g", "b", "a"), mistakes=tuple(mistakes))
+
+
+def sampler_classes(lam, q: int) -> np.ndarray:
+    lam = np.asarray(lam, np.float64)
+    return np.select([lam <= 0, lam >= q], ["λ ≤ 0 (level 0)", "λ at or beyond the last level"], "λ between levels")
 
 
 # --- RIP map ---------------------------------------------------------------------------------------------
 
 
 def rip_levels(dx, dy, size, max_levels) -> np.ndarray:
-    """Per-axis levels: λ_u = log2(max(|u_x|, |u_y|)), λ_v = log2(max(|v_x|, |v_y|)), each clamped."""
+    """Per-axis levels: λ_u = log2(max(|u_x|, |u_y|)), λ_v = log2(max(|v_x|, |v_y|)), each clamped; NaN → the last."""
     dxs, dys = _texel_derivatives(dx, dy, size)
     with np.errstate(all="ignore"):
         m = np.stack([np.maximum(np.abs(dxs[:, 0]), np.abs(dys[:, 0])),
@@ -272,20 +297,53 @@ def rip_levels(dx, dy, size, max_levels) -> np.ndarray:
     return np.clip(lam, 0, np.asarray(max_levels, np.float64))
 
 
-def sample_rip(rip, st, dx, dy, wrap) -> np.ndarray:
-    """Bilinear in each of the four RIP levels around (λ_u, λ_v), blended by their fractions."""
+def rip_levels_nan_dropped(dx, dy, size, max_levels) -> np.ndarray:
+    """The levels of a sample_rip that tests isnan after max(): GLSL's max() drops a NaN operand (llvmpipe's does),
+    so a NaN in one of u_x, u_y leaves the other's level (NaN, then the last level, only when both are)."""
+    with np.errstate(all="ignore"):
+        m = np.fmax(np.abs(np.asarray(dx, np.float64)), np.abs(np.asarray(dy, np.float64))) * size
+        lam = np.log2(m)
+    return np.clip(np.where(np.isnan(lam), max_levels, lam), 0, max_levels)
+
+
+def sample_rip(rip, st, dx, dy, wrap: int, levels=rip_levels) -> np.ndarray:
+    """Bilinear in each of the four RIP levels around (λ_u, λ_v), blended by their fractions (every level sampled
+    at every st, then gathered); `levels` computes (λ_u, λ_v) (rip_levels, or a known mistake)."""
     qu, qv = len(rip[0]) - 1, len(rip) - 1
     h, w = rip[0][0].shape[:2]
-    lam = rip_levels(dx, dy, np.array([w, h], np.float64), np.array([qu, qv], np.float64))
+    lam = levels(dx, dy, np.array([w, h], np.float64), np.array([qu, qv], np.float64))
     iu, iv = np.floor(lam[:, 0]).astype(int), np.floor(lam[:, 1]).astype(int)
     fu, fv = (lam[:, 0] - iu)[:, None], (lam[:, 1] - iv)[:, None]
-    out = np.zeros((len(st), rip[0][0].shape[2]))
-    for n in range(len(st)):
-        def at(i, j):
-            return bilinear_level(rip[min(j, qv)][min(i, qu)], st[n:n + 1], wrap)[0]
-        out[n] = ((1 - fv[n]) * ((1 - fu[n]) * at(iu[n], iv[n]) + fu[n] * at(iu[n] + 1, iv[n]))
-                  + fv[n] * ((1 - fu[n]) * at(iu[n], iv[n] + 1) + fu[n] * at(iu[n] + 1, iv[n] + 1)))
-    return out
+    st = np.asarray(st, np.float64)
+    s = np.stack([np.stack([bilinear_level(lv, st, wrap) for lv in row]) for row in rip])  # (qv+1, qu+1, N, c)
+    n = np.arange(len(st))
+
+    def at(i, j):
+        return s[np.minimum(j, qv), np.minimum(i, qu), n]
+
+    return ((1 - fv) * ((1 - fu) * at(iu, iv) + fu * at(iu + 1, iv))
+            + fv * ((1 - fu) * at(iu, iv + 1) + fu * at(iu + 1, iv + 1)))
+
+
+def rip_expectation(rip, st, dx, dy, wrap, tol: float) -> Expectation:
+    """sample_rip on `rip`, with the usual mistakes' outputs: a NaN dropped by max(), λ_u and λ_v swapped."""
+    dx, dy = np.asarray(dx, np.float64), np.asarray(dy, np.float64)
+    run = lambda **kw: _per_wrap(lambda s, a, b, m: sample_rip(rip, s, a, b, m, **kw), st, wrap, dx, dy)  # noqa: E731
+    value = run()
+    swapped = _per_wrap(lambda s, a, b, m: sample_rip(rip, s, a[:, ::-1], b[:, ::-1], m), st, wrap, dx, dy)
+    bounds = lambda v: (v, v - tol, v + tol)  # noqa: E731
+    return Expectation(value=value, low=value - tol, high=value + tol, components=("r", "g", "b", "a"), mistakes=(
+        _mistake("a NaN derivative was dropped: GLSL's max() may drop a NaN operand (llvmpipe's does), so test isnan "
+                 "on dst_dx and dst_dy before max(); NaN in u_x or u_y gives λ_u the last level (the same for v)",
+                 *bounds(run(levels=rip_levels_nan_dropped))),
+        _mistake("λ_u and λ_v are swapped: λ_u = log2 max(|u_x|, |u_y|) with u = s·w, λ_v = log2 max(|v_x|, |v_y|) "
+                 "with v = t·h", *bounds(swapped))))
+
+
+def derivative_classes(dx, dy) -> np.ndarray:
+    a = np.hstack([np.asarray(dx, np.float64), np.asarray(dy, np.float64)])
+    return np.select([np.isnan(a).any(axis=1), np.isinf(a).any(axis=1), (a == 0).any(axis=1)],
+                     ["NaN derivatives", "infinite derivatives", "zero derivatives"], "finite derivatives")
 
 
 # --- summed-area table lookups -----------------------------------------------------------------------------
@@ -324,39 +382,116 @@ def sample_sat(image: np.ndarray, st, dx, dy, wrap: int) -> np.ndarray:
     return out
 
 
-def diagnose_sat_box(image, lo, hi, got, tol) -> str:
-    """sat_box(sat_lo, sat_hi, scale, lo, hi) vs the exact average of texels [lo, hi): names an unscaled sum or a
-    shifted corner."""
-    exp = np.stack([box_average(image, tuple(a), tuple(b)) for a, b in zip(lo, hi)])
-    got, bad, i = _rejected(got, exp, tol)
-    if i is None:
-        return ""
-    head = (f"sat_box(lo={_t(lo[i], 0)}, hi={_t(hi[i], 0)}): got {_t(got[i], 4)}, "
-            f"expected {_t(exp[i], 4)}")
-    area = ((hi[:, 0] - lo[:, 0]) * (hi[:, 1] - lo[:, 1]))[:, None]
-    if np.mean(np.abs(got[bad] - exp[bad] * area[bad]).max(axis=1) <= tol * area[bad].max()) > 0.8:
-        return f"{head}. That is the box's sum, not its average: divide by the area (x1 − x0)(y1 − y0)"
-    h, w = image.shape[:2]
+def _box_sums(image: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """The exact sums over texels [lo, hi) (N, c), NaN where the box is not inside the image or empty."""
     img = np.asarray(image, np.float64)
+    h, w = img.shape[:2]
+    prefix = np.zeros((h + 1, w + 1, img.shape[2]))
+    prefix[1:, 1:] = img.cumsum(axis=0).cumsum(axis=1)
+    valid = (lo >= 0).all(axis=1) & (hi[:, 0] <= w) & (hi[:, 1] <= h) & (hi > lo).all(axis=1)
+    x0, y0 = np.clip(lo[:, 0], 0, w), np.clip(lo[:, 1], 0, h)
+    x1, y1 = np.clip(hi[:, 0], 0, w), np.clip(hi[:, 1], 0, h)
+    s = prefix[y1, x1] - prefix[y0, x1] - prefix[y1, x0] + prefix[y0, x0]
+    return np.where(valid[:, None], s, np.nan)
+
+
+def _no_carry_sums(table: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """(C_dh + C_gb) − (C_db + C_gh) on the tables' 32-bit words with every carry and borrow dropped, read as a
+    signed 64-bit integer (N, c) float64."""
+    t = np.asarray(table).astype(np.uint64, copy=False)
+    x0, y0, x1, y1 = lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]
+    mask = np.uint64(0xFFFFFFFF)
+    lo_w = lambda a: a & mask  # noqa: E731
+    hi_w = lambda a: a >> np.uint64(32)  # noqa: E731
+    dh, gb, db, gh = t[y1, x1], t[y0, x0], t[y0, x1], t[y1, x0]
+    with np.errstate(over="ignore"):
+        low = ((lo_w(dh) + lo_w(gb)) - (lo_w(db) + lo_w(gh))) & mask
+        high = ((hi_w(dh) + hi_w(gb)) - (hi_w(db) + hi_w(gh))) & mask
+        return ((high << np.uint64(32)) | low).view(np.int64).astype(np.float64)
+
+
+CORNERS = {"C_dh = table[y1, x1]": (1, 1), "C_db = table[y0, x1]": (1, 0), "C_gh = table[y1, x0]": (0, 1),
+           "C_gb = table[y0, x0]": (0, 0)}
+_SIGN = {(1, 1): 1, (0, 0): 1, (1, 0): -1, (0, 1): -1}
+
+
+def sat_box_expectation(image, lo, hi, tol: float, table: np.ndarray, scale: np.ndarray) -> Expectation:
+    """sat_box on `table` (build_sat's contract for `image`, with `scale`) against the exact averages of texels
+    [lo, hi), with the usual mistakes' outputs: the sum not divided by the area, a corner off by one texel, a
+    corner term missing, the carries dropped."""
+    lo, hi = np.asarray(lo, np.int64), np.asarray(hi, np.int64)
+    value = np.stack([box_average(image, tuple(a), tuple(b)) for a, b in zip(lo, hi)])
+    area = ((hi[:, 0] - lo[:, 0]) * (hi[:, 1] - lo[:, 1])).astype(np.float64)[:, None]
+    bounds = lambda v: (np.nan_to_num(v, nan=np.inf), np.nan_to_num(v, nan=np.inf) - tol * np.maximum(1, np.abs(v)),  # noqa: E731
+                        np.nan_to_num(v, nan=-np.inf) + tol * np.maximum(1, np.abs(v)))
+    mistakes = [_mistake("That is the box's sum, not its average: divide by the area (x1 − x0)(y1 − y0)",
+                         *bounds(value * area))]
     for d in ((-1, 0, 0, 0), (0, -1, 0, 0), (0, 0, -1, 0), (0, 0, 0, -1), (1, 0, 0, 0), (0, 1, 0, 0),
               (0, 0, 1, 0), (0, 0, 0, 1), (-1, -1, 0, 0), (0, 0, -1, -1), (1, 1, 0, 0), (0, 0, 1, 1),
               (-1, -1, -1, -1), (1, 1, 1, 1)):
         l2, h2 = lo + np.array(d[:2]), hi + np.array(d[2:])
-        valid = (l2 >= 0).all(axis=1) & (h2[:, 0] <= w) & (h2[:, 1] <= h) & (h2 > l2).all(axis=1)
-        rows = bad & valid
-        if rows.sum() < 0.5 * bad.sum():
-            continue
-        sums = np.zeros_like(got)
-        sums[rows] = np.stack([img[b[1]:c[1], b[0]:c[0]].sum(axis=(0, 1)) for b, c in zip(l2[rows], h2[rows])])
-        for denom in (area, ((h2[:, 0] - l2[:, 0]) * (h2[:, 1] - l2[:, 1]))[:, None]):
-            with np.errstate(all="ignore"):
-                cand = sums / denom
-            if np.mean(np.abs(got[rows] - cand[rows]).max(axis=1) <= tol) > 0.8:
-                which = "lower-left (lo)" if any(d[:2]) else "upper-right (hi)"
-                return (f"{head}. That is the average over a box whose {which} corner is shifted by "
-                        f"{_t(d[:2] if any(d[:2]) else d[2:], 0)} texel: a corner is off by one texel. table[y, x] sums "
-                        "the texels x' < x, y' < y: the box [x0, x1) × [y0, y1) uses table rows y0, y1 and columns x0, x1")
-    return f"{head}; {int(bad.sum())} of {len(lo)} boxes differ by more than {tol}"
+        sums = _box_sums(image, l2, h2)
+        which = "lower-left (lo)" if any(d[:2]) else "upper-right (hi)"
+        shift = _t(d[:2] if any(d[:2]) else d[2:], 0)
+        with np.errstate(all="ignore"):
+            cands = (sums / area, sums / ((h2[:, 0] - l2[:, 0]) * (h2[:, 1] - l2[:, 1]))[:, None])
+        v = np.where(np.isnan(cands[0]), np.nan, cands[0])
+        low = np.fmin(cands[0], cands[1]) - tol
+        high = np.fmax(cands[0], cands[1]) + tol
+        mistakes.append(_mistake(
+            f"That is the average over a box whose {which} corner is shifted by {shift} texel: a corner is off by "
+            "one texel. table[y, x] sums the texels x' < x, y' < y: the box [x0, x1) × [y0, y1) uses table rows y0, "
+            "y1 and columns x0, x1", np.nan_to_num(v, nan=np.inf), np.nan_to_num(low, nan=np.inf),
+            np.nan_to_num(high, nan=-np.inf)))
+    t = np.asarray(table).view(np.int64).astype(np.float64) / np.asarray(scale, np.float64)  # each corner's sum
+    for name, (cx, cy) in CORNERS.items():
+        corner = t[np.where(cy, hi[:, 1], lo[:, 1]), np.where(cx, hi[:, 0], lo[:, 0])]
+        mistakes.append(_mistake(f"A corner term is missing ({name}): C = (C_dh − C_db − C_gh + C_gb) / area",
+                                 *bounds(value - _SIGN[(cx, cy)] * corner / area)))
+    dropped = _no_carry_sums(table, lo, hi) / np.asarray(scale, np.float64) / area
+    mistakes.append(_mistake("The low words' carries and borrows do not reach the high words: add the low words with "
+                             "uaddCarry and subtract them with usubBorrow, then add the carry (subtract the borrow) "
+                             "in the high words", *bounds(dropped)))
+    return Expectation(value=value, low=value - tol, high=value + tol, components=("r", "g", "b", "a"),
+                       mistakes=tuple(mistakes))
+
+
+def sat_box_classes(lo) -> np.ndarray:
+    lo = np.asarray(lo)
+    return np.where((lo == 0).any(axis=1), "boxes on the table's first row or column", "other boxes")
+
+
+def sample_sat_expectation(image, st, dx, dy, wrap, tol: float) -> Expectation:
+    """sample_sat against the exact average over the snapped box, with the usual mistakes' outputs: the other wrap
+    mode (REPEAT without the split, CLAMP wrapped), half-sizes not halved or taken as a max, corners not snapped
+    by + ½."""
+    st, dx, dy = (np.asarray(a, np.float64) for a in (st, dx, dy))
+    wrap = np.broadcast_to(np.asarray(wrap).astype(int), (len(st),))
+    size = np.array([image.shape[1], image.shape[0]], np.float64)
+    run = lambda s, a, b, w: _per_wrap(lambda s_, a_, b_, m: sample_sat(image, s_, a_, b_, m), s, w, a, b)  # noqa: E731
+    value = run(st, dx, dy, wrap)
+    bounds = lambda v: (v, v - tol, v + tol)  # noqa: E731
+    with np.errstate(invalid="ignore"):
+        m = np.column_stack([np.fmax(np.abs(dx[:, 0]), np.abs(dy[:, 0])), np.fmax(np.abs(dx[:, 1]), np.abs(dy[:, 1]))])
+    return Expectation(value=value, low=value - tol, high=value + tol, components=("r", "g", "b", "a"), mistakes=(
+        _mistake("WRAP_REPEAT: move lo into [0, size) and split the box where it crosses the right or top edge (up to "
+                 "four boxes, each weighted by its area)", *bounds(np.where((wrap == 0)[:, None],
+                                                                            run(st, dx, dy, 1 + 0 * wrap), value))),
+        _mistake("WRAP_CLAMP: keep the box's part inside the texture (at least the edge texel), do not wrap it",
+                 *bounds(np.where((wrap == 1)[:, None], run(st, dx, dy, 0 * wrap), value))),
+        _mistake("the half-sizes are not halved: h = (|u_x| + |u_y|, |v_x| + |v_y|) / 2",
+                 *bounds(run(st, 2 * dx, 2 * dy, wrap))),
+        _mistake("the half-sizes are the max of the two derivatives: h = (|u_x| + |u_y|, |v_x| + |v_y|) / 2, the sum",
+                 *bounds(run(st, m, 0 * m, wrap))),
+        _mistake("the corners are not snapped to the nearest texel edge: lo = ⌊c − h + ½⌋, hi = ⌊c + h + ½⌋",
+                 *bounds(run(st - 0.5 / size, dx, dy, wrap)))))
+
+
+def sample_sat_classes(st, dx, dy, size, wrap) -> np.ndarray:
+    lo, hi = sat_rectangle(st, dx, dy, size)
+    crosses = ((lo < 0) | (hi > np.asarray(size))).any(axis=1)
+    wrap = np.broadcast_to(np.asarray(wrap).astype(int), (len(lo),))
+    return np.where(crosses, np.where(wrap == 0, "repeat across the edge", "clamp at the edge"), "inside the texture")
 
 
 # --- the seam: seamless_gradients (Tarini 2012) --------------------------------------------------------------
@@ -431,56 +566,47 @@ def quad_corners(uv: np.ndarray, width: int) -> tuple[np.ndarray, np.ndarray, np
     return (np.tile(c, (2, 1)) for c in (c00, c10, c01))
 
 
+SEAM_PICK = ("the derivatives of the u whose fwidth = |dFdx| + |dFdy| is smaller (fwidth sees a jump along y as well "
+             "as along x)")
+
+
+def _tarini_candidates(c00, c10, c01):
+    """(d1, d2): the steps (∂/∂x, ∂/∂y) of u1 = fract(u) and u2 = fract(u + ½) − ½ across the quad, (N, 2) each."""
+    u1 = [c[:, 0] - np.floor(c[:, 0]) for c in (c00, c10, c01)]
+    u2 = [c[:, 0] + 0.5 - np.floor(c[:, 0] + 0.5) - 0.5 for c in (c00, c10, c01)]
+    return tuple(np.column_stack([u[1] - u[0], u[2] - u[0]]) for u in (u1, u2))
+
+
 def seamless_gradients(uv: np.ndarray, width: int) -> Expectation:
     """What seamless_gradients must return for each input of quad_inputs' layout, (∂u/∂x, ∂v/∂x, ∂u/∂y, ∂v/∂y):
     u's steps across the quad taken the short way round the texture, d − round(d) ∈ [−½, ½] (u and u ± 1 are
     the same point), v's as they are. Within the float32 rounding of the inputs (fract and the ½ shift each
-    round once): 8 ulps of the quad's largest |u|, |v| or 1."""
+    round once): 8 ulps of the quad's largest |u|, |v| or 1. With the usual mistakes' outputs: the input's own
+    jump kept, the u with the larger fwidth taken, the u picked by dFdx alone, duv_dx and duv_dy swapped."""
     c00, c10, c01 = quad_corners(uv, width)
     dx, dy = c10 - c00, c01 - c00
+    raw = np.column_stack([dx, dy])
     dx[:, 0] -= np.round(dx[:, 0])
     dy[:, 0] -= np.round(dy[:, 0])
     value = np.column_stack([dx, dy])
     scale = np.maximum(np.abs(np.stack([c00, c10, c01])).max(axis=(0, 2)), 1.0)
     tol = (16 * EPS32 * scale)[:, None]
-    return Expectation(value=value, low=value - tol, high=value + tol)
-
-
-def diagnose_seamless_gradients(uv: np.ndarray, width: int, got: np.ndarray, ok: np.ndarray) -> list[tuple]:
-    """Hints (mask, text) for seamless_gradients' rejected inputs (quad_inputs' layout), naming the mistake the
-    pattern of wrong quads points at: the input's own jump kept, the larger fwidth taken, x and y swapped…"""
-    c00, c10, c01 = quad_corners(uv, width)
-    got = np.asarray(got, np.float64)
-    exp = seamless_gradients(uv, width).value
-    raw = np.column_stack([c10 - c00, c01 - c00])  # dFdx(uv), dFdy(uv) as they are
-
-    def crosses(shift):  # fract(u + shift) jumps inside the quad (the input's three pixels and the fourth)
-        f = [np.floor(c[:, 0] + shift) for c in (c00, c10, c01, c10 + c01 - c00)]
-        return (f[0] != f[1]) | (f[0] != f[2]) | (f[0] != f[3])
-
-    u1_jump, u2_jump = crosses(0.0), crosses(0.5)
-    close = lambda x, y: np.abs(x - y) <= 1e-3
-    bad = ~np.asarray(ok, bool)
-    u_bad = bad & ~(close(got[:, 0], exp[:, 0]) & close(got[:, 2], exp[:, 2]))
-    v_bad = bad & ~(close(got[:, 1], exp[:, 1]) & close(got[:, 3], exp[:, 3]))
-    swapped = bad & close(got[:, [2, 3, 0, 1]], exp).all(axis=1)
-    kept = u_bad & (np.abs(raw[:, [0, 2]]) > 0.5).any(axis=1) & close(got[:, [0, 2]], raw[:, [0, 2]]).all(axis=1)
-    rate = lambda m: (u_bad & m).sum() / max(1, m.sum())
-    hints = []
-    if swapped.any():
-        hints.append((swapped, "duv_dx and duv_dy are swapped: duv_dx = (∂u/∂x, ∂v/∂x), duv_dy = (∂u/∂y, ∂v/∂y)"))
-    if v_bad.any():
-        hints.append((v_bad & ~swapped, "v's derivatives are dFdx(uv.y) and dFdy(uv.y), as they are"))
-    if kept.sum() > 0.5 * u_bad.sum():
-        hints.append((kept, "the input's own jump is still in the derivatives: where u wraps, dFdx(u) ≈ ±1 (the "
-                      "footprint seems to cover the whole texture); take u1 = fract(u) and u2 = fract(u + ½) − ½ and "
-                      "the derivatives of the one whose fwidth is smaller"))
-    elif rate(u1_jump) > 0.5 and rate(u2_jump) > 0.5:
-        hints.append((u_bad & (u1_jump | u2_jump), "the u with the larger fwidth was taken: near a jump, the one that "
-                      "wraps (dFdx ≈ ±1); take the derivatives of the one whose fwidth is smaller"))
-    hints.append((u_bad, "the derivatives of the u whose fwidth = |dFdx| + |dFdy| is smaller (fwidth sees a jump "
-                  "along y as well as along x)"))
-    return hints
+    d1, d2 = _tarini_candidates(c00, c10, c01)
+    fw1, fw2 = np.abs(d1).sum(axis=1), np.abs(d2).sum(axis=1)
+    with_u = lambda du: np.column_stack([du[:, 0], value[:, 1], du[:, 1], value[:, 3]])  # noqa: E731
+    larger = with_u(np.where((fw1 > fw2)[:, None], d1, d2))
+    by_dfdx = with_u(np.where((np.abs(d1[:, 0]) <= np.abs(d2[:, 0]))[:, None], d1, d2))
+    bounds = lambda v: (v, v - tol, v + tol)  # noqa: E731
+    return Expectation(value=value, low=value - tol, high=value + tol,
+                       components=("∂u/∂x", "∂v/∂x", "∂u/∂y", "∂v/∂y"), mistakes=(
+        _mistake("duv_dx and duv_dy are swapped: duv_dx = (∂u/∂x, ∂v/∂x), duv_dy = (∂u/∂y, ∂v/∂y)",
+                 *bounds(value[:, [2, 3, 0, 1]])),
+        _mistake("the input's own jump is still in the derivatives: where u wraps, dFdx(u) ≈ ±1 (the footprint seems "
+                 "to cover the whole texture); take u1 = fract(u) and u2 = fract(u + ½) − ½ and the derivatives of "
+                 "the one whose fwidth is smaller", *bounds(raw)),
+        _mistake("the u with the larger fwidth was taken: near a jump, the one that wraps (dFdx ≈ ±1); take the "
+                 "derivatives of the one whose fwidth is smaller", *bounds(larger)),
+        _mistake(SEAM_PICK, *bounds(by_dfdx))))
 
 
 # --- inputs for probes (the project's tests and the autograder share them) -------------------------------

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from autograder.expect import judge
 from framework.gpu.prefiltered import level_sizes, rip_atlas
 from framework.hookspec import HOOKS
 from framework.oracles import prefiltering as oracle
@@ -26,6 +27,12 @@ def gl_pyramid(gl, img):
               enumerate(level_sizes(w, h))]
     tex.release()
     return levels
+
+
+def judged(name, exp, got) -> str:
+    """'' when the judge accepts every row, else its message (naming the mistake an output matches)."""
+    v = judge(name, exp, got.values, got.not_implemented, {})
+    return "" if v.passed else v.message
 
 
 def lookups(n, q, seed=0):
@@ -53,8 +60,8 @@ def test_trilinear_matches_gl_texture_lod(prober, glsl, w, h):
     theirs = prober.run(glsl, "textureLod(u_probe_texture, texgl_arg(0).xy, texgl_arg(1).x)", [st, lam],
                         texture=img, texture_mipmaps=True, texture_filter="trilinear")
     diff = np.abs(ours.values - theirs.values).max()
-    assert diff <= 1e-4, oracle.diagnose_sampler(gl_pyramid(prober.gl, img), st.astype(np.float64),
-                                                 lam.astype(np.float64), 0, ours.values, 1e-4, "sample_trilinear")
+    assert diff <= 1e-4, judged("sample_trilinear", oracle.sampler_expectation(
+        gl_pyramid(prober.gl, img), st.astype(np.float64), lam.astype(np.float64), 0, "sample_trilinear", 1e-4), ours)
 
 
 @pytest.mark.parametrize("name", ["sample_trilinear", "sample_mip_nearest"])
@@ -65,8 +72,8 @@ def test_mip_samplers_match_the_oracle(prober, glsl, name, wrap):
     st, lam = lookups(2000, len(levels) - 1, seed=3)
     got = sample(prober, glsl, name, img, st, lam, wrap)
     assert got.implemented
-    message = oracle.diagnose_sampler(levels, st.astype(np.float64), lam.astype(np.float64), wrap, got.values, 1e-4, name)
-    assert message == ""
+    exp = oracle.sampler_expectation(levels, st.astype(np.float64), lam.astype(np.float64), wrap, name, 1e-4)
+    assert judged(name, exp, got) == ""
 
 
 @pytest.mark.parametrize("wrap", [0, 1])
@@ -101,8 +108,7 @@ def test_sat_box_is_the_box_average(prober, glsl, solution):
     args = [np.hstack([lo, hi]).astype(np.float32), np.tile(scale, (1500, 1))]
     got = prober.run(glsl, HOOKS["sat_box"].call, args, texture=table)
     assert got.implemented
-    message = oracle.diagnose_sat_box(img, lo, hi, got.values, 1e-4)
-    assert message == ""
+    assert judged("sat_box", oracle.sat_box_expectation(img, lo, hi, 1e-4, table, scale), got) == ""
 
 
 @pytest.mark.parametrize("wrap", [0, 1])

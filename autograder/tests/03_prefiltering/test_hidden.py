@@ -6,7 +6,9 @@ import pytest
 
 from autograder import grids
 from autograder import prefiltering as checks
-from framework.oracles import prefiltering as oracle
+from autograder import oracles
+
+oracle = oracles.load("prefiltering")
 
 pytestmark = pytest.mark.hidden
 

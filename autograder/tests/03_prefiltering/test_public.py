@@ -8,9 +8,9 @@ import pytest
 from autograder import grids
 from autograder import prefiltering as checks
 from autograder.rules import LEVEL_COLOURS, NEAREST_PLANE, PREFILTERED, TRILINEAR_PLANE
-from framework.oracles import prefiltering as oracle
-from framework.oracles import pyramids
+from autograder import oracles
 
+oracle = oracles.load("prefiltering")
 LEVELS = oracle.level_probes()
 N_RANDOM = 2000  # level_probes: 2000 random footprints, then the special derivatives
 
@@ -181,7 +181,7 @@ def test_mip_pyramid_four_thirds(call):
     levels = checks.check_pyramid(call, grids.image(32, 32, seed=2))
     total = sum(int(np.prod(np.shape(lv)[:2])) for lv in levels)
     if total != 1365:
-        raise ProbeFailure(f"build_mip_pyramid on 32×32: {total} texels in all ({pyramids.four_thirds(levels):.4f}× "
+        raise ProbeFailure(f"build_mip_pyramid on 32×32: {total} texels in all ({checks.four_thirds(levels):.4f}× "
                            "the image), expected 1365 (4/3 less 1/3 of the 1×1 level)")
 
 
