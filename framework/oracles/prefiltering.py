@@ -171,6 +171,9 @@ def level_mistakes(dx, dy, size, bias, max_level, slack: float = 2e-3) -> tuple[
         _mistake("λ is off by -1 level everywhere", *b(shift=-1.0)),
         _mistake("the bias is not added: λ = log2 ρ + bias, then the clamp",
                  *_level_bounds(dx, dy, size, 0.0, max_level, slack=slack)),
+        _mistake("the bias is added after the clamp: λ = clamp(log2 ρ + bias, 0, max_level)",
+                 *(a + np.broadcast_to(np.asarray(bias, np.float64), (n,))
+                   for a in _level_bounds(dx, dy, size, 0.0, max_level, slack=slack))),
     )
 
 

@@ -54,59 +54,9 @@ MUTANTS = [
 ]
 FILE = {"01_mapping": "mapping.glsl", "02_reconstruction": "reconstruction.glsl"}
 
-# 03_prefiltering: (assignment, mutant, file, old text, new text, what a failing message must say); issue 5's
-# list (level off by one, log of ρ² taken as log of ρ, missing clamp, corner off by one texel, area not
-# divided) and the pyramid's (sRGB-encoded values averaged, the odd row dropped).
-MUTANTS_03 = [
-    ("level off by one (nearest-mip)", "prefilter.glsl", "float d = l > 0.5 ? ceil(l + 0.5) - 1.0 : 0.0;",
-     "float d = ceil(l + 0.5);", "off by one"),
-    ("level off by one (trilinear)", "prefilter.glsl", "float l = clamp(lambda, 0.0, q);\n    float d1",
-     "float l = clamp(lambda + 1.0, 0.0, q);\n    float d1", "off by one"),
-    ("trilinear without the blend", "prefilter.glsl", "float d2 = min(d1 + 1.0, q);", "float d2 = d1;",
-     "blend levels"),
-    ("log of ρ² taken as log of ρ", "prefilter.glsl",
-     "float rho = max(length(dst_dx * size), length(dst_dy * size));",
-     "float rho = max(dot(dst_dx * size, dst_dx * size), dot(dst_dy * size, dst_dy * size));", "log2(ρ²)"),
-    ("λ off by one level", "prefilter.glsl", "return clamp(log2(rho) + bias, 0.0, max_level);",
-     "return clamp(log2(rho) + bias + 1.0, 0.0, max_level);", "off by +1 level"),
-    ("missing clamp", "prefilter.glsl", "return clamp(log2(rho) + bias, 0.0, max_level);",
-     "return log2(rho) + bias;", "clamp"),
-    ("missing clamp (upper only)", "prefilter.glsl", "return clamp(log2(rho) + bias, 0.0, max_level);",
-     "return min(log2(rho) + bias, max_level);", "clamp is missing"),
-    ("bias not added", "prefilter.glsl", "return clamp(log2(rho) + bias, 0.0, max_level);",
-     "return clamp(log2(rho), 0.0, max_level);", "bias is not added"),
-    ("NaN derivatives not handled", "prefilter.glsl",
-     "if (any(isnan(dst_dx)) || any(isnan(dst_dy))) return max_level;", "", "isnan"),
-    ("RIP: u and v levels swapped", "prefilter.glsl", "vec2 m = max(abs(dst_dx), abs(dst_dy)) * vec2(size);",
-     "vec2 m = max(abs(dst_dx), abs(dst_dy)).yx * vec2(size);", "sample_rip"),
-    ("seam: the larger fwidth taken", "prefilter.glsl", "fwidth(u1) <= fwidth(u2) ? d1 : d2",
-     "fwidth(u1) > fwidth(u2) ? d1 : d2", "larger fwidth"),
-    ("seam: u picked by dFdx alone", "prefilter.glsl", "fwidth(u1) <= fwidth(u2) ? d1 : d2",
-     "abs(d1.x) <= abs(d2.x) ? d1 : d2", "fwidth = |dFdx| + |dFdy|"),
-    ("seam: uv's own derivatives kept", "prefilter.glsl", "vec2 du = fwidth(u1) <= fwidth(u2) ? d1 : d2;",
-     "vec2 du = vec2(dFdx(uv.x), dFdy(uv.x));", "own jump is still in the derivatives"),
-    ("SAT corner off by one texel", "prefilter.glsl", "ivec2 dh = hi,", "hi -= ivec2(1);\n    ivec2 dh = hi,",
-     "off by one texel"),
-    ("SAT area not divided", "prefilter.glsl", " / scale / float((hi.x - lo.x) * (hi.y - lo.y));", " / scale;",
-     "divide by the area"),
-    ("SAT sums along one axis only", "prefilter.py", "        np.cumsum(q, axis=1, out=q)\n", "",
-     "cumulative sums along both axes"),
-    ("pyramid averages sRGB-encoded values", "prefilter.py",
-     "levels.append(halve_axis(halve_axis(levels[-1], 1), 0).astype(np.float32))",
-     "levels.append((halve_axis(halve_axis(levels[-1] ** (1 / 2.2), 1), 0) ** 2.2).astype(np.float32))",
-     "sRGB-encoded (gamma)"),
-    ("pyramid drops the odd row", "prefilter.py", "    if n == 2 * m:  # even: the mean of each pair\n",
-     "    if n % 2 == 1 and n > 1:\n        a = np.take(a, np.arange(n - 1), axis=axis)\n        n = n - 1\n"
-     "    if n == 2 * m:  # even: the mean of each pair\n", "the odd last row or column is dropped"),
-    ("pyramid stops when one axis is 1", "prefilter.py", "while levels[-1].shape[0] > 1 or levels[-1].shape[1] > 1:",
-     "while levels[-1].shape[0] > 1 and levels[-1].shape[1] > 1:", "the longer axis goes on"),
-    ("RIP map: rip[i][j] for rip[j][i]", "prefilter.py",
-     "return [[level.astype(np.float32) for level in row] for row in rip]",
-     "return [[row[i].astype(np.float32) for row in rip] for i in range(len(rip[0]))]", "build_rip_map"),
-]
+# 03_prefiltering's mutants are in tests/prefiltering/test_mutants.py (public tests alone must kill them).
 KILLS: dict[str, list[bool]] = {}
-ALL = [(a, name, FILE[a], old, new, says) for a, name, old, new, says in MUTANTS] + \
-      [("03_prefiltering", *m) for m in MUTANTS_03]
+ALL = [(a, name, FILE[a], old, new, says) for a, name, old, new, says in MUTANTS]
 
 
 @pytest.mark.parametrize("assignment,name,file,old,new,says", ALL, ids=[m[1] for m in ALL])

@@ -32,10 +32,11 @@ def prober(gl_context):
 
 @pytest.fixture(scope="session")
 def grade_03(tmp_path_factory):
-    """grade_03(folder) → GradeResult of 03_prefiltering, public and hidden tests, in one worker for the session."""
+    """grade_03(folder, hidden=True) → GradeResult of 03_prefiltering (public tests, and the hidden ones), in one
+    worker for the session."""
     from autograder.grade import grade
     from autograder.sandbox import Sandbox
 
     art = tmp_path_factory.mktemp("artifacts")
     with Sandbox() as sb:
-        yield lambda folder: grade("03_prefiltering", folder, hidden=True, sandbox=sb, artifacts=art)
+        yield lambda folder, hidden=True: grade("03_prefiltering", folder, hidden=hidden, sandbox=sb, artifacts=art)

@@ -1,65 +1,122 @@
-"""Mutants of the solution: each classic mistake fails the probes with a message that points at it."""
+"""Mutants of the solution, one per usual mistake and per input class the probes must reach (NaN, ±inf and zero
+in each derivative component, the SAT's corners, carries and edges, the seam, odd and thin pyramids): each must
+lose points in the PUBLIC tests alone (not one random row, not a hidden test), with a message that names its
+mistake. The kill rate is printed (pytest -s)."""
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
-from framework.hooks import SOLUTIONS
-
-import prefilter_checks as checks  # beside this file
+import variants  # beside this file
 
 pytestmark = pytest.mark.gl
 
-SOLUTION = SOLUTIONS / "03_prefiltering" / "prefilter.glsl"
+G, P = "prefilter.glsl", "prefilter.py"
+CLAMP = "return clamp(log2(rho) + bias, 0.0, max_level);"
+NAN_FIRST = "if (any(isnan(dst_dx)) || any(isnan(dst_dy))) return max_level;"
+RIP_NAN = "lambda = vec2(nan_u ? q.x : lambda.x, nan_v ? q.y : lambda.y);"
+GB_TERM = ("uvec4 lo1 = uaddCarry(texelFetch(sat_lo, dh, 0), texelFetch(sat_lo, gb, 0), carry1);\n"
+           "    uvec4 hi1 = texelFetch(sat_hi, dh, 0) + texelFetch(sat_hi, gb, 0) + carry1;")
+HALF = "vec2 h = 0.5 * (abs(dst_dx) + abs(dst_dy)) * size;"
 
-# name: (text in the solution, its mutant, which check, a phrase the message must contain)
-MUTANTS = {
-    "level off by one": ("float d = l > 0.5 ? ceil(l + 0.5) - 1.0 : 0.0;", "float d = ceil(l + 0.5);",
-                         "nearest", "off by one"),
-    "trilinear level off by one": ("float l = clamp(lambda, 0.0, q);\n    float d1", "float l = clamp(lambda + 1.0, 0.0, q);\n    float d1",
-                                   "trilinear", "off by one"),
-    "trilinear without the blend": ("float d2 = min(d1 + 1.0, q);", "float d2 = d1;", "trilinear", "blend levels"),
-    "log of ρ² taken as log of ρ": ("float rho = max(length(dst_dx * size), length(dst_dy * size));",
-                                   "float rho = max(dot(dst_dx * size, dst_dx * size), dot(dst_dy * size, dst_dy * size));",
-                                   "level", "log2(ρ²)"),
-    "missing clamp": ("return clamp(log2(rho) + bias, 0.0, max_level);", "return log2(rho) + bias;", "level", "clamp"),
-    "missing clamp (finite only)": ("return clamp(log2(rho) + bias, 0.0, max_level);",
-                                    "return min(log2(rho) + bias, max_level);", "level", "clamp is missing"),
-    "NaN not handled": ("if (any(isnan(dst_dx)) || any(isnan(dst_dy))) return max_level;", "", "level", "isnan"),
-    "corner off by one texel": ("ivec2 dh = hi,", "hi -= ivec2(1);\n    ivec2 dh = hi,",
-                                "sat", "off by one texel"),
-    "area not divided": (" / scale / float((hi.x - lo.x) * (hi.y - lo.y));", " / scale;", "sat", "divide by the area"),
-    "seam: the larger fwidth": ("fwidth(u1) <= fwidth(u2) ? d1 : d2", "fwidth(u1) > fwidth(u2) ? d1 : d2", "seam",
+# name: (file, [(text in the solution, its mutant)], a phrase the failing message must contain)
+MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
+    # mip_level
+    "λ off by one level": (G, [(CLAMP, "return clamp(log2(rho) + bias + 1.0, 0.0, max_level);")], "off by +1 level"),
+    "log of ρ² taken as log of ρ": (G, [(variants.RHO, "float rho = max(dot(dst_dx * size, dst_dx * size), "
+                                                        "dot(dst_dy * size, dst_dy * size));")], "log2(ρ²)"),
+    "missing clamp": (G, [(CLAMP, "return log2(rho) + bias;")], "the clamp is missing"),
+    "clamp below only": (G, [(CLAMP, "return max(log2(rho) + bias, 0.0);")], "missing above"),
+    "clamp above only": (G, [(CLAMP, "return min(log2(rho) + bias, max_level);")], "missing below"),
+    "bias not added": (G, [(CLAMP, "return clamp(log2(rho), 0.0, max_level);")], "bias is not added"),
+    "bias after the clamp": (G, [(CLAMP, "return clamp(log2(rho), 0.0, max_level) + bias;")], "after the clamp"),
+    "NaN not handled": (G, [(NAN_FIRST, "")], "isnan"),
+    "NaN tested after max()": (G, [(NAN_FIRST, ""), (CLAMP, "float l = clamp(log2(rho) + bias, 0.0, max_level);\n"
+                                                   "    return isnan(l) ? max_level : l;")], "test isnan on dst_dx"),
+    "NaN tested on dst_dx only": (G, [(NAN_FIRST, "if (any(isnan(dst_dx))) return max_level;")], "isnan"),
+    "ρ from the x derivatives only": (G, [(variants.RHO, "float rho = length(dst_dx * size);")], "GL accepts any λ"),
+    "derivatives not scaled to texels": (G, [(variants.RHO, "float rho = max(length(dst_dx), length(dst_dy));")],
+                                         "GL accepts any λ"),
+    # the mip samplers
+    "nearest-mip level off by one": (G, [(variants.NEAREST, "float d = ceil(l + 0.5);")], "off by one"),
+    "nearest-mip ⌊λ⌋": (G, [(variants.NEAREST, "float d = floor(l);")], "off by one"),
+    "trilinear level off by one": (G, [("float l = clamp(lambda, 0.0, q);\n    float d1",
+                                        "float l = clamp(lambda + 1.0, 0.0, q);\n    float d1")], "off by one"),
+    "trilinear without the blend": (G, [("float d2 = min(d1 + 1.0, q);", "float d2 = d1;")], "blend levels"),
+    # RIP
+    "RIP: NaN tested after max()": (G, [(RIP_NAN, "lambda = vec2(isnan(lambda.x) ? q.x : lambda.x, "
+                                                  "isnan(lambda.y) ? q.y : lambda.y);")], "NaN derivative was dropped"),
+    "RIP: u and v levels swapped": (G, [("vec2 m = max(abs(dst_dx), abs(dst_dy)) * vec2(size);",
+                                         "vec2 m = max(abs(dst_dx), abs(dst_dy)).yx * vec2(size);")], "swapped"),
+    "RIP: λ from the sum of the derivatives": (G, [("vec2 m = max(abs(dst_dx), abs(dst_dy)) * vec2(size);",
+                                                    "vec2 m = (abs(dst_dx) + abs(dst_dy)) * vec2(size);")],
+                                               "λ_u = log2 max"),
+    # sat_box
+    "SAT corner off by one texel": (G, [("ivec2 dh = hi,", "hi -= ivec2(1);\n    ivec2 dh = hi,")], "off by one texel"),
+    "SAT area not divided": (G, [(" / scale / float((hi.x - lo.x) * (hi.y - lo.y));", " / scale;")],
+                             "divide by the area"),
+    "SAT corner term C_gb missing": (G, [(GB_TERM, "uvec4 lo1 = texelFetch(sat_lo, dh, 0);\n    carry1 = uvec4(0u);\n"
+                                                   "    uvec4 hi1 = texelFetch(sat_hi, dh, 0);")], "corner term is missing"),
+    "SAT carries dropped": (G, [("texelFetch(sat_hi, gb, 0) + carry1;", "texelFetch(sat_hi, gb, 0);"),
+                                ("texelFetch(sat_hi, gh, 0) + carry2;", "texelFetch(sat_hi, gh, 0);"),
+                                ("uvec4 hi_sum = hi1 - hi2 - borrow;", "uvec4 hi_sum = hi1 - hi2;")],
+                            "carries and borrows"),
+    # sample_sat
+    "SAT half-sizes not halved": (G, [(HALF, "vec2 h = (abs(dst_dx) + abs(dst_dy)) * size;")], "not halved"),
+    "SAT half-sizes from max()": (G, [(HALF, "vec2 h = 0.5 * max(abs(dst_dx), abs(dst_dy)) * size;")], "the max of"),
+    "SAT corners not snapped": (G, [("vec2 lo_f = floor(c - h + 0.5);", "vec2 lo_f = floor(c - h);"),
+                                    ("clamp(floor(c + h + 0.5),", "clamp(floor(c + h),")], "not snapped"),
+    "SAT repeat without the split": (G, [("if (wrap == WRAP_CLAMP) {", "if (wrap == WRAP_CLAMP || true) {")],
+                                     "WRAP_REPEAT"),
+    "SAT clamp wrapped around": (G, [("if (wrap == WRAP_CLAMP) {", "if (wrap == -1) {")], "WRAP_CLAMP"),
+    "SAT NaN derivatives not handled": (G, [("h = vec2(isnan(h.x) ? 0.0 : h.x, isnan(h.y) ? 0.0 : h.y);", "")],
+                                        "NaN → 0"),
+    # the seam
+    "seam: the larger fwidth": (G, [("fwidth(u1) <= fwidth(u2) ? d1 : d2", "fwidth(u1) > fwidth(u2) ? d1 : d2")],
                                 "larger fwidth"),
+    "seam: u picked by dFdx alone": (G, [("fwidth(u1) <= fwidth(u2) ? d1 : d2", "abs(d1.x) <= abs(d2.x) ? d1 : d2")],
+                                     "fwidth = |dFdx| + |dFdy|"),
+    "seam: uv's own derivatives kept": (G, [("vec2 du = fwidth(u1) <= fwidth(u2) ? d1 : d2;",
+                                              "vec2 du = vec2(dFdx(uv.x), dFdy(uv.x));")],
+                                        "own jump is still in the derivatives"),
+    "seam: derivatives swapped": (G, [("duv_dx = vec2(du.x, dv.x);\n    duv_dy = vec2(du.y, dv.y);",
+                                       "duv_dy = vec2(du.x, dv.x);\n    duv_dx = vec2(du.y, dv.y);")], "swapped"),
+    # the numpy builders
+    "pyramid: the odd row dropped": (P, [("    if n == 2 * m:  # even: the mean of each pair\n",
+                                          "    if n % 2 == 1 and n > 1:\n        a = np.take(a, np.arange(n - 1), "
+                                          "axis=axis)\n        n = n - 1\n    if n == 2 * m:  # even: the mean of "
+                                          "each pair\n")], "the odd last row or column is dropped"),
+    "pyramid averages sRGB-encoded values": (P, [(
+        "levels.append(halve_axis(halve_axis(levels[-1], 1), 0).astype(np.float32))",
+        "levels.append((halve_axis(halve_axis(levels[-1] ** (1 / 2.2), 1), 0) ** 2.2).astype(np.float32))")],
+        "sRGB-encoded"),
+    "pyramid stops when one axis is 1": (P, [("while levels[-1].shape[0] > 1 or levels[-1].shape[1] > 1:",
+                                              "while levels[-1].shape[0] > 1 and levels[-1].shape[1] > 1:")],
+                                         "the longer axis goes on"),
+    "RIP map: rip[i][j] for rip[j][i]": (P, [("return [[level.astype(np.float32) for level in row] for row in rip]",
+                                              "return [[row[i].astype(np.float32) for row in rip] "
+                                              "for i in range(len(rip[0]))]")], "build_rip_map"),
+    "build_sat: scale two bits too large": (P, [("e = np.clip(62 - bits - k, -126, 126)",
+                                                 "e = np.clip(64 - bits - k, -126, 126)")], "no box sum overflows"),
+    "build_sat: scale from the largest value, not |value|": (P, [(
+        "biggest = np.abs(image).max(axis=(0, 1))", "biggest = image.max(axis=(0, 1))")], "no box sum overflows"),
+    "build_sat: sums along one axis only": (P, [("        np.cumsum(q, axis=1, out=q)\n", "")],
+                                            "cumulative sums along both axes"),
 }
-
-
-def run_check(prober, hook_file, which: str, solution) -> str:
-    if which == "level":
-        return checks.check_mip_level(prober, hook_file)
-    if which in ("nearest", "trilinear"):
-        return checks.check_mip_sampler(prober, hook_file, "sample_mip_nearest" if which == "nearest" else "sample_trilinear")
-    if which == "seam":
-        return checks.check_seamless_gradients(prober, hook_file)
-    img = np.random.default_rng(3).random((40, 48, 4), dtype=np.float32)
-    table, scale = solution.build_sat(img)
-    return checks.check_sat_box(prober, hook_file, table, scale, img)
-
-
-@pytest.mark.parametrize("which", ["level", "nearest", "trilinear", "sat", "seam"])
-def test_the_solution_passes_every_check(prober, solution, which):
-    assert run_check(prober, SOLUTION, which, solution) == ""
+KILLS: list[bool] = []
 
 
 @pytest.mark.parametrize("name", list(MUTANTS))
-def test_mutant_fails_with_a_pointed_message(prober, solution, tmp_path, name):
-    old, new, which, phrase = MUTANTS[name]
-    text = SOLUTION.read_text()
-    assert text.count(old) == 1, f"the solution changed: update the mutant {name!r}"
-    mutant = tmp_path / "prefilter.glsl"
-    mutant.write_text(text.replace(old, new))
-    message = run_check(prober, mutant, which, solution)
-    print(f"{name}: {message}")
-    assert message, f"the mutant {name!r} passed"
-    assert phrase in message, f"{name!r}: the message does not say {phrase!r}: {message}"
+def test_mutant_loses_public_points_with_its_hint(grade_03, tmp_path, name):
+    file, edits, phrase = MUTANTS[name]
+    result = grade_03(variants.write(tmp_path / "hooks", file, edits), hidden=False)
+    failed = [o for o in result.outcomes if o.status in ("failed", "error")]
+    pointed = [o for o in failed if phrase in o.message]
+    KILLS.append(bool(pointed))
+    assert failed, f"the mutant {name!r} passed every public test"
+    assert pointed, f"{name!r}: no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
+
+
+def test_kill_rate_printed():
+    """Runs after the mutants (file order)."""
+    print(f"\n03_prefiltering public kill rate: {sum(KILLS)}/{len(KILLS)}")
