@@ -227,28 +227,10 @@ def check_sample_sat(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: fl
                                "sat_box")
 
 
-def sat_lookup(table: np.ndarray, scale: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """What the GL device computes from build_sat's integer table (H+1, W+1, c) of 64-bit words: the four-corner
-    sum (S[y1,x1] + S[y0,x0]) − (S[y0,x1] + S[y1,x0]) exact modulo 2⁶⁴ (as sat_box's carries do), read as a
-    signed integer, converted to float32 as texgl_int64_to_float does (|value|'s high and low words each rounded,
-    then their sum), then / scale / area in float32. lo, hi: (N, 2) ints. Returns (N, c) float32."""
-    t = np.asarray(table).astype(np.uint64, copy=False)
-    x0, y0, x1, y1 = lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]
-    with np.errstate(over="ignore"):
-        s = ((t[y1, x1] + t[y0, x0]) - (t[y0, x1] + t[y1, x0])).view(np.int64)  # wraps around: exact mod 2⁶⁴
-    negative = s < 0
-    mag = np.where(negative, (~s.view(np.uint64)) + np.uint64(1), s.view(np.uint64))  # |s|, as uint64
-    hi_word = (mag >> np.uint64(32)).astype(np.float32)
-    lo_word = (mag & np.uint64(0xFFFFFFFF)).astype(np.float32)
-    f = hi_word * np.float32(4294967296.0) + lo_word
-    f = np.where(negative, -f, f)
-    area = ((x1 - x0) * (y1 - y0)).astype(np.float32)[:, None]
-    return f / np.asarray(scale, np.float32) / area
-
-
-def check_build_sat(call, image: np.ndarray, tol: float = SAT_TOL, boxes: int = 1500) -> None:
-    """build_sat(image) in the worker: its table's box averages (computed as the GL device does, exactly in
-    64-bit integers) against the exact float64 averages."""
+def check_build_sat(call, image: np.ndarray, tol: float = SAT_TOL) -> None:
+    """build_sat(image) in the worker: each texel's integer, recovered from the table by differences (exact modulo
+    2⁶⁴, as the device's), over the scale, against the image (relative beyond 1, for HDR); and no box sum may
+    overflow a signed 64-bit integer (Σ |q| < 2⁶³)."""
     out = call("prefilter.py", "build_sat", image)
     h, w = image.shape[:2]
     if len(out) != 2:
@@ -265,20 +247,26 @@ def check_build_sat(call, image: np.ndarray, tol: float = SAT_TOL, boxes: int = 
     if table[0].any() or table[:, 0].any():
         raise ProbeFailure(f"build_sat on a {w}×{h} image: the first row and column of the table must be zero "
                            "(table[y, x] sums the texels x' < x, y' < y)")
-    lo, hi = sat_boxes(w, h, n=boxes, seed=w * 7 + h)
-    got = sat_lookup(table, scale, lo, hi)
-    exp = np.stack([oracle.box_average(image, tuple(a), tuple(b)) for a, b in zip(lo, hi)])
-    # relative beyond 1: the device's float32 conversion and divisions round relative to the box's value (HDR)
-    err = (np.abs(got.astype(np.float64) - exp) / np.maximum(1.0, np.abs(exp))).max(axis=1)
-    if not np.isfinite(err).all() or err.max() > tol:
-        err = np.nan_to_num(err, nan=np.inf)
-        i = int(err.argmax())
+    t = table.view(np.uint64)
+    with np.errstate(over="ignore"):
+        q = (t[1:, 1:] - t[:-1, 1:] - t[1:, :-1] + t[:-1, :-1]).view(np.int64)  # each texel's integer
+    got = q.astype(np.float64) / np.asarray(scale, np.float64)
+    img = np.asarray(image, np.float64)
+    err = np.abs(got - img) / np.maximum(1.0, np.abs(img))
+    law = ("table[y, x] = Σ over x' < x, y' < y of rint(image · scale), cumulative sums along both axes in 64-bit "
+           "integers; scale a power of two, small enough that no box sum overflows, large enough for the precision")
+    if not err.max() <= tol:
+        y, x, c = np.unravel_index(int(np.argmax(np.nan_to_num(err, nan=np.inf))), err.shape)
         raise ProbeFailure(
-            f"build_sat on a {w}×{h} image: the box [{lo[i, 0]}, {hi[i, 0]}) × [{lo[i, 1]}, {hi[i, 1]}) averages "
-            f"{_vec(got[i])} from your table, expected {_vec(exp[i])}: {int((err > tol).sum())} of {len(lo)} boxes "
-            f"off by more than {tol:g}·max(1, |average|) (worst {err.max():.3g}). table[y, x] = Σ over x' < x, y' < y of "
-            "rint(image · scale), cumulative sums along both axes in 64-bit integers; scale a power of two, small "
-            "enough that no box sum overflows, large enough for the precision")
+            f"build_sat on a {w}×{h} image: texel (x={x}, y={y}) channel {c} reads {got[y, x, c]:.7g} from your table "
+            f"(table[y+1, x+1] − table[y, x+1] − table[y+1, x] + table[y, x], / scale), expected {img[y, x, c]:.7g}: "
+            f"{int((err > tol).sum())} of {err.size} values off by more than {tol:g}·max(1, |value|). {law}")
+    total = np.abs(q.astype(np.float64)).sum(axis=(0, 1))
+    if (total >= 2.0**63).any():
+        c = int(np.argmax(total))
+        raise ProbeFailure(
+            f"build_sat on a {w}×{h} image: channel {c}'s integers sum to {total[c]:.4g} in magnitude, over 2⁶³: a "
+            f"box sum overflows a signed 64-bit integer (scale {float(scale[c]):g} is too large). {law}")
 
 
 def _vec(v) -> str:

@@ -1,6 +1,6 @@
 """Float64 oracles for 03_prefiltering, written from the slides and the GL spec (§8.14), independently of the
 solutions: the pyramid by prefix integrals, level selection with dEQP's legal bounds, the samplers, and the
-summed-area table; plus the diagnoses that turn a failed probe into a message that names the likely mistake.
+summed-area table; plus the usual mistakes' outputs on the same inputs, which the judge matches to name one.
 
 Images are (H, W, C) in GL's layout (row 0 = t = 0).
 """
@@ -67,6 +67,25 @@ def box_average(image: np.ndarray, lo: tuple[int, int], hi: tuple[int, int]) -> 
     """The exact float64 average of texels [x0, x1) × [y0, y1) (lo = (x0, y0), hi = (x1, y1))."""
     (x0, y0), (x1, y1) = lo, hi
     return np.asarray(image[y0:y1, x0:x1], dtype=np.float64).mean(axis=(0, 1))
+
+
+def sat_lookup(table: np.ndarray, scale: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """What the GL device computes from build_sat's integer table (H+1, W+1, c) of 64-bit words: the four-corner
+    sum (S[y1,x1] + S[y0,x0]) − (S[y0,x1] + S[y1,x0]) exact modulo 2⁶⁴ (as sat_box's carries do), read as a
+    signed integer, converted to float32 as texgl_int64_to_float does (|value|'s high and low words each rounded,
+    then their sum), then / scale / area in float32. lo, hi: (N, 2) ints. Returns (N, c) float32."""
+    t = np.asarray(table).astype(np.uint64, copy=False)
+    x0, y0, x1, y1 = lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]
+    with np.errstate(over="ignore"):
+        s = ((t[y1, x1] + t[y0, x0]) - (t[y0, x1] + t[y1, x0])).view(np.int64)  # wraps around: exact mod 2⁶⁴
+    negative = s < 0
+    mag = np.where(negative, (~s.view(np.uint64)) + np.uint64(1), s.view(np.uint64))  # |s|, as uint64
+    hi_word = (mag >> np.uint64(32)).astype(np.float32)
+    lo_word = (mag & np.uint64(0xFFFFFFFF)).astype(np.float32)
+    f = hi_word * np.float32(4294967296.0) + lo_word
+    f = np.where(negative, -f, f)
+    area = ((x1 - x0) * (y1 - y0)).astype(np.float32)[:, None]
+    return f / np.asarray(scale, np.float32) / area
 
 
 def float_sat_lookup(table: np.ndarray, offset: np.ndarray, lo: np.ndarray, hi: np.ndarray,

@@ -30,10 +30,10 @@ def prober(gl_context):
     return Prober(gl_context.gl)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def grade_03(tmp_path_factory):
     """grade_03(folder, hidden=True) → GradeResult of 03_prefiltering (public tests, and the hidden ones), in one
-    worker for the session."""
+    worker per test module (each submission's shaders stay compiled in it: llvmpipe's code adds up)."""
     from autograder.grade import grade
     from autograder.sandbox import Sandbox
 

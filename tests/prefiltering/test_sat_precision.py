@@ -5,7 +5,7 @@ table (the previous method: fine on noise, not on ramps) and the solution's exac
 
 The lookups are done as the device does them: four float32 texels and float32 arithmetic for the float tables,
 64-bit modular integer arithmetic then texgl_int64_to_float's conversion for the integer table
-(autograder.prefiltering.sat_lookup); the real device checks that emulation at 4096² (the ramp and the bright quadrant). The
+(oracle.sat_lookup); the real device checks that emulation at 4096² (the ramp and the bright quadrant). The
 solution must stay under 1/255 at every size on every image; it stays within float32's own rounding of the
 average (a few 10⁻⁸ on [0, 1], a few 10⁻⁶ where values reach 50).
 
@@ -19,7 +19,6 @@ import gc
 import numpy as np
 import pytest
 
-from autograder.prefiltering import sat_lookup
 from framework.hookspec import HOOKS
 from framework.oracles import prefiltering as oracle
 
@@ -90,7 +89,7 @@ def errors(solution, n: int, make) -> tuple[float, float, float]:
         del table
     table, scale = solution.build_sat(img)
     assert table.dtype == np.uint64 and table.shape == (n + 1, n + 1, 1)
-    out.append(np.abs(sat_lookup(table, scale, lo, hi)[:, 0] - exact).max())
+    out.append(np.abs(oracle.sat_lookup(table, scale, lo, hi)[:, 0] - exact).max())
     del table, img
     gc.collect()
     return tuple(float(e) for e in out)
@@ -123,7 +122,7 @@ def test_device_lookups_are_what_the_table_test_assumes(prober, glsl, solution, 
     lo, hi = boxes(n, 2000, 4)
     table, scale = solution.build_sat(img)
     exact = exact_averages(img, lo, hi)
-    emulated = sat_lookup(table, scale, lo, hi)[:, 0]
+    emulated = oracle.sat_lookup(table, scale, lo, hi)[:, 0]
     table4 = np.broadcast_to(table, (n + 1, n + 1, 4))  # the device's table is RGBA
     del table
     args = [np.hstack([lo, hi]).astype(np.float32), np.tile(np.repeat(scale, 4), (len(lo), 1))]

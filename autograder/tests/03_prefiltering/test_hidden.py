@@ -96,7 +96,7 @@ def test_build_sat_large_ramp(call):
     y, x = np.mgrid[0:512, 0:512] / 512.0
     rng = np.random.default_rng(27)
     img = np.repeat(((0.6 * x + 0.3 * y)[..., None]), 4, axis=2) + rng.uniform(0, 0.05, (512, 512, 4))
-    checks.check_build_sat(call, img.astype(np.float32), tol=1e-4, boxes=600)
+    checks.check_build_sat(call, img.astype(np.float32), tol=1e-4)
 
 
 @pytest.mark.points(1)
