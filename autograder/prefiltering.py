@@ -21,8 +21,43 @@ LEVEL_HINT = ("λ = log2 ρ + bias with ρ = max(|(u_x, v_x)|, |(u_y, v_y)|) in 
               "clamped to [0, max_level]; GL accepts any λ within log2 max(m_u, m_v) … log2(m_u + m_v)")
 
 
+# Every test of a hook also probes that hook's special input classes (NaN, ±inf, ±0, tiny and huge values in each
+# derivative component, oblique footprints, λ and st one ulp around the boundaries): a hook wrong on a whole class
+# then fails every one of its tests, and loses at least half of each (autograder/credit.py), so at least half of
+# the hook's points, not just those of the one test that holds the class.
+
+
+def _footprint_classes(w: int, h: int, seed: int):
+    """(st, dx, dy) float32: each special derivative value in each component, then oblique footprints."""
+    dx, dy = grids.special_derivatives(base=((2.0 / w, -0.3 / h), (0.4 / w, 3.0 / h)))
+    st = np.random.default_rng(seed).uniform(-1, 2, (len(dx), 2))
+    ost, odx, ody = grids.oblique_footprints(w, h, n=120, seed=seed)
+    return (np.vstack([st, ost]).astype(np.float32), np.vstack([dx, odx]).astype(np.float32),
+            np.vstack([dy, ody]).astype(np.float32))
+
+
+def _level_classes_rows():
+    """mip_level rows of the special classes: each special derivative value in each component (square and
+    non-square sizes), oblique footprints."""
+    rows = []
+    for w, h in ((256, 256), (64, 512)):
+        _, dx, dy = _footprint_classes(w, h, seed=w + h)
+        n = len(dx)
+        rows.append((dx.astype(np.float64), dy.astype(np.float64), np.tile([float(w), float(h)], (n, 1)),
+                     np.zeros(n), np.full(n, float(np.log2(max(w, h))))))
+    return tuple(np.concatenate(parts) for parts in zip(*rows))
+
+
 def check_level(probe, expect, dx, dy, size, bias, max_level, default_hint: str = LEVEL_HINT, hints=()):
-    """mip_level on these inputs against dEQP's legal interval; the judge names the mistake an output matches."""
+    """mip_level on these inputs (and the special classes) against dEQP's legal interval; the judge names the
+    mistake an output matches."""
+    n = len(dx)
+    extra = _level_classes_rows()
+    size, bias, max_level = (np.broadcast_to(np.asarray(a, np.float64), shape) for a, shape in
+                             ((size, (n, 2)), (bias, (n,)), (max_level, (n,))))
+    dx, dy, size, bias, max_level = (np.concatenate([np.asarray(a, np.float64), e]) for a, e in
+                                     zip((dx, dy, size, bias, max_level), extra))
+    hints = [(np.concatenate([np.asarray(m, bool), np.zeros(len(extra[0]), bool)]), t) for m, t in hints]
     a0, a1 = grids.level_inputs(dx, dy, size, bias, max_level)
     dx, dy = a0[:, :2].astype(np.float64), a0[:, 2:].astype(np.float64)  # what the hook is given
     size, bias, max_level = (a1[:, :2].astype(np.float64), a1[:, 2].astype(np.float64), a1[:, 3].astype(np.float64))
@@ -38,7 +73,13 @@ def check_sampler(probe, expect, name: str, image: np.ndarray, st, lam, wrap, to
     the exact 2×2 box, the oracle's), against the oracle; for nearest-mip at λ within rounding of k + ½ either
     level is legal."""
     levels = oracle.mip_pyramid(image)
-    wrap = np.broadcast_to(np.asarray(wrap, np.float32), (len(st),)).copy()
+    wrap = np.broadcast_to(np.asarray(wrap, np.float32), (len(st),))
+    h, w = image.shape[:2]
+    edge_st = grids.texel_boundary_st(w, h)  # the special classes: λ and st one ulp around the boundaries
+    edge_lam = np.resize(grids.level_boundaries(len(levels) - 1, name), len(edge_st))
+    st = np.vstack([np.asarray(st, np.float32), edge_st])
+    lam = np.concatenate([np.asarray(lam, np.float32), edge_lam])
+    wrap = np.concatenate([wrap, np.arange(len(edge_st)) % 2]).astype(np.float32)
     st64, lam64 = np.asarray(st, np.float32).astype(np.float64), np.asarray(lam, np.float32).astype(np.float64)
     exp = oracle.sampler_expectation(levels, st64, lam64, wrap.astype(int), name, tol)
     probed = probe(name, st, lam, wrap, texture=image, mipmaps=True)
@@ -54,8 +95,10 @@ def check_rip(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: float = S
     from framework.gpu.prefiltered import rip_atlas
     h, w = image.shape[:2]
     rip = oracle.rip_map(image)
-    wrap = np.broadcast_to(np.asarray(wrap, np.float32), (len(st),)).copy()
-    st, dx, dy = (np.asarray(a, np.float32) for a in (st, dx, dy))
+    wrap = np.broadcast_to(np.asarray(wrap, np.float32), (len(st),))
+    est, edx, edy = _footprint_classes(w, h, seed=w * 3 + h)
+    st, dx, dy = (np.vstack([np.asarray(a, np.float32), e]) for a, e in ((st, est), (dx, edx), (dy, edy)))
+    wrap = np.concatenate([wrap, np.arange(len(est)) % 2]).astype(np.float32)
     exp = oracle.rip_expectation(rip, st.astype(np.float64), dx.astype(np.float64), dy.astype(np.float64),
                                  wrap.astype(int), tol)
     a2 = np.column_stack([wrap, np.full(len(st), w), np.full(len(st), h)]).astype(np.float32)
@@ -214,8 +257,12 @@ sat_footprints = oracle.sat_footprints  # the public tests call checks.sat_footp
 def check_sample_sat(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: float = SAT_TOL * 10):
     """sample_sat on the grader's table of `image`, against the oracle's exact average over the snapped box."""
     table, scale = grader_table(image)
-    wrap = np.broadcast_to(np.asarray(wrap, np.float32), (len(st),)).copy()
-    st, dx, dy = (np.asarray(a, np.float32) for a in (st, dx, dy))
+    h, w = image.shape[:2]
+    wrap = np.broadcast_to(np.asarray(wrap, np.float32), (len(st),))
+    est, edx, edy = _footprint_classes(w, h, seed=w * 5 + h)
+    away = oracle.sat_snap_distance(est, edx, edy, (w, h)) > 1e-3  # either texel is legal at a snapping point
+    st, dx, dy = (np.vstack([np.asarray(a, np.float32), e[away]]) for a, e in ((st, est), (dx, edx), (dy, edy)))
+    wrap = np.concatenate([wrap, np.arange(int(away.sum())) % 2]).astype(np.float32)
     st64, dx64, dy64 = (a.astype(np.float64) for a in (st, dx, dy))
     exp = oracle.sample_sat_expectation(image, st64, dx64, dy64, wrap.astype(int), tol)
     probed = probe("sample_sat", st, np.hstack([dx, dy]), wrap, np.tile(scale, (len(st), 1)), texture=table)

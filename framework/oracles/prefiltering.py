@@ -513,7 +513,9 @@ def sample_sat_classes(st, dx, dy, size, wrap) -> np.ndarray:
     lo, hi = sat_rectangle(st, dx, dy, size)
     crosses = ((lo < 0) | (hi > np.asarray(size))).any(axis=1)
     wrap = np.broadcast_to(np.asarray(wrap).astype(int), (len(lo),))
-    return np.where(crosses, np.where(wrap == 0, "repeat across the edge", "clamp at the edge"), "inside the texture")
+    where = np.where(crosses, np.where(wrap == 0, "repeat across the edge", "clamp at the edge"), "inside the texture")
+    special = derivative_classes(dx, dy)
+    return np.where(special == "finite derivatives", where, special)
 
 
 # --- the seam: seamless_gradients (Tarini 2012) --------------------------------------------------------------

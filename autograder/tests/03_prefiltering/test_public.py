@@ -1,6 +1,10 @@
 """03_prefiltering, public tests: level selection against GL's legal bounds (dEQP's), the mip samplers and the
-RIP lookup against the oracles, the seam's gradients (Tarini) on chosen 2×2 quads, the numpy builders (pyramid, RIP map, summed-area table) against the oracles
-at float32 precision, the SAT lookups, then renders of the grazing plane."""
+RIP lookup against the oracles, the seam's gradients (Tarini) on chosen 2×2 quads, the numpy builders (pyramid,
+RIP map, summed-area table) against the oracles at float32 precision, the SAT lookups, then renders of the
+grazing plane. Every probe of mip_level, sample_rip and sample_sat also holds NaN, ±inf, ±0, tiny and huge values
+in each derivative component and rotated or sheared footprints, and every mip sampler probe λ and st one ulp
+either side of the level and texel boundaries (autograder/prefiltering.py): a hook wrong on a whole class fails
+each of its tests."""
 
 import numpy as np
 import pytest
@@ -59,33 +63,6 @@ def test_mip_level_bias(probe, expect):
     checks.check_level(probe, expect, *grids.axis_aligned_levels(ks=range(-2, 10), biases=(-1.5, 0.5, 1.0)))
 
 
-def _level_rows(dx, dy, w: int, h: int, bias: float = 0.0):
-    n = len(dx)
-    return (dx, dy, np.tile([float(w), float(h)], (n, 1)), np.full(n, bias),
-            np.full(n, float(np.floor(np.log2(max(w, h))))))
-
-
-@pytest.mark.points(2)
-@pytest.mark.parametrize("w,h", [(256, 256), (64, 512)])
-def test_mip_level_special_in_each_component(w, h, probe, expect):
-    """mip_level with NaN, ±inf, ±0, tiny and huge values in each of the four derivative components, the others
-    ordinary: NaN anywhere gives max_level (max() would drop it), the others a clamped λ"""
-    dx, dy = grids.special_derivatives()
-    nan = np.isnan(dx).any(axis=1) | np.isnan(dy).any(axis=1)
-    checks.check_level(probe, expect, *_level_rows(dx, dy, w, h),
-                       hints=[(nan, "a NaN in any one component gives max_level: test isnan on dst_dx and dst_dy "
-                                    "before max() or length() (GLSL's max() may drop a NaN operand)"),
-                              (~nan, "λ clamped to [0, max_level]: log2 0 = −∞ and log2 ∞ = ∞ must be clamped")])
-
-
-@pytest.mark.points(1)
-@pytest.mark.parametrize("w,h", [(128, 128), (32, 256)])
-def test_mip_level_oblique(w, h, probe, expect):
-    """mip_level on rotated and sheared footprints (any angle, anisotropic up to 16:1)"""
-    _, dx, dy = grids.oblique_footprints(w, h, seed=w + h)
-    checks.check_level(probe, expect, *_level_rows(dx.astype(np.float64), dy.astype(np.float64), w, h))
-
-
 # --- the mip samplers -------------------------------------------------------------------------------------
 
 MIP_IMAGE = grids.image(32, 16, seed=11)
@@ -114,35 +91,6 @@ def test_sample_trilinear(wrap, probe, expect):
 def test_sample_rip(wrap, probe, expect):
     """sample_rip: a level per axis for axis-aligned footprints"""
     st, dx, dy = grids.rip_footprints(32, 16)
-    checks.check_rip(probe, expect, grids.image(32, 16, seed=4), st, dx, dy, {"repeat": 0, "clamp": 1}[wrap])
-
-
-@pytest.mark.points(1)
-@pytest.mark.parametrize("name", ["sample_mip_nearest", "sample_trilinear"])
-def test_mip_samplers_at_boundaries(name, probe, expect):
-    """the mip samplers one float32 ulp either side of where they switch: λ at k + ½ (nearest-mip: either level is
-    legal exactly there) or at the integers (trilinear), st at texel edges and centres, both wrap modes"""
-    lam = grids.level_boundaries(5, name)
-    st = grids.texel_boundary_st(32, 16)
-    lam = np.resize(lam, len(st))  # every λ with every kind of st, in turn
-    wrap = (np.arange(len(st)) % 2).astype(np.float32)
-    checks.check_sampler(probe, expect, name, MIP_IMAGE, st, lam, wrap)
-
-
-@pytest.mark.points(1)
-def test_sample_rip_special_derivatives(probe, expect):
-    """sample_rip with NaN, ±inf, ±0, tiny and huge values in each derivative component: NaN in an axis's
-    derivatives gives that axis's last level, the rest clamped"""
-    dx, dy = grids.special_derivatives(base=((0.2, -0.01), (0.03, 0.4)))
-    st = np.random.default_rng(61).uniform(-1, 2, (len(dx), 2)).astype(np.float32)
-    checks.check_rip(probe, expect, grids.image(32, 16, seed=4), st, dx.astype(np.float32), dy.astype(np.float32), 0)
-
-
-@pytest.mark.points(1)
-@pytest.mark.parametrize("wrap", ["repeat", "clamp"])
-def test_sample_rip_oblique(wrap, probe, expect):
-    """sample_rip on rotated and sheared footprints: λ_u from max(|u_x|, |u_y|), λ_v from max(|v_x|, |v_y|)"""
-    st, dx, dy = grids.oblique_footprints(32, 16, seed=62)
     checks.check_rip(probe, expect, grids.image(32, 16, seed=4), st, dx, dy, {"repeat": 0, "clamp": 1}[wrap])
 
 
@@ -212,32 +160,6 @@ def test_sample_sat(wrap, probe, expect):
     """sample_sat: the footprint's rectangle, at the edges split (repeat) or cut (clamp)"""
     st, dx, dy = checks.sat_footprints(48, 40)
     checks.check_sample_sat(probe, expect, SAT_IMAGE, st, dx, dy, {"repeat": 0, "clamp": 1}[wrap])
-
-
-def _away_from_snaps(st, dx, dy, w: int, h: int):
-    keep = oracle.sat_snap_distance(st, dx, dy, (w, h)) > 1e-3
-    return st[keep], dx[keep], dy[keep]
-
-
-@pytest.mark.points(1)
-@pytest.mark.parametrize("wrap", ["repeat", "clamp"])
-def test_sample_sat_special_derivatives(wrap, probe, expect):
-    """sample_sat with NaN, ±inf, ±0, tiny and huge values in each derivative component: NaN → a one-texel box
-    on that axis (h = 0), infinite → the whole texture"""
-    dx, dy = grids.special_derivatives(base=((0.05, -0.02), (0.01, 0.08)))
-    dx, dy = np.tile(dx, (3, 1)).astype(np.float32), np.tile(dy, (3, 1)).astype(np.float32)
-    st = np.random.default_rng(63).uniform(-1, 2, (len(dx), 2)).astype(np.float32)
-    checks.check_sample_sat(probe, expect, SAT_IMAGE, *_away_from_snaps(st, dx, dy, 48, 40),
-                            {"repeat": 0, "clamp": 1}[wrap])
-
-
-@pytest.mark.points(1)
-@pytest.mark.parametrize("wrap", ["repeat", "clamp"])
-def test_sample_sat_oblique(wrap, probe, expect):
-    """sample_sat on rotated and sheared footprints: half-sizes (|u_x| + |u_y|, |v_x| + |v_y|)/2"""
-    st, dx, dy = grids.oblique_footprints(48, 40, seed=64)
-    checks.check_sample_sat(probe, expect, SAT_IMAGE, *_away_from_snaps(st, dx, dy, 48, 40),
-                            {"repeat": 0, "clamp": 1}[wrap])
 
 
 @pytest.mark.points(2)
