@@ -92,7 +92,8 @@ def test_sample_sat_mixed_wrap(probe, expect):
 
 @pytest.mark.points(2)
 def test_build_sat_large_ramp(call):
-    """build_sat on 512×512: a ramp plus fine noise, small boxes far from the origin (a float32 table fails)"""
+    """build_sat on 512×512: a ramp plus fine noise, every texel read back from the table to 1e-4 (a float32 table
+    loses the texels far from the origin)"""
     y, x = np.mgrid[0:512, 0:512] / 512.0
     rng = np.random.default_rng(27)
     img = np.repeat(((0.6 * x + 0.3 * y)[..., None]), 4, axis=2) + rng.uniform(0, 0.05, (512, 512, 4))
