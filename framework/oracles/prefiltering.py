@@ -444,8 +444,7 @@ def sat_box_expectation(image, lo, hi, tol: float, table: np.ndarray, scale: np.
     lo, hi = np.asarray(lo, np.int64), np.asarray(hi, np.int64)
     value = np.stack([box_average(image, tuple(a), tuple(b)) for a, b in zip(lo, hi)])
     area = ((hi[:, 0] - lo[:, 0]) * (hi[:, 1] - lo[:, 1])).astype(np.float64)[:, None]
-    bounds = lambda v: (np.nan_to_num(v, nan=np.inf), np.nan_to_num(v, nan=np.inf) - tol * np.maximum(1, np.abs(v)),  # noqa: E731
-                        np.nan_to_num(v, nan=-np.inf) + tol * np.maximum(1, np.abs(v)))
+    bounds = lambda v: (v, v - tol * np.maximum(1, np.abs(v)), v + tol * np.maximum(1, np.abs(v)))  # noqa: E731
     mistakes = [_mistake("That is the box's sum, not its average: divide by the area (x1 − x0)(y1 − y0)",
                          *bounds(value * area))]
     for d in ((-1, 0, 0, 0), (0, -1, 0, 0), (0, 0, -1, 0), (0, 0, 0, -1), (1, 0, 0, 0), (0, 1, 0, 0),
@@ -457,14 +456,11 @@ def sat_box_expectation(image, lo, hi, tol: float, table: np.ndarray, scale: np.
         shift = _t(d[:2] if any(d[:2]) else d[2:], 0)
         with np.errstate(all="ignore"):
             cands = (sums / area, sums / ((h2[:, 0] - l2[:, 0]) * (h2[:, 1] - l2[:, 1]))[:, None])
-        v = np.where(np.isnan(cands[0]), np.nan, cands[0])
-        low = np.fmin(cands[0], cands[1]) - tol
-        high = np.fmax(cands[0], cands[1]) + tol
+        # a box outside the table has NaN bounds: no output matches it there
         mistakes.append(_mistake(
             f"That is the average over a box whose {which} corner is shifted by {shift} texel: a corner is off by "
             "one texel. table[y, x] sums the texels x' < x, y' < y: the box [x0, x1) × [y0, y1) uses table rows y0, "
-            "y1 and columns x0, x1", np.nan_to_num(v, nan=np.inf), np.nan_to_num(low, nan=np.inf),
-            np.nan_to_num(high, nan=-np.inf)))
+            "y1 and columns x0, x1", np.nan_to_num(cands[0], nan=np.inf), np.fmin(*cands) - tol, np.fmax(*cands) + tol))
     t = np.asarray(table).view(np.int64).astype(np.float64) / np.asarray(scale, np.float64)  # each corner's sum
     for name, (cx, cy) in CORNERS.items():
         corner = t[np.where(cy, hi[:, 1], lo[:, 1]), np.where(cx, hi[:, 0], lo[:, 0])]
