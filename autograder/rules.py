@@ -25,9 +25,10 @@ SEAM = Rule(failthresh=0.01, failpercent=0.5, reason="the seam: u may round to 0
 
 # 03_prefiltering's renders go through the submission's mip_level, whose λ GL lets lie anywhere in
 # log2(max(m_u, m_v)) … log2(m_u + m_v) (dEQP's bounds, which the probes accept), and nearest-mip may round either
-# way at k + ½. Measured at 128² against the references (solution's λ = log2 of length(), its pyramid) on llvmpipe,
-# by tests/prefiltering/test_variants.py's correct variants at both ends (% of pixels over 0.05, max error) and
-# test_mutants.py's mutants:
+# way at k + ½. Measured at 128² against the references (solution's λ = log2 of length(), its pyramid) on llvmpipe
+# (Mesa 22.3.6, LLVM 15, an AVX-512 Xeon, 2026-12-15), by tests/prefiltering/test_variants.py's correct variants at
+# both ends (% of pixels over 0.05, max error) and by mutants (test_mutants.py prints each one's, pytest -s; λ − 1
+# was measured the same way, it is not in the suite):
 #                        lower end max(m_u,m_v)  upper end m_u + m_v  λ + 1       λ − 1       log2 ρ²     no blend    nearest +1  nearest ⌊λ⌋
 #   trilinear_plane      0.02 %, 0.06            7.8 %, 0.13          22 %, 0.34  16 %, 0.40  17 %, 0.48  9.6 %, 0.39  —           —
 #   mip_debug_levels     7.0 %, 0.14             35.8 %, 0.41         46 %, 1.0   32 %, 1.0   31 %, 1.0   30 %, 1.0    —           —

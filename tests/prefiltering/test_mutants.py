@@ -113,6 +113,7 @@ def test_mutant_loses_public_points_with_its_hint(grade_03, tmp_path, name):
     failed = [o for o in result.outcomes if o.status in ("failed", "error")]
     pointed = [o for o in failed if phrase in o.message]
     KILLS.append(bool(pointed))
+    print(f"{name}: {variants.render_metrics(result)}")  # autograder/rules.py's table (pytest -s)
     assert failed, f"the mutant {name!r} passed every public test"
     assert pointed, f"{name!r}: no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
 

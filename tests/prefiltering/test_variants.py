@@ -15,6 +15,7 @@ pytestmark = pytest.mark.gl
 def test_correct_variant_gets_full_marks(grade_03, tmp_path, name):
     file, edits = variants.VARIANTS[name]
     result = grade_03(variants.write(tmp_path / "hooks", file, edits))
+    print(f"{name}: {variants.render_metrics(result)}")  # autograder/rules.py's table (pytest -s)
     bad = [f"{o.nodeid.split('::')[-1]}: {o.message[:400]}" for o in result.outcomes if o.status != "passed"]
     assert not bad, f"{name!r} is correct but lost points:\n" + "\n".join(bad)
     assert result.score == result.max_score

@@ -86,3 +86,10 @@ def write(folder: Path, file: str, edits: list[tuple[str, str]]) -> Path:
     for name in ("prefilter.glsl", "prefilter.py"):
         (folder / name).write_text(apply(name, edits) if name == file else (SOLUTION_DIR / name).read_text())
     return folder
+
+
+def render_metrics(result) -> str:
+    """Each render's share of pixels over the rule's threshold and its max error, as autograder/rules.py's table
+    gives them: 'trilinear_plane 7.81 %, 0.130; …'."""
+    cells = sorted((im.name, im.comparison) for o in result.outcomes for im in o.images)
+    return "; ".join(f"{name} {c.failpercent:.2f} %, {c.maxerror:.3f}" for name, c in cells)
