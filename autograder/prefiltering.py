@@ -38,13 +38,14 @@ def _footprint_classes(w: int, h: int, seed: int):
 
 def _level_classes_rows():
     """mip_level rows of the special classes: each special derivative value in each component (square and
-    non-square sizes), oblique footprints."""
+    non-square sizes), oblique footprints, some with a bias."""
     rows = []
     for w, h in ((256, 256), (64, 512)):
         _, dx, dy = _footprint_classes(w, h, seed=w + h)
         n = len(dx)
-        rows.append((dx.astype(np.float64), dy.astype(np.float64), np.tile([float(w), float(h)], (n, 1)),
-                     np.zeros(n), np.full(n, float(np.log2(max(w, h))))))
+        bias = np.where(np.arange(n) % 3 == 0, 1.25, 0.0)  # a bias on a third of them: the bias's class too
+        rows.append((dx.astype(np.float64), dy.astype(np.float64), np.tile([float(w), float(h)], (n, 1)), bias,
+                     np.full(n, float(np.log2(max(w, h))))))
     return tuple(np.concatenate(parts) for parts in zip(*rows))
 
 
@@ -275,24 +276,31 @@ def check_sample_sat(probe, expect, image: np.ndarray, st, dx, dy, wrap, tol: fl
 
 
 def check_build_sat(call, image: np.ndarray, tol: float = SAT_TOL) -> None:
+    """build_sat on `image` and on each of grids.sat_images' classes (negative, signed, just below a power of two,
+    HDR, tiny, 1×1, 1×N, N×1), so that a builder wrong on a whole class fails every build_sat test."""
+    for kind, img in [("", image)] + [(f" ({k})", v) for k, v in grids.sat_images().items()]:
+        _check_build_sat(call, img, tol, kind)
+
+
+def _check_build_sat(call, image: np.ndarray, tol: float, kind: str) -> None:
     """build_sat(image) in the worker: each texel's integer, recovered from the table by differences (exact modulo
     2⁶⁴, as the device's), over the scale, against the image (relative beyond 1, for HDR); and no box sum may
-    overflow a signed 64-bit integer (Σ |q| < 2⁶³)."""
+    overflow a signed 64-bit integer (Σ |q| < 2⁶³). `kind` names the image's class in messages."""
     out = call("prefilter.py", "build_sat", image)
     h, w = image.shape[:2]
     if len(out) != 2:
         raise ProbeFailure(f"build_sat must return (table, scale); it returned {len(out)} value(s)")
     table, scale = (np.asarray(a) for a in out)
     if table.shape != (h + 1, w + 1, 4):
-        raise ProbeFailure(f"build_sat on a {w}×{h} image: the table has shape {table.shape}, expected "
+        raise ProbeFailure(f"build_sat on a {w}×{h} image{kind}: the table has shape {table.shape}, expected "
                            f"{(h + 1, w + 1, 4)}: a zero first row and column, then the sums")
     if table.dtype.kind not in "iu" or table.dtype.itemsize != 8:
-        raise ProbeFailure(f"build_sat on a {w}×{h} image: the table is {table.dtype}, expected 64-bit integers "
+        raise ProbeFailure(f"build_sat on a {w}×{h} image{kind}: the table is {table.dtype}, expected 64-bit integers "
                            "(np.uint64 or np.int64): a float32 table loses the small boxes far from the origin")
     if scale.shape != (4,) or not np.isfinite(scale).all() or (scale <= 0).any():
         raise ProbeFailure(f"build_sat: scale must be 4 positive finite numbers, got {scale!r}")
     if table[0].any() or table[:, 0].any():
-        raise ProbeFailure(f"build_sat on a {w}×{h} image: the first row and column of the table must be zero "
+        raise ProbeFailure(f"build_sat on a {w}×{h} image{kind}: the first row and column of the table must be zero "
                            "(table[y, x] sums the texels x' < x, y' < y)")
     t = table.view(np.uint64)
     with np.errstate(over="ignore"):
@@ -305,14 +313,14 @@ def check_build_sat(call, image: np.ndarray, tol: float = SAT_TOL) -> None:
     if not err.max() <= tol:
         y, x, c = np.unravel_index(int(np.argmax(np.nan_to_num(err, nan=np.inf))), err.shape)
         raise ProbeFailure(
-            f"build_sat on a {w}×{h} image: texel (x={x}, y={y}) channel {c} reads {got[y, x, c]:.7g} from your table "
+            f"build_sat on a {w}×{h} image{kind}: texel (x={x}, y={y}) channel {c} reads {got[y, x, c]:.7g} from your table "
             f"(table[y+1, x+1] − table[y, x+1] − table[y+1, x] + table[y, x], / scale), expected {img[y, x, c]:.7g}: "
             f"{int((err > tol).sum())} of {err.size} values off by more than {tol:g}·max(1, |value|). {law}")
     total = np.abs(q.astype(np.float64)).sum(axis=(0, 1))
     if (total >= 2.0**63).any():
         c = int(np.argmax(total))
         raise ProbeFailure(
-            f"build_sat on a {w}×{h} image: channel {c}'s integers sum to {total[c]:.4g} in magnitude, over 2⁶³: a "
+            f"build_sat on a {w}×{h} image{kind}: channel {c}'s integers sum to {total[c]:.4g} in magnitude, over 2⁶³: a "
             f"box sum overflows a signed 64-bit integer (scale {float(scale[c]):g} is too large). {law}")
 
 

@@ -201,8 +201,9 @@ def level_classes(dx, dy, size, bias, max_level) -> np.ndarray:
     dxs, dys = _texel_derivatives(dx, dy, size)
     a = np.hstack([dxs, dys])
     lam = mip_lambda(dx, dy, size, bias, max_level)
-    return np.select([np.isnan(a).any(axis=1), np.isinf(a).any(axis=1), (a == 0).all(axis=1), lam <= 0],
-                     ["NaN derivatives", "infinite derivatives", "zero derivatives", "magnification"],
+    bias = np.broadcast_to(np.asarray(bias, np.float64), lam.shape)
+    return np.select([np.isnan(a).any(axis=1), np.isinf(a).any(axis=1), (a == 0).all(axis=1), bias != 0, lam <= 0],
+                     ["NaN derivatives", "infinite derivatives", "zero derivatives", "with a bias", "magnification"],
                      "minification")
 
 
