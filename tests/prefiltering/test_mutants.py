@@ -103,21 +103,67 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "build_sat: sums along one axis only": (P, [("        np.cumsum(q, axis=1, out=q)\n", "")],
                                             "cumulative sums along both axes"),
 }
-KILLS: list[bool] = []
+
+# Which tests judge a mutant: those of the hook it breaks (autograder/tests/03_prefiltering's names). Mutants of
+# different hooks go into one submission (a probe calls one hook, so they do not meet there), a dozen gradings
+# for the lot; sat_box and sample_sat share a family (sample_sat calls sat_box), so do the pyramid and the RIP
+# map (both halve with halve_axis).
+FAMILIES = {"mip_level": ("test_mip_level",), "nearest-mip": ("test_sample_mip_nearest", "test_mip_samplers_non_square[sample_mip_nearest]"),
+            "trilinear": ("test_sample_trilinear", "test_mip_samplers_non_square[sample_trilinear]"),
+            "RIP:": ("test_sample_rip",), "SAT": ("test_sat_box", "test_sample_sat"), "seam": ("test_seamless",),
+            "pyramid": ("test_build_mip_pyramid", "test_mip_pyramid", "test_build_rip_map"),
+            "RIP map": ("test_build_mip_pyramid", "test_mip_pyramid", "test_build_rip_map"),
+            "build_sat": ("test_build_sat",)}
 
 
-@pytest.mark.parametrize("name", list(MUTANTS))
-def test_mutant_loses_public_points_with_its_hint(grade_03, tmp_path, name):
-    file, edits, phrase = MUTANTS[name]
-    result = grade_03(variants.write(tmp_path / "hooks", file, edits), hidden=False)
-    failed = [o for o in result.outcomes if o.status in ("failed", "error")]
-    pointed = [o for o in failed if phrase in o.message]
-    KILLS.append(bool(pointed))
-    print(f"{name}: {variants.render_metrics(result)}")  # autograder/rules.py's table (pytest -s)
-    assert failed, f"the mutant {name!r} passed every public test"
-    assert pointed, f"{name!r}: no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
+def family(name: str) -> str:
+    return next((f for f in FAMILIES if name.startswith(f) and f != "mip_level"), "mip_level")
+
+
+def _family_key(name: str) -> str:
+    f = family(name)
+    return "pyramid" if f == "RIP map" else f
+
+
+def groups() -> list[list[str]]:
+    """Submissions of at most one mutant per family: the k-th mutant of every family in submission k."""
+    by_family: dict[str, list[str]] = {}
+    for name in MUTANTS:
+        by_family.setdefault(_family_key(name), []).append(name)
+    return [[names[k] for names in by_family.values() if k < len(names)]
+            for k in range(max(len(v) for v in by_family.values()))]
+
+
+def combined(names: list[str]) -> dict[str, list[tuple[str, str]]]:
+    """Each hook file's edits for these mutants together."""
+    edits: dict[str, list[tuple[str, str]]] = {G: [], P: []}
+    for name in names:
+        file, changes, _ = MUTANTS[name]
+        edits[file] += changes
+    return edits
+
+
+KILLS: dict[str, bool] = {}
+
+
+@pytest.mark.parametrize("names", groups(), ids=lambda names: " + ".join(names))
+def test_mutants_lose_public_points_with_their_hints(grade_03, tmp_path, names):
+    for file, changes in combined(names).items():
+        (tmp_path / file).write_text(variants.apply(file, changes))
+    result = grade_03(tmp_path, hidden=False)
+    print(f"{' + '.join(names)}: {variants.render_metrics(result)}")  # autograder/rules.py's table (pytest -s)
+    missed = []
+    for name in names:
+        tests = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(FAMILIES[family(name)])]
+        failed = [o for o in tests if o.status in ("failed", "error")]
+        phrase = MUTANTS[name][2]
+        KILLS[name] = any(phrase in o.message for o in failed)
+        if not KILLS[name]:
+            missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
+                                          if failed else "passed every public test of its hook"))
+    assert not missed, "\n".join(missed)
 
 
 def test_kill_rate_printed():
     """Runs after the mutants (file order)."""
-    print(f"\n03_prefiltering public kill rate: {sum(KILLS)}/{len(KILLS)}")
+    print(f"\n03_prefiltering public kill rate: {sum(KILLS.values())}/{len(KILLS)}")
