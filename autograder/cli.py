@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from framework.errors import TexglError
-from framework.hooks import SOLUTIONS
+from framework.hooks import ASSIGNMENTS, SOLUTIONS
 
 
 def _check_assignment(name: str) -> None:
@@ -17,15 +17,29 @@ def _check_assignment(name: str) -> None:
         raise TexglError(f'no assignment "{name}"; there are: {", ".join(known)}', where="ASSIGNMENT")
 
 
+def _shown(folder: Path) -> str:
+    """A folder as the person at the terminal would write it: relative to where they are, when inside it."""
+    folder = folder.resolve()
+    return folder.relative_to(Path.cwd()).as_posix() if folder.is_relative_to(Path.cwd()) else str(folder)
+
+
 def grade_command(args: argparse.Namespace) -> int:
     from autograder.grade import grade, table
     from autograder.report import write_html, write_junit, write_results
     from autograder.sandbox import WorkerError
 
+    from autograder.isolation import IsolationError, choose
+
     _check_assignment(args.assignment)
+    try:
+        choose()  # a level asked for that cannot run here is bad input, said before any test runs
+    except IsolationError as error:
+        raise TexglError(str(error), where="TEXGL_SANDBOX_LEVEL") from None
     submission = Path(args.submission) if args.submission else None
     if submission is not None and not submission.is_dir():
         raise TexglError(f"submission folder not found (resolved to {submission.resolve()})", where="--submission")
+    print(f"grading {_shown(submission)} (--submission)" if submission is not None
+          else f"grading {_shown(ASSIGNMENTS / args.assignment)} (your hooks)")
     try:
         result = grade(args.assignment, submission, hidden=args.hidden,
                        artifacts=Path(args.artifacts) if args.artifacts else Path("out/grade"))
@@ -40,7 +54,7 @@ def grade_command(args: argparse.Namespace) -> int:
 
 
 def references_command(args: argparse.Namespace) -> int:
-    from autograder import references
+    from autograder import recording, references
     from autograder.sandbox import Sandbox
 
     names = args.assignments or references.assignments()
@@ -55,7 +69,10 @@ def references_command(args: argparse.Namespace) -> int:
                 problems += references.check(name, sandbox)
             else:
                 written = references.write(name, sandbox)
-                print(f"autograder/references/{name}: {len(written) - 1} image(s), probes.npz, manifest.json")
+                print(f"autograder/references/{name}: {len(written)} file(s): images, the oracles' recordings, "
+                      "probes.npz, manifest.json")
+                for v in recording.violations(name):
+                    print(f"warning: oracle contract: {v}")
     for p in problems:
         print(p)
     return 1 if problems else 0

@@ -82,6 +82,7 @@ class Grading:
         self.artifacts = Path(artifacts) if artifacts else None
         self.outcomes: dict[str, Outcome] = {}
         self.timings: dict[str, float] = defaultdict(float)
+        self.broken: dict[str, str] = {}  # "mapping.glsl does not compile" → the message, reported once at the top
         self._loaded_for: str | None = None
 
     def submission_for(self, assignment: str) -> Path:
@@ -221,19 +222,27 @@ def submission(grading, assignment) -> Path:
     return grading.submission_for(assignment)
 
 
+BROKEN = {"ShaderError": "does not compile", "HookLoadError": "does not load"}  # a file's error, once at the top
+
+
 @contextlib.contextmanager
-def _worker_call(grading, name: str, where: str):
-    """A hook run by the worker (a probe or a numpy call), timed as "probe": a stub (NotImplementedError) makes
-    the test "not implemented"; any other HookError names `where`."""
+def _worker_call(grading, name: str, where: str, timing: str = "probe"):
+    """A hook run by the worker (a probe, a numpy call, a render), timed under `timing`: a stub
+    (NotImplementedError) makes the test "not implemented"; a file that does not compile is recorded once for
+    the top of the report, and the test says so; any other HookError names `where`."""
     t = time.perf_counter()
     try:
         yield
     except HookError as error:
         if error.kind == "NotImplementedError":
             raise HookNotImplemented(f"{name}: not implemented ({error})") from None
-        raise HookError(f"{where}: {error}") from None
+        if error.kind in BROKEN and error.file:
+            grading.broken.setdefault(f"{error.file} {BROKEN[error.kind]}", str(error))
+            raise HookError(f"{where}: {error.file} {BROKEN[error.kind]} (the message is at the top of the report)",
+                            error.kind, error.file) from None
+        raise HookError(f"{where}: {error}", error.kind, error.file) from None
     finally:
-        grading.timings["probe"] += time.perf_counter() - t
+        grading.timings[timing] += time.perf_counter() - t
 
 
 @pytest.fixture
@@ -269,11 +278,8 @@ def render(grading, assignment):
 
     def run(scene: str, size: tuple[int, int] = DEFAULT_SIZE) -> np.ndarray:
         sandbox = grading.sandbox(assignment)
-        t = time.perf_counter()
-        try:
+        with _worker_call(grading, scene, f"render {scene}", "render"):
             return sandbox.render(SCENES / assignment / f"{scene}.toml", size)
-        finally:
-            grading.timings["render"] += time.perf_counter() - t
 
     return run
 

@@ -15,6 +15,8 @@ from autograder.expect import ProbeFailure
 
 oracle = oracles.load("prefiltering")
 pyramids = oracles.load("pyramids")
+references = oracles.load("prefiltering_checks")  # a hook's reference each: not shipped, replayed
+grader_table = references.grader_table
 
 SAMPLER_TOL = 1e-4  # float32 bilinear weights (frac of st·size, |st·size| < 400) and GL's own pyramid: < 2e-5
 LEVEL_HINT = ("λ = log2 ρ + bias with ρ = max(|(u_x, v_x)|, |(u_y, v_y)|) in texels (dst_dx · size), "
@@ -216,15 +218,6 @@ def check_rip_map(call, image: np.ndarray) -> None:
 # from the student's build_sat.
 
 SAT_TOL = 1e-5  # exact integer sums; the float32 conversion, / scale and / area round thrice: < 4e-7 on [0, 1]
-
-
-def grader_table(image: np.ndarray, scale: float = 2.0**24) -> tuple[np.ndarray, np.ndarray]:
-    """A summed-area table by build_sat's contract for a small image in [−1, 1] (W·H ≤ 2^20, so every sum fits)."""
-    img = np.asarray(image, np.float64)
-    h, w, c = img.shape
-    table = np.zeros((h + 1, w + 1, c), np.int64)
-    table[1:, 1:] = np.rint(img * scale).astype(np.int64).cumsum(axis=0).cumsum(axis=1)
-    return table.view(np.uint64), np.full(c, scale, np.float32)
 
 
 def sat_boxes(w: int, h: int, n: int = 1200, seed: int = 12) -> tuple[np.ndarray, np.ndarray]:
