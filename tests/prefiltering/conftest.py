@@ -28,3 +28,15 @@ def prober(gl_context):
     from framework.probe import Prober
 
     return Prober(gl_context.gl)
+
+
+@pytest.fixture(scope="module")
+def grade_03(tmp_path_factory):
+    """grade_03(folder, hidden=True) → GradeResult of 03_prefiltering (public tests, and the hidden ones), in one
+    worker per test module (each submission's shaders stay compiled in it: llvmpipe's code adds up)."""
+    from autograder.grade import grade
+    from autograder.sandbox import Sandbox
+
+    art = tmp_path_factory.mktemp("artifacts")
+    with Sandbox() as sb:
+        yield lambda folder, hidden=True: grade("03_prefiltering", folder, hidden=hidden, sandbox=sb, artifacts=art)

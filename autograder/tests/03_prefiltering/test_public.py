@@ -1,17 +1,20 @@
 """03_prefiltering, public tests: level selection against GL's legal bounds (dEQP's), the mip samplers and the
-RIP lookup against the oracles, the seam's gradients (Tarini) on chosen 2×2 quads, the numpy builders (pyramid, RIP map, summed-area table) against the oracles
-at float32 precision, the SAT lookups, then renders of the grazing plane."""
+RIP lookup against the oracles, the seam's gradients (Tarini) on chosen 2×2 quads, the numpy builders (pyramid,
+RIP map, summed-area table) against the oracles at float32 precision, the SAT lookups, then renders of the
+grazing plane. Every probe of mip_level, sample_rip and sample_sat also holds NaN, ±inf, ±0, tiny and huge values
+in each derivative component and rotated or sheared footprints, and every mip sampler probe λ and st one ulp
+either side of the level and texel boundaries (autograder/prefiltering.py): a hook wrong on a whole class fails
+each of its tests."""
 
 import numpy as np
 import pytest
 
-from autograder import grids, oracles
+from autograder import grids
 from autograder import prefiltering as checks
 from autograder.rules import LEVEL_COLOURS, NEAREST_PLANE, PREFILTERED, TRILINEAR_PLANE
+from autograder import oracles
 
 oracle = oracles.load("prefiltering")
-pyramids = oracles.load("pyramids")
-
 LEVELS = oracle.level_probes()
 N_RANDOM = 2000  # level_probes: 2000 random footprints, then the special derivatives
 
@@ -112,9 +115,9 @@ def test_build_mip_pyramid_square(call):
 
 
 @pytest.mark.points(1)
-@pytest.mark.parametrize("w,h", [(13, 7), (6, 9), (1, 6)])
+@pytest.mark.parametrize("w,h", [(13, 7), (6, 9), (1, 6), (1, 1), (9, 1), (3, 3)])
 def test_build_mip_pyramid_odd_and_non_square(w, h, call):
-    """build_mip_pyramid on odd and non-square sizes: GL's level sizes, no texel dropped"""
+    """build_mip_pyramid on odd, non-square, 1×N, N×1 and 1×1 sizes: GL's level sizes, no texel dropped"""
     checks.check_pyramid(call, grids.image(w, h, seed=w * 31 + h))
 
 
@@ -126,7 +129,7 @@ def test_mip_pyramid_four_thirds(call):
     levels = checks.check_pyramid(call, grids.image(32, 32, seed=2))
     total = sum(int(np.prod(np.shape(lv)[:2])) for lv in levels)
     if total != 1365:
-        raise ProbeFailure(f"build_mip_pyramid on 32×32: {total} texels in all ({pyramids.four_thirds(levels):.4f}× "
+        raise ProbeFailure(f"build_mip_pyramid on 32×32: {total} texels in all ({checks.four_thirds(levels):.4f}× "
                            "the image), expected 1365 (4/3 less 1/3 of the 1×1 level)")
 
 
@@ -162,7 +165,8 @@ def test_sample_sat(wrap, probe, expect):
 @pytest.mark.points(2)
 @pytest.mark.parametrize("w,h", [(24, 16), (7, 5)])
 def test_build_sat(w, h, call):
-    """build_sat: the table's box averages against the exact ones"""
+    """build_sat: each texel read back from the table, no box sum overflowing; also on negative, signed and HDR
+    images, every texel just below a power of two, 1×1, 1×N and N×1"""
     checks.check_build_sat(call, grids.image(w, h, seed=w + h))
 
 
