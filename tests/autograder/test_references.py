@@ -85,9 +85,9 @@ def test_a_changed_schema_default_makes_every_scene_stale(repo_copy, monkeypatch
     far = schema.Camera.__dataclass_fields__["far"]  # the loader fills in a missing key from its field's default
     assert far.default == 100.0
     monkeypatch.setattr(far, "default", 50.0)
-    scenes = ("cylinder", "cylinder_atan", "planar", "sphere", "tiling")
-    assert references.stale(before, references.sources("01_mapping", repo_copy)) == [
-        f"autograder/scenes/01_mapping/{n}.toml changed" for n in scenes]
+    scenes = sorted(p.name for p in (repo_copy / "autograder" / "scenes" / "01_mapping").glob("*.toml"))
+    assert len(scenes) >= 5 and references.stale(before, references.sources("01_mapping", repo_copy)) == [
+        f"autograder/scenes/01_mapping/{n} changed" for n in scenes]
 
 
 def _before_after(root, rel, edit):
@@ -128,8 +128,9 @@ def fresh_references(sandbox, tmp_path_factory):
     """01_mapping's references written on this machine, now: `check` expects no difference at all from them."""
     folder = tmp_path_factory.mktemp("references") / "01_mapping"
     written = references.write("01_mapping", sandbox, folder)
-    assert {p.name for p in written} == {"cylinder.exr", "cylinder_atan.exr", "planar.exr", "sphere.exr",
-                                          "tiling.exr", "probes.npz"}
+    scenes = {p.stem for p in (references.SCENES / "01_mapping").glob("*.toml")}
+    assert {p.name for p in written} == {f"{n}.exr" for n in scenes} | {
+        "probes.npz", references.recording.NPZ, references.recording.INDEX}
     return folder
 
 
