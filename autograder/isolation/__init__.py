@@ -23,7 +23,7 @@ import sysconfig
 from dataclasses import dataclass
 from pathlib import Path
 
-from autograder.isolation import bwrap, fallback
+from autograder.isolation import bwrap, cgroups, fallback
 
 LEVELS = ("bwrap", "uid-fallback", "none")
 GRADER_ROOT = Path(__file__).resolve().parent.parent.parent
@@ -100,8 +100,10 @@ def choose() -> tuple[str, list[str]]:
     return level, warnings
 
 
-def _limits(kind: str, uid: int | None):
+def _limits(kind: str, uid: int | None, group: cgroups.Group | None):
     def apply() -> None:
+        if group is not None:  # as root still: the cgroup's files are root's
+            group.join()
         resource.setrlimit(resource.RLIMIT_AS, (MEMORY[kind], MEMORY[kind]))
         resource.setrlimit(resource.RLIMIT_CPU, (CPU_LIMIT, CPU_LIMIT + 5))
         resource.setrlimit(resource.RLIMIT_FSIZE, (FILE_LIMIT, FILE_LIMIT))
@@ -137,10 +139,11 @@ class Box:
     cwd: str
     uid: int | None
     private: Path | None = None  # the grader-made folder the box writes (fallback levels)
+    group: cgroups.Group | None = None  # memory and process count of the whole box, where cgroups can be made
 
     def popen(self, stderr) -> subprocess.Popen:
         return subprocess.Popen(self.argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=stderr,
-                                cwd=self.cwd, env=self.env, preexec_fn=_limits(self.kind, self.uid),
+                                cwd=self.cwd, env=self.env, preexec_fn=_limits(self.kind, self.uid, self.group),
                                 start_new_session=True)
 
     def kill(self, proc: subprocess.Popen) -> None:
@@ -166,6 +169,8 @@ class Box:
         proc.wait()
         if self.uid is not None:
             fallback.kill_uid(self.uid)
+        if self.group is not None:  # whatever escaped the session and the UID (a box without a fresh UID)
+            self.group.kill()
 
     def cleanup(self) -> None:
         if self.uid is not None and self.level != "bwrap":  # inside bwrap, /tmp was the box's own tmpfs
@@ -173,6 +178,9 @@ class Box:
         if self.private is not None:
             shutil.rmtree(self.private, ignore_errors=True)
             self.private = None
+        if self.group is not None:
+            self.group.remove()
+            self.group = None
 
 
 def _bwrap_box(kind: str, uid: int | None) -> Box:
@@ -207,7 +215,10 @@ def make_box(level: str, kind: str) -> Box:
     """A box of `kind` ("gl" or "py") at `level`, with a fresh UID when the grader is root."""
     uid = fallback.fresh_uid() if level != "none" and fresh_uids() else None
     if level == "bwrap":
-        return _bwrap_box(kind, uid)
-    if level == "uid-fallback":
-        fallback.lock(GRADER_ROOT)
-    return _plain_box(level, kind, uid)
+        box = _bwrap_box(kind, uid)
+    else:
+        if level == "uid-fallback":
+            fallback.lock(GRADER_ROOT)
+        box = _plain_box(level, kind, uid)
+    box.group = cgroups.create(kind, MEMORY[kind])
+    return box
