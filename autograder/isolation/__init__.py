@@ -93,6 +93,8 @@ def choose() -> tuple[str, list[str]]:
                         "other users (install Python and texgl where they can)")
     if level != "bwrap" and why_not:
         warnings.append(f"isolation level {level}: {why_not}")
+    if level == "uid-fallback":  # no network namespace without namespaces: said where the grade is read
+        warnings.append("isolation level uid-fallback: the network is not contained (no network namespace)")
     if level == "none":
         if os.environ.get("TEXGL_SANDBOX_STRICT") == "1":
             raise IsolationError("no isolation is possible here (no bwrap, not root) and TEXGL_SANDBOX_STRICT=1")
