@@ -9,7 +9,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # run from a checkout without installing
 
-from framework.bench import add_arguments, main  # noqa: E402
+from framework.bench.scene_times import add_arguments, main  # noqa: E402
 from framework.errors import TexglError  # noqa: E402
 
 if __name__ == "__main__":

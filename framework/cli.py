@@ -176,9 +176,9 @@ def require_instructor(what: str, kind: str = "command", instead: str = "") -> N
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from framework import bench
+    from framework.bench import command
 
-    return bench.main(args, args.backend)
+    return command.main(args, args.backend)
 
 
 def cmd_grade(args: argparse.Namespace) -> int:
@@ -276,8 +276,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--force", action="store_true", help="write into DIR even if it is not empty")
     p.set_defaults(run=cmd_package_student)
 
-    p = sub.add_parser("bench", help="time every scene: first frame, steady frame, ratio to a bare quad")
-    from framework.bench import add_arguments
+    p = sub.add_parser("bench", help="run time against error of every filtering method, and what each feature costs")
+    from framework.bench.command import add_arguments
 
     add_arguments(p)
     p.set_defaults(run=cmd_bench)

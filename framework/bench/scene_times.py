@@ -1,4 +1,4 @@
-"""Run time of each shipped scene (`texgl bench`, `python benchmarks/bench_scenes.py`).
+"""Run time of each shipped scene (`python benchmarks/bench_scenes.py`).
 
 Per scene, at one size (512² by default): the first frame with a fresh Renderer (shader compiles, texture
 reads, mip pyramids: everything built), then the steady frame (median of N renders after warm-up; a render
@@ -17,11 +17,12 @@ import statistics
 import time
 from pathlib import Path
 
+from framework.bench.timing import frame_times
 from framework.scene import load_scene
 from framework.scene.load import parse_scene
 from framework.scene.presets import UNLIT_PLANE, full_frame
 
-SCENES = Path(__file__).resolve().parent.parent / "scenes"
+SCENES = Path(__file__).resolve().parents[2] / "scenes"
 
 BARE_QUAD = full_frame(background=(0.0, 0.0, 0.0)) + UNLIT_PLANE
 
@@ -41,25 +42,6 @@ def context_start(backend: str | None, fresh: int) -> list[float]:
         times.append(time.perf_counter() - t0)
         ctx.release()
     return times
-
-
-def frame_times(renderer, scene, runs: int, warmup: int = 2):
-    """Seconds: the first frame (a fresh renderer compiles and builds what the scene needs in it), then `warmup`
-    frames untimed, then `runs` steady frames; and the first frame's Image."""
-    gl = renderer.gl
-    t0 = time.perf_counter()
-    image = renderer.render(scene)
-    gl.finish()
-    first = time.perf_counter() - t0
-    for _ in range(warmup):
-        renderer.render(scene)
-    steady = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        renderer.render(scene)
-        gl.finish()
-        steady.append(time.perf_counter() - t0)
-    return first, steady, image
 
 
 def time_scene(context, scene, runs: int, warmup: int = 2) -> dict:

@@ -1,0 +1,79 @@
+"""`texgl bench`: every method against its ground truth on the bench scenes, and what each feature costs; a table
+on stdout, and under `--out DIR` bench.json, bench.md and pareto.png (matplotlib, the optional extra `chart`).
+`--update-readmes` writes the tables and the chart into the READMEs' marked blocks (framework/bench/readmes.py).
+Benchmarks measure; tests never assert timings."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from framework.bench import feature_cost, method_table, readmes, report
+from framework.bench.cases import CASES
+from framework.bench.methods import METHODS, QUICK_METHODS
+from framework.errors import TexglError
+
+# (runs, ground-truth samples per axis, methods): the full bench takes under 5 min on 2 cores, --quick under 1
+FULL = (9, 8, METHODS)
+QUICK = (5, 4, tuple(m for m in METHODS if m.filter in QUICK_METHODS))
+
+
+def run(quick: bool, size: tuple[int, int], backend: str | None, runs: int | None = None) -> dict:
+    from framework.platforms import create_context
+
+    default_runs, ss, methods = QUICK if quick else FULL
+    runs = runs or default_runs
+    context = create_context(backend)
+    try:
+        info = context.gl.info
+        return {"device": f"{context.backend}: {info['GL_RENDERER']}", "renderer": info["GL_RENDERER"],
+                "backend": context.backend, "size": list(size), "runs": runs, "quick": quick,
+                "cases": [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
+                "features": [feature_cost.measure_case(context, c, size, runs) for c in (CASES if quick else feature_cost.feature_cases())]}
+    finally:
+        context.release()
+
+
+def write_chart(result: dict, path: Path) -> str | None:
+    """The chart, or why not."""
+    try:
+        from framework.bench import pareto
+
+        pareto.chart(result, path)
+    except ImportError:
+        return "no chart: matplotlib is missing (pip install 'texgl[chart]')"
+    return None
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--quick", action="store_true", help="fewer methods, runs and ground-truth samples (< 1 min)")
+    parser.add_argument("--runs", type=int, help="interleaved frames per method (at least 5; default 9, quick 5)")
+    parser.add_argument("--size", default="512x512", metavar="WxH", help="render size (default 512x512)")
+    parser.add_argument("--out", type=Path, metavar="DIR", help="write bench.json, bench.md and pareto.png here")
+    parser.add_argument("--json", action="store_true", help="print JSON instead of markdown")
+    parser.add_argument("--update-readmes", action="store_true",
+                        help="write the tables and chart into the READMEs' bench blocks and docs/bench/")
+
+
+def main(args: argparse.Namespace, backend: str | None = None) -> int:
+    from framework.scene.load import parse_size
+
+    if args.runs is not None and args.runs < 5:
+        raise TexglError(f"{args.runs}: at least 5 frames make a median worth reading", where="--runs")
+    result = run(args.quick, parse_size(args.size), backend, args.runs)
+    text = report.markdown(result)
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        (args.out / "bench.json").write_text(json.dumps(result, indent=2) + "\n")
+        (args.out / "bench.md").write_text(text + "\n")
+        if (why := write_chart(result, args.out / "pareto.png")) is not None:
+            print(why)
+    if args.update_readmes:
+        if (why := write_chart(result, readmes.CHART)) is not None:
+            raise TexglError(why, where="--update-readmes")
+        readmes.JSON.write_text(json.dumps(result, indent=2) + "\n")
+        for path in readmes.update(text):
+            print(f"updated {path}")
+    print(json.dumps(result, indent=2) if args.json else text)
+    return 0

@@ -1,0 +1,114 @@
+"""What a feature costs. Unused: each bench scene as shipped against the same plan (framework/plan.py) with one
+feature it does not use switched on, and the image checked unchanged; the ratio should be 1 within noise, which
+`noise` estimates from the shipped plan against itself (two renderers, same plan). Used: the scene with one feature switched on
+that changes the image (lighting, a LOD bias, seamless derivatives), as a ratio to the shipped scene."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from framework.bench import timing
+from framework.bench.cases import CASES, SCENES, Case, load
+from framework.plan import MAPPING_HOOKS, PREFILTER_HOOKS, RECONSTRUCTION_HOOKS, RenderPlan, make_plan
+from framework.scene.schema import LOD_FILTERS, PREFILTERED, Scene
+
+
+def _mipmaps(plan: RenderPlan) -> RenderPlan | None:
+    """A mip pyramid built for every texture GL samples without one."""
+    textures = tuple(dataclasses.replace(t, mipmaps=True) if not t.mipmaps and not t.prefiltered else t
+                     for t in plan.textures)
+    return dataclasses.replace(plan, textures=textures) if textures != plan.textures else None
+
+
+def _lod_bias_variant(plan: RenderPlan) -> RenderPlan | None:
+    """The LOD-bias shader variant (its uniform left at 0) for every GL-sampled program without it."""
+    programs = tuple(dataclasses.replace(p, defines=tuple(sorted((*p.defines, ("TEXGL_LOD_BIAS", "1")))))
+                     if "sample_gl.glsl" in p.pieces and ("TEXGL_LOD_BIAS", "1") not in p.defines else p
+                     for p in plan.programs)
+    return dataclasses.replace(plan, programs=programs) if programs != plan.programs else None
+
+
+def _linked(hook: str) -> Callable[[RenderPlan], RenderPlan | None]:
+    """The hook file compiled into every program that does not include it, and never called."""
+    piece = f"hooks/{Path(hook).name}"
+
+    def toggle(plan: RenderPlan) -> RenderPlan | None:
+        programs = tuple(p if hook in p.hooks else dataclasses.replace(
+            p, pieces=(*p.pieces[:-1], piece, p.pieces[-1]), hooks=(*p.hooks, hook)) for p in plan.programs)
+        return dataclasses.replace(plan, programs=programs) if programs != plan.programs else None
+    return toggle
+
+
+UNUSED: dict[str, Callable[[RenderPlan], RenderPlan | None]] = {
+    "mip pyramid built": _mipmaps,
+    "LOD-bias variant": _lod_bias_variant,
+    "01 hooks linked": _linked(MAPPING_HOOKS),
+    "02 hooks linked": _linked(RECONSTRUCTION_HOOKS),
+    "03 hooks linked": _linked(PREFILTER_HOOKS),
+}
+
+
+def _textures(scene: Scene, **changes) -> Scene:
+    objects = tuple(dataclasses.replace(o, material=dataclasses.replace(
+        o.material, texture=dataclasses.replace(o.material.texture, **changes) if o.material.texture else None))
+        for o in scene.objects)
+    return dataclasses.replace(scene, objects=objects)
+
+
+def _shading(shading: str) -> Callable[[Scene], Scene | None]:
+    def change(scene: Scene) -> Scene | None:
+        if all(o.material.shading == shading for o in scene.objects):
+            return None
+        objects = tuple(dataclasses.replace(o, material=dataclasses.replace(o.material, shading=shading))
+                        for o in scene.objects)
+        return dataclasses.replace(scene, objects=objects)
+    return change
+
+
+def _filters(scene: Scene) -> set[str]:
+    return {o.material.texture.filter for o in scene.objects if o.material.texture}
+
+
+USED: dict[str, Callable[[Scene], Scene | None]] = {
+    "unlit": _shading("unlit"),
+    "Lambert lighting": _shading("lambert"),
+    "Phong lighting": _shading("phong"),
+    "LOD bias 1": lambda s: _textures(s, lod_bias=1.0) if _filters(s) <= set(LOD_FILTERS) else None,
+    "seamless derivatives": lambda s: _textures(s, derivatives="tarini") if _filters(s) <= set(PREFILTERED) else None,
+}
+
+
+def feature_cases() -> tuple[Case, ...]:
+    """The bench scenes, then every other shipped scene of scenes/."""
+    known = {c.path for c in CASES}
+    return CASES + tuple(Case(p.stem, p) for p in sorted(SCENES.glob("*.toml")) if p not in known)
+
+
+def measure_case(context, case: Case, size: tuple[int, int], runs: int) -> dict:
+    from framework.hooks import resolver
+    from framework.renderer import Renderer
+
+    shipped = load(case, size)
+    plan = make_plan(shipped)
+    unused = {name: variant for name, toggle in UNUSED.items() if (variant := toggle(plan)) is not None}
+    used = {name: scene for name, change in USED.items() if (scene := change(shipped)) is not None}
+    frames = {"as shipped, again": (shipped, plan), **{k: (shipped, v) for k, v in unused.items()},
+              **{k: (s, make_plan(s)) for k, s in used.items()}}
+    base = Renderer(context, resolver(solution=True))
+    renderers = {k: Renderer(context, resolver(solution=True)) for k in frames}
+    reference = base.render(shipped, plan).pixels
+    same = {k: bool(np.array_equal(renderers[k].render(*frames[k]).pixels, reference)) for k in unused}
+    base_s, ratio = timing.paired(lambda: base.render(shipped, plan),
+                                  {k: (lambda k=k: renderers[k].render(*frames[k])) for k in frames},
+                                  context.gl.finish, runs)
+
+    def row(k: str) -> dict:
+        return {"feature": k, "ratio": round(ratio[k][0], 3), "spread": round(ratio[k][1], 3)}
+
+    return {"name": case.name, "shipped_ms": round(base_s * 1e3, 3), "features": list(plan.features),
+            "noise": round(max(abs(ratio["as shipped, again"][0] - 1.0), ratio["as shipped, again"][1]), 3),
+            "unused": [{**row(k), "same_image": same[k]} for k in unused], "used": [row(k) for k in used]}

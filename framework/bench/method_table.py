@@ -1,0 +1,30 @@
+"""Every method on every bench scene, against the scene's ground truth: error (RMS, max, FLIP), median ms per
+frame, texels fetched per pixel, and whether the method is on the scene's Pareto front of (ms, RMS)."""
+
+from __future__ import annotations
+
+from framework.bench import metrics, pareto, timing
+from framework.bench.cases import SCENES, Case, load, with_filter
+from framework.bench.methods import Method
+from framework.bench.truth import ground_truth
+
+
+def measure_case(context, case: Case, methods: tuple[Method, ...], size: tuple[int, int], runs: int,
+                 ss: int) -> dict:
+    from framework.hooks import resolver
+    from framework.renderer import Renderer
+
+    shipped = load(case, size)
+    truth = ground_truth(Renderer(context, resolver(solution=True)), shipped, size, ss)
+    scenes = {m.filter: with_filter(shipped, m.filter, size) for m in methods}
+    renderers = {m.filter: Renderer(context, resolver(solution=True)) for m in methods}
+    errors = {f: metrics.error(renderers[f].render(s).pixels[..., :3], truth.rgb) for f, s in scenes.items()}
+    ms = timing.interleaved({f: (lambda f=f: renderers[f].render(scenes[f])) for f in scenes}, context.gl.finish,
+                            runs)
+    rows = [{"method": m.filter, "label": m.label, "owner": m.owner, "texels": m.texels,
+             "ms": round(ms[m.filter] * 1e3, 3), "rms": errors[m.filter].rms, "max": errors[m.filter].max,
+             "flip": errors[m.filter].flip} for m in methods]
+    for row, on in zip(rows, pareto.front([(r["ms"], r["rms"]) for r in rows])):
+        row["pareto"] = on
+    return {"name": case.name, "scene": case.path.relative_to(SCENES.parent).as_posix(),
+            "truth_ss": ss, "truth_self_rms": truth.self_rms, "methods": rows}

@@ -1,0 +1,72 @@
+"""The bench block of the READMEs: the top README and each assignment's (solutions/*/README.md and README.fr.md,
+from which `texgl handout --stubs` makes assignments/), between `<!-- bench:begin sources=DIGEST -->` and
+`<!-- bench:end -->`. DIGEST is of the files the figures come from (the bench's code, the render code, the
+solutions' hooks, the bench scenes and their textures), so a test can say the block is stale without timing
+anything: the timings themselves differ on every run and are never compared."""
+
+from __future__ import annotations
+
+import hashlib
+import re
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+CHART = ROOT / "docs" / "bench" / "pareto.png"
+JSON = ROOT / "docs" / "bench" / "bench.json"
+SOURCES = ("framework/bench", "framework/renderer.py", "framework/plan.py", "framework/hooks.py", "framework/gpu",
+           "framework/shaders", "framework/textures", "framework/geometry", "framework/scene", "solutions",
+           "scenes/03_prefiltering/plane_trilinear.toml", "scenes/03_prefiltering/zone_plate_trilinear.toml",
+           "scenes/teapot.toml", "scenes/textures/chelsea.png")
+CODE = {".py", ".glsl", ".toml", ".png"}
+BLOCK = re.compile(r"<!-- bench:begin sources=(?P<digest>[0-9a-f]*) -->\n.*?<!-- bench:end -->", re.S)
+HEADING = {"README.fr.md": "## Temps de calcul contre erreur (`texgl bench`)",
+           "README.md": "## Run time against error (`texgl bench`)"}
+INTRO = {"README.fr.md": "Produit par `texgl bench --update-readmes` (les tableaux ci-dessous, en anglais, et "
+                         "le graphique) ; un test échoue quand leurs sources ont changé depuis.",
+         "README.md": "Written by `texgl bench --update-readmes` (the tables and the chart); a test fails when "
+                      "their sources have changed since."}
+
+
+def readmes() -> list[Path]:
+    return [ROOT / "README.md", *sorted(ROOT.glob("solutions/*/README.md")), *sorted(ROOT.glob("solutions/*/README.fr.md"))]
+
+
+def _files(entry: str) -> list[Path]:
+    path = ROOT / entry
+    if path.is_file():
+        return [path]
+    return sorted(p for p in path.rglob("*") if p.is_file() and p.suffix in CODE and "__pycache__" not in p.parts
+                  and not p.parent.name == "images")  # a README's own images are not a source of its figures
+
+
+def digest() -> str:
+    h = hashlib.sha256()
+    for entry in SOURCES:
+        for path in _files(entry):
+            h.update(path.relative_to(ROOT).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
+    return h.hexdigest()[:16]
+
+
+def recorded(text: str) -> str | None:
+    """The digest a README's block was written from, or None when it has no block."""
+    match = BLOCK.search(text)
+    return match["digest"] if match else None
+
+
+def block(path: Path, tables: str, sources: str) -> str:
+    chart = Path("docs/bench/pareto.png") if path.parent == ROOT else Path("../../docs/bench/pareto.png")
+    return (f"<!-- bench:begin sources={sources} -->\n{HEADING[path.name]}\n\n{INTRO[path.name]}\n\n"
+            f"![error against time, Pareto front marked]({chart.as_posix()})\n\n{tables}\n<!-- bench:end -->")
+
+
+def update(tables: str) -> list[Path]:
+    """Replace (or append) the block in every README; the paths written."""
+    sources = digest()
+    written = []
+    for path in readmes():
+        text = path.read_text()
+        new = block(path, tables, sources)
+        text = BLOCK.sub(lambda _: new, text) if BLOCK.search(text) else text.rstrip("\n") + "\n\n" + new + "\n"
+        path.write_text(text)
+        written.append(path)
+    return written
