@@ -21,10 +21,21 @@ CODE = {".py", ".glsl", ".toml", ".png"}
 BLOCK = re.compile(r"<!-- bench:begin sources=(?P<digest>[0-9a-f]*) -->\n.*?<!-- bench:end -->", re.S)
 HEADING = {"README.fr.md": "## Temps de calcul contre erreur (`texgl bench`)",
            "README.md": "## Run time against error (`texgl bench`)"}
-INTRO = {"README.fr.md": "Produit par `texgl bench --update-readmes` (les tableaux ci-dessous, en anglais, et "
-                         "le graphique) ; un test échoue quand leurs sources ont changé depuis.",
-         "README.md": "Written by `texgl bench --update-readmes` (the tables and the chart); a test fails when "
-                      "their sources have changed since."}
+INTRO = {"README.fr.md": (
+    "Chaque méthode de filtrage (celles de GL et les hooks des solutions) sur trois scènes, contre une vérité "
+    "terrain suréchantillonnée : erreur RMS, max et FLIP, ms par image (médiane, mesures entrelacées dans un "
+    "seul processus), texels lus par pixel ; puis ce que coûte chaque fonctionnalité. `.venv/bin/texgl bench "
+    "--out out/bench` (moins de 5 min sur 2 cœurs, `--quick` moins de 1 min) écrit bench.json, bench.md et "
+    "pareto.png ; `texgl bench --update-readmes` récrit ce bloc (tableaux en anglais) et docs/bench/, et un "
+    "test échoue quand leurs sources ont changé depuis. Les ms sont celles de cette machine ; les rapports "
+    "se comparent d'une machine à l'autre."),
+         "README.md": (
+    "Every filtering method (GL's and the solutions' hooks) on three scenes against a supersampled ground truth: "
+    "RMS, max and FLIP error, ms per frame (medians, all methods interleaved in one process), texels fetched "
+    "per pixel; then what each feature costs. `.venv/bin/texgl bench --out out/bench` (under 5 min on 2 cores, "
+    "`--quick` under 1) writes bench.json, bench.md and pareto.png; `texgl bench --update-readmes` rewrites this "
+    "block and docs/bench/, and a test fails when their sources have changed since. The milliseconds are this "
+    "machine's; the ratios are what compares across machines.")}
 
 
 def readmes() -> list[Path]:
@@ -59,14 +70,14 @@ def block(path: Path, tables: str, sources: str) -> str:
             f"![error against time, Pareto front marked]({chart.as_posix()})\n\n{tables}\n<!-- bench:end -->")
 
 
+def with_block(text: str, new: str) -> str:
+    """`text` with its block replaced by `new`, or `new` appended when it has none."""
+    return BLOCK.sub(lambda _: new, text) if BLOCK.search(text) else text.rstrip("\n") + "\n\n" + new + "\n"
+
+
 def update(tables: str) -> list[Path]:
     """Replace (or append) the block in every README; the paths written."""
     sources = digest()
-    written = []
     for path in readmes():
-        text = path.read_text()
-        new = block(path, tables, sources)
-        text = BLOCK.sub(lambda _: new, text) if BLOCK.search(text) else text.rstrip("\n") + "\n\n" + new + "\n"
-        path.write_text(text)
-        written.append(path)
-    return written
+        path.write_text(with_block(path.read_text(), block(path, tables, sources)))
+    return readmes()

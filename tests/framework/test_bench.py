@@ -1,4 +1,5 @@
-"""`texgl bench` runs and prints its table (behaviour only: tests never assert timings)."""
+"""`texgl bench`: its structure, that --quick runs, and that the READMEs' bench blocks are current by their sources'
+digests (behaviour only: tests never assert timings)."""
 
 from __future__ import annotations
 
@@ -9,20 +10,85 @@ from pathlib import Path
 
 import pytest
 
+from framework.bench import feature_cost, pareto, readmes
+from framework.bench.cases import CASES, SCENES, Case, load
+from framework.bench.methods import METHODS, QUICK_METHODS
 from framework.cli import main
+from framework.plan import make_plan
+from framework.scene.schema import FILTERS
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
+def test_pareto_front_keeps_only_the_undominated():
+    points = [(1.0, 0.5), (2.0, 0.2), (3.0, 0.3), (4.0, 0.1), (1.0, 0.6), (2.0, 0.2)]
+    assert pareto.front(points) == [True, True, False, True, False, True]
+
+
+def test_every_reconstruction_and_prefiltering_filter_is_a_method():
+    assert {m.filter for m in METHODS} == set(FILTERS) - {"tiling"}  # tiling is 01's mapping, not a filter
+    assert set(QUICK_METHODS) <= {m.filter for m in METHODS}
+
+
+def test_unused_features_switch_on_in_the_plan_and_used_ones_are_left_alone():
+    teapot = make_plan(load(CASES[2], (64, 64)))  # gl_trilinear: mipmaps built, no hooks
+    assert feature_cost.UNUSED["mip pyramid built"](teapot) is None
+    biased = feature_cost.UNUSED["LOD-bias variant"](teapot)
+    assert ("TEXGL_LOD_BIAS", "1") in biased.programs[0].defines
+    linked = feature_cost.UNUSED["03 hooks linked"](teapot)
+    assert "hooks/prefilter.glsl" in linked.programs[0].pieces and linked.programs[0].pieces[-1] == "surface_main.glsl"
+    plane = make_plan(load(CASES[0], (64, 64)))  # 03's trilinear: its own hooks, no GL sampling
+    assert feature_cost.UNUSED["03 hooks linked"](plane) is None
+    assert feature_cost.UNUSED["LOD-bias variant"](plane) is None
+    nearest = make_plan(load(Case("n", SCENES / "plane_zone_nearest.toml"), (64, 64)))
+    assert feature_cost.UNUSED["mip pyramid built"](nearest).textures[0].mipmaps
+
+
+def test_the_readme_block_is_replaced_or_appended():
+    new = "<!-- bench:begin sources=ab12 -->\ntable\n<!-- bench:end -->"
+    appended = readmes.with_block("# title\n", new)
+    assert appended == f"# title\n\n{new}\n" and readmes.recorded(appended) == "ab12"
+    replaced = readmes.with_block(appended.replace("table", "old"), new.replace("ab12", "cd34"))
+    assert readmes.recorded(replaced) == "cd34" and "old" not in replaced and replaced.count("bench:begin") == 1
+
+
+def test_the_readme_blocks_are_current():
+    """Stale when a source of the figures changed (the bench, the render code, a solution, a scene): run
+    `texgl bench --update-readmes`, then `texgl handout --stubs`, and commit what they write."""
+    current = readmes.digest()
+    paths = readmes.readmes() + sorted(ROOT.glob("assignments/*/README*.md"))
+    stale = [p.relative_to(ROOT).as_posix() for p in paths if readmes.recorded(p.read_text()) != current]
+    assert not stale, f"bench block stale or missing in {stale}: run texgl bench --update-readmes"
+    assert readmes.CHART.is_file() and readmes.JSON.is_file()
+
+
 @pytest.mark.gl
-def test_bench_prints_a_table_and_json():
-    argv = [sys.executable, "-m", "framework.cli", "bench", "--runs", "7", "--contexts", "1", "--size", "64x64",
-            "scenes/obj_tetrahedron.toml"]
-    done = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, timeout=120)
+def test_quick_bench_writes_its_tables_json_and_chart(tmp_path):
+    argv = [sys.executable, "-m", "framework.cli", "bench", "--quick", "--size", "64x64", "--out", str(tmp_path)]
+    done = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, timeout=240)
+    assert done.returncode == 0, done.stderr
+    result = json.loads((tmp_path / "bench.json").read_text())
+    assert [c["name"] for c in result["cases"]] == [c.name for c in CASES]
+    for case in result["cases"]:
+        assert [r["method"] for r in case["methods"]] == list(QUICK_METHODS)
+        assert all(r["rms"] >= 0 and r["max"] >= r["rms"] * 0.999 and r["ms"] > 0 for r in case["methods"])
+        assert any(r["pareto"] for r in case["methods"]) and case["truth_ss"] == 4
+    for case in result["features"]:
+        assert all(u["same_image"] for u in case["unused"]), case  # switching an unused feature on changes nothing
+    assert "| method | by | RMS |" in done.stdout and "What a feature costs" in done.stdout
+    assert (tmp_path / "bench.md").read_text().strip() == done.stdout.strip()
+    assert (tmp_path / "pareto.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.gl
+def test_scene_times_print_a_table_and_json():
+    argv = [sys.executable, "benchmarks/bench_scenes.py", "--runs", "7", "--contexts", "1", "--size", "64x64"]
+    done = subprocess.run([*argv, "scenes/obj_tetrahedron.toml"], cwd=ROOT, capture_output=True, text=True,
+                          timeout=120)
     assert done.returncode == 0, done.stderr
     assert "| bare quad |" in done.stdout and "| obj_tetrahedron |" in done.stdout
-    done = subprocess.run([sys.executable, "benchmarks/bench_scenes.py", "--json", *argv[4:]], cwd=ROOT,
-                          capture_output=True, text=True, timeout=120)
+    done = subprocess.run([*argv, "--json", "scenes/obj_tetrahedron.toml"], cwd=ROOT, capture_output=True, text=True,
+                          timeout=120)
     assert done.returncode == 0, done.stderr
     result = json.loads(done.stdout)
     assert result["scenes"]["bare quad"]["ratio"] == 1.0 and result["size"] == [64, 64]
