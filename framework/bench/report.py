@@ -11,15 +11,17 @@ def method_tables(result: dict) -> str:
     w, h = result["size"]
     out = [f"{result['device']}, {w}×{h}, median of {result['runs']} interleaved frames; ground truth: "
            f"GL_LINEAR at {result['cases'][0]['truth_ss']}² samples a pixel, box-filtered in float64. "
-           "★: on the Pareto front of (ms, RMS)."]
+           "★: on the Pareto front of (ms, RMS). × GL_LINEAR: the median, over rounds, of the frame's time over "
+           "GL_LINEAR's in the same round."]
     for case in result["cases"]:
         out += ["", f"**{case['name']}** (`{case['scene']}`; the ground truth's own RMS against "
                     f"{case['truth_ss'] // 2}² samples: {case['truth_self_rms']:.3g})", "",
-                "| method | by | RMS | max | FLIP | ms per frame | texels per pixel |", "|---|---|---:|---:|---:|---:|---:|"]
+                "| method | by | RMS | max | FLIP | ms per frame | × GL_LINEAR | texels per pixel |",
+                "|---|---|---:|---:|---:|---:|---:|---:|"]
         for r in sorted(case["methods"], key=lambda r: r["rms"]):
             star = " ★" if r["pareto"] else ""
             out.append(f"| {r['label']}{star} | {r['owner']} | {r['rms']:.4f} | {r['max']:.3f} | {_g(r['flip'])} | "
-                       f"{r['ms']:.2f} | ≤ {r['texels']} |")
+                       f"{r['ms']:.2f} | {r['x_gl_linear']:.2f} | ≤ {r['texels']} |")
     return "\n".join(out)
 
 

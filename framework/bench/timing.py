@@ -30,8 +30,8 @@ def frame_times(renderer, scene, runs: int, warmup: int = 2):
 
 
 def interleaved(frames: dict[Hashable, Callable[[], object]], finish: Callable[[], None], runs: int,
-                warmup: int = 1) -> dict[Hashable, float]:
-    """Median seconds per frame of each callable, timed in interleaved rounds."""
+                warmup: int = 1) -> dict[Hashable, list[float]]:
+    """Seconds per frame of each callable, one a round, over `runs` interleaved rounds (index r: round r)."""
     for draw in frames.values():
         for _ in range(warmup):
             draw()
@@ -44,7 +44,12 @@ def interleaved(frames: dict[Hashable, Callable[[], object]], finish: Callable[[
             frames[k]()
             finish()
             times[k].append(time.perf_counter() - t0)
-    return {k: statistics.median(t) for k, t in times.items()}
+    return times
+
+
+def round_ratio(times: dict[Hashable, list[float]], key: Hashable, base: Hashable) -> float:
+    """The median over rounds of key's time / base's time in the same round: steadier than a ratio of medians."""
+    return statistics.median(t / b for t, b in zip(times[key], times[base]))
 
 
 def paired(base: Callable[[], object], variants: dict[Hashable, Callable[[], object]], finish: Callable[[], None],

@@ -73,6 +73,7 @@ def test_quick_bench_writes_its_tables_json_and_chart(tmp_path):
         assert [r["method"] for r in case["methods"]] == list(QUICK_METHODS)
         assert all(r["rms"] >= 0 and r["max"] >= r["rms"] * 0.999 and r["ms"] > 0 for r in case["methods"])
         assert any(r["pareto"] for r in case["methods"]) and case["truth_ss"] == 4
+        assert next(r for r in case["methods"] if r["method"] == "gl_linear")["x_gl_linear"] == 1.0
     for case in result["features"]:
         assert all(u["same_image"] for u in case["unused"]), case  # switching an unused feature on changes nothing
     assert "| method | by | RMS |" in done.stdout and "What a feature costs" in done.stdout
