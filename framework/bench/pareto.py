@@ -11,7 +11,7 @@ def front(points: list[tuple[float, float]]) -> list[bool]:
 
 
 def chart(result: dict, path: Path) -> None:
-    """One panel per scene: RMS error against ms per frame, log-log, the front joined and its methods named.
+    """One panel per scene: RMS error against ms per frame, log-log, one colour per method, the front joined.
     matplotlib is the optional extra `chart`; the caller says what to install when it is missing."""
     import matplotlib
 
@@ -19,23 +19,28 @@ def chart(result: dict, path: Path) -> None:
     import matplotlib.pyplot as plt
 
     cases = result["cases"]
-    fig, axes = plt.subplots(1, len(cases), figsize=(5 * len(cases), 4.2), squeeze=False)
+    names = [r["label"] for r in cases[0]["methods"]]
+    colour = {name: plt.get_cmap("tab20")(i % 20) for i, name in enumerate(names)}  # one per method, every panel
+    fig, axes = plt.subplots(1, len(cases), figsize=(5 * len(cases), 4.6), squeeze=False)
     for ax, case in zip(axes[0], cases):
         rows = case["methods"]
-        for r in rows:
-            ax.scatter(r["ms"], r["rms"], s=36 if r["pareto"] else 18, c="C3" if r["pareto"] else "C0",
-                       marker="o" if r["owner"] == "GL" else "s", zorder=3)
-            ax.annotate(r["label"], (r["ms"], r["rms"]), fontsize=7, xytext=(4, 3), textcoords="offset points")
         best = sorted((r["ms"], r["rms"]) for r in rows if r["pareto"])
-        ax.plot([p[0] for p in best], [p[1] for p in best], "C3--", lw=1, zorder=2, label="Pareto front")
-        ax.axhline(case["truth_self_rms"], color="0.6", lw=0.8, ls=":", label="ground truth's own RMS")
+        ax.plot([p[0] for p in best], [p[1] for p in best], "k--", lw=0.8, zorder=2)
+        for r in rows:
+            ax.scatter(r["ms"], r["rms"], s=70 if r["pareto"] else 30, color=colour[r["label"]],
+                       marker="o" if r["owner"] == "GL" else "s", edgecolors="k" if r["pareto"] else "none",
+                       linewidths=1.2, zorder=3)
+        ax.axhline(case["truth_self_rms"], color="0.6", lw=0.8, ls=":")
         ax.set(xscale="log", yscale="log", xlabel="ms per frame (median)", ylabel="RMS error (linear RGB)",
                title=case["name"])
         ax.grid(True, which="both", lw=0.3)
-        ax.legend(fontsize=7, loc="upper right")
-    fig.suptitle(f"{result['device']}, {result['size'][0]}×{result['size'][1]}: circles GL, squares solution hooks",
-                 fontsize=9)
-    fig.tight_layout()
+        ax.tick_params(which="minor", labelsize=6)
+    owner = {r["label"]: r["owner"] for r in cases[0]["methods"]}
+    handles = [plt.Line2D([], [], ls="", marker="o" if owner[n] == "GL" else "s", color=colour[n]) for n in names]
+    fig.legend(handles, names, loc="lower center", ncol=min(len(names), 6), fontsize=8, frameon=False)
+    fig.suptitle(f"{result['device']}, {result['size'][0]}×{result['size'][1]}: circles GL, squares the solutions' "
+                 "hooks; ringed and joined: the Pareto front; dotted: the ground truth's own RMS", fontsize=9)
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
     plt.close(fig)
