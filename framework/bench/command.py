@@ -61,6 +61,8 @@ def main(args: argparse.Namespace, backend: str | None = None) -> int:
 
     if args.runs is not None and args.runs < 5:
         raise TexglError(f"{args.runs}: at least 5 frames make a median worth reading", where="--runs")
+    if args.out is not None and args.out.exists() and not args.out.is_dir():
+        raise TexglError(f"{args.out}: a file; --out takes a folder (made if missing)", where="--out")
     result = run(args.quick, parse_size(args.size), backend, args.runs)
     text = report.markdown(result)
     if args.out:

@@ -96,6 +96,10 @@ def test_scene_times_print_a_table_and_json():
     assert result["scenes"]["obj_tetrahedron"]["built"]["program"] == 1
 
 
-def test_bench_refuses_too_few_runs(capsys):
+def test_bench_refuses_too_few_runs_and_a_file_for_out(capsys, tmp_path):
     assert main(["bench", "--runs", "3"]) == 2
     assert "--runs" in capsys.readouterr().err
+    (tmp_path / "f").write_text("")
+    assert main(["bench", "--out", str(tmp_path / "f")]) == 2
+    err = capsys.readouterr().err
+    assert "--out" in err and "folder" in err and "Traceback" not in err
