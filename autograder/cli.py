@@ -85,3 +85,50 @@ def gradescope_command(args: argparse.Namespace) -> int:
     names = gradescope.build(args.assignment, Path(args.output))
     print(f"{args.output}: {len(names)} files (setup.sh, run_autograder at the root)")
     return 0
+
+
+def grade_batch_command(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from autograder.batch import discover, report, run, similarity, store
+    from autograder.isolation import IsolationError, choose
+    from autograder.submission import expected_files
+
+    _check_assignment(args.assignment)
+    try:
+        choose()
+    except IsolationError as error:
+        raise TexglError(str(error), where="TEXGL_SANDBOX_LEVEL") from None
+    root, out = Path(args.submissions), Path(args.out)
+    if not root.is_dir():
+        raise TexglError(f"not a folder of submissions (resolved to {root.resolve()})", where="SUBMISSIONS")
+    if args.jobs < 1:
+        raise TexglError(f"-j {args.jobs}: the number of workers is 1 or more", where="-j")
+    if args.scheduler and args.executor != "dask":
+        raise TexglError("--scheduler is for --executor dask", where="--scheduler")
+    kept = store.Store(out)
+    kept.clean()
+    try:
+        entries = discover.discover(root, out / "unpacked")
+    except ValueError as error:
+        raise TexglError(str(error), where="SUBMISSIONS") from None
+    jobs = []
+    for e in entries:
+        d = store.digest(e, args.assignment, args.hidden)
+        if args.force or not kept.done(e.name, d):
+            jobs.append(run.Job(e.name, str(e.folder) if e.folder else None, e.error, d, args.assignment,
+                                args.hidden, str(out)))
+    print(f"{len(entries)} submissions in {_shown(root)}: {len(entries) - len(jobs)} already graded, "
+          f"{len(jobs)} to grade with {args.jobs} worker(s) ({args.executor})")
+    run.execute(jobs, args.jobs, args.executor, args.scheduler,
+                progress=lambda it: tqdm(it, total=len(jobs), unit="sub", disable=not jobs))
+    records = [r for r in (kept.record(e.name) for e in entries) if r is not None]
+    folders = {e.name: e.folder for e in entries if e.folder is not None}
+    stubs = {f: (ASSIGNMENTS / args.assignment / f).read_text() for f in expected_files(args.assignment)
+             if (ASSIGNMENTS / args.assignment / f).is_file()}
+    pairs = similarity.similar_pairs(folders, expected_files(args.assignment), stubs)
+    report.write_class(out, args.assignment, records, pairs)
+    errors = sum(r["status"] == "error" for r in records)
+    print(f"{len(records)} rows ({errors} error rows), {len(pairs)} similar pair(s): "
+          f"{_shown(out)}/class.csv, class.json, class.html")
+    return 0

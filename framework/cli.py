@@ -188,6 +188,14 @@ def cmd_grade(args: argparse.Namespace) -> int:
     return grader.grade_command(args)
 
 
+def cmd_grade_batch(args: argparse.Namespace) -> int:
+    from autograder import cli as grader
+
+    require_repository("grade-batch")
+    require_instructor("texgl grade-batch")
+    return grader.grade_batch_command(args)
+
+
 def cmd_references(args: argparse.Namespace) -> int:
     from autograder import cli as grader
 
@@ -259,6 +267,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--hidden", action="store_true", help="run the hidden tests too")
     p.add_argument("--artifacts", metavar="DIR", help="where diff images go (default out/grade)")
     p.set_defaults(run=cmd_grade)
+
+    p = sub.add_parser("grade-batch", help="grade a class: a folder of submission folders or zips (or "
+                       "Gradescope's export), in parallel, resumable; class CSV, JSON and HTML")
+    p.add_argument("submissions", metavar="SUBMISSIONS")
+    p.add_argument("--assignment", required=True)
+    p.add_argument("--out", required=True, metavar="DIR")
+    p.add_argument("-j", "--jobs", type=int, default=1, help="workers at once (default 1)")
+    p.add_argument("--hidden", action="store_true", help="run the hidden tests too")
+    p.add_argument("--force", action="store_true", help="regrade every submission, done or not")
+    p.add_argument("--executor", choices=("local", "dask"), default="local")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler (default: a LocalCluster of -j workers)")
+    p.set_defaults(run=cmd_grade_batch)
 
     p = sub.add_parser("references", help="render the autograder's reference images from solutions/")
     p.add_argument("assignments", nargs="*", metavar="ASSIGNMENT")

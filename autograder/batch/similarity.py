@@ -1,0 +1,59 @@
+"""The plagiarism signal: each hook file compared across the class after normalising away comments,
+whitespace and names (every identifier that is not a GLSL/Python keyword or a builtin becomes `ID`), so
+renaming variables and reformatting do not hide a copy. Pairs over the threshold are listed in the class
+report for a person to look at; they never change a score. Files equal to the handout's stub are skipped:
+every student who did nothing would pair with every other."""
+
+from __future__ import annotations
+
+import difflib
+import keyword
+import re
+from dataclasses import dataclass
+from itertools import combinations
+from pathlib import Path
+
+THRESHOLD = 0.9
+MIN_TOKENS = 30  # shorter files are alike by necessity
+_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/|#[^\n]*", re.S)
+_TOKEN = re.compile(r"[A-Za-z_]\w*|\d+\.?\d*(?:[eE][-+]?\d+)?|\S")
+_KEEP = set(keyword.kwlist) | {
+    "float", "int", "uint", "bool", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4", "uvec4", "mat2", "mat3",
+    "mat4", "sampler2D", "in", "out", "inout", "uniform", "const", "return", "if", "else", "for", "while",
+    "floor", "fract", "mod", "clamp", "mix", "abs", "min", "max", "sqrt", "atan", "acos", "asin", "sin", "cos",
+    "pow", "log2", "exp2", "texture", "texelFetch", "textureSize", "textureLod", "dot", "length", "normalize",
+    "np", "sum", "range", "len", "cumsum", "zeros", "reshape"}
+
+
+@dataclass(frozen=True)
+class Pair:
+    file: str
+    a: str
+    b: str
+    similarity: float
+
+
+def tokens(text: str) -> list[str]:
+    text = _COMMENT.sub(" ", re.sub(r'"""[\s\S]*?"""', " ", text))
+    return [t if (t in _KEEP or not (t[0].isalpha() or t[0] == "_")) else "ID" for t in _TOKEN.findall(text)]
+
+
+def similar_pairs(folders: dict[str, Path], files: list[str], stubs: dict[str, str],
+                  threshold: float = THRESHOLD) -> list[Pair]:
+    pairs = []
+    for file in files:
+        stub = tokens(stubs.get(file, ""))
+        seqs = {}
+        for name, folder in folders.items():
+            path = folder / file
+            if path.is_file() and not path.is_symlink() and path.stat().st_size <= 1 << 20:
+                t = tokens(path.read_text(errors="replace"))
+                if len(t) >= MIN_TOKENS and t != stub:
+                    seqs[name] = t
+        for a, b in combinations(sorted(seqs), 2):
+            matcher = difflib.SequenceMatcher(None, seqs[a], seqs[b], autojunk=False)
+            if matcher.real_quick_ratio() >= threshold and matcher.quick_ratio() >= threshold:
+                ratio = matcher.ratio()
+                if ratio >= threshold:
+                    pairs.append(Pair(file, a, b, round(ratio, 3)))
+    return sorted(pairs, key=lambda p: (-p.similarity, p.file, p.a, p.b))
