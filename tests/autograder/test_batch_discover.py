@@ -1,0 +1,90 @@
+"""grade-batch's reading of a class (no GL): untrusted zips (zip-slip, links, counts, sizes, two copies of a
+hook), Gradescope's export names, symlinked submissions; the content digest; the similarity signal."""
+
+from __future__ import annotations
+
+import stat
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from autograder.batch import discover, similarity, store
+from framework.hooks import ASSIGNMENTS, SOLUTIONS
+
+
+def _zip(path: Path, entries: dict[str, bytes], link: str | None = None) -> Path:
+    with zipfile.ZipFile(path, "w") as z:
+        for name, data in entries.items():
+            z.writestr(name, data)
+        if link:
+            info = zipfile.ZipInfo(link)
+            info.external_attr = (stat.S_IFLNK | 0o777) << 16
+            z.writestr(info, "/etc/passwd")
+    return path
+
+
+@pytest.mark.parametrize("entries, link, words", [
+    ({"../mapping.glsl": b"x"}, None, "outside the archive"),
+    ({"/abs/mapping.glsl": b"x"}, None, "outside the archive"),
+    ({}, "mapping.glsl", "symbolic link"),
+    ({"a/mapping.glsl": b"x", "b/mapping.glsl": b"y"}, None, "two mapping.glsl"),
+    ({"mapping.glsl": b"x" * (2 << 20)}, None, "bytes (at most"),
+    ({f"f{k}.txt": b"" for k in range(discover.MAX_ENTRIES + 1)}, None, "entries (at most"),
+])
+def test_hostile_zips_are_error_rows(tmp_path, entries, link, words):
+    (tmp_path / "class").mkdir()
+    _zip(tmp_path / "class" / "mallory.zip", entries, link)
+    [entry] = discover.discover(tmp_path / "class", tmp_path / "unpacked")
+    assert entry.folder is None and words in entry.error and entry.error.startswith("mallory.zip")
+    assert not any((tmp_path / "unpacked").rglob("*.glsl")) and not (tmp_path / "mapping.glsl").exists()
+
+
+def test_zip_takes_only_hook_files_from_a_wrapping_folder(tmp_path):
+    (tmp_path / "class").mkdir()
+    text = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_bytes()
+    _zip(tmp_path / "class" / "ann.zip", {"01_mapping/mapping.glsl": text, "01_mapping/run.sh": b"rm -rf /",
+                                           "__MACOSX/01_mapping/mapping.glsl": b"junk"})
+    [entry] = discover.discover(tmp_path / "class", tmp_path / "unpacked")
+    assert entry.error == "" and sorted(p.name for p in entry.folder.iterdir()) == ["mapping.glsl"]
+    assert (entry.folder / "mapping.glsl").read_bytes() == text
+
+
+def test_folders_gradescope_names_and_symlinks(tmp_path):
+    root = tmp_path / "export"
+    (root / "submission_101" / "inner").mkdir(parents=True)
+    (root / "submission_102").mkdir()
+    (root / "elsewhere").symlink_to(SOLUTIONS / "01_mapping")
+    (root / "submission_metadata.yml").write_text(
+        "submission_101:\n  :submitters:\n  - :name: Ada Lovelace\n    :email: ada@example.org\n"
+        "submission_102:\n  :submitters:\n  - :email: bob@example.org\n")
+    entries = {e.name: e for e in discover.discover(root, tmp_path / "unpacked")}
+    assert sorted(entries) == ["Ada_Lovelace", "bob@example.org", "elsewhere"]
+    assert entries["Ada_Lovelace"].folder == root / "submission_101" / "inner"  # the lone wrapping folder
+    assert entries["elsewhere"].folder is None and "symbolic link" in entries["elsewhere"].error
+
+
+def test_digest_follows_the_hook_files_only(tmp_path):
+    folder = tmp_path / "s"
+    folder.mkdir()
+    (folder / "mapping.glsl").write_text((SOLUTIONS / "01_mapping" / "mapping.glsl").read_text())
+    entry = discover.Entry("s", folder, folder)
+    first = store.digest(entry, "01_mapping", False)
+    (folder / "notes.txt").write_text("not graded")
+    assert store.digest(entry, "01_mapping", False) == first
+    assert store.digest(entry, "01_mapping", True) != first
+    (folder / "mapping.glsl").write_text((folder / "mapping.glsl").read_text() + "\n// changed\n")
+    assert store.digest(entry, "01_mapping", False) != first
+
+
+def test_similarity_sees_through_renames_and_comments_not_stubs(tmp_path):
+    text = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
+    renamed = "// my own work\n" + text.replace("uv", "coords").replace("    ", "\t")
+    other = "\n".join(line for line in text.splitlines() if "return" not in line)[: len(text) // 3]
+    stub = (ASSIGNMENTS / "01_mapping" / "mapping.glsl").read_text()
+    for name, t in {"a": text, "b": renamed, "c": other, "d": stub, "e": stub}.items():
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "mapping.glsl").write_text(t)
+    pairs = similarity.similar_pairs({n: tmp_path / n for n in "abcde"}, ["mapping.glsl"],
+                                     {"mapping.glsl": stub})
+    assert [(p.a, p.b) for p in pairs] == [("a", "b")] and pairs[0].similarity >= similarity.THRESHOLD
