@@ -73,8 +73,11 @@ def grade_one(job: Job) -> dict:
         record = _row(job, error=job.error)
     else:
         try:
-            result = grade(job.assignment, Path(job.folder), hidden=job.hidden, sandbox=_sandbox(),
+            sandbox = _sandbox()
+            compiled_before = sandbox.compile_s  # the Sandbox's account runs over all its submissions
+            result = grade(job.assignment, Path(job.folder), hidden=job.hidden, sandbox=sandbox,
                            artifacts=scratch / "images")
+            result.timings["compile"] = sandbox.compile_s - compiled_before
             write_results(result, scratch / "results.json")
             t = time.perf_counter()
             write_html(result, scratch / "report.html")
