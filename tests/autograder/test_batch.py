@@ -137,3 +137,12 @@ def test_sigkill_midway_then_rerun_loses_and_repeats_nothing(tmp_path):
     assert {n: after[n] for n in done_before} == done_before and len(after) == 13
     assert not list((out / "students").glob(".tmp.*"))
     assert (out / "class.csv").read_text() == (tmp_path / "whole" / "class.csv").read_text()
+
+
+def test_dask_local_cluster_gives_the_csv_of_the_local_pool(batch, tmp_path):
+    pytest.importorskip("dask.distributed", reason="the dask extra is not installed (pip install -e '.[dask]')")
+    classroom, out, _ = batch
+    done = _batch(classroom, tmp_path / "dask", "--executor", "dask")
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "(dask)" in done.stdout
+    assert (tmp_path / "dask" / "class.csv").read_text() == (out / "class.csv").read_text()
