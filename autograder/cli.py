@@ -102,6 +102,8 @@ def grade_batch_command(args: argparse.Namespace) -> int:
     root, out = Path(args.submissions), Path(args.out)
     if not root.is_dir():
         raise TexglError(f"not a folder of submissions (resolved to {root.resolve()})", where="SUBMISSIONS")
+    if not args.timeout > 0:
+        raise TexglError(f"--timeout {args.timeout:g}: seconds, more than 0", where="--timeout")
     if args.jobs < 1:
         raise TexglError(f"-j {args.jobs}: the number of workers is 1 or more", where="-j")
     if args.scheduler and args.executor != "dask":
@@ -117,7 +119,7 @@ def grade_batch_command(args: argparse.Namespace) -> int:
         d = store.digest(e, args.assignment, args.hidden)
         if args.force or not kept.done(e.name, d):
             jobs.append(run.Job(e.name, str(e.folder) if e.folder else None, e.error, d, args.assignment,
-                                args.hidden, str(out)))
+                                args.hidden, str(out), args.timeout))
     print(f"{len(entries)} submissions in {_shown(root)}: {len(entries) - len(jobs)} already graded, "
           f"{len(jobs)} to grade with {args.jobs} worker(s) ({args.executor})")
     run.execute(jobs, args.jobs, args.executor, args.scheduler,

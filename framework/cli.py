@@ -276,6 +276,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-j", "--jobs", type=int, default=1, help="workers at once (default 1)")
     p.add_argument("--hidden", action="store_true", help="run the hidden tests too")
     p.add_argument("--force", action="store_true", help="regrade every submission, done or not")
+    p.add_argument("--timeout", type=float, default=120.0, metavar="S",
+                   help="seconds one submission may take in all (default 120; a healthy one takes under 10)")
     p.add_argument("--executor", choices=("local", "dask"), default="local")
     p.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler (default: a LocalCluster of -j workers)")
     p.set_defaults(run=cmd_grade_batch)

@@ -30,6 +30,7 @@ class Job:
     assignment: str
     hidden: bool
     out: str
+    timeout: float  # seconds for the whole submission (the Sandbox's run deadline)
 
 
 _local = threading.local()  # per thread: Dask may run several jobs in one process (processes=False)
@@ -74,6 +75,7 @@ def grade_one(job: Job) -> dict:
     else:
         try:
             sandbox = _sandbox()
+            sandbox.run_timeout = job.timeout  # the deadline starts at the submission's load
             compiled_before = sandbox.compile_s  # the Sandbox's account runs over all its submissions
             result = grade(job.assignment, Path(job.folder), hidden=job.hidden, sandbox=sandbox,
                            artifacts=scratch / "images")
@@ -93,6 +95,7 @@ def grade_one(job: Job) -> dict:
             record = _row(job, error=f"{type(error).__name__}: {error}"[:2000], traceback=traceback.format_exc()[-4000:])
     record["seconds"] = round(time.perf_counter() - t0, 3)
     record["batch_worker_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    record["worker"] = {"pid": os.getpid(), "nth": getattr(_local, "count", 0)}  # benchmarks: growth per worker
     store.commit(job.name, scratch, record)
     return record
 

@@ -1,19 +1,21 @@
 """The plagiarism signal: each hook file compared across the class after normalising away comments,
 whitespace and names (every identifier that is not a GLSL/Python keyword or a builtin becomes `ID`), so
-renaming variables and reformatting do not hide a copy. Pairs over the threshold are listed in the class
+renaming variables and reformatting do not hide a copy. Two files' similarity is the Jaccard index of their
+sets of SHINGLE-token runs (as MOSS's fingerprints, without the winnowing a class of 200 does not need): set
+operations, so all pairs of a class take well under a second where an edit distance would take minutes. Pairs over the threshold are listed in the class
 report for a person to look at; they never change a score. Files equal to the handout's stub are skipped:
 every student who did nothing would pair with every other."""
 
 from __future__ import annotations
 
-import difflib
 import keyword
 import re
 from dataclasses import dataclass
 from itertools import combinations
 from pathlib import Path
 
-THRESHOLD = 0.9
+THRESHOLD = 0.8
+SHINGLE = 5
 MIN_TOKENS = 30  # shorter files are alike by necessity
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/|#[^\n]*", re.S)
 _TOKEN = re.compile(r"[A-Za-z_]\w*|\d+\.?\d*(?:[eE][-+]?\d+)?|\S")
@@ -38,22 +40,26 @@ def tokens(text: str) -> list[str]:
     return [t if (t in _KEEP or not (t[0].isalpha() or t[0] == "_")) else "ID" for t in _TOKEN.findall(text)]
 
 
+def shingles(toks: list[str]) -> frozenset[tuple[str, ...]]:
+    return frozenset(tuple(toks[k:k + SHINGLE]) for k in range(len(toks) - SHINGLE + 1))
+
+
 def similar_pairs(folders: dict[str, Path], files: list[str], stubs: dict[str, str],
                   threshold: float = THRESHOLD) -> list[Pair]:
     pairs = []
     for file in files:
         stub = tokens(stubs.get(file, ""))
-        seqs = {}
+        seqs: dict[str, frozenset] = {}
         for name, folder in folders.items():
             path = folder / file
             if path.is_file() and not path.is_symlink() and path.stat().st_size <= 1 << 20:
                 t = tokens(path.read_text(errors="replace"))
                 if len(t) >= MIN_TOKENS and t != stub:
-                    seqs[name] = t
+                    seqs[name] = shingles(t)
         for a, b in combinations(sorted(seqs), 2):
-            matcher = difflib.SequenceMatcher(None, seqs[a], seqs[b], autojunk=False)
-            if matcher.real_quick_ratio() >= threshold and matcher.quick_ratio() >= threshold:
-                ratio = matcher.ratio()
+            x, y = seqs[a], seqs[b]
+            if min(len(x), len(y)) >= threshold * max(len(x), len(y)):  # else the index cannot reach it
+                ratio = len(x & y) / len(x | y)
                 if ratio >= threshold:
                     pairs.append(Pair(file, a, b, round(ratio, 3)))
     return sorted(pairs, key=lambda p: (-p.similarity, p.file, p.a, p.b))
