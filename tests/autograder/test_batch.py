@@ -75,7 +75,7 @@ def test_class_rows_scores_and_error_rows(batch):
     assert rows["carol"]["status"] == "graded" and rows["eve"]["status"] == "error"
     assert "outside the archive" in rows["eve"]["error"]
     assert not (out.parent / "mapping.glsl").exists() and not (out / "mapping.glsl").exists()
-    assert "5 to grade" in done.stdout and "sub/s" in done.stderr  # tqdm's bar, with its rate
+    assert "5 to grade" in done.stdout and "5/5 [" in done.stderr  # tqdm's bar (count, elapsed, rate)
 
 
 def test_per_student_files_and_class_report(batch):

@@ -88,3 +88,24 @@ def test_similarity_sees_through_renames_and_comments_not_stubs(tmp_path):
     pairs = similarity.similar_pairs({n: tmp_path / n for n in "abcde"}, ["mapping.glsl"],
                                      {"mapping.glsl": stub})
     assert [(p.a, p.b) for p in pairs] == [("a", "b")] and pairs[0].similarity >= similarity.THRESHOLD
+
+
+@pytest.mark.parametrize("extra, where", [
+    (["-j", "0"], "-j"), (["--timeout", "0"], "--timeout"), (["--scheduler", "tcp://x:1"], "--scheduler")])
+def test_bad_options_are_one_message_and_exit_2(tmp_path, capsys, extra, where):
+    from framework.cli import main
+
+    (tmp_path / "class").mkdir()
+    code = main(["grade-batch", str(tmp_path / "class"), "--assignment", "01_mapping", "--out", str(tmp_path / "o"),
+                 *extra])
+    err = capsys.readouterr().err
+    assert code == 2 and where in err and "Traceback" not in err
+
+
+def test_missing_folder_and_unknown_assignment_exit_2(tmp_path, capsys):
+    from framework.cli import main
+
+    assert main(["grade-batch", str(tmp_path / "none"), "--assignment", "01_mapping", "--out", str(tmp_path)]) == 2
+    assert "SUBMISSIONS" in capsys.readouterr().err
+    assert main(["grade-batch", str(tmp_path), "--assignment", "04_nope", "--out", str(tmp_path)]) == 2
+    assert "no assignment" in capsys.readouterr().err
