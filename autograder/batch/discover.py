@@ -28,7 +28,7 @@ class Entry:
 
 
 def safe_name(text: str) -> str:
-    name = _SAFE.sub("_", text).strip("._") or "unnamed"
+    name = _SAFE.sub("_", text).strip("._-@") or "unnamed"  # no hidden file, option or formula
     return name[:100]
 
 

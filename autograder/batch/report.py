@@ -24,14 +24,21 @@ def test_names(records: list[dict]) -> list[str]:
     return sorted({t for r in records for t in r["tests"]})
 
 
+def _cell(value):
+    """A text cell a spreadsheet would run as a formula (=, +, -, @ first) is quoted: names and messages come
+    from the students' files."""
+    return "'" + value if isinstance(value, str) and value[:1] in ("=", "+", "-", "@", "\t", "\r") else value
+
+
 def class_csv(records: list[dict]) -> str:
     tests = test_names(records)
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(["student", *tests, "total", "max", "status", "error"])
     for r in records:
-        writer.writerow([r["name"], *(r["tests"][t]["score"] if t in r["tests"] else "" for t in tests),
-                         r["score"], r["max_score"], r["status"], r["error"].splitlines()[0] if r["error"] else ""])
+        writer.writerow(map(_cell, [r["name"], *(r["tests"][t]["score"] if t in r["tests"] else "" for t in tests),
+                                    r["score"], r["max_score"], r["status"],
+                                    r["error"].splitlines()[0] if r["error"] else ""]))
     return buf.getvalue()
 
 

@@ -109,3 +109,13 @@ def test_missing_folder_and_unknown_assignment_exit_2(tmp_path, capsys):
     assert "SUBMISSIONS" in capsys.readouterr().err
     assert main(["grade-batch", str(tmp_path), "--assignment", "04_nope", "--out", str(tmp_path)]) == 2
     assert "no assignment" in capsys.readouterr().err
+
+
+def test_names_and_csv_cells_cannot_become_paths_options_or_formulas():
+    from autograder.batch import report
+
+    assert discover.safe_name("../../etc/passwd") == "etc_passwd"
+    assert discover.safe_name("-rf") == "rf" and discover.safe_name("@SUM(A1)") == "SUM_A1"
+    row = {"name": "x", "tests": {}, "score": 0.0, "max_score": 0.0, "status": "error",
+           "error": "=HYPERLINK(\"http://evil\")"}
+    assert report.class_csv([row]).splitlines()[1].endswith(",error,\"'=HYPERLINK(\"\"http://evil\"\")\"")
