@@ -13,6 +13,7 @@ import time
 import traceback
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
+from contextlib import ExitStack
 from dataclasses import dataclass
 from multiprocessing import get_context
 from pathlib import Path
@@ -146,17 +147,23 @@ def run_dask(jobs: list[Job], scheduler: str | None, workers: int) -> Iterator[d
         from framework.errors import TexglError
 
         raise TexglError("the dask executor needs Dask: pip install 'texgl[dask]'", where="--executor") from None
-    cluster = None if scheduler else LocalCluster(n_workers=workers, threads_per_worker=1, processes=True)
-    with Client(scheduler or cluster) as client:
-        futures = client.map(grade_one, jobs, pure=False)
-        for future in dask_completed(futures):
+    with ExitStack() as stack:
+        address = scheduler or stack.enter_context(
+            LocalCluster(n_workers=workers, threads_per_worker=1, processes=True))
+        try:
+            client = stack.enter_context(Client(address, timeout="30s"))
+        except (OSError, TimeoutError) as error:
+            from framework.errors import TexglError
+
+            raise TexglError(f"no Dask scheduler answers at {scheduler} ({error})", where="--scheduler") from None
+        for future in dask_completed(client.map(grade_one, jobs, pure=False)):
             yield future.result()
-    if cluster is not None:
-        cluster.close()
 
 
 def execute(jobs: list[Job], workers: int, executor: str = "local", scheduler: str | None = None,
             progress: Callable[[Iterable[dict]], Iterable[dict]] = lambda it: it) -> list[dict]:
+    if not jobs:  # nothing to grade: no pool, no cluster
+        return []
     stream = run_dask(jobs, scheduler, workers) if executor == "dask" else run_local(jobs, workers)
     return list(progress(stream))
 
