@@ -15,7 +15,7 @@ from pathlib import Path
 from autograder.report import write_atomic
 from framework.hookspec import HOOKS, PYTHON_HOOKS
 
-from autograder.batch.similarity import Pair
+from autograder.batch.similarity import Pair, groups
 
 BINS = 10
 
@@ -62,12 +62,13 @@ def summary(records: list[dict], pairs: list[Pair]) -> dict:
     histogram = [0] * BINS
     for p in percents:
         histogram[min(int(p // (100 / BINS)), BINS - 1)] += 1
-    mistakes = Counter(f"{t}: {m}" for r in graded for t, m in r["mistakes"])
+    mistakes = Counter(m for r in graded for m in {m for _, m in r["mistakes"]})  # students per mistake
     return {"students": len(records), "graded": len(graded), "errors": len(records) - len(graded),
             "histogram": histogram, "pass_rate_per_test": per_test,
             "pass_rate_per_hook": {h: sum(v) / len(v) for h, v in sorted(hooks.items())},
             "mistakes": mistakes.most_common(15),
-            "similar_pairs": [vars(p) for p in pairs]}
+            "similar_pairs": [vars(p) for p in pairs],
+            "similar_groups": [vars(g) for g in groups(pairs)]}
 
 
 CSS = ("body{font-family:sans-serif;margin:2em;max-width:70em}table{border-collapse:collapse}"
@@ -86,8 +87,9 @@ def class_html(assignment: str, records: list[dict], s: dict) -> str:
     tests = "".join(f"<tr><td>{e(t)}</td><td>{_bar(r)}</td></tr>" for t, r in s["pass_rate_per_test"].items())
     hooks = "".join(f"<tr><td>{e(h)}</td><td>{_bar(r)}</td></tr>" for h, r in s["pass_rate_per_hook"].items())
     mistakes = "".join(f"<tr><td>{n}</td><td>{e(m)}</td></tr>" for m, n in s["mistakes"]) or "<tr><td>none</td></tr>"
-    pairs = "".join(f"<tr><td>{e(p['file'])}</td><td>{e(p['a'])}</td><td>{e(p['b'])}</td><td>{p['similarity']:.3f}"
-                    "</td></tr>" for p in s["similar_pairs"]) or "<tr><td colspan=4>none over the threshold</td></tr>"
+    pairs = "".join(f"<tr><td>{e(g['file'])}</td><td>{len(g['students'])}</td><td>{e(', '.join(g['students']))}</td>"
+                    f"<td>{g['lowest']:.3f}</td></tr>" for g in s["similar_groups"]) \
+        or "<tr><td colspan=4>none over the threshold</td></tr>"
     rows = "".join(
         f"<tr><td><a href='students/{e(r['name'])}/report.html'>{e(r['name'])}</a></td>"
         f"<td>{r['score']:g} / {r['max_score']:g}</td>"
@@ -100,8 +102,9 @@ def class_html(assignment: str, records: list[dict], s: dict) -> str:
             f"<h2>Pass rate per hook</h2><table>{hooks}</table>"
             f"<h2>Most common diagnosed mistakes</h2><table>{mistakes}</table>"
             "<h2>Similar hook files</h2><p>A signal for a person to look at (comments, whitespace and names "
-            f"normalised away), never a score.</p><table><tr><th>file</th><th>student</th><th>student</th>"
-            f"<th>similarity</th></tr>{pairs}</table>"
+            f"normalised away), never a score: students linked by pairs over the threshold, with the lowest "
+            f"linking similarity; the pairs are in class.json.</p><table><tr><th>file</th><th>students</th>"
+            f"<th>who</th><th>lowest</th></tr>{pairs}</table>"
             f"<h2>Students</h2><table><tr><th>student</th><th>score</th><th>status</th></tr>{rows}</table>"
             "</body></html>")
 

@@ -7,6 +7,7 @@ programs pile up in a long-lived GL worker (a MemoryError in 03's build_sat afte
 from __future__ import annotations
 
 import os
+import re
 import resource
 import threading
 import time
@@ -88,8 +89,8 @@ def grade_one(job: Job) -> dict:
             record = _row(job, status="graded", score=round(result.score, 4), max_score=result.max_score,
                           tests={o.nodeid.split("::", 1)[-1]: {"score": round(o.score, 4), "points": o.points,
                                                                "status": o.status} for o in result.outcomes},
-                          mistakes=[[o.nodeid.split("::", 1)[-1], _first_line(o.message)] for o in result.outcomes
-                                    if o.status in ("failed", "error") and o.message],
+                          mistakes=[[o.nodeid.split("::", 1)[-1], hint] for o in result.outcomes
+                                    if o.status == "failed" for hint in diagnosed(o.message)],
                           timings=timings)
         except Exception as error:  # the grader's own failure on this submission: its row says why, the rest go on
             _drop_sandbox()
@@ -101,8 +102,12 @@ def grade_one(job: Job) -> dict:
     return record
 
 
-def _first_line(message: str) -> str:
-    return message.strip().splitlines()[0][:160] if message.strip() else ""
+_LIKELY = re.compile(r"^\s*likely mistake[^:]*:\s*(.+)$", re.M)
+
+
+def diagnosed(message: str) -> list[str]:
+    """The judge's named mistakes in a failure message (its "likely mistake (…): HINT" lines), each once."""
+    return list(dict.fromkeys(m[:200] for m in _LIKELY.findall(message)))
 
 
 def _warm() -> None:

@@ -35,6 +35,33 @@ class Pair:
     similarity: float
 
 
+@dataclass(frozen=True)
+class Group:
+    file: str
+    students: list[str]
+    lowest: float  # the lowest similarity among the pairs that link them
+
+
+def groups(pairs: list[Pair]) -> list[Group]:
+    """Students linked by pairs, per file (connected components): a class where twelve share one file is one
+    row to look at, not sixty-six pairs. Largest first."""
+    parent: dict[tuple[str, str], tuple[str, str]] = {}
+
+    def root(x):
+        while parent.setdefault(x, x) != x:
+            x = parent[x]
+        return x
+
+    for p in pairs:
+        parent[root((p.file, p.a))] = root((p.file, p.b))
+    members: dict[tuple[str, str], list[str]] = {}
+    for node in parent:
+        members.setdefault(root(node), []).append(node[1])
+    out = [Group(r[0], sorted(m), min(p.similarity for p in pairs if p.file == r[0] and root((p.file, p.a)) == r))
+           for r, m in members.items()]
+    return sorted(out, key=lambda g: (-len(g.students), g.file, g.students))
+
+
 def tokens(text: str) -> list[str]:
     text = _COMMENT.sub(" ", re.sub(r'"""[\s\S]*?"""', " ", text))
     return [t if (t in _KEEP or not (t[0].isalpha() or t[0] == "_")) else "ID" for t in _TOKEN.findall(text)]

@@ -22,6 +22,8 @@ from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
 ASSIGNMENT = "01_mapping"
+EXTRA = 6  # copies of the solution beyond the six students: enough to kill a batch midway
+NAMES = ["alice", "bob", "carol", "dave", "eve", "gina", *(f"s{k:02d}" for k in range(EXTRA))]
 TEXGL = [sys.executable, "-m", "framework.cli"]
 
 
@@ -35,6 +37,10 @@ def _class(root: Path, extra_solutions: int = 0) -> Path:
         z.write(SOLUTIONS / ASSIGNMENT / "mapping.glsl", "dave/mapping.glsl")
     with zipfile.ZipFile(root / "eve.zip", "w") as z:
         z.writestr("../../mapping.glsl", "void main() {}")
+    (root / "gina").mkdir()  # a mutant of test_autograder_mutants: "y<0 branch ignored"
+    solution = (SOLUTIONS / ASSIGNMENT / "mapping.glsl").read_text()
+    assert "p.y >= 0.0 ? a : 1.0 - a" in solution
+    (root / "gina" / "mapping.glsl").write_text(solution.replace("p.y >= 0.0 ? a : 1.0 - a", "a"))
     for k in range(extra_solutions):
         shutil.copytree(SOLUTIONS / ASSIGNMENT, root / f"s{k:02d}")
     return root
@@ -55,7 +61,7 @@ def _stamps(out: Path) -> dict[str, int]:
 @pytest.fixture(scope="module")
 def batch(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("batch")
-    classroom, out = _class(tmp / "class"), tmp / "out"
+    classroom, out = _class(tmp / "class", extra_solutions=EXTRA), tmp / "out"
     done = _batch(classroom, out)
     assert done.returncode == 0, done.stdout + done.stderr
     return classroom, out, done
@@ -69,13 +75,14 @@ def _rows(out: Path) -> dict[str, dict]:
 def test_class_rows_scores_and_error_rows(batch):
     _, out, done = batch
     rows = _rows(out)
-    assert sorted(rows) == ["alice", "bob", "carol", "dave", "eve"]
+    assert sorted(rows) == NAMES
     assert rows["alice"]["total"] == rows["alice"]["max"] == rows["dave"]["total"] and float(rows["alice"]["max"]) > 0
     assert float(rows["bob"]["total"]) == 0 and float(rows["carol"]["total"]) == 0
     assert rows["carol"]["status"] == "graded" and rows["eve"]["status"] == "error"
     assert "outside the archive" in rows["eve"]["error"]
     assert not (out.parent / "mapping.glsl").exists() and not (out / "mapping.glsl").exists()
-    assert "5 to grade" in done.stdout and "5/5 [" in done.stderr  # tqdm's bar (count, elapsed, rate)
+    assert 0 < float(rows["gina"]["total"]) < float(rows["gina"]["max"])
+    assert "12 to grade" in done.stdout and "12/12 [" in done.stderr  # tqdm's bar (count, elapsed, rate)
 
 
 def test_per_student_files_and_class_report(batch):
@@ -85,9 +92,10 @@ def test_per_student_files_and_class_report(batch):
         assert results["tests"] and (out / "students" / name / "report.html").is_file()
     assert any((out / "students" / "bob" / "images").rglob("*.png")), "the diff images"
     summary = json.loads((out / "class.json").read_text())["summary"]
-    assert summary["students"] == 5 and summary["errors"] == 1 and sum(summary["histogram"]) == 5
-    assert summary["pass_rate_per_hook"]["sphere_uv"] == pytest.approx(0.5)  # alice and dave of 4 graded
-    assert summary["mistakes"], "the stub's and carol's failures are counted"
+    assert summary["students"] == 12 and summary["errors"] == 1 and sum(summary["histogram"]) == 12
+    assert summary["pass_rate_per_hook"]["planar_uv"] == pytest.approx(9 / 11)  # all graded but bob and carol
+    assert [n for m, n in summary["mistakes"] if "the y < 0 branch is missing" in m] == [1]  # gina's, diagnosed
+    assert [g["students"] for g in summary["similar_groups"]] == [["alice", "dave", "gina", *NAMES[6:]]]
     page = (out / "class.html").read_text()
     for name in ("alice", "bob", "carol", "dave"):
         assert f"href='students/{name}/report.html'" in page
@@ -100,7 +108,7 @@ def test_rerun_grades_only_what_changed_and_force_regrades_all(batch, tmp_path):
     shutil.copytree(out, work)
     before = _stamps(work)
     again = _batch(classroom, work)
-    assert again.returncode == 0 and "5 already graded, 0 to grade" in again.stdout
+    assert again.returncode == 0 and "12 already graded, 0 to grade" in again.stdout
     assert _stamps(work) == before
     moved = tmp_path / "class"
     shutil.copytree(classroom, moved)
@@ -108,18 +116,16 @@ def test_rerun_grades_only_what_changed_and_force_regrades_all(batch, tmp_path):
     (moved / "alice" / "notes.txt").write_text("not a hook file: no regrade")
     changed = _batch(moved, work)
     after = _stamps(work)
-    assert "4 already graded, 1 to grade" in changed.stdout
+    assert "11 already graded, 1 to grade" in changed.stdout
     assert [n for n in before if after[n] != before[n]] == ["bob"]
     assert _rows(work)["bob"]["total"] == _rows(work)["alice"]["total"]
     forced = _batch(moved, work, "--force")
-    assert "0 already graded, 5 to grade" in forced.stdout
+    assert "0 already graded, 12 to grade" in forced.stdout
     assert all(_stamps(work)[n] != after[n] for n in after)
 
 
-def test_sigkill_midway_then_rerun_loses_and_repeats_nothing(tmp_path):
-    classroom = _class(tmp_path / "class", extra_solutions=8)
-    reference = _batch(classroom, tmp_path / "whole")
-    assert reference.returncode == 0, reference.stderr
+def test_sigkill_midway_then_rerun_loses_and_repeats_nothing(batch, tmp_path):
+    classroom, whole, _ = batch
     out = tmp_path / "killed"
     proc = _batch(classroom, out, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     deadline = time.monotonic() + 120
@@ -129,14 +135,14 @@ def test_sigkill_midway_then_rerun_loses_and_repeats_nothing(tmp_path):
     os.killpg(proc.pid, signal.SIGKILL)  # the batch and its workers at once, as a reboot would
     proc.wait()
     done_before = _stamps(out)
-    assert 3 <= len(done_before) < 13, "killed midway"
+    assert 3 <= len(done_before) < len(NAMES), "killed midway"
     rerun = _batch(classroom, out)
     assert rerun.returncode == 0, rerun.stderr
-    assert f"{len(done_before)} already graded, {13 - len(done_before)} to grade" in rerun.stdout
+    assert f"{len(done_before)} already graded, {len(NAMES) - len(done_before)} to grade" in rerun.stdout
     after = _stamps(out)
-    assert {n: after[n] for n in done_before} == done_before and len(after) == 13
+    assert {n: after[n] for n in done_before} == done_before and sorted(after) == NAMES
     assert not list((out / "students").glob(".tmp.*"))
-    assert (out / "class.csv").read_text() == (tmp_path / "whole" / "class.csv").read_text()
+    assert (out / "class.csv").read_text() == (whole / "class.csv").read_text()
 
 
 def test_dask_local_cluster_gives_the_csv_of_the_local_pool(batch, tmp_path):

@@ -119,3 +119,21 @@ def test_names_and_csv_cells_cannot_become_paths_options_or_formulas():
     row = {"name": "x", "tests": {}, "score": 0.0, "max_score": 0.0, "status": "error",
            "error": "=HYPERLINK(\"http://evil\")"}
     assert report.class_csv([row]).splitlines()[1].endswith(",error,\"'=HYPERLINK(\"\"http://evil\"\")\"")
+
+
+def test_similar_pairs_group_into_linked_students():
+    P = similarity.Pair
+    pairs = [P("m.glsl", "a", "b", 1.0), P("m.glsl", "b", "c", 0.85), P("m.glsl", "x", "y", 0.9),
+             P("p.py", "a", "b", 0.95)]
+    got = [(g.file, g.students, g.lowest) for g in similarity.groups(pairs)]
+    assert got == [("m.glsl", ["a", "b", "c"], 0.85), ("m.glsl", ["x", "y"], 0.9), ("p.py", ["a", "b"], 0.95)]
+
+
+def test_diagnosed_mistakes_are_the_judges_named_ones():
+    from autograder.batch.run import diagnosed
+
+    message = ("partial credit: 0 of 5\ncylinder_uv_atan: 864 of 904 inputs wrong\n"
+               "  likely mistake (864 of 864 wrong inputs match it): atan(x, y): GLSL's atan takes y first\n"
+               "  likely mistake (3 of 864): a half turn\n  likely mistake (1 of 864): a half turn\n")
+    assert diagnosed(message) == ["atan(x, y): GLSL's atan takes y first", "a half turn"]
+    assert diagnosed("mapping.glsl is 2100704 bytes, over the limit") == []
