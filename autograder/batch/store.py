@@ -19,6 +19,7 @@ from autograder.submission import read_folder
 from autograder.batch.discover import Entry
 
 RECORD = "record.json"
+FORMAT = 2  # of record.json: a record of another format is graded again (its fields may be missing or mean else)
 _TMP = ".tmp."
 
 
@@ -42,7 +43,7 @@ def digest(entry: Entry, assignment: str, hidden: bool) -> str:
     else:
         data = entry.source.read_bytes() if entry.source.is_file() and not entry.source.is_symlink() else b""
         content = {"error": entry.error, "source": hashlib.sha256(data).hexdigest()}
-    text = json.dumps({"assignment": assignment, "hidden": hidden, "grader": grader_digest(assignment), **content},
+    text = json.dumps({"format": FORMAT, "assignment": assignment, "hidden": hidden, "grader": grader_digest(assignment), **content},
                       sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()
 

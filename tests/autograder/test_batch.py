@@ -110,18 +110,20 @@ def test_rerun_grades_only_what_changed_and_force_regrades_all(batch, tmp_path):
     again = _batch(classroom, work)
     assert again.returncode == 0 and "12 already graded, 0 to grade" in again.stdout
     assert _stamps(work) == before
-    moved = tmp_path / "class"
-    shutil.copytree(classroom, moved)
+    moved = tmp_path / "class"  # four of the class, to keep --force cheap
+    for name in ("alice", "bob", "carol", "eve.zip"):
+        (shutil.copytree if (classroom / name).is_dir() else shutil.copy)(classroom / name, moved / name)
     (moved / "bob" / "mapping.glsl").write_text((SOLUTIONS / ASSIGNMENT / "mapping.glsl").read_text())
     (moved / "alice" / "notes.txt").write_text("not a hook file: no regrade")
     changed = _batch(moved, work)
     after = _stamps(work)
-    assert "11 already graded, 1 to grade" in changed.stdout
-    assert [n for n in before if after[n] != before[n]] == ["bob"]
+    assert "3 already graded, 1 to grade" in changed.stdout
+    assert sorted(n for n in before if after[n] != before[n]) == ["bob"]
     assert _rows(work)["bob"]["total"] == _rows(work)["alice"]["total"]
     forced = _batch(moved, work, "--force")
-    assert "0 already graded, 12 to grade" in forced.stdout
-    assert all(_stamps(work)[n] != after[n] for n in after)
+    assert "0 already graded, 4 to grade" in forced.stdout
+    assert sorted(n for n in after if _stamps(work)[n] != after[n]) == ["alice", "bob", "carol", "eve"]
+    assert sorted(_rows(work)) == ["alice", "bob", "carol", "eve"]
 
 
 def test_sigkill_midway_then_rerun_loses_and_repeats_nothing(batch, tmp_path):
