@@ -54,7 +54,7 @@ def _kinds(assignment: str) -> list:
         (path / file).symlink_to("/etc/passwd")
 
     kinds = [("solution", text(solution)), ("variant", text("// mine\n" + solution.replace("    ", "\t"))),
-             ("stub", text(stub)), ("broken", text(solution.replace(";", "", 3))),
+             ("stub", text(stub)), ("broken", text(solution + "\nvec2 unfinished( {\n")),
              ("huge", text(solution + "//" + "x" * (2 << 20))), ("symlink", symlink),
              ("zipslip", zipped({f"../{file}": solution})), ("zipped", zipped({f"me/{file}": solution}))]
     kinds += [(f"mutant{k}", text(solution.replace(old, new))) for k, (a, _, old, new, _) in enumerate(MUTANTS)
