@@ -181,6 +181,13 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return bench.main(args, args.backend)
 
 
+def cmd_stress(args: argparse.Namespace) -> int:
+    from framework.stress import command
+
+    require_instructor("texgl stress")
+    return command.main(args, lambda: _context(args))
+
+
 def cmd_grade(args: argparse.Namespace) -> int:
     from autograder import cli as grader
 
@@ -281,6 +288,13 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_arguments(p)
     p.set_defaults(run=cmd_bench)
+
+    p = sub.add_parser("stress", help="every solution hook against its float64 oracle on adversarial inputs: "
+                                      "max error, worst input, NaN/Inf and out-of-range results, a table per hook")
+    from framework.stress.command import add_arguments as stress_arguments
+
+    stress_arguments(p)
+    p.set_defaults(run=cmd_stress)
     return parser
 
 

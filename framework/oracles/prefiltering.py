@@ -492,10 +492,12 @@ def sample_sat_expectation(image, st, dx, dy, wrap, tol: float) -> Expectation:
     bounds = lambda v: (v, v - tol, v + tol)  # noqa: E731
     with np.errstate(invalid="ignore"):
         m = np.column_stack([np.fmax(np.abs(dx[:, 0]), np.abs(dy[:, 0])), np.fmax(np.abs(dx[:, 1]), np.abs(dy[:, 1]))])
+    no_split = ("WRAP_REPEAT: move lo into [0, size) and split the box where it crosses the right or top edge (up to "
+                "four boxes, each weighted by its area)")
+    clamped = lambda s: np.where((wrap == 0)[:, None], run(s, dx, dy, 1 + 0 * wrap), value)  # noqa: E731
     return Expectation(value=value, low=value - tol, high=value + tol, components=("r", "g", "b", "a"), mistakes=(
-        _mistake("WRAP_REPEAT: move lo into [0, size) and split the box where it crosses the right or top edge (up to "
-                 "four boxes, each weighted by its area)", *bounds(np.where((wrap == 0)[:, None],
-                                                                            run(st, dx, dy, 1 + 0 * wrap), value))),
+        # REPEAT clamped, of st as given or wrapped first (the solution wraps st into [0, 1) before the box)
+        _mistake(no_split, *bounds(clamped(st))), _mistake(no_split, *bounds(clamped(np.mod(st, 1.0)))),
         _mistake("WRAP_CLAMP: keep the box's part inside the texture (at least the edge texel), do not wrap it",
                  *bounds(np.where((wrap == 1)[:, None], run(st, dx, dy, 0 * wrap), value))),
         _mistake("the half-sizes are not halved: h = (|u_x| + |u_y|, |v_x| + |v_y|) / 2",

@@ -13,8 +13,11 @@ vec2 cylinder_uv(vec3 p) {
     // BEGIN SOLUTION
     // TODO: compute r, then u with its two branches (y ≥ 0 and y < 0), then v.
     // STUB: return TEXGL_TODO(vec2(0.0));
-    float r = length(p.xy);
-    float c = r > 0.0 ? clamp(p.x / r, -1.0, 1.0) : 1.0;
+    // Divide by max(|x|, |y|) first: x² + y² underflows (flushed to 0 below ~1e-19) or overflows (above ~1e19).
+    float m = max(abs(p.x), abs(p.y));
+    vec2 q = m > 0.0 ? p.xy / m : vec2(0.0);
+    float r = length(q);
+    float c = r > 0.0 ? clamp(q.x / r, -1.0, 1.0) : 1.0;
     float a = acos(c) / (2.0 * PI);
     return vec2(p.y >= 0.0 ? a : 1.0 - a, (p.z + 1.0) * 0.5);
     // END SOLUTION
@@ -41,7 +44,9 @@ vec2 sphere_uv(vec3 p) {
     // BEGIN SOLUTION
     // TODO: u as for the cylinder, from x and y; v from the polar angle θ.
     // STUB: return TEXGL_TODO(vec2(0.0));
-    float theta = atan(length(p.xy), p.z);
+    float m = max(max(abs(p.x), abs(p.y)), abs(p.z));  // scaled, as in cylinder_uv: no under- or overflow
+    vec3 q = m > 0.0 ? p / m : p;
+    float theta = atan(length(q.xy), q.z);
     return vec2(cylinder_uv(p).x, theta / PI);
     // END SOLUTION
 }
@@ -65,6 +70,7 @@ ivec2 tile_index(vec2 uv, vec2 s, ivec2 n) {
     // TODO: scale to texels, take the positive modulo, then the integer part.
     // STUB: return TEXGL_TODO(ivec2(0));
     vec2 size = vec2(n);
-    return ivec2(mod(floor(uv * s * size), size));
+    // Past |u·s·n| = 2²⁴ the float mod rounds (to n, or below 0): the clamp keeps the index in range.
+    return clamp(ivec2(mod(floor(uv * s * size), size)), ivec2(0), n - 1);
     // END SOLUTION
 }

@@ -13,7 +13,11 @@ ivec2 wrap_texel(ivec2 i, ivec2 n, int mode) {
     // TODO: both modes; integer % is undefined for negative operands in GLSL.
     // STUB: return TEXGL_TODO(ivec2(0));
     if (mode == WRAP_CLAMP) return clamp(i, ivec2(0), n - 1);
-    return ivec2(mod(vec2(i), vec2(n)));
+    // In unsigned integers, exact for every int (a float mod is not, past 2²⁴): i ≥ 0 gives i mod n, and
+    // i = −1 − k (k ≥ 0, no overflow) gives n − 1 − (k mod n).
+    ivec2 k = max(i, -1 - i);
+    ivec2 r = ivec2(uvec2(k) % uvec2(n));
+    return ivec2(i.x < 0 ? n.x - 1 - r.x : r.x, i.y < 0 ? n.y - 1 - r.y : r.y);
     // END SOLUTION
 }
 
@@ -34,6 +38,9 @@ vec4 blend_texels(sampler2D tex, vec2 st, int wrap, bool hermite) {
     // TODO: the four texels c_ij, c_(i+1)j, c_i(j+1), c_(i+1)(j+1), wrapped; weights (1 − α)(1 − β), ...
     // STUB: return TEXGL_TODO(vec4(0.0));
     ivec2 n = textureSize(tex, 0);
+    // Wrap st before scaling, as GL does: st·n first would lose the fraction's bits as n grows. Clamp: outside
+    // [−1, 2] all four texels are edge texels already (and ivec2 of a huge float is undefined).
+    st = wrap == WRAP_REPEAT ? fract(st) : clamp(st, -1.0, 2.0);
     vec2 u = st * vec2(n) - 0.5;
     vec2 corner = floor(u);
     vec2 a = u - corner;

@@ -116,7 +116,9 @@ vec4 sample_sat(usampler2D sat_lo, usampler2D sat_hi, vec4 scale, vec2 st, vec2 
     // STUB: return TEXGL_TODO(vec4(0.0));
     ivec2 n = textureSize(sat_lo, 0) - 1;
     vec2 size = vec2(n);
-    vec2 c = st * size;
+    // Wrap (or bound) st first: far out, c ± h collapse to one float and the box to zero texels (NaN), and
+    // ivec2 of a huge float is undefined. Clamp: past [−1, 2]·size the box is the edge texel already (h ≤ size/2).
+    vec2 c = (wrap == WRAP_REPEAT ? fract(st) : clamp(st, -1.0, 2.0)) * size;
     vec2 h = 0.5 * (abs(dst_dx) + abs(dst_dy)) * size;
     h = vec2(isnan(h.x) ? 0.0 : h.x, isnan(h.y) ? 0.0 : h.y);
     h = min(h, 0.5 * size);

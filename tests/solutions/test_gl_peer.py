@@ -23,11 +23,10 @@ GL_PIECE = Path(__file__).resolve().parent / "gl_sampler.glsl"
 GL_CALL = "sampler_lookup(u_probe_texture, texgl_arg(0).xy)"
 LINEAR_TOLERANCE = 1e-4
 SIZES = [(5, 4), (16, 16), (2, 7), (64, 32)]
-# FAR: beyond |st| ≈ 100 a non-power-of-two texture in REPEAT differs by more than 1e-4 (2e-4 at 1e3, 3e-3
-# at 1e4): llvmpipe wraps s first (fract(s)·w, exact), the solution scales first (s·w, rounded to
-# ulp(s·w) ≈ 0.004 texel at s·w ≈ 5e4). Both are within float32 rounding of the exact value, which the
-# oracle's interval checks on the whole range (test_reconstruction.py). Power-of-two sizes and CLAMP agree
-# to 1.2e-7 everywhere. Measured on llvmpipe: ≤ 2.1e-5 for |st| ≤ 100.
+# The solution wraps st first (fract(s)·w), as llvmpipe does for non-power-of-two sizes, so they agree on every st
+# of st_inputs (to 1e4): 6e-8 at 1000×1 (0.86 before issue 12's fix, when it scaled first), 2.1e-5 at 64×32 REPEAT,
+# where llvmpipe's s·w is exact (a power of two) and fract(s) of a small negative s rounds by up to ulp(1)·w.
+# CLAMP agrees to 1.2e-7 everywhere. Measured on llvmpipe.
 
 
 def _gl(prober, img, st, filter_, wrap):
@@ -46,7 +45,6 @@ def test_bilinear_agrees_with_gl_linear(prober, wrap):
     for w, h in SIZES:
         img = texel_image(w, h, seed=w * h)
         st = st_inputs(w, h)
-        st = st[np.all(np.abs(st) <= 100.0, axis=1)]  # see FAR below
         ours = run_hook(prober, "sample_bilinear", [st, np.full(len(st), WRAP_MODES[wrap])], texture=img).values
         gl = _gl(prober, img, st, "linear", wrap)
         diff = np.abs(ours - gl).max()

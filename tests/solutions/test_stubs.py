@@ -59,7 +59,7 @@ def test_stub_probes_report_not_implemented(prober, name):
     assert solved.implemented
 
 
-@pytest.mark.parametrize("name, needle", [("cylinder_uv", "float r = length(p.xy);"),
+@pytest.mark.parametrize("name, needle", [("cylinder_uv", "float r = length(q);"),
                                           ("blend_texels", "vec2 a = u - corner;")])
 def test_syntax_error_names_the_hook_file_and_line(prober, gl_context, tmp_path, name, needle):
     hook = "cylinder_uv" if name == "cylinder_uv" else "sample_bilinear"

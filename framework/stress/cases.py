@@ -1,0 +1,221 @@
+"""The adversarial inputs of each hook, grouped by what makes them hard, each group inside the hook's contract
+(solutions/*/README.md): tiny and huge coordinates (1e-30 to 1e30), seams, poles, the axis, signed zeros,
+texel and tile boundaries one ulp either side, 1×1 and 1×N textures, HDR and negative images, zero, denormal,
+huge, infinite and NaN derivatives. The references are the float64 oracles (framework/oracles/) on the float32
+inputs; where a hook is periodic in st (REPEAT) or constant past the edge (CLAMP), the oracle gets st reduced
+exactly first (np.mod is exact), since float64 cannot hold s·w − ½ for s = 1e30 either."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+import numpy as np
+
+from framework.hooks import SOLUTIONS, load_python
+from framework.oracles import mapping, prefiltering, reconstruction
+from framework.stress.model import Group
+
+F32 = np.float32
+EPS = float(np.finfo(np.float32).eps)
+INF = np.inf
+SCALES = {"tiny (1e-30 … 1e-20)": [1e-30, 1e-25, 1e-20], "ordinary (1e-3 … 1e3)": [1e-3, 1.0, 1e3],
+          "huge (1e20 … 1e30)": [1e20, 1e25, 1e30]}
+
+
+def _ulps(x: np.ndarray) -> np.ndarray:
+    """x and its float32 neighbours one ulp either side; at 0 the smallest normals (±2⁻¹²⁶), since the device
+    flushes denormal inputs to zero (the contracts take 0 or normal floats)."""
+    x = np.asarray(x, F32)
+    up, down = np.nextafter(x, F32(INF)), np.nextafter(x, F32(-INF))
+    tiny = np.finfo(F32).tiny
+    return np.concatenate([x, np.where(x == 0, tiny, up), np.where(x == 0, -tiny, down)]).astype(F32)
+
+
+def _normal(d: np.ndarray) -> np.ndarray:
+    """d with the components cos(π/2) leaves at 6e-17 made signed zeros: scaled by 1e-30 they would be denormal."""
+    return np.where(np.abs(d) < 1e-6, np.copysign(0.0, d), d)
+
+
+def _full(n: int, k: int, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
+    return np.full((n, k), lo), np.full((n, k), hi)
+
+
+# --- 01_mapping --------------------------------------------------------------------------------------------
+
+def _directions() -> np.ndarray:
+    """Unit-ish directions: around the axis (the seam at y = ±0 included), towards the poles, signed zeros."""
+    a = np.linspace(0.0, 2 * np.pi, 48, endpoint=False)
+    theta = np.array([0.0, 1e-3, 0.3, np.pi / 2, 2.0, np.pi - 1e-3, np.pi])
+    aa, tt = np.meshgrid(a, theta)
+    d = np.stack([np.cos(aa) * np.sin(tt), np.sin(aa) * np.sin(tt), np.cos(tt)], axis=-1).reshape(-1, 3)
+    zeros = [(1, 0, 0), (1, -0.0, 0), (-1, 0, 0), (-1, -0.0, 0), (0, 1, 0), (-0.0, 1, 0), (0, -1, 0),
+             (-0.0, -1, 0), (1, 1, 0), (1, -1, 0.5), (-1, 1, -0.5), (-1, -1, 1)]
+    return np.concatenate([_normal(d), np.array(zeros, float)])
+
+
+def _mapping_groups(hook: str, oracle: Callable, v_range: tuple[float, float]) -> list[Group]:
+    d = _directions()
+    out = []
+    for label, scales in SCALES.items():
+        p = np.concatenate([d * s for s in scales]).astype(F32)
+        p64 = p.astype(np.float64)
+        axis = (p64[:, 0] == 0) & (p64[:, 1] == 0)  # u is free on the axis (and at the poles)
+        low, high = _full(len(p), 2, 0.0, 1.0)
+        low[:, 1], high[:, 1] = v_range
+        free = np.stack([axis, np.zeros_like(axis)], axis=1)
+        ref = oracle(p64)
+        unit = np.maximum(1.0, np.abs(ref))  # the cylinder's v = (z + 1)/2 grows with z: relative past 1
+        out.append(Group(hook, label, [p], p64, ref, low, high, period=(1.0, None), free=free, unit=unit))
+    return out
+
+
+def tile_cases() -> list[Group]:
+    """u·s·n on texel and tile boundaries one ulp either side, below 2²⁴ (exact), then past it up to 1e30 (only
+    in range is promised there)."""
+    ns = np.array([[1, 1], [7, 3], [64, 64], [1662, 1], [1000, 1]], float)
+    out = []
+    for label, k, exact in [("|u·s·n| < 2²⁴, boundaries ±1 ulp", np.array([0, 1, 2, 5, 63, 64, 1000, 2**20]), True),
+                            ("2²⁴ ≤ |u·s·n| ≤ 1e30 (in range only)", np.array([2**24, 2.7e8, 1e12, 1e20, 1e27]), False)]:
+        uv, s, n = [], [], []
+        for size in ns:
+            for rep in (1.0, 3.0):
+                for sign in (1, -1):
+                    u = _ulps(sign * k / (rep * size[0]))
+                    uv.append(np.stack([u, np.full(len(u), 0.5)], axis=1))
+                    s.append(np.tile([rep, 1.0], (len(u), 1)))
+                    n.append(np.tile(size, (len(u), 1)))
+        if not exact:
+            uv.append(np.array([[164153, 0.5], [1e30, -1e30]])); s.append(np.ones((2, 2))); n.append(np.array([[1662, 1], [7, 3]]))
+        uv, s, n = (np.concatenate(a).astype(F32) for a in (uv, s, n))
+        low = np.zeros((len(n), 2))
+        t = np.floor((uv * s * n).astype(np.float64))  # the contract: ⌊·⌋ of the float32 product u·s·n
+        ref = np.mod(t, n.astype(np.float64))  # exact (fmod) on integers
+        out.append(Group("tile_index", label, [uv, s, n], np.hstack([uv, s, n]).astype(np.float64), ref, low,
+                         n.astype(np.float64) - 1, exact=exact))
+    return out
+
+
+# --- 02_reconstruction -------------------------------------------------------------------------------------
+
+def wrap_cases() -> list[Group]:
+    """Float32-exact integers (the probe passes i as a float): around 0 and n, around 2²⁴, up to ±2³¹."""
+    ns = [1, 2, 7, 64, 1000, 8192]
+    groups = {"|i| ≤ 3n": lambda n: np.arange(-3 * n, 3 * n + 1, max(1, n // 16)),
+              "|i| around 2²⁴": lambda n: 2**24 + np.arange(-4, 5) * 2,
+              "|i| up to 2³¹ (123456792, …)": lambda n: np.array([123456792, 987654336, 2**31 - 128])}
+    out = []
+    for label, make in groups.items():
+        rows = []
+        for n in ns:
+            for mode in (0, 1):
+                for i in make(n):
+                    rows += [(i, -i, n, n, mode), (-i, i, n, 7, mode)]
+        r = np.array(rows, np.float64)
+        i, n, mode = r[:, 0:2].astype(F32), r[:, 2:4].astype(F32), r[:, 4].astype(F32)
+        ref = reconstruction.wrap_texel(i.astype(np.int64), n.astype(np.int64), mode.astype(np.int64))
+        out.append(Group("wrap_texel", label, [i, n, mode], r, ref.astype(np.float64),
+                         np.zeros((len(r), 2)), n.astype(np.float64) - 1))
+    return out
+
+
+def _texture(w: int, h: int, seed: int) -> np.ndarray:
+    """Every texel distinct, HDR and negative values (−4 … 60) so a wrong texel or weight shows."""
+    rng = np.random.default_rng(seed)
+    return (rng.uniform(-4.0, 60.0, (h, w, 4))).astype(F32)
+
+
+def _reduced(st: np.ndarray, wrap: np.ndarray) -> np.ndarray:
+    """st with the same result, exactly: REPEAT is periodic (mod 1, exact), CLAMP constant outside [−1, 2]."""
+    st = np.asarray(st, np.float64)
+    return np.where(wrap[:, None] == 0, np.mod(st, 1.0), np.clip(st, -1.0, 2.0))
+
+
+def _st_groups(w: int, h: int, huge: bool) -> dict[str, np.ndarray]:
+    ku, kv = np.arange(-3 * w, 3 * w + 1, max(1, w // 8)), np.arange(-3 * h, 3 * h + 1, max(1, h // 8))
+    edges = []
+    for f in (0.0, 0.5, 0.25):  # texel boundaries, centres, between
+        uu, vv = np.meshgrid((ku + f) / w, (kv + f) / h)
+        edges.append(np.stack([_ulps(uu.ravel()), _ulps(vv.ravel())], axis=1))
+    rng = np.random.default_rng(w * 31 + h)
+    far = rng.uniform(-1, 1, (400, 2)) * rng.choice([1e2, 1e4, 1e6], (400, 1))
+    groups = {"st in [−3, 3], texel edges and centres ±1 ulp": np.concatenate(edges),
+              "|st| to 1e6": far}
+    if huge:
+        groups["|st| 1e7 … 1e30"] = np.array([[s * a, s * b] for s in (1e7, 1e10, 1e20, 1e30)
+                                              for a, b in ((1, 0.3), (-1, 0.7), (0.37, -2.5))])
+    return groups
+
+
+def _texel_centres(st: np.ndarray, w: int, h: int) -> np.ndarray:
+    """The centre of the texel that float32's st·n falls in: GL_NEAREST's contract is ⌊s·w⌋ of the float32
+    product, which rounds to the boundary one ulp below it."""
+    n = np.array([w, h], F32)
+    return (np.floor(st.astype(F32) * n).astype(np.float64) + 0.5) / n
+
+
+def sampler_cases(hook: str, oracle: Callable, huge: bool = True, nearest: bool = False) -> list[Group]:
+    out = []
+    for w, h in ((1, 1), (7, 1), (1000, 1), (5, 4)):
+        img = _texture(w, h, w + h)
+        lo = np.full(4, img.min()) - 8 * EPS * np.abs(img).max()
+        hi = np.full(4, img.max()) + 8 * EPS * np.abs(img).max()
+        contrast = float(img.max() - img.min())
+        for label, st in _st_groups(w, h, huge).items():
+            st = np.tile(st.astype(F32), (2, 1))
+            wrap = np.repeat([0, 1], len(st) // 2).astype(F32)
+            at = _texel_centres(st, w, h) if nearest else st
+            ref = oracle(img.astype(np.float64), _reduced(at, wrap), wrap.astype(np.int64))
+            out.append(Group(hook, f"{w}×{h}: {label}", [st, wrap], np.column_stack([st, wrap]).astype(np.float64),
+                             ref, np.tile(lo, (len(st), 1)), np.tile(hi, (len(st), 1)), unit=contrast,
+                             texture=img))
+    return out
+
+
+# --- 03_prefiltering ----------------------------------------------------------------------------------------
+
+def sat_cases() -> list[Group]:
+    """The solution's table (an input here: build_sat is tested on its own) of a 64×64 HDR, partly negative image; footprints from one texel to the whole texture at st in [−1, 2]
+    (away from the snapping points, where float32 may pick either texel), far st up to 1e30 (1e6 is the reported
+    NaN), and special derivatives; dyadic values where the snapping is exact in float32 too."""
+    w = h = 64
+    img = _texture(w, h, 12)
+    table, scale = load_python(SOLUTIONS / "03_prefiltering" / "prefilter.py").build_sat(img)
+    st, dx, dy = prefiltering.sat_footprints(w, h, n=600, seed=4)
+    special = np.array([0.0, 1e-40, 1e-30, 1e30, INF, -INF, np.nan], F32)
+    sd = np.array([(a, b) for a in special for b in special], F32)
+    specials = (np.tile([[5 / 64 + 1 / 256, 0.3]], (len(sd), 1)), sd, sd[::-1])
+    far_st = np.array([[s * a, b] for s in (1e6, 1e7, 1e10, 1e20, 1e30) for a, b in ((1, 0.3), (-1, 0.5))])
+    far = (far_st, np.tile([[3 / 64, 0]], (len(far_st), 1)), np.tile([[0, 5 / 64]], (len(far_st), 1)))
+    out = []
+    for label, (s, x, y) in {"st in [−1, 2], footprints 1 texel … whole": (st, dx, dy),
+                             "derivatives 0, denormal, tiny, huge, ±inf, NaN": specials,
+                             "|s| 1e6 … 1e30": far}.items():
+        s, x, y = (np.tile(np.asarray(a, F32), (2, 1)) for a in (s, x, y))
+        wrap = np.repeat([0, 1], len(s) // 2).astype(F32)
+        red = _reduced(s, wrap)
+        ref = np.concatenate([prefiltering.sample_sat(img, red[wrap == m], x[wrap == m].astype(np.float64),
+                                                      y[wrap == m].astype(np.float64), m) for m in (0, 1)])
+        lo = np.full((len(s), 4), img.min()) - 8 * EPS * np.abs(img).max()
+        hi = np.full((len(s), 4), img.max()) + 8 * EPS * np.abs(img).max()
+        out.append(Group("sample_sat", label, [s, np.hstack([x, y]), wrap, np.tile(scale, (len(s), 1))],
+                         np.column_stack([s, x, y, wrap]).astype(np.float64), ref, lo, hi,
+                         unit=float(img.max() - img.min()), texture=table))
+    return out
+
+
+BUILDERS: dict[str, Callable[[], list[Group]]] = {
+    "cylinder_uv": lambda: _mapping_groups("cylinder_uv", mapping.cylinder_uv, (-INF, INF)),
+    "cylinder_uv_atan": lambda: _mapping_groups("cylinder_uv_atan", mapping.cylinder_uv_atan, (-INF, INF)),
+    "sphere_uv": lambda: _mapping_groups("sphere_uv", mapping.sphere_uv, (0.0, 1.0)),
+    "tile_index": tile_cases,
+    "wrap_texel": wrap_cases,
+    "sample_nearest": lambda: sampler_cases("sample_nearest", reconstruction.sample_nearest, huge=False,
+                                            nearest=True),
+    "sample_bilinear": lambda: sampler_cases("sample_bilinear", reconstruction.sample_bilinear),
+    "sample_hermite": lambda: sampler_cases("sample_hermite", reconstruction.sample_hermite),
+    "sample_sat": sat_cases,
+}
+
+
+def groups(names: list[str]) -> list[Group]:
+    """The groups of the named hooks (BUILDERS' keys)."""
+    return [g for name in names for g in BUILDERS[name]()]

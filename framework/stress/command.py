@@ -1,0 +1,41 @@
+"""`texgl stress [--hooks DIR] [--hook NAME …] [--json]`: the tables of cases.py's groups, measured here.
+
+It measures against the oracles, which the student package leaves out: the CLI calls it as instructors'."""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Callable
+import json
+from pathlib import Path
+
+from framework.errors import TexglError
+from framework.hooks import SOLUTIONS
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--hooks", type=Path, default=SOLUTIONS,
+                   help="a folder with ASSIGNMENT/hook files (default: solutions/)")
+    p.add_argument("--hook", action="append", metavar="NAME", help="only this hook (repeatable)")
+    p.add_argument("--json", action="store_true", help="JSON instead of the tables")
+
+
+def main(args: argparse.Namespace, open_context: Callable) -> int:
+    """open_context: the GL context, opened once the options are known good."""
+    from framework.stress import cases, measure, table  # the oracles: not in the student package
+
+    wanted = args.hook or list(cases.BUILDERS)
+    unknown = [h for h in wanted if h not in cases.BUILDERS]
+    if unknown:
+        raise TexglError(f"--hook {unknown[0]}: allowed are {', '.join(cases.BUILDERS)}")
+    if not args.hooks.is_dir():
+        raise TexglError(f"--hooks {args.hooks}: not a folder (allowed: a folder with ASSIGNMENT/hook files)")
+    from framework.probe import Prober
+
+    context = open_context()
+    prober = Prober(context.gl)
+    groups = cases.groups(wanted)
+    outcomes = [measure.run(prober, args.hooks, g) for g in groups]
+    device = f"{context.gl.info['GL_RENDERER']} ({context.backend})"
+    print(json.dumps(table.as_json(outcomes, device), indent=1) if args.json else table.text(outcomes, device))
+    return 0
