@@ -246,6 +246,13 @@ def _nearest_mistakes(image, st, wrap, other) -> list[tuple[str, np.ndarray]]:
             (S_UNWRAPPED, _nearest(image, st, wrap, wrapped=False))]
 
 
+def _wrapped_first(st, wrap) -> np.ndarray:
+    """st as a blend that wraps st before scaling sees it (the solution does, as GL does): REPEAT mod 1, CLAMP
+    bounded to [−1, 2]; the same texels and weights, so a mistake after that step shows on these."""
+    st = np.asarray(st, np.float64)
+    return np.where(_mode(wrap, len(st))[:, None], np.clip(st, -1.0, 2.0), np.mod(st, 1.0))
+
+
 def _blend_mistakes(image, st, wrap, other, ease) -> list[tuple[str, np.ndarray]]:
     return [(HALF, _blend(image, st, wrap, ease, shift=0.0)),
             (B_CORNER, _blend(image, st, wrap, ease, corner_weight=True)),
@@ -255,7 +262,8 @@ def _blend_mistakes(image, st, wrap, other, ease) -> list[tuple[str, np.ndarray]
             (S_WRAP_SWAPPED, _blend(image, st, other, ease)),
             (S_REPEAT, _blend(image, st, wrap, ease, repeat=unsigned_rem)),
             (S_REPEAT, _blend(image, st, wrap, ease, repeat=np.fmod)),
-            (S_UNWRAPPED, _blend(image, st, wrap, ease, wrapped=False))]
+            (S_UNWRAPPED, _blend(image, st, wrap, ease, wrapped=False)),
+            (S_UNWRAPPED, _blend(image, _wrapped_first(st, wrap), wrap, ease, wrapped=False))]
 
 
 def _bilinear_mistakes(image, st, wrap, other) -> list[tuple[str, np.ndarray]]:

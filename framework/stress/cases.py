@@ -8,6 +8,7 @@ exactly first (np.mod is exact), since float64 cannot hold s·w − ½ for s = 1
 from __future__ import annotations
 
 from collections.abc import Callable
+
 import numpy as np
 
 from framework.hooks import SOLUTIONS, load_python
@@ -73,8 +74,9 @@ def tile_cases() -> list[Group]:
     in range is promised there)."""
     ns = np.array([[1, 1], [7, 3], [64, 64], [1662, 1], [1000, 1]], float)
     out = []
-    for label, k, exact in [("|u·s·n| < 2²⁴, boundaries ±1 ulp", np.array([0, 1, 2, 5, 63, 64, 1000, 2**20]), True),
-                            ("2²⁴ ≤ |u·s·n| ≤ 1e30 (in range only)", np.array([2**24, 2.7e8, 1e12, 1e20, 1e27]), False)]:
+    classes = [("|u·s·n| < 2²⁴, boundaries ±1 ulp", np.array([0, 1, 2, 5, 63, 64, 1000, 2**20]), True),
+               ("2²⁴ ≤ |u·s·n| ≤ 1e30 (in range only)", np.array([2**24, 2.7e8, 1e12, 1e20, 1e27]), False)]
+    for label, k, exact in classes:
         uv, s, n = [], [], []
         for size in ns:
             for rep in (1.0, 3.0):
@@ -83,8 +85,10 @@ def tile_cases() -> list[Group]:
                     uv.append(np.stack([u, np.full(len(u), 0.5)], axis=1))
                     s.append(np.tile([rep, 1.0], (len(u), 1)))
                     n.append(np.tile(size, (len(u), 1)))
-        if not exact:
-            uv.append(np.array([[164153, 0.5], [1e30, -1e30]])); s.append(np.ones((2, 2))); n.append(np.array([[1662, 1], [7, 3]]))
+        if not exact:  # issue 12's input, and a product that overflows to ∞
+            uv.append(np.array([[164153, 0.5], [1e30, -1e30]]))
+            s.append(np.ones((2, 2)))
+            n.append(np.array([[1662, 1], [7, 3]]))
         uv, s, n = (np.concatenate(a).astype(F32) for a in (uv, s, n))
         low = np.zeros((len(n), 2))
         t = np.floor((uv * s * n).astype(np.float64))  # the contract: ⌊·⌋ of the float32 product u·s·n
@@ -152,30 +156,36 @@ def _texel_centres(st: np.ndarray, w: int, h: int) -> np.ndarray:
     return (np.floor(st.astype(F32) * n).astype(np.float64) + 0.5) / n
 
 
+def _value_range(img: np.ndarray, rows: int) -> tuple[np.ndarray, np.ndarray, float]:
+    """A filter's results lie between the image's smallest and largest values (convex weights), within a few
+    ulps of rounding: (low, high) per row and channel, and the range itself (the samplers' error unit)."""
+    slack = 8 * EPS * float(np.abs(img).max())
+    low, high = float(img.min()), float(img.max())
+    return np.full((rows, 4), low - slack), np.full((rows, 4), high + slack), high - low
+
+
 def sampler_cases(hook: str, oracle: Callable, huge: bool = True, nearest: bool = False) -> list[Group]:
     out = []
     for w, h in ((1, 1), (7, 1), (1000, 1), (5, 4)):
         img = _texture(w, h, w + h)
-        lo = np.full(4, img.min()) - 8 * EPS * np.abs(img).max()
-        hi = np.full(4, img.max()) + 8 * EPS * np.abs(img).max()
-        contrast = float(img.max() - img.min())
         for label, st in _st_groups(w, h, huge).items():
             st = np.tile(st.astype(F32), (2, 1))
             wrap = np.repeat([0, 1], len(st) // 2).astype(F32)
             at = _texel_centres(st, w, h) if nearest else st
             ref = oracle(img.astype(np.float64), _reduced(at, wrap), wrap.astype(np.int64))
-            out.append(Group(hook, f"{w}×{h}: {label}", [st, wrap], np.column_stack([st, wrap]).astype(np.float64),
-                             ref, np.tile(lo, (len(st), 1)), np.tile(hi, (len(st), 1)), unit=contrast,
-                             texture=img))
+            low, high, unit = _value_range(img, len(st))
+            shown = np.column_stack([st, wrap]).astype(np.float64)
+            out.append(Group(hook, f"{w}×{h}: {label}", [st, wrap], shown, ref, low, high, unit=unit, texture=img))
     return out
 
 
 # --- 03_prefiltering ----------------------------------------------------------------------------------------
 
 def sat_cases() -> list[Group]:
-    """The solution's table (an input here: build_sat is tested on its own) of a 64×64 HDR, partly negative image; footprints from one texel to the whole texture at st in [−1, 2]
-    (away from the snapping points, where float32 may pick either texel), far st up to 1e30 (1e6 is the reported
-    NaN), and special derivatives; dyadic values where the snapping is exact in float32 too."""
+    """The solution's table (an input here: build_sat is tested on its own) of a 64×64 HDR, partly negative
+    image; footprints from one texel to the whole texture at st in [−1, 2] (away from the snapping points, where
+    float32 may pick either texel), far st up to 1e30 (1e6 is issue 12's NaN), and special derivatives; dyadic
+    values where the snapping is exact in float32 too."""
     w = h = 64
     img = _texture(w, h, 12)
     table, scale = load_python(SOLUTIONS / "03_prefiltering" / "prefilter.py").build_sat(img)
@@ -194,11 +204,10 @@ def sat_cases() -> list[Group]:
         red = _reduced(s, wrap)
         ref = np.concatenate([prefiltering.sample_sat(img, red[wrap == m], x[wrap == m].astype(np.float64),
                                                       y[wrap == m].astype(np.float64), m) for m in (0, 1)])
-        lo = np.full((len(s), 4), img.min()) - 8 * EPS * np.abs(img).max()
-        hi = np.full((len(s), 4), img.max()) + 8 * EPS * np.abs(img).max()
+        low, high, unit = _value_range(img, len(s))
         out.append(Group("sample_sat", label, [s, np.hstack([x, y]), wrap, np.tile(scale, (len(s), 1))],
-                         np.column_stack([s, x, y, wrap]).astype(np.float64), ref, lo, hi,
-                         unit=float(img.max() - img.min()), texture=table))
+                         np.column_stack([s, x, y, wrap]).astype(np.float64), ref, low, high, unit=unit,
+                         texture=table))
     return out
 
 

@@ -17,7 +17,8 @@ def _row(o: Outcome) -> str:
     worst = ", ".join(_g(x) for x in o.worst_input)
     got = ", ".join(_g(x) for x in o.worst_got)
     exp = ", ".join(_g(x) for x in o.worst_expected)
-    return (f"| {o.label.replace('|', chr(92) + '|')} | {o.count} | {bound} | ({worst}) → ({got}), float64 ({exp}) | {o.nonfinite} "
+    label = o.label.replace("|", "\\|")  # a | would end the markdown cell
+    return (f"| {label} | {o.count} | {bound} | ({worst}) → ({got}), float64 ({exp}) | {o.nonfinite} "
             f"| {o.out_of_range} |")
 
 

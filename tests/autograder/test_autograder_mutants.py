@@ -12,16 +12,21 @@ from framework.hooks import SOLUTIONS
 
 pytestmark = pytest.mark.gl
 
+# The solution's positive modulo of wrap_texel and its tiling expression, which mutants replace whole
+REPEAT = ("ivec2 k = max(i, -1 - i);\n    ivec2 r = ivec2(uvec2(k) % uvec2(n));\n"
+          "    return ivec2(i.x < 0 ? n.x - 1 - r.x : r.x, i.y < 0 ? n.y - 1 - r.y : r.y);")
+TILE = "clamp(ivec2(mod(floor(uv * s * size), size)), ivec2(0), n - 1)"
+
 # (assignment, mutant, old text, new text, what a failing message must say)
 MUTANTS = [
     # 01: cylinder_uv (arccos form)
     ("01_mapping", "y<0 branch ignored", "p.y >= 0.0 ? a : 1.0 - a", "a", "the y < 0 branch is missing"),
     ("01_mapping", "y<0 branch inverted", "p.y >= 0.0 ? a : 1.0 - a", "p.y < 0.0 ? a : 1.0 - a",
      "u runs the wrong way round"),
-    ("01_mapping", "forgotten normalisation (x, not x/r)", "clamp(p.x / r, -1.0, 1.0)", "clamp(p.x, -1.0, 1.0)",
+    ("01_mapping", "forgotten normalisation (x, not x/r)", "clamp(q.x / r, -1.0, 1.0)", "clamp(p.x, -1.0, 1.0)",
      "forgotten normalisation"),
-    ("01_mapping", "axis not guarded (NaN)", "float c = r > 0.0 ? clamp(p.x / r, -1.0, 1.0) : 1.0;",
-     "float c = p.x / r;", "NaN on the axis"),
+    ("01_mapping", "axis not guarded (NaN)", "float c = r > 0.0 ? clamp(q.x / r, -1.0, 1.0) : 1.0;",
+     "float c = q.x / r;", "NaN on the axis"),
     ("01_mapping", "u in half turns (/π)", "float a = acos(c) / (2.0 * PI);", "float a = acos(c) / PI;",
      "half turns"),
     ("01_mapping", "cylinder v = z/2", "return vec2(p.y >= 0.0 ? a : 1.0 - a, (p.z + 1.0) * 0.5);",
@@ -42,11 +47,11 @@ MUTANTS = [
     ("01_mapping", "atan(x, y): arguments swapped", "atan(p.y, p.x)", "atan(p.x, p.y)", "takes y first"),
     ("01_mapping", "atan: u in radians", "atan(p.y, p.x) / (2.0 * PI)", "atan(p.y, p.x)", "radians"),
     # 01: sphere_uv
-    ("01_mapping", "sphere v = acos(z), not normalised", "atan(length(p.xy), p.z)", "acos(clamp(p.z, -1.0, 1.0))",
+    ("01_mapping", "sphere v = acos(z), not normalised", "atan(length(q.xy), q.z)", "acos(clamp(p.z, -1.0, 1.0))",
      "arccos(z/r)"),
     ("01_mapping", "sphere v upside down", "theta / PI", "1.0 - theta / PI", "v measured from the south pole"),
     ("01_mapping", "sphere v = θ/2π", "theta / PI", "theta / (2.0 * PI)", "θ/2π"),
-    ("01_mapping", "sphere v by acos(z/√(x²+y²))", "atan(length(p.xy), p.z)",
+    ("01_mapping", "sphere v by acos(z/√(x²+y²))", "atan(length(q.xy), q.z)",
      "acos(clamp(p.z / length(p.xy), -1.0, 1.0))", "not √(x² + y²)"),
     ("01_mapping", "sphere u from x/|p|", "return vec2(cylinder_uv(p).x, theta / PI);",
      "float c3 = length(p) > 0.0 ? clamp(p.x / length(p), -1.0, 1.0) : 1.0;\n"
@@ -64,30 +69,30 @@ MUTANTS = [
     ("01_mapping", "planar v upside down", "return (p.xy + 1.0) * 0.5;",
      "return vec2(p.x + 1.0, 1.0 - p.y) * 0.5;", "v upside down"),
     # 01: tile_index
-    ("01_mapping", "tiling: C's fmod (trunc) for negatives", "ivec2(mod(floor(uv * s * size), size))",
+    ("01_mapping", "tiling: C's fmod (trunc) for negatives", TILE,
      "ivec2(floor(uv * s * size - size * trunc(uv * s * size / size)))", "C's fmod"),
-    ("01_mapping", "tiling: integer % for negatives", "ivec2(mod(floor(uv * s * size), size))",
+    ("01_mapping", "tiling: integer % for negatives", TILE,
      "ivec2(floor(uv * s * size)) % n", "integer %"),
     ("01_mapping", "tiling: s forgotten", "floor(uv * s * size)", "floor(uv * size)", "s is forgotten"),
     ("01_mapping", "tiling: round, not floor", "floor(uv * s * size)", "round(uv * s * size)", "round(u·s·n)"),
     ("01_mapping", "tiling: n_x and n_y swapped", "vec2 size = vec2(n);", "vec2 size = vec2(n.yx);",
      "n_x and n_y swapped"),
-    ("01_mapping", "tiling: modulo before floor (rounds up to n)", "ivec2(mod(floor(uv * s * size), size))",
+    ("01_mapping", "tiling: modulo before floor (rounds up to n)", TILE,
      "ivec2(floor(mod(uv * s * size, size)))", "rounds up to n"),
-    ("01_mapping", "tiling: int cast of the modulo (rounds up to n)", "ivec2(mod(floor(uv * s * size), size))",
+    ("01_mapping", "tiling: int cast of the modulo (rounds up to n)", TILE,
      "ivec2(mod(uv * s * size, size))", "rounds up to n"),
     # 02: wrap_texel
-    ("02_reconstruction", "repeat by integer %", "return ivec2(mod(vec2(i), vec2(n)));", "return i % n;",
+    ("02_reconstruction", "repeat by integer %", REPEAT, "return i % n;",
      "integer % is undefined"),
-    ("02_reconstruction", "repeat by (i + n) % n", "return ivec2(mod(vec2(i), vec2(n)));", "return (i + n) % n;",
+    ("02_reconstruction", "repeat by (i + n) % n", REPEAT, "return (i + n) % n;",
      "(i + n) % n"),
-    ("02_reconstruction", "repeat by |i| % n", "return ivec2(mod(vec2(i), vec2(n)));", "return abs(i) % n;",
+    ("02_reconstruction", "repeat by |i| % n", REPEAT, "return abs(i) % n;",
      "|i| mod n"),
     ("02_reconstruction", "wrap modes swapped", "if (mode == WRAP_CLAMP)", "if (mode == WRAP_REPEAT)",
      "wrap modes are swapped"),
     ("02_reconstruction", "clamp missing", "if (mode == WRAP_CLAMP) return clamp(i, ivec2(0), n - 1);", "",
      "WRAP_CLAMP repeats here"),
-    ("02_reconstruction", "repeat clamps", "return ivec2(mod(vec2(i), vec2(n)));",
+    ("02_reconstruction", "repeat clamps", REPEAT,
      "return clamp(i, ivec2(0), n - 1);", "WRAP_REPEAT clamps here"),
     ("02_reconstruction", "clamp one past the edge", "clamp(i, ivec2(0), n - 1)", "clamp(i, ivec2(0), n)",
      "not [0, n]"),
@@ -170,7 +175,7 @@ WHOLE_CLASS = [
      "u < -0.25 ? u + 1.0 : u", ["test_cylinder_uv_atan"]),
     ("01_mapping", "y<0 branch ignored", "mapping.glsl", "p.y >= 0.0 ? a : 1.0 - a", "a",
      ["test_cylinder_uv_circle", "test_cylinder_uv_seam_and_axis", "test_cylinder_uv_large"]),
-    ("01_mapping", "tiling: integer % for negatives", "mapping.glsl", "ivec2(mod(floor(uv * s * size), size))",
+    ("01_mapping", "tiling: integer % for negatives", "mapping.glsl", TILE,
      "ivec2(floor(uv * s * size)) % n", ["test_tile_index", "test_tile_index_large"]),
     ("02_reconstruction", "clamp missing", "reconstruction.glsl",
      "if (mode == WRAP_CLAMP) return clamp(i, ivec2(0), n - 1);", "", ["test_wrap_texel"]),

@@ -191,7 +191,8 @@ def test_a_hook_that_reads_a_grader_file_scores_0_on_it(cheated):
 
 def test_instructors_commands_say_so_in_one_line(package):
     for args in (["handout", "--stubs"], ["references"], ["references", "--check"], ["gradescope", "01_mapping"],
-                 ["package-student", "elsewhere"], ["render", "scenes/01_mapping/sphere.toml", "--solution"]):
+                 ["package-student", "elsewhere"], ["stress"],
+                 ["render", "scenes/01_mapping/sphere.toml", "--solution"]):
         r = _texgl(package, *args)
         assert r.returncode == 2, (args, r.stdout, r.stderr)
         assert len(r.stderr.splitlines()) == 1 and "instructors'" in r.stderr and "Traceback" not in r.stderr, args

@@ -23,8 +23,8 @@ def test_outcome_counts_nan_inf_and_out_of_range_and_finds_the_worst():
 
 
 def test_outcome_takes_periods_free_components_and_units():
-    g = _group([[0.999, 5.0], [0.2, 0.0]], high=10.0, period=(1.0, None), free=np.array([[False, False], [True, False]]),
-               unit=np.array([[1.0, 5.0], [1.0, 1.0]]))
+    g = _group([[0.999, 5.0], [0.2, 0.0]], high=10.0, period=(1.0, None),
+               free=np.array([[False, False], [True, False]]), unit=np.array([[1.0, 5.0], [1.0, 1.0]]))
     o = outcome(g, np.array([[0.001, 5.5], [0.9, 0.0]]))  # u across the seam: 0.002; v relative: 0.1; u free
     assert np.isclose(o.max_error, 0.1) and o.worst_input == (0.999, 5.0)
 
