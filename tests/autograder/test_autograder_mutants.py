@@ -153,12 +153,16 @@ def names_it(assignment: str, message: str, says: str) -> bool:
     return says in (likely[0] if likely and assignment in DIAGNOSED else message)
 
 
+def _mutant_files(assignment: str, file: str, old: str, new: str) -> dict[str, str]:
+    """The assignment's hook files, `file` mutated (the other hook files: the solution's)."""
+    files = {p.name: p.read_text() for p in (SOLUTIONS / assignment).iterdir() if p.suffix in (".glsl", ".py")}
+    return {**files, file: files[file].replace(old, new)}
+
+
 @pytest.mark.parametrize("assignment,name,file,old,new,says", ALL, ids=[m[1] for m in ALL])
 def test_mutant_is_killed(graded, assignment, name, file, old, new, says):
-    text = (SOLUTIONS / assignment / file).read_text()
-    assert text.count(old) >= 1, f"the mutation no longer applies: {old!r}"
-    files = {p.name: p.read_text() for p in (SOLUTIONS / assignment).iterdir() if p.suffix in (".glsl", ".py")}
-    r = graded(assignment, files={**files, file: text.replace(old, new)})  # the other hook files: the solution's
+    assert (SOLUTIONS / assignment / file).read_text().count(old) >= 1, f"the mutation no longer applies: {old!r}"
+    r = graded(assignment, files=_mutant_files(assignment, file, old, new))
     failed = [o for o in r.outcomes if o.status in ("failed", "error")]
     pointed = [o for o in failed if names_it(assignment, o.message, says)
                and (assignment not in PUBLIC_KILL or not o.hidden)]
@@ -208,8 +212,10 @@ def _mutant(name: str) -> tuple[str, str, str, str]:
 
 
 def _graded_mutant(graded, name: str):
+    """The grade test_mutant_is_killed made (graded caches it): one more worker's worth of programs per mutant
+    otherwise, in the session's one GL worker."""
     assignment, file, old, new = _mutant(name)
-    return graded(assignment, files={file: (SOLUTIONS / assignment / file).read_text().replace(old, new)}).by_name()
+    return graded(assignment, files=_mutant_files(assignment, file, old, new)).by_name()
 
 
 def test_the_south_sphere_render_sees_the_y_negative_branch(graded):
