@@ -56,6 +56,7 @@ def main() -> int:
     renderers: dict = {}
     problems: dict[str, str] = {}
     channel: dict = {}
+    loaded: dict[str, str] = {}  # the submission's files, as last loaded
 
     def hook_path(name: str) -> Path:
         if name in problems:
@@ -92,6 +93,14 @@ def main() -> int:
         op, t = req.get("op"), time.perf_counter()
         try:
             if op == "load":
+                files = dict(req["files"])
+                if files != loaded:  # another submission: what the last one compiled and built is of no use now
+                    prober.release()
+                    for renderer in renderers.values():
+                        renderer.resources.release()
+                    renderers.clear()
+                    loaded.clear()
+                    loaded.update(files)
                 for p in folder.iterdir():
                     p.unlink()
                 problems.clear()
@@ -100,7 +109,7 @@ def main() -> int:
                     if "/" in name or "\\" in name or name.startswith("."):
                         raise ValueError(f"bad file name {name!r}")
                     (folder / name).write_text(text)
-                send({"ok": True})  # the renderer stays: programs are cached by composed source
+                send({"ok": True})
             elif op == "probe":
                 spec = HOOKS[req["hook"]]
                 args = [arrays[f"arg{k}"] for k in range(int(req["nargs"]))]

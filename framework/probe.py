@@ -40,6 +40,12 @@ class Prober:
         self._programs: dict[str, moderngl.Program] = {}
         self.compiled = 0
 
+    def release(self) -> None:
+        """Free the compiled programs (the next submission's hooks are other programs)."""
+        for program in self._programs.values():
+            program.release()
+        self._programs.clear()
+
     def _program(self, hook_file: Path, call: str) -> moderngl.Program:
         search = {"hooks/probed.glsl": hook_file}
         vertex = compose(["fullscreen_vertex.glsl"])

@@ -78,6 +78,16 @@ class Resources:
         self._meshes: dict[tuple, tuple] = {}
         self._digests: dict[int, str] = {}
 
+    def release(self) -> None:
+        """Free every GL object made so far (a worker that moves on to another submission: its programs, and the
+        pyramids its builders made, would otherwise pile up in llvmpipe's memory for the life of the context)."""
+        for made in self._cache.values():
+            release(made)
+        self._cache.clear()
+        self._composed.clear()
+        self._meshes.clear()
+        self._digests.clear()
+
     def _cached(self, key: tuple, make: Callable[[], object]) -> object:
         if key not in self._cache:
             self._cache[key] = make()
@@ -193,6 +203,18 @@ class Resources:
         return self._cached(key, lambda: self.gl.framebuffer(
             color_attachments=[self.gl.renderbuffer(size, 4, dtype="f4")],
             depth_attachment=self.gl.depth_renderbuffer(size)))
+
+
+def release(made: object) -> None:
+    """Release a GL object, or each one a cached entry holds (a tuple of buffers, a prefiltered resource)."""
+    if isinstance(made, (tuple, list)):
+        for part in made:
+            release(part)
+    elif hasattr(made, "release"):
+        made.release()
+    elif hasattr(made, "__dataclass_fields__"):
+        for name in made.__dataclass_fields__:
+            release(getattr(made, name))
 
 
 def compile_program(gl: moderngl.Context, vertex: Source, fragment: Source) -> moderngl.Program:
