@@ -4,6 +4,8 @@ on alternative correct implementations (alternatives/)."""
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import pytest
 from solution_probes import ALTERNATIVES, check, hook_file, run_hook, st_inputs, texel_image
@@ -36,12 +38,19 @@ def test_wrap_texel_is_exact(prober, source, wrap):
 @pytest.mark.parametrize("name", SAMPLERS)
 def test_sampler_matches_its_oracle(prober, source, wrap, name):
     for w, h in SIZES:
-        img = texel_image(w, h)
-        st = st_inputs(w, h)
+        img, st, expectation = _sampler_case(name, w, h, wrap)
         mode = np.full(len(st), WRAP_MODES[wrap], np.float32)
         res = run_hook(prober, name, [st, mode], file=FILES[source], texture=img)
         assert res.implemented
-        check(getattr(oracle, f"expect_{name}")(img, st, wrap), res.values, st, f"{source}: {name} {w}x{h} {wrap}")
+        check(expectation, res.values, st, f"{source}: {name} {w}x{h} {wrap}")
+
+
+@functools.lru_cache(maxsize=None)
+def _sampler_case(name: str, w: int, h: int, wrap: str):
+    """The texture, the inputs and the oracle's expectation, once for every source (the oracle, with its
+    float32 intervals and wrong formulas, costs far more than the probe)."""
+    img, st = texel_image(w, h), st_inputs(w, h)
+    return img, st, getattr(oracle, f"expect_{name}")(img, st, wrap)
 
 
 def test_oracle_values_at_centres_and_between():
