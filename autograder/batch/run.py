@@ -1,8 +1,9 @@
 """The per-submission unit (`grade_one`: grade, write the student's folder, return the row) and the executors
 that run it: a local pool of worker processes (`-j`), or a Dask cluster. Each batch worker keeps one Sandbox
 (its GL worker: imports and a GL context, started once) for many submissions in turn, a fresh numpy runner and
-a fresh deadline for each (Sandbox.load), and replaces it every RECYCLE submissions: llvmpipe's compiled
-programs pile up in a long-lived GL worker (a MemoryError in 03's build_sat after many runs)."""
+a fresh deadline for each (Sandbox.load), and replaces it every RECYCLE submissions, a safety net: the GL worker
+frees what a submission compiled and built when the next is loaded, but a long-lived llvmpipe context is what
+ran out of memory before that (a MemoryError in 03's build_sat after many runs)."""
 
 from __future__ import annotations
 
@@ -20,7 +21,7 @@ from multiprocessing import get_context
 from pathlib import Path
 from typing import Callable, Iterable, Iterator
 
-RECYCLE = int(os.environ.get("TEXGL_BATCH_RECYCLE", "20"))  # measured: the GL worker grows ~12 MB a submission from ~170 MB
+RECYCLE = int(os.environ.get("TEXGL_BATCH_RECYCLE", "20"))  # a fresh GL worker costs ~0.3 s: 1.5 % of 20 gradings
 
 
 @dataclass(frozen=True)
