@@ -16,16 +16,17 @@ def sandbox():
 
 @pytest.fixture(scope="session")
 def graded(sandbox, tmp_path_factory):
-    """graded(assignment, folder=None, files=None) → GradeResult (public + hidden), cached per input."""
+    """graded(assignment, folder=None, files=None, hidden=True) → GradeResult (public, + hidden unless
+    hidden=False), cached per input."""
     from autograder.grade import grade
 
     cache = {}
     art = tmp_path_factory.mktemp("artifacts")
 
-    def run(assignment, folder=None, files=None):
-        key = (assignment, str(folder), tuple(sorted(files.items())) if files else None)
+    def run(assignment, folder=None, files=None, hidden=True):
+        key = (assignment, str(folder), tuple(sorted(files.items())) if files else None, hidden)
         if key not in cache:
-            cache[key] = grade(assignment, folder, hidden=True, sandbox=sandbox, artifacts=art, files=files)
+            cache[key] = grade(assignment, folder, hidden=hidden, sandbox=sandbox, artifacts=art, files=files)
         return cache[key]
 
     return run

@@ -162,7 +162,8 @@ def _mutant_files(assignment: str, file: str, old: str, new: str) -> dict[str, s
 @pytest.mark.parametrize("assignment,name,file,old,new,says", ALL, ids=[m[1] for m in ALL])
 def test_mutant_is_killed(graded, assignment, name, file, old, new, says):
     assert (SOLUTIONS / assignment / file).read_text().count(old) >= 1, f"the mutation no longer applies: {old!r}"
-    r = graded(assignment, files=_mutant_files(assignment, file, old, new))
+    # where the public tests must kill it, only they run (hidden tests could not count)
+    r = graded(assignment, files=_mutant_files(assignment, file, old, new), hidden=assignment not in PUBLIC_KILL)
     failed = [o for o in r.outcomes if o.status in ("failed", "error")]
     pointed = [o for o in failed if names_it(assignment, o.message, says)
                and (assignment not in PUBLIC_KILL or not o.hidden)]
@@ -215,7 +216,8 @@ def _graded_mutant(graded, name: str):
     """The grade test_mutant_is_killed made (graded caches it): one more worker's worth of programs per mutant
     otherwise, in the session's one GL worker."""
     assignment, file, old, new = _mutant(name)
-    return graded(assignment, files=_mutant_files(assignment, file, old, new)).by_name()
+    return graded(assignment, files=_mutant_files(assignment, file, old, new),
+                  hidden=assignment not in PUBLIC_KILL).by_name()
 
 
 def test_the_south_sphere_render_sees_the_y_negative_branch(graded):
