@@ -73,6 +73,16 @@ HOOKS: dict[str, HookSpec] = {s.name: s for s in [
     _spec("sample_sat", "03_prefiltering", "prefilter.glsl",
           "sample_sat(u_probe_sat_lo, u_probe_sat_hi, texgl_arg(3), texgl_arg(0).xy, texgl_arg(1).xy,"
           " texgl_arg(1).zw, int(texgl_arg(2).x))", ["st", "(dst_dx, dst_dy)", "wrap", "scale"], "vec4", 4),
+    # 05_environment: u_probe_texture is the six faces' strip (environment_support.glsl) or the sphere map.
+    _spec("reflect_dir", "05_environment", "environment.glsl", "reflect_dir(texgl_arg(0).xyz, texgl_arg(1).xyz)",
+          ["I", "N"], "vec3", 3),
+    _spec("cube_face_uv", "05_environment", "environment.glsl", "cube_face_uv(texgl_arg(0).xyz)", ["R"],
+          "vec3 (face, s, t)", 3),
+    _spec("sphere_map_uv", "05_environment", "environment.glsl", "sphere_map_uv(texgl_arg(0).xyz)", ["R"], "vec2", 2),
+    _spec("sample_cube", "05_environment", "environment.glsl", "sample_cube(u_probe_texture, texgl_arg(0).xyz)",
+          ["R"], "vec4", 4),
+    _spec("sample_sphere_map", "05_environment", "environment.glsl",
+          "sample_sphere_map(u_probe_texture, texgl_arg(0).xyz)", ["R"], "vec4", 4),
 ]}
 
 # numpy hooks (run on the CPU by framework.gpu.prefiltered; tests call them directly): name → "assignment/file".
