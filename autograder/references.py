@@ -13,6 +13,8 @@ depends on the CPU and the Mesa build (facts.md), and the references are committ
 
 from __future__ import annotations
 
+import dataclasses
+
 import hashlib
 import json
 from dataclasses import dataclass
@@ -39,7 +41,8 @@ FORMAT = 2  # manifest.json's layout; a manifest of another format is reported, 
 # (autograder/grids.py) need no digest: the recorded inputs themselves are compared with today's grids. A
 # change these digests miss still shows, on the machine that makes it, as pixels beyond the tolerance.
 RENDER_CODE = (
-    "framework/renderer.py", "framework/plan.py", "framework/camera.py", "framework/colour.py",
+    "framework/renderer.py", "framework/plan", "framework/features", "framework/passes", "framework/camera.py",
+    "framework/colour.py",
     "framework/image.py", "framework/probe.py", "framework/hooks.py", "framework/hookspec.py",
     "framework/gpu", "framework/geometry", "framework/textures", "framework/shaders",
 )
@@ -102,10 +105,16 @@ def _scene_digest(scene: Scene, root: Path) -> str:
     return _digest(repr(scene).replace(str(root.resolve()), "").encode())
 
 
-def _scene_files(scene: Scene) -> list[Path]:
-    """The files a scene reads: texture images and OBJ models (procedural textures are code: RENDER_CODE)."""
-    textures = [o.material.texture for o in scene.objects if o.material.texture is not None]
-    return [p for p in [o.file for o in scene.objects] + [t.image for t in textures] if p is not None]
+def _scene_files(scene: object) -> list[Path]:
+    """The files a scene reads, wherever its tables name one: texture images, OBJ models, environments…
+    (procedural textures are code: RENDER_CODE)."""
+    if isinstance(scene, Path):
+        return [scene]
+    if isinstance(scene, (tuple, list)):
+        return [p for item in scene for p in _scene_files(item)]
+    if dataclasses.is_dataclass(scene):
+        return [p for f in dataclasses.fields(scene) if f.name != "path" for p in _scene_files(getattr(scene, f.name))]
+    return []
 
 
 def _key(path: Path, root: Path) -> str:

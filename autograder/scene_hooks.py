@@ -1,11 +1,11 @@
-"""Which hooks a scene's render goes through, from its plan (framework/plan.py): a render failure names them,
+"""Which hooks a scene's render goes through, from its plan (framework/plan/): a render failure names them,
 so the student knows where to look."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-# The plan's features (framework/plan.py `_features`) → the hooks the shader pieces call for them.
+# The plan's features (framework/plan/ `_features`) → the hooks the shader pieces call for them.
 FEATURE_HOOKS: dict[str, tuple[str, ...]] = {
     "mapping:cylinder": ("cylinder_uv",),
     "mapping:cylinder_atan": ("cylinder_uv_atan",),

@@ -1,4 +1,4 @@
-"""What a feature costs. Unused: each bench scene as shipped against the same plan (framework/plan.py) with one
+"""What a feature costs. Unused: each bench scene as shipped against the same plan (framework/plan/) with one
 feature it does not use switched on, and the image checked unchanged; the ratio should be 1 within noise, which
 `noise` estimates from the shipped plan against itself (two renderers, same plan). Used: the scene with one feature switched on
 that changes the image (lighting, a LOD bias, seamless derivatives), as a ratio to the shipped scene."""
@@ -13,7 +13,8 @@ import numpy as np
 
 from framework.bench import timing
 from framework.bench.cases import CASES, SCENES, Case, load
-from framework.plan import MAPPING_HOOKS, PREFILTER_HOOKS, RECONSTRUCTION_HOOKS, RenderPlan, make_plan
+from framework.features.texture import MAPPING_HOOKS, PREFILTER_HOOKS, RECONSTRUCTION_HOOKS
+from framework.plan import RenderPlan, make_plan
 from framework.scene.schema import LOD_FILTERS, PREFILTERED, Scene
 
 

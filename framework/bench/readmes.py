@@ -13,7 +13,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 CHART = ROOT / "docs" / "bench" / "pareto.png"
 JSON = ROOT / "docs" / "bench" / "bench.json"
-SOURCES = ("framework/bench", "framework/renderer.py", "framework/plan.py", "framework/hooks.py", "framework/gpu",
+SOURCES = ("framework/bench", "framework/renderer.py", "framework/plan", "framework/features", "framework/passes", "framework/hooks.py", "framework/gpu",
            "framework/shaders", "framework/textures", "framework/geometry", "framework/scene", "solutions",
            "scenes/03_prefiltering/plane_trilinear.toml", "scenes/03_prefiltering/zone_plate_trilinear.toml",
            "scenes/teapot.toml", "scenes/textures/chelsea.png")

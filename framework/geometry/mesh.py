@@ -31,6 +31,12 @@ class Mesh:
         if self.indices.size and int(self.indices.max()) >= n:
             raise ValueError(f"Mesh.indices: index {int(self.indices.max())} out of range for {n} vertices")
 
-    def interleaved(self) -> np.ndarray:
-        """Vertex data as one float32 array, position | normal | uv per vertex (the shaders' layout)."""
-        return np.hstack([self.positions, self.normals, self.uvs]).astype(np.float32, copy=False)
+    def interleaved(self, attributes: tuple[str, ...] = ()) -> np.ndarray:
+        """Vertex data as one float32 array, position | normal | uv, then each of `attributes`, per vertex (the
+        shaders' layout, gpu/resources.py's `vertex_layout`)."""
+        columns = [self.positions, self.normals, self.uvs] + [self.attribute(a) for a in attributes]
+        return np.hstack(columns).astype(np.float32, copy=False)
+
+    def attribute(self, name: str) -> np.ndarray:
+        """An extra per-vertex attribute by name: (N, k) float32."""
+        raise ValueError(f"Mesh has no vertex attribute {name!r}")

@@ -17,7 +17,7 @@ import numpy as np
 from framework.errors import TexglError
 from framework.geometry import build
 from framework.geometry.obj import load_obj
-from framework.plan import MeshPlan, ProgramPlan, TexturePlan
+from framework.plan.types import MeshPlan, ProgramPlan, TexturePlan
 from framework.shaders.compose import ShaderError, Source, compose
 from framework.textures.image_file import read_image
 from framework.textures.procedural import generate
@@ -88,7 +88,9 @@ class Resources:
         self._meshes.clear()
         self._digests.clear()
 
-    def _cached(self, key: tuple, make: Callable[[], object]) -> object:
+    def cached(self, key: tuple, make: Callable[[], object]) -> object:
+        """`make()` once per content key for the life of the context; `built[key[0]]` counts the makes (a feature
+        unit's resources are cached here too: a capture, a shadow map, a volume…)."""
         if key not in self._cache:
             self._cache[key] = make()
             self.built[key[0]] += 1
@@ -99,17 +101,18 @@ class Resources:
         version = (Path(plan.file).stat().st_mtime_ns,) if plan.file else ()
         if (plan, version) not in self._meshes:
             mesh = load_obj(Path(plan.file)) if plan.file else build(plan.shape, **dict(plan.params))
-            data = mesh.interleaved()
+            data = mesh.interleaved(plan.attributes)
             self._meshes[plan, version] = (mesh, data, ("mesh", _digest(data.tobytes(), mesh.indices.tobytes())))
         mesh, data, key = self._meshes[plan, version]
-        return self._cached(key, lambda: (self.gl.buffer(data.tobytes()), self.gl.buffer(mesh.indices.tobytes()),
+        return self.cached(key, lambda: (self.gl.buffer(data.tobytes()), self.gl.buffer(mesh.indices.tobytes()),
                                           mesh.indices.size))
 
     def vertex_array(self, program: moderngl.Program, plan: MeshPlan) -> moderngl.VertexArray:
         vbo, ibo, _ = self.mesh(plan)
         key = ("vertex_array", id(program), id(vbo))
-        return self._cached(key, lambda: self.gl.vertex_array(
-            program, [(vbo, "3f 3f 2f", "in_position", "in_normal", "in_uv")], index_buffer=ibo, index_element_size=4,
+        layout = vertex_layout(plan.attributes)
+        return self.cached(key, lambda: self.gl.vertex_array(
+            program, [(vbo, *layout)], index_buffer=ibo, index_element_size=4,
             skip_errors=True))  # a variant may not read every attribute (unlit: no normal)
 
     # Textures: the pixels are keyed by content; a mip pyramid is a separate, counted build.
@@ -120,7 +123,7 @@ class Resources:
         else:
             stat = Path(plan.image).stat()
             key = ("pixels", plan.image, stat.st_size, stat.st_mtime_ns)
-        return self._cached(key, lambda: texture_pixels(plan))
+        return self.cached(key, lambda: texture_pixels(plan))
 
     def _content(self, pixels: np.ndarray) -> str:
         """The pixels' digest, once per cached array (cached for the life of this object: its id is stable)."""
@@ -143,7 +146,7 @@ class Resources:
                     tex.write(np.ascontiguousarray(level).tobytes(), level=k)
             return tex
 
-        return self._cached(("texture", content, plan.mipmaps), upload)
+        return self.cached(("texture", content, plan.mipmaps), upload)
 
     def prefiltered(self, plan: TexturePlan):
         """03: the student's pyramid, RIP map or summed-area table for this texture, built by the numpy hook
@@ -156,7 +159,7 @@ class Resources:
         pixels = self.pixels(plan)
         key = (plan.prefiltered, self._content(pixels), str(path), _stamp(path))
         debug = mip_debug_levels(plan) if plan.prefiltered == "mip_pyramid" else None
-        return self._cached(key, lambda: prefiltered.build(self.gl, plan.prefiltered,
+        return self.cached(key, lambda: prefiltered.build(self.gl, plan.prefiltered,
                                                            np.ascontiguousarray(pixels[::-1]), path, debug,
                                                            self.python_hooks or prefiltered.call_python))
 
@@ -171,8 +174,17 @@ class Resources:
             filt = _GL_FILTER.get(plan.filter, (moderngl.NEAREST, moderngl.NEAREST))
             repeat = plan.wrap == "repeat"
         key = ("sampler", filt, repeat, plan.anisotropy)
-        return self._cached(key, lambda: self.gl.sampler(filter=filt, repeat_x=repeat, repeat_y=repeat,
+        return self.cached(key, lambda: self.gl.sampler(filter=filt, repeat_x=repeat, repeat_y=repeat,
                                                          anisotropy=plan.anisotropy))
+
+    def run_python_hook(self, hook: str, function: str, *args: object) -> object:
+        """A student's numpy hook `function` of the file `hook` ("assignment/file"): in the grader's sandbox when
+        the grader renders (`python_hooks`), in this process otherwise."""
+        from framework.hooks import call_python
+
+        if self.hooks is None:
+            raise TexglError(f"this scene needs the hook file {hook}, and no hook folder was given")
+        return (self.python_hooks or call_python)(self.hooks(hook), function, *args)
 
     # Programs: one per distinct composed source.
     def program(self, plan: ProgramPlan) -> moderngl.Program:
@@ -183,7 +195,7 @@ class Resources:
             search[f"hooks/{Path(hook).name}"] = self.hooks(hook)
         vertex, fragment = self._sources(plan, search)
         key = ("program", _digest(vertex.text, fragment.text))
-        return self._cached(key, lambda: compile_program(self.gl, vertex, fragment))
+        return self.cached(key, lambda: compile_program(self.gl, vertex, fragment))
 
     def _sources(self, plan: ProgramPlan, search: dict[str, Path]) -> tuple[Source, Source]:
         """The composed sources, again only when a piece's file changed (a student edits a hook between
@@ -192,7 +204,7 @@ class Resources:
         hit = self._composed.get(key)
         if hit is not None and all(_stamp(f) == stamp for f, stamp in hit[2]):
             return hit[0], hit[1]
-        vertex = compose(["surface_vertex.glsl"])
+        vertex = compose(list(plan.vertex_pieces), defines=dict(plan.defines), search=search)
         fragment = compose(list(plan.pieces), defines=dict(plan.defines), search=search)
         stamps = tuple((f, _stamp(f)) for f in {*vertex.files, *fragment.files})
         self._composed[key] = (vertex, fragment, stamps)
@@ -200,9 +212,22 @@ class Resources:
 
     def framebuffer(self, size: tuple[int, int]) -> moderngl.Framebuffer:
         key = ("framebuffer", size)
-        return self._cached(key, lambda: self.gl.framebuffer(
+        return self.cached(key, lambda: self.gl.framebuffer(
             color_attachments=[self.gl.renderbuffer(size, 4, dtype="f4")],
             depth_attachment=self.gl.depth_renderbuffer(size)))
+
+
+# Vertex attributes beyond position | normal | uv (Mesh.interleaved's order): their format and names.
+ATTRIBUTES = {"tangents": ("3f 3f", ("in_tangent_u", "in_tangent_v"))}
+
+
+def vertex_layout(attributes: tuple[str, ...]) -> tuple[str, ...]:
+    """The vertex array's format and attribute names for a mesh with these extra attributes."""
+    formats, names = ["3f 3f 2f"], ["in_position", "in_normal", "in_uv"]
+    for a in attributes:
+        formats.append(ATTRIBUTES[a][0])
+        names.extend(ATTRIBUTES[a][1])
+    return (" ".join(formats), *names)
 
 
 def release(made: object) -> None:

@@ -18,6 +18,7 @@ from pathlib import Path
 from framework.errors import TexglError
 
 PIECES = Path(__file__).parent / "glsl"
+UNIT_PIECES = Path(__file__).parent.parent / "features"  # "bump/height.glsl": a feature unit's own piece
 LINE_STRIDE = 100_000  # a piece has fewer lines than this
 _INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 # Mesa: "0:12(5): error: ..."; NVIDIA: "0(12) : error C1008: ..."; AMD/others: "ERROR: 0:12: ..."
@@ -73,7 +74,8 @@ class Source:
 
 def compose(pieces: list[str], *, defines: dict[str, str] | None = None,
             search: dict[str, Path] | None = None, version: str = "450 core") -> Source:
-    """`#version`, the `#define`s, then each piece (a name under glsl/, or a name in `search`) with its includes.
+    """`#version`, the `#define`s, then each piece (a name under glsl/, a feature unit's "unit/piece.glsl" under
+    framework/features/, or a name in `search`) with its includes.
 
     `search` maps names to files outside glsl/: a hook folder's files, `hooks/mapping.glsl` say.
     A piece included twice is emitted once, as with include guards.
@@ -83,7 +85,7 @@ def compose(pieces: list[str], *, defines: dict[str, str] | None = None,
     seen: set[Path] = set()
 
     def resolve(name: str, parent: Path | None, line: int) -> Path:
-        path = (search or {}).get(name) or PIECES / name
+        path = (search or {}).get(name) or (UNIT_PIECES / name if "/" in name else PIECES / name)
         if not path.is_file():
             raise ShaderError(f'#include "{name}": no such shader piece ({path})', file=parent,
                               where=f"line {line}" if parent else None)

@@ -106,7 +106,7 @@ def test_plan_prints_valid_json(write_scene, capsys):
     path = write_scene(textured("gl_trilinear", count=2))
     assert main(["render", str(path), "--plan"]) == 0
     plan = json.loads(capsys.readouterr().out)
-    assert plan["size"] == [32, 32] and plan["passes"] == ["surfaces", "readback"]
+    assert plan["size"] == [32, 32] and [p["kind"] for p in plan["passes"]] == ["surfaces", "readback"]
     assert "mipmaps" in plan["features"] and "texture" in plan["features"]
     assert len(plan["textures"]) == 1 and plan["textures"][0]["mipmaps"] is True and len(plan["draws"]) == 2
 

@@ -1,0 +1,11 @@
+"""Every feature unit a plan may use, in the order their pieces are composed and their passes inserted.
+
+A new feature is a module (or a folder) here with its unit, its pieces and its pass runners; add it to this list.
+"""
+
+from framework.features.base import Feature, Part  # noqa: F401
+from framework.features.texture import SurfaceTexture
+
+FEATURES: tuple[Feature, ...] = (
+    SurfaceTexture(),
+)
