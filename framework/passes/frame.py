@@ -15,9 +15,8 @@ from framework.camera import gl_bytes, model_matrix, normal_matrix
 from framework.features import FEATURES
 from framework.gpu.resources import Resources
 from framework.plan.types import DrawPlan, RenderPlan
-from framework.scene.schema import Light, Scene
+from framework.scene.schema import MAX_LIGHTS, Light, Scene
 
-MAX_LIGHTS = 8  # lighting.glsl's TEXGL_MAX_LIGHTS
 _UNITS = {f.name: f for f in FEATURES}
 
 
