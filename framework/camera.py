@@ -12,12 +12,22 @@ from pyrr import matrix44
 from framework.scene.schema import Camera, Transform
 
 
-def view_projection(camera: Camera, aspect: float) -> np.ndarray:
-    """The 4×4 world → clip matrix for a look-at camera."""
+def _look_at(camera: Camera) -> np.ndarray:
+    """pyrr's world → view matrix (row vectors) of a look-at camera."""
     eye, target, up = (np.asarray(v, dtype=np.float64) for v in (camera.eye, camera.target, camera.up))
     if np.linalg.norm(np.cross(target - eye, up)) < 1e-9 * np.linalg.norm(target - eye) * np.linalg.norm(up):
         up = np.array([0.0, 1.0, 0.0]) if abs(up[2]) > abs(up[1]) else np.array([0.0, 0.0, 1.0])  # up ∥ view
-    view = matrix44.create_look_at(eye, target, up, dtype=np.float64)
+    return matrix44.create_look_at(eye, target, up, dtype=np.float64)
+
+
+def view_rotation(camera: Camera) -> np.ndarray:
+    """The 3×3 world → eye rotation of a look-at camera (column vectors)."""
+    return _look_at(camera)[:3, :3].T
+
+
+def view_projection(camera: Camera, aspect: float) -> np.ndarray:
+    """The 4×4 world → clip matrix for a look-at camera."""
+    view = _look_at(camera)
     if camera.kind == "orthographic":
         h = camera.height / 2
         proj = matrix44.create_orthogonal_projection(-h * aspect, h * aspect, -h, h, camera.near, camera.far,

@@ -150,6 +150,12 @@ def _check_texture(tex: s.Texture, t: _Table) -> None:
                       f'it applies to: {", ".join(s.LOD_FILTERS)}')
 
 
+def _check_reflection(refl: s.Reflection, t: _Table) -> None:
+    if refl.environment is not None and refl.faces is not None:
+        raise TexglError("give at most one of environment (an equirectangular image) or faces (six images); "
+                         "neither: the environment is captured from the scene", file=t.file, where=t.path)
+
+
 def _check_object(obj: s.Object, t: _Table) -> None:
     if obj.shape == "obj" and obj.file is None:
         raise t.error("file", 'missing; shape = "obj" reads its mesh from a file (a string)')
@@ -174,6 +180,7 @@ def _check_scene(scene: s.Scene, t: _Table) -> None:
 
 _CHECKS: dict[type, Callable[[Any, _Table], None]] = {
     s.Camera: _check_camera, s.Texture: _check_texture, s.Object: _check_object, s.Scene: _check_scene,
+    s.Reflection: _check_reflection,
 }
 
 

@@ -16,7 +16,7 @@ from typing import Any
 
 from framework.hookspec import HOOKS
 from framework.scene.params import PROCEDURAL_PARAMS, SHAPE_PARAMS
-from framework.scene.values import Choice, File, Integer, Kind, Number, Vector
+from framework.scene.values import Boolean, Choice, File, Integer, Kind, Number, Vector
 
 Vec3 = tuple[float, float, float]
 
@@ -128,6 +128,40 @@ class Texture:
         return self.mapping != "uv" or self.filter not in GL_FILTERS
 
 
+# 05_environment: a mirror-like material reflects an environment, looked up in a cube map (its six faces) or in a
+# sphere map, either captured from the scene around the object's centre or read from files.
+ENVIRONMENT_LOOKUPS = ("cube", "sphere")
+MAX_CUBE_SIZE = 2048  # texels per cube face side: six float32 RGBA faces of 2048² are already 400 MiB
+
+
+@dataclass(frozen=True)
+class CubeFaces:
+    """Six face images, GL's faces (GL 4.6 table 8.19) with each file's top row as the face's t = 0 row."""
+
+    positive_x: Path = key(REQUIRED, File())
+    negative_x: Path = key(REQUIRED, File())
+    positive_y: Path = key(REQUIRED, File())
+    negative_y: Path = key(REQUIRED, File())
+    positive_z: Path = key(REQUIRED, File())
+    negative_z: Path = key(REQUIRED, File())
+
+
+@dataclass(frozen=True)
+class Reflection:
+    """The colour becomes mix(shaded, environment(R), F): F = reflectivity, or Schlick's Fresnel term from it."""
+
+    reflectivity: float = key(1.0, Number(0, 1))
+    lookup: str = key("cube", Choice(ENVIRONMENT_LOOKUPS))
+    fresnel: bool = key(False, Boolean())  # F = k + (1 − k)(1 − cos θ)⁵ with k = reflectivity
+    size: int = key(128, Integer(4, MAX_CUBE_SIZE))  # a cube face's side in texels (the sphere map's is 2×)
+    environment: Path | None = key(None, File())  # an equirectangular image (z up); absent, and no faces: captured
+    faces: CubeFaces | None = table(CubeFaces, optional=True)
+
+    @property
+    def source(self) -> str:
+        return "equirectangular" if self.environment else "faces" if self.faces else "capture"
+
+
 @dataclass(frozen=True)
 class Material:
     shading: str = key("lambert", Choice(SHADINGS))
@@ -136,6 +170,7 @@ class Material:
     specular: float = key(0.4, NON_NEGATIVE)  # phong
     shininess: float = key(32.0, POSITIVE)  # phong
     texture: Texture | None = table(Texture, optional=True)
+    reflection: Reflection | None = table(Reflection, optional=True)  # 05_environment
 
 
 @dataclass(frozen=True)
