@@ -156,6 +156,13 @@ def _check_reflection(refl: s.Reflection, t: _Table) -> None:
                          "neither: the environment is captured from the scene", file=t.file, where=t.path)
 
 
+def _check_faces(faces: s.CubeFaces, t: _Table) -> None:
+    missing = [f.name for f in fields(faces) if getattr(faces, f.name) is None]
+    if missing:
+        raise TexglError(f"a cube needs all six faces; missing: {', '.join(missing)} (each a file name)",
+                         file=t.file, where=t.path)
+
+
 def _check_object(obj: s.Object, t: _Table) -> None:
     if obj.shape == "obj" and obj.file is None:
         raise t.error("file", 'missing; shape = "obj" reads its mesh from a file (a string)')
@@ -180,7 +187,7 @@ def _check_scene(scene: s.Scene, t: _Table) -> None:
 
 _CHECKS: dict[type, Callable[[Any, _Table], None]] = {
     s.Camera: _check_camera, s.Texture: _check_texture, s.Object: _check_object, s.Scene: _check_scene,
-    s.Reflection: _check_reflection,
+    s.Reflection: _check_reflection, s.CubeFaces: _check_faces,
 }
 
 

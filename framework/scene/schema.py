@@ -136,14 +136,15 @@ MAX_CUBE_SIZE = 2048  # texels per cube face side: six float32 RGBA faces of 204
 
 @dataclass(frozen=True)
 class CubeFaces:
-    """Six face images, GL's faces (GL 4.6 table 8.19) with each file's top row as the face's t = 0 row."""
+    """Six face images, GL's faces (GL 4.6 table 8.19) with each file's top row as the face's t = 0 row; all six
+    are needed (load.py checks, after each file)."""
 
-    positive_x: Path = key(REQUIRED, File())
-    negative_x: Path = key(REQUIRED, File())
-    positive_y: Path = key(REQUIRED, File())
-    negative_y: Path = key(REQUIRED, File())
-    positive_z: Path = key(REQUIRED, File())
-    negative_z: Path = key(REQUIRED, File())
+    positive_x: Path | None = key(None, File())
+    negative_x: Path | None = key(None, File())
+    positive_y: Path | None = key(None, File())
+    negative_y: Path | None = key(None, File())
+    positive_z: Path | None = key(None, File())
+    negative_z: Path | None = key(None, File())
 
 
 @dataclass(frozen=True)
@@ -154,6 +155,8 @@ class Reflection:
     lookup: str = key("cube", Choice(ENVIRONMENT_LOOKUPS))
     fresnel: bool = key(False, Boolean())  # F = k + (1 − k)(1 − cos θ)⁵ with k = reflectivity
     size: int = key(128, Integer(4, MAX_CUBE_SIZE))  # a cube face's side in texels (the sphere map's is 2×)
+    centre: Vec3 | None = key(None, POINT)  # where the capture is made, in world space; absent: the object's
+    # translate (a teapot's origin is at its base: give its middle)
     environment: Path | None = key(None, File())  # an equirectangular image (z up); absent, and no faces: captured
     faces: CubeFaces | None = table(CubeFaces, optional=True)
 

@@ -47,7 +47,8 @@ def source_of(obj: Object, refl: Reflection) -> EnvironmentSource:
         f = refl.faces
         files = (f.positive_x, f.negative_x, f.positive_y, f.negative_y, f.positive_z, f.negative_z)
         return EnvironmentSource("faces", refl.size, files=tuple(str(p) for p in files))
-    return EnvironmentSource("capture", refl.size, centre=tuple(float(c) for c in obj.transform.translate))
+    centre = refl.centre if refl.centre is not None else obj.transform.translate
+    return EnvironmentSource("capture", refl.size, centre=tuple(float(c) for c in centre))
 
 
 def reflection_draw(obj: Object) -> ReflectionDraw | None:
