@@ -55,3 +55,10 @@ NEAREST_PLANE = Rule(failthresh=0.05, failpercent=7.0,
 NEAREST_LEVEL_COLOURS = Rule(failthresh=0.05, failpercent=13.5,
                              reason="nearest-mip on the level colours: a legal λ moves each colour's border (11.3 % of "
                                     "pixels); a level off by one or ⌊λ⌋ for ⌈λ + ½⌉ − 1 moves 15 % or more")
+
+# 05_environment's renders: the reflection reads the captured faces by GL's LINEAR (continuous); on the cube's edges
+# either face is legal (GL leaves ties to the implementation, and a correct cube_face_uv may break them another
+# way), and the two faces' texels meet there only up to the capture's resolution: a line of pixels along the edges
+# may differ by up to the contrast across one captured texel. Measured by tests/environment/test_variants.py.
+ENVIRONMENT = Rule(failthresh=0.01, failpercent=1.0, hardfail=0.3,
+                   reason="continuous, but either face is legal on the cube's edges (a line of pixels)")

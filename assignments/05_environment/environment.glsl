@@ -1,0 +1,53 @@
+// 05_environment: reflection from an environment captured around the reflective object (slides "Texture
+// d'environnement"): the reflected direction, then where it lands in a cube map (six faces) or a sphere map.
+//
+// Directions are world-space vectors (z up). I is the incident direction, from the eye to the surface point;
+// N is the surface's unit normal. Framework-provided (environment_support.glsl): texgl_cube_face(faces, face, st)
+// and FACE_POSITIVE_X … FACE_NEGATIVE_Z; from hook_support.glsl: TEXGL_TODO.
+#include "environment_support.glsl"
+
+// The mirror direction of I about N (N unit length; I any length, R has its length):
+//   R = I − 2 (N·I) N
+// Write the formula: GLSL's reflect() is not allowed here (the autograder checks your formula against its own).
+vec3 reflect_dir(vec3 I, vec3 N) {
+    // TODO: one dot product, one multiply-subtract.
+    return TEXGL_TODO(vec3(0.0));
+}
+
+// Which cube face R points at, and where on it (GL 4.6 §8.13, table 8.19). The major axis is the component of
+// largest magnitude, m_a; its sign picks the face:
+//   face  major   s_c    t_c        face  major   s_c    t_c
+//   +X 0  +r_x   −r_z   −r_y        −X 1  −r_x   +r_z   −r_y
+//   +Y 2  +r_y   +r_x   +r_z        −Y 3  −r_y   +r_x   −r_z
+//   +Z 4  +r_z   +r_x   −r_y        −Z 5  −r_z   −r_x   −r_y
+//   s = (s_c/|m_a| + 1)/2,  t = (t_c/|m_a| + 1)/2
+// Returns (face, s, t), the face index as a float (0 … 5). R is nonzero and finite (any length). Where two
+// components tie for the largest magnitude (an edge or a corner of the cube) either face is right: GL leaves the
+// choice to the implementation, and both faces' texels meet there.
+vec3 cube_face_uv(vec3 R) {
+    // TODO: the major axis (compare |r_x|, |r_y|, |r_z|), its sign, then s_c, t_c from the table, then s and t.
+    return TEXGL_TODO(vec3(0.0));
+}
+
+// GL's sphere map (compatibility profile §12.1.3), for a unit R:
+//   m = 2 √(r_x² + r_y² + (r_z + 1)²),   s = r_x/m + ½,   t = r_y/m + ½
+// The map is a picture of a mirror ball seen along −z: the centre (½, ½) is R = (0, 0, 1), and the whole rim,
+// |(s, t) − (½, ½)| = ½, is the one direction R = (0, 0, −1), where m = 0. There (m = 0 in float32) return a
+// point on the rim: (1, ½) is the limit from +x. Never divide by zero: the result must be finite.
+vec2 sphere_map_uv(vec3 R) {
+    // TODO: m, the guard for m = 0, then s and t.
+    return TEXGL_TODO(vec2(0.0));
+}
+
+// The environment's colour in direction R from the six faces: cube_face_uv, then that face at (s, t) with
+// texgl_cube_face(faces, face, st).
+vec4 sample_cube(sampler2D faces, vec3 R) {
+    // TODO: two lines.
+    return TEXGL_TODO(vec4(0.0));
+}
+
+// The environment's colour in direction R from the sphere map: sphere_map_uv, then GL's texture().
+vec4 sample_sphere_map(sampler2D sphere, vec3 R) {
+    // TODO: one line.
+    return TEXGL_TODO(vec4(0.0));
+}
