@@ -56,9 +56,11 @@ NEAREST_LEVEL_COLOURS = Rule(failthresh=0.05, failpercent=13.5,
                              reason="nearest-mip on the level colours: a legal λ moves each colour's border (11.3 % of "
                                     "pixels); a level off by one or ⌊λ⌋ for ⌈λ + ½⌉ − 1 moves 15 % or more")
 
-# 05_environment's renders: the reflection reads the captured faces by GL's LINEAR (continuous); on the cube's edges
-# either face is legal (GL leaves ties to the implementation, and a correct cube_face_uv may break them another
-# way), and the two faces' texels meet there only up to the capture's resolution: a line of pixels along the edges
-# may differ by up to the contrast across one captured texel. Measured by tests/environment/test_variants.py.
+# 05_environment's renders: the reflection reads the captured faces by GL's LINEAR (continuous), so a correct
+# submission differs by float32 rounding only; on the cube's exact edges either face is legal (GL leaves ties to the
+# implementation) and the two faces' texels meet there only up to one captured texel's contrast. Measured at 128² on
+# llvmpipe (2026-12-15): the correct variants of tests/environment/test_variants.py (ties broken z first, another
+# rim point, m from length()) ≤ 2.8e-6 everywhere (no exact tie falls on a pixel centre); the mutants of
+# test_mutants.py put 8.5 % to 22 % of the pixels over 0.01 with maxima 0.80 to 0.97. 1 % and 0.3 sit between.
 ENVIRONMENT = Rule(failthresh=0.01, failpercent=1.0, hardfail=0.3,
-                   reason="continuous, but either face is legal on the cube's edges (a line of pixels)")
+                   reason="continuous (GL's LINEAR in the faces); a line of pixels may take the other face on an edge")
