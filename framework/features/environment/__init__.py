@@ -34,7 +34,7 @@ class Environment(Feature):
     name = "environment"
 
     def draw(self, obj: Object, index: int, scene: Scene, plan: PlanBuilder) -> Part | None:
-        data = reflection_draw(obj)
+        data = reflection_draw(obj, index)
         if data is None:
             return None
         defines = {"TEXGL_ENVIRONMENT": "1"}

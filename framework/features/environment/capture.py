@@ -78,11 +78,11 @@ def _capture(frame: Frame, source: EnvironmentSource) -> moderngl.Texture:
     return strip
 
 
-def _from_files(frame: Frame, source: EnvironmentSource, where: str) -> moderngl.Texture:
+def _from_files(frame: Frame, source: EnvironmentSource) -> moderngl.Texture:
     if source.kind == "faces":
-        pixels = face_strip(source.files, where)
+        pixels = face_strip(source.files, source.where)
     else:
-        pixels = equirectangular_strip(source.files[0], source.size)
+        pixels = equirectangular_strip(source.files[0], source.size, source.where)
     w = pixels.shape[1]
     return frame.gl.texture((w, 6 * w), 4, np.ascontiguousarray(pixels).tobytes(), dtype="f4")
 
@@ -92,10 +92,10 @@ def _file_key(source: EnvironmentSource) -> tuple:
     return ("environment_file", source, stats)
 
 
-def strip_texture(frame: Frame, source: EnvironmentSource, where: str = "reflection") -> moderngl.Texture:
+def strip_texture(frame: Frame, source: EnvironmentSource) -> moderngl.Texture:
     if source.kind == "capture":
         return frame.resources.cached((CAPTURE, source, _content(frame)), lambda: _capture(frame, source))
-    return frame.resources.cached(_file_key(source), lambda: _from_files(frame, source, where))
+    return frame.resources.cached(_file_key(source), lambda: _from_files(frame, source))
 
 
 def _sphere_map(frame: Frame, strip: moderngl.Texture) -> moderngl.Texture:

@@ -22,9 +22,16 @@ from framework.textures.image_file import read_image, write_image
 FACE_KEYS = ("positive_x", "negative_x", "positive_y", "negative_y", "positive_z", "negative_z")
 
 
+def _read(file: str, where: str) -> np.ndarray:
+    try:
+        return read_image(Path(file))
+    except TexglError as error:  # name the scene's key too
+        raise TexglError(error.detail, file=error.file, where=where) from None
+
+
 def face_strip(files: tuple[str, ...], where: str) -> np.ndarray:
     """(6w, w, 4) float32 from six square face images of one size, in GL's face order."""
-    faces = [read_image(Path(f)) for f in files]
+    faces = [_read(f, f"{where}.faces.{key}") for key, f in zip(FACE_KEYS, files)]
     w = faces[0].shape[1]
     for key, file, face in zip(FACE_KEYS, files, faces):
         if face.shape[:2] != (w, w):
@@ -42,9 +49,9 @@ def face_directions(face: int, size: int) -> np.ndarray:
     return view @ face_rotation(face)  # rotᵀ · v for each v: view → world
 
 
-def equirectangular_strip(file: str, size: int) -> np.ndarray:
+def equirectangular_strip(file: str, size: int, where: str) -> np.ndarray:
     """(6·size, size, 4) float32: the equirectangular image `file` seen through each face's texel centres."""
-    pixels = read_image(Path(file))  # linear RGBA, checked (size, format); sRGB files decoded
+    pixels = _read(file, f"{where}.environment")  # linear RGBA, checked (size, format); sRGB files decoded
     with tempfile.TemporaryDirectory(prefix="texgl-env-") as tmp:
         linear = Path(tmp) / "latlong.exr"
         write_image(linear, pixels)

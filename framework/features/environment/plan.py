@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from framework.scene.schema import Object, Reflection
 
@@ -19,6 +19,8 @@ class EnvironmentSource:
     size: int
     centre: Vec3 | None = None  # capture: the reflective object's centre, in world space
     files: tuple[str, ...] = ()
+    where: str = field(default="", compare=False)  # the first object's key path, for errors: objects that share a
+    # source share one entry
 
 
 @dataclass(frozen=True)
@@ -40,22 +42,23 @@ class EnvironmentPlan:
     spheres: tuple[bool, ...]
 
 
-def source_of(obj: Object, refl: Reflection) -> EnvironmentSource:
+def source_of(obj: Object, refl: Reflection, where: str) -> EnvironmentSource:
     if refl.environment is not None:
-        return EnvironmentSource("equirectangular", refl.size, files=(str(refl.environment),))
+        return EnvironmentSource("equirectangular", refl.size, files=(str(refl.environment),), where=where)
     if refl.faces is not None:
         f = refl.faces
         files = (f.positive_x, f.negative_x, f.positive_y, f.negative_y, f.positive_z, f.negative_z)
-        return EnvironmentSource("faces", refl.size, files=tuple(str(p) for p in files))
+        return EnvironmentSource("faces", refl.size, files=tuple(str(p) for p in files), where=where)
     centre = refl.centre if refl.centre is not None else obj.transform.translate
-    return EnvironmentSource("capture", refl.size, centre=tuple(float(c) for c in centre))
+    return EnvironmentSource("capture", refl.size, centre=tuple(float(c) for c in centre), where=where)
 
 
-def reflection_draw(obj: Object) -> ReflectionDraw | None:
+def reflection_draw(obj: Object, index: int) -> ReflectionDraw | None:
     refl = obj.material.reflection
     if refl is None:
         return None
-    return ReflectionDraw(source_of(obj, refl), refl.reflectivity, refl.lookup, refl.fresnel)
+    return ReflectionDraw(source_of(obj, refl, f"objects[{index}].material.reflection"), refl.reflectivity,
+                          refl.lookup, refl.fresnel)
 
 
 def environment_plan(draws: list[ReflectionDraw]) -> EnvironmentPlan | None:
