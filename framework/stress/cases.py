@@ -13,6 +13,7 @@ import numpy as np
 
 from framework.hooks import SOLUTIONS, load_python
 from framework.oracles import mapping, prefiltering, reconstruction
+from framework.stress import environment
 from framework.stress.model import Group
 
 F32 = np.float32
@@ -222,6 +223,12 @@ BUILDERS: dict[str, Callable[[], list[Group]]] = {
     "sample_bilinear": lambda: sampler_cases("sample_bilinear", reconstruction.sample_bilinear),
     "sample_hermite": lambda: sampler_cases("sample_hermite", reconstruction.sample_hermite),
     "sample_sat": sat_cases,
+    # 05_environment
+    "reflect_dir": environment.reflect_cases,
+    "cube_face_uv": environment.cube_cases,
+    "sphere_map_uv": environment.sphere_cases,
+    "sample_cube": environment.lookup_cases,
+    "sample_sphere_map": environment.sphere_lookup_cases,
 }
 
 

@@ -39,6 +39,11 @@ BOUNDS = {
     "sample_bilinear": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
     "sample_hermite": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
     "sample_sat": lambda o: 1e-6,
+    # 05_environment: R within 1e-6 of |I|; (face, s, t) and the sphere map's (s, t) within 4 ulps of 1 (the face
+    # exact, either one at a tie); the lookups within 4 ulps of st times the face's width (the texel slope) + 1e-6
+    "reflect_dir": lambda o: 1e-6, "cube_face_uv": lambda o: 4 * F24, "sphere_map_uv": lambda o: 4 * F24,
+    "sample_cube": lambda o: 4 * _texels(o.label) * F24 + 1e-6,
+    "sample_sphere_map": lambda o: 4 * _texels(o.label) * F24 + 1e-6,
 }
 
 

@@ -1,0 +1,104 @@
+"""05_environment's stress groups (cases.py's BUILDERS): the reflection at grazing incidence and at lengths 1e-30 to
+1e30; cube_face_uv on the cube's edges and corners exactly (either face) and one ulp off them, on the axes with
+signed zeros, at lengths 1e-30 to 1e30; the sphere map at R = (0, 0, −1), one ulp off it and at angles down to
+1e-20 from it; the lookups on 1×1 and 8×8 faces of HDR, partly negative values. References: the float64 oracle
+(framework/oracles/environment.py) on the float32 inputs."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from autograder import environment as grids
+from framework.oracles import environment as oracle
+from framework.stress.model import Group
+
+F32 = np.float32
+SCALES = (1e-30, 1e-10, 1.0, 1e10, 1e30)
+
+
+def _grazing(n: int = 400, seed: int = 3) -> tuple[np.ndarray, np.ndarray]:
+    """Unit I at N·I = −10⁻¹ … −10⁻⁷, and exactly 0 (I in the tangent plane), for random unit N."""
+    rng = np.random.default_rng(seed)
+    normal = grids.sphere(n).astype(np.float64)
+    t = rng.normal(size=(n, 3))
+    t -= np.sum(t * normal, axis=1, keepdims=True) * normal
+    t /= np.linalg.norm(t, axis=1, keepdims=True)
+    cos = -np.concatenate([10.0 ** -rng.uniform(1, 7, n - 40), np.zeros(40)])[:, None]
+    return (cos * normal + np.sqrt(1 - cos**2) * t).astype(F32), normal.astype(F32)
+
+
+def reflect_cases() -> list[Group]:
+    i0, n0 = grids.reflect_inputs(seed=23)
+    unit_i = i0 / np.linalg.norm(i0.astype(np.float64), axis=1, keepdims=True)
+    out = []
+    for label, (i, n) in {"grazing: N·I = −1e-1 … −1e-7 and 0": _grazing(),
+                          "|I| 1e-30 … 1e30, head-on to grazing": (
+                              np.concatenate([unit_i * s for s in SCALES]).astype(F32),
+                              np.tile(n0, (len(SCALES), 1)))}.items():
+        ref = oracle.reflect_dir(i, n)
+        size = np.linalg.norm(i.astype(np.float64), axis=1, keepdims=True)
+        low, high = -size * np.ones((1, 3)) * 1.0001, size * np.ones((1, 3)) * 1.0001  # |R| = |I|
+        out.append(Group("reflect_dir", label, [i, n], np.hstack([i, n]).astype(np.float64), ref, low, high,
+                         unit=np.broadcast_to(size, ref.shape)))
+    return out
+
+
+def _cube_group(label: str, r: np.ndarray, exact: bool = True) -> Group:
+    r = r.astype(F32)
+    ref = oracle.cube_face_uv(r)
+    tie = oracle.major_faces(r).sum(axis=1) > 1
+    n = len(r)
+    return Group("cube_face_uv", label, [r], r.astype(np.float64), ref, np.zeros((n, 3)), np.tile([5, 1, 1], (n, 1)),
+                 free=np.repeat(tie[:, None], 3, axis=1), exact=exact)
+
+
+def cube_cases() -> list[Group]:
+    edges = grids.edges_and_corners(steps=15)
+    exact_ties = oracle.major_faces(edges).sum(axis=1) > 1
+    d = grids.sphere(300)
+    return [_cube_group("edges and corners exactly (either face)", edges[exact_ties]),
+            _cube_group("one ulp off the edges and corners", edges[~exact_ties]),
+            _cube_group("the axes, signed zeros", grids.axes()),
+            _cube_group("|R| 1e-30 … 1e30", np.concatenate([d * F32(s) for s in SCALES]))]
+
+
+def _sphere_group(label: str, r: np.ndarray) -> Group:
+    r = r.astype(F32)
+    exp = oracle.expect_sphere_map_uv(r)
+    n = len(r)
+    return Group("sphere_map_uv", label, [r], r.astype(np.float64), exp.value, np.zeros((n, 2)), np.ones((n, 2)),
+                 free=exp.free)
+
+
+def sphere_cases() -> list[Group]:
+    i, n = _grazing()
+    return [_sphere_group("R = (0, 0, −1), one ulp off, 1e-20 … 0.3 rad from it", grids.back_directions()),
+            _sphere_group("unit R over the sphere", grids.sphere(2000)),
+            _sphere_group("R from grazing incidence", oracle.reflect_dir(i, n))]
+
+
+def _hdr_strip(w: int, seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    return (rng.uniform(-1.0, 1.0, (6 * w, w, 4)) * 10.0 ** rng.uniform(-2, 4, (6 * w, w, 1))).astype(F32)
+
+
+def _lookup_group(hook: str, label: str, image: np.ndarray, r: np.ndarray, expect) -> Group:
+    r = r.astype(F32)
+    exp = expect(image, r)
+    n = len(r)
+    lo, hi = float(image.min()), float(image.max())
+    return Group(hook, label, [r], r.astype(np.float64), exp.value, np.full((n, 4), lo), np.full((n, 4), hi),
+                 free=exp.free, unit=max(hi - lo, 1e-30), texture=image)
+
+
+def lookup_cases() -> list[Group]:
+    r = grids.face_directions()
+    return [_lookup_group("sample_cube", f"{w}×{w}: HDR faces ±1e-2 … ±1e4; the sphere, edges, lengths",
+                          _hdr_strip(w, w), r, oracle.expect_sample_cube) for w in (1, 8)]
+
+
+def sphere_lookup_cases() -> list[Group]:
+    image = _hdr_strip(16, 4)[:16]
+    r = np.concatenate([grids.sphere(800), grids.back_directions()])
+    return [_lookup_group("sample_sphere_map", "16×16: HDR map; the sphere, and near R = (0, 0, −1)", image, r,
+                          oracle.expect_sample_sphere_map)]
