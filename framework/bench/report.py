@@ -38,4 +38,9 @@ def feature_tables(result: dict) -> str:
 
 
 def markdown(result: dict) -> str:
-    return f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}"
+    from framework.bench.environment import table
+
+    text = f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}"
+    if result.get("environment"):  # 05_environment's rows (a result written before them has none)
+        text += f"\n\n### What a reflection costs (05_environment)\n\n{table(result['environment'])}"
+    return text
