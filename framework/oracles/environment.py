@@ -257,10 +257,10 @@ def sample_cube(strip: np.ndarray, R) -> np.ndarray:
     return _cube_lookup(strip, fst[:, 0].astype(int), fst[:, 1:])
 
 
-LOOKUP_ST = "s and t swapped in the lookup: cube_face_uv returns (face, s, t); pass its .yz as st"
-LOOKUP_FACE = "the face index is not used: texgl_cube_face(faces, int(f.x), f.yz) reads face f.x"
-LOOKUP_XY = "(face, s) passed as st: cube_face_uv returns (face, s, t); the face is f.x, st is f.yz"
-LOOKUP = "f = cube_face_uv(R), then texgl_cube_face(faces, int(f.x), f.yz)"
+LOOKUP_ST = "s and t swapped in the lookup: cube_face_uv returns (face, s, t), in that order"
+LOOKUP_FACE = "the face index is not used: texgl_cube_face reads the face that cube_face_uv gives"
+LOOKUP_XY = "(face, s) passed as st: cube_face_uv returns (face, s, t), the face first"
+LOOKUP = "cube_face_uv gives the face and (s, t); texgl_cube_face reads that face there"
 
 
 def _range(image: np.ndarray, n: int) -> np.ndarray:
@@ -286,7 +286,7 @@ def expect_sample_cube(strip: np.ndarray, R, tol: float = SAMPLER_TOL) -> Expect
         mistake(exp, LOOKUP_XY, _cube_lookup(strip, np.zeros_like(face), fst[:, :2] / [6.0, 1.0]))])
 
 
-SPHERE_LOOKUP = "texture(sphere, sphere_map_uv(R))"
+SPHERE_LOOKUP = "sphere_map_uv gives (s, t); GL's texture() reads the sphere map there"
 
 
 def sample_sphere_map(image: np.ndarray, R) -> np.ndarray:
