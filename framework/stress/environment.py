@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from autograder import environment as grids
+from autograder import directions as grids
 from framework.oracles import environment as oracle
 from framework.stress.model import Group
 

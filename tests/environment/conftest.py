@@ -7,11 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from framework.hooks import ASSIGNMENTS, SOLUTIONS
-
-SOLUTION_DIR = SOLUTIONS / "05_environment"
-STUB_DIR = ASSIGNMENTS / "05_environment"
-HOOK_FILE = "environment.glsl"
+from tests.environment.env_support import HOOK_FILE, SOLUTION_DIR
 
 
 @pytest.fixture(scope="session")
@@ -36,13 +32,3 @@ def grade_05(tmp_path_factory):
     with Sandbox() as sb:
         yield lambda folder, hidden=True: grade("05_environment", folder, hidden=hidden, sandbox=sb, artifacts=art)
 
-
-def write_hooks(folder: Path, edits: list[tuple[str, str]]) -> Path:
-    """The solution's hook file with `edits` (text in the solution → its replacement) applied, in `folder`."""
-    text = (SOLUTION_DIR / HOOK_FILE).read_text()
-    for old, new in edits:
-        assert text.count(old) == 1, f"not exactly once in the solution: {old!r}"
-        text = text.replace(old, new)
-    folder.mkdir(parents=True, exist_ok=True)
-    (folder / HOOK_FILE).write_text(text)
-    return folder

@@ -4,6 +4,7 @@ lookups on other face sizes (5×5, a 1×1 per face), a mirror teapot with Fresne
 import numpy as np
 import pytest
 
+from autograder import directions as d
 from autograder import environment as env
 from autograder.rules import ENVIRONMENT
 
@@ -14,28 +15,28 @@ pytestmark = pytest.mark.hidden
 @pytest.mark.partial_credit
 def test_reflect_dir_other_inputs(probe, expect):
     """reflect_dir on other normals and incidences"""
-    env.check_reflect_dir(probe, expect, *env.reflect_inputs(seed=17))
+    env.check_reflect_dir(probe, expect, *d.reflect_inputs(seed=17))
 
 
 @pytest.mark.points(2)
 @pytest.mark.partial_credit
 def test_cube_face_uv_dense(probe, expect):
     """cube_face_uv on 4000 directions, and on the edges at other points"""
-    env.check_cube_face_uv(probe, expect, np.concatenate([env.sphere(4000), env.edges_and_corners(steps=23)]))
+    env.check_cube_face_uv(probe, expect, np.concatenate([d.sphere(4000), d.edges_and_corners(steps=23)]))
 
 
 @pytest.mark.points(1)
 @pytest.mark.partial_credit
 def test_sphere_map_uv_dense(probe, expect):
     """sphere_map_uv on 3000 directions and around R = (0, 0, −1)"""
-    env.check_sphere_map_uv(probe, expect, np.concatenate([env.sphere(3000), env.back_directions()]))
+    env.check_sphere_map_uv(probe, expect, np.concatenate([d.sphere(3000), d.back_directions()]))
 
 
 @pytest.mark.points(1)
 @pytest.mark.parametrize("w", [5, 1])
 def test_sample_cube_other_sizes(w, probe, expect):
     """sample_cube on 5×5 and 1×1 faces"""
-    env.check_sample_cube(probe, expect, env.strip(w, seed=w), env.face_directions())
+    env.check_sample_cube(probe, expect, d.strip(w, seed=w), d.face_directions())
 
 
 @pytest.mark.points(2)

@@ -7,6 +7,7 @@ sphere (cube and sphere map). A failure names the mistake the output matches (th
 import numpy as np
 import pytest
 
+from autograder import directions as d
 from autograder import environment as env
 from autograder.rules import ENVIRONMENT
 
@@ -15,53 +16,53 @@ from autograder.rules import ENVIRONMENT
 @pytest.mark.partial_credit
 def test_reflect_dir(probe, expect):
     """reflect_dir from head-on to grazing incidence (and from behind), |I| from 1e-3 to 1e3"""
-    env.check_reflect_dir(probe, expect, *env.reflect_inputs(seed=5))
+    env.check_reflect_dir(probe, expect, *d.reflect_inputs(seed=5))
 
 
 @pytest.mark.points(3)
 @pytest.mark.partial_credit
 def test_cube_face_uv_sphere(probe, expect):
     """cube_face_uv on 1500 directions spread over the sphere, by face"""
-    env.check_cube_face_uv(probe, expect, env.sphere(1500))
+    env.check_cube_face_uv(probe, expect, d.sphere(1500))
 
 
 @pytest.mark.points(2)
 def test_cube_face_uv_edges_and_corners(probe, expect):
     """cube_face_uv on the cube's edges and corners (either face), one ulp either side (one face), the axes"""
-    env.check_cube_face_uv(probe, expect, np.concatenate([env.edges_and_corners(), env.axes()]))
+    env.check_cube_face_uv(probe, expect, np.concatenate([d.edges_and_corners(), d.axes()]))
 
 
 @pytest.mark.points(1)
 def test_cube_face_uv_lengths(probe, expect):
     """cube_face_uv at lengths 1e-20, 1e-3, 7 and 1e20: only the direction matters"""
-    env.check_cube_face_uv(probe, expect, env.lengths(env.sphere(120)))
+    env.check_cube_face_uv(probe, expect, d.lengths(d.sphere(120)))
 
 
 @pytest.mark.points(2)
 @pytest.mark.partial_credit
 def test_sphere_map_uv(probe, expect):
     """sphere_map_uv on 800 unit directions, front, side and back"""
-    env.check_sphere_map_uv(probe, expect, env.sphere(800))
+    env.check_sphere_map_uv(probe, expect, d.sphere(800))
 
 
 @pytest.mark.points(1)
 def test_sphere_map_uv_singularity(probe, expect):
     """sphere_map_uv at R = (0, 0, −1) (m = 0: a point of the rim, finite), one ulp off, and around it"""
-    env.check_sphere_map_uv(probe, expect, env.back_directions())
+    env.check_sphere_map_uv(probe, expect, d.back_directions())
 
 
 @pytest.mark.points(2)
 @pytest.mark.partial_credit
 def test_sample_cube(probe, expect):
     """sample_cube on six random 8×8 faces (each of its own brightness), over the sphere and at the edges"""
-    env.check_sample_cube(probe, expect, env.strip(8, seed=9), env.face_directions())
+    env.check_sample_cube(probe, expect, d.strip(8, seed=9), d.face_directions())
 
 
 @pytest.mark.points(1)
 def test_sample_sphere_map(probe, expect):
     """sample_sphere_map on a random 16×16 map, over the sphere and near R = (0, 0, −1)"""
     image = np.random.default_rng(2).random((16, 16, 4)).astype(np.float32)
-    env.check_sample_sphere_map(probe, expect, image, np.concatenate([env.sphere(500), env.back_directions()]))
+    env.check_sample_sphere_map(probe, expect, image, np.concatenate([d.sphere(500), d.back_directions()]))
 
 
 @pytest.mark.points(2)

@@ -12,7 +12,7 @@ import moderngl
 import numpy as np
 import pytest
 
-from autograder import environment as grids
+from autograder import directions as grids
 from framework.gpu.resources import compile_program
 from framework.hookspec import HOOKS
 from framework.oracles import environment as oracle
@@ -100,7 +100,7 @@ def test_cube_face_uv_matches_gl_samplercube(gl_context, prober, glsl):
 
 def test_the_peer_sees_faces_in_the_wrong_order(gl_context, prober, tmp_path):
     """The comparison can fail: −X written as face 0 and +X as 1 disagrees with GL on every x-major direction."""
-    from tests.environment.conftest import write_hooks
+    from tests.environment.env_support import write_hooks
 
     hooks = write_hooks(tmp_path, [("face = R.x >= 0.0 ? 0.0 : 1.0;", "face = R.x >= 0.0 ? 1.0 : 0.0;")])
     R = grids.sphere(600)

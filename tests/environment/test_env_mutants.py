@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.environment.conftest import write_hooks
+from tests.environment.env_support import write_hooks
 
 pytestmark = pytest.mark.gl
 
