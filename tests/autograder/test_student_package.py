@@ -17,7 +17,7 @@ from framework import student_package
 from framework.hooks import ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
-ASSIGNMENTS = ("01_mapping", "02_reconstruction", "03_prefiltering")
+ASSIGNMENTS = ("01_mapping", "02_reconstruction", "03_prefiltering", "05_environment")
 DEFINITION = r"^\s*(?:def|void|bool|u?int|float|[biu]?vec[234]|mat[234])\s+([a-z]\w*)\s*\("  # Python or GLSL
 
 
@@ -86,7 +86,7 @@ def test_package_leaves_out_solutions_and_hidden_material(package):
         if p.suffix in (".py", ".glsl") and not p.relative_to(package).parts[0] == "assignments":
             defined = set(re.findall(DEFINITION, p.read_text(), re.M)) & references
             assert not defined, f"{p.relative_to(package)} defines what a hook or an oracle computes: {defined}"
-    for assignment in ("01_mapping", "02_reconstruction", "03_prefiltering"):
+    for assignment in ASSIGNMENTS:
         public = (ROOT / "autograder" / "tests" / assignment / "test_public.py").read_text()
         hidden = (ROOT / "autograder" / "tests" / assignment / "test_hidden.py").read_text()
         for ref in (ROOT / "autograder" / "references" / assignment).glob("*.exr"):
