@@ -8,7 +8,7 @@
 
 // The mirror direction of I about N (N unit length; I any length, R has its length):
 //   R = I − 2 (N·I) N
-// Write the formula: GLSL's reflect() is not allowed here (the autograder checks your formula against its own).
+// Write the formula yourself (GLSL's reflect() computes the same; the autograder checks R against its float64 oracle).
 vec3 reflect_dir(vec3 I, vec3 N) {
     // BEGIN SOLUTION
     // TODO: one dot product, one multiply-subtract.

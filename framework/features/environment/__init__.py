@@ -37,7 +37,7 @@ class Environment(Feature):
         data = reflection_draw(obj, index)
         if data is None:
             return None
-        defines = {"TEXGL_ENVIRONMENT": "1"}
+        defines = {}
         if data.lookup == "sphere":
             defines["TEXGL_ENV_SPHERE"] = "1"
         if data.fresnel:
@@ -50,16 +50,15 @@ class Environment(Feature):
     def passes(self, scene: Scene, plan: PlanBuilder, passes: list[PassPlan]) -> list[PassPlan]:
         if not _reflective(plan):
             return passes
-        at = next(i for i, p in enumerate(passes) if p.kind == "surfaces")
-        return [*passes[:at], PassPlan(CAPTURE, self.name), *passes[at:]]
+        return [PassPlan(CAPTURE, self.name), *passes]  # before every pass that draws the surfaces
 
     def names(self, scene: Scene, plan: PlanBuilder) -> set[str]:
         draws = _reflective(plan)
         if not draws:
             return set()
-        return {"environment", *(f"environment:{d.source.kind}" for d in draws),
-                *(f"environment:{d.lookup}" for d in draws), *(["environment:fresnel"] if any(d.fresnel for d in draws)
-                                                               else [])}
+        found = {"environment", *(f"environment:{d.source.kind}" for d in draws),
+                 *(f"environment:{d.lookup}" for d in draws)}
+        return found | ({"environment:fresnel"} if any(d.fresnel for d in draws) else set())
 
     def bind(self, frame: Frame, draw: DrawPlan, obj: Object, binder: Binder) -> None:
         data: ReflectionDraw = draw.unit(self.name)

@@ -55,7 +55,7 @@ def equirectangular_strip(file: str, size: int, where: str) -> np.ndarray:
     with tempfile.TemporaryDirectory(prefix="texgl-env-") as tmp:
         linear = Path(tmp) / "latlong.exr"
         write_image(linear, pixels)
-        system = oiio.TextureSystem(shared=False)
+        name, system = str(linear), oiio.TextureSystem(shared=False)
         try:
             option = oiio.TextureOpt()
             zero = (0.0, 0.0, 0.0)
@@ -64,7 +64,7 @@ def equirectangular_strip(file: str, size: int, where: str) -> np.ndarray:
                 d = face_directions(face, size).reshape(-1, 3)
                 # OpenImageIO's lat-long maps have +y up and u = 0 at −z, ¼ at +x: (d_y, d_z, −d_x) puts our +z
                 # at the top and our +x at u = 0, +y at u = ¼.
-                looked = [system.environment(str(linear), option, (y, z, -x), zero, zero, 4) for x, y, z in d]
+                looked = [system.environment(name, option, (y, z, -x), zero, zero, 4) for x, y, z in d]
                 faces.append(np.asarray(looked, dtype=np.float32).reshape(size, size, 4))
         finally:
             oiio.TextureSystem.destroy(system)
