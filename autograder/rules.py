@@ -61,6 +61,6 @@ NEAREST_LEVEL_COLOURS = Rule(failthresh=0.05, failpercent=13.5,
 # implementation) and the two faces' texels meet there only up to one captured texel's contrast. Measured at 128² on
 # llvmpipe (2026-12-15): the correct variants of tests/environment/test_env_variants.py (ties broken z first, another
 # rim point, m from length()) ≤ 2.8e-6 everywhere (no exact tie falls on a pixel centre); the mutants of
-# test_env_mutants.py put 8.5 % to 22 % of the pixels over 0.01 with maxima 0.80 to 0.97. 1 % and 0.3 sit between.
+# test_env_mutants.py put 8.5 % to 22 % of the pixels over 0.01 with maxima 0.80 to 1.0. 1 % and 0.3 sit between.
 ENVIRONMENT = Rule(failthresh=0.01, failpercent=1.0, hardfail=0.3,
                    reason="continuous (GL's LINEAR in the faces); a line of pixels may take the other face on an edge")

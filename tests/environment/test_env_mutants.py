@@ -1,7 +1,8 @@
 """Mutants of the 05_environment solution, one per usual mistake: each must lose points in the PUBLIC tests of its
 hook alone, with a message that names its mistake (the oracle's mistakes, named by the judge). Mutants of different
-hooks share a submission (a probe calls one hook); the lookup's mutant goes with the cube's family, since
-sample_cube calls cube_face_uv. Each submission's score is printed (pytest -s)."""
+hooks share a submission (a probe calls one hook), two submissions for the lot: sample_cube calls cube_face_uv, so
+the lookup's mutant goes with the cube's on one face only (on that face the two swaps cancel; on the other five the
+lookup's swap shows alone). Each submission's score and render metrics are printed (pytest -s)."""
 
 from __future__ import annotations
 
@@ -23,7 +24,7 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                                  "faces in the wrong order"),
     "s and t swapped on the +Y face": ("cube", [(PLUS_Y, "tc = R.x;\n        sc = R.y >= 0.0 ? R.z : -R.z;")],
                                        "s and t swapped on the +Y (2) face"),
-    "lookup: s and t swapped": ("cube", [("return texgl_cube_face(faces, int(f.x), f.yz);",
+    "lookup: s and t swapped": ("lookup", [("return texgl_cube_face(faces, int(f.x), f.yz);",
                                           "return texgl_cube_face(faces, int(f.x), f.zy);")],
                                 "s and t swapped in the lookup"),
     "sphere map: m without the + 1": ("sphere", [(M, "float m = 2.0 * sqrt(R.x * R.x + R.y * R.y + R.z * R.z);")],
@@ -32,30 +33,25 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                                                 "guard the division"),
 }
 # Which public tests judge a mutant: those of the hooks it breaks (autograder/tests/05_environment's names).
-FAMILIES = {"reflect": ("test_reflect_dir",), "cube": ("test_cube_face_uv", "test_sample_cube"),
+FAMILIES = {"reflect": ("test_reflect_dir",), "cube": ("test_cube_face_uv",), "lookup": ("test_sample_cube",),
             "sphere": ("test_sphere_map_uv",)}
-LOOKUP = "lookup: s and t swapped"
+GROUPS = [["reflecting −I", "faces in the wrong order", "sphere map: m without the + 1"],
+          ["reflection without the factor 2", "s and t swapped on the +Y face", "lookup: s and t swapped",
+           "sphere map: the singularity not guarded"]]
 
 
-def groups() -> list[list[str]]:
-    """Submissions of at most one mutant per family: the k-th mutant of every family in submission k."""
-    by_family: dict[str, list[str]] = {}
-    for name, (family, _, _) in MUTANTS.items():
-        by_family.setdefault(family, []).append(name)
-    return [[names[k] for names in by_family.values() if k < len(names)]
-            for k in range(max(len(v) for v in by_family.values()))]
+def test_every_mutant_is_in_one_submission():
+    assert sorted(n for g in GROUPS for n in g) == sorted(MUTANTS)
 
 
-
-@pytest.mark.parametrize("names", groups(), ids=lambda names: " + ".join(names))
+@pytest.mark.parametrize("names", GROUPS, ids=lambda names: " + ".join(names))
 def test_mutants_lose_public_points_with_their_hints(grade_05, tmp_path, names):
     hooks = write_hooks(tmp_path / "hooks", [edit for name in names for edit in MUTANTS[name][1]])
     result = grade_05(hooks, hidden=False)
     missed = []
     for name in names:
         family, _, phrase = MUTANTS[name]
-        tests = ("test_sample_cube",) if name == LOOKUP else FAMILIES[family]
-        failed = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(tests)
+        failed = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(FAMILIES[family])
                   and o.status in ("failed", "error")]
         if not any(phrase in o.message for o in failed):
             missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600]
