@@ -4,9 +4,12 @@ the hint and the input classes of each hook."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from autograder import oracles
+from framework.oracles.expect import Expectation
 
 oracle = oracles.load("environment")
 
@@ -23,9 +26,36 @@ def check_reflect_dir(probe, expect, I: np.ndarray, N: np.ndarray):
                   default_hint=oracle.REFLECT, classes=reflect_classes(I, N))
 
 
+TIED = 3  # at most three faces tie (a corner)
+
+
+def _row(exp: Expectation, rows: np.ndarray, other: Expectation, from_rows: np.ndarray) -> Expectation:
+    """`exp` with its `rows` taken from `other`'s `from_rows` (the value, the interval, the bounds and each mistake's
+    rows: both come from one oracle function, so their mistakes are the same formulas in the same order)."""
+    def put(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        a = a.copy()
+        a[rows] = b[from_rows]
+        return a
+
+    mistakes = tuple(dataclasses.replace(m, value=put(m.value, o.value), low=put(m.low, o.low),
+                                         high=put(m.high, o.high)) for m, o in zip(exp.mistakes, other.mistakes))
+    return dataclasses.replace(exp, value=put(exp.value, other.value), low=put(exp.low, other.low),
+                               high=put(exp.high, other.high), mistakes=mistakes,
+                               bounds=tuple(put(a, b) for a, b in zip(exp.bounds, other.bounds)))
+
+
 def check_cube_face_uv(probe, expect, R: np.ndarray):
-    return expect("cube_face_uv", oracle.expect_cube_face_uv(R), probe("cube_face_uv", R), {"R": R},
-                  default_hint=oracle.CUBE, classes=oracle.cube_classes(R))
+    """Where faces tie, each tied row is judged against the tied face the hook chose, if it chose one (the
+    expectations of every tied face come from the oracle on R alone; the choice between them is the judge's)."""
+    probed = probe("cube_face_uv", R)
+    exp = oracle.expect_cube_face_uv(R)
+    tie = np.flatnonzero(oracle.major_faces(R).sum(axis=1) > 1)
+    chosen = np.asarray(probed.values)[tie, 0]
+    for pick in range(1, TIED if tie.size else 1):
+        other = oracle.expect_cube_face_uv(R[tie], pick)
+        hit = chosen == other.value[:, 0]
+        exp = _row(exp, tie[hit], other, np.flatnonzero(hit))
+    return expect("cube_face_uv", exp, probed, {"R": R}, default_hint=oracle.CUBE, classes=oracle.cube_classes(R))
 
 
 def check_sphere_map_uv(probe, expect, R: np.ndarray):

@@ -89,9 +89,17 @@ def face_st(R, face: np.ndarray) -> np.ndarray:
     return out
 
 
-def cube_face_uv(R) -> np.ndarray:
-    """(N, 3): (face, s, t), the first of the faces R may select (x before y before z at a tie)."""
-    face = np.argmax(major_faces(R), axis=1)
+def tied_face(R, pick: int = 0) -> np.ndarray:
+    """(N,) the pick-th of the faces R may select, in GL's order and cyclically (the major axis's face where there
+    is no tie; at an edge pick 0 and 1 are its two faces, at a corner 0, 1 and 2 its three)."""
+    faces = major_faces(R)
+    order = np.argsort(~faces, axis=1, kind="stable")  # the allowed faces first, in GL's order
+    return order[np.arange(len(faces)), pick % faces.sum(axis=1)]
+
+
+def cube_face_uv(R, pick: int = 0) -> np.ndarray:
+    """(N, 3): (face, s, t) on the pick-th of the faces R may select (pick 0: x before y before z at a tie)."""
+    face = tied_face(R, pick)
     return np.column_stack([face.astype(np.float64), face_st(R, face)])
 
 
@@ -112,6 +120,8 @@ FACE_POSITIVES = ("faces in the wrong order: +X, +Y, +Z, −X, −Y, −Z is not
 ST_ALL = "s and t swapped on every face: s comes from s_c, t from t_c (table 8.19)"
 NOT_DIVIDED = "s_c and t_c not divided by |m_a|: s = (s_c/|m_a| + 1)/2 projects R onto the face"
 SIGNED_MA = "divided by m_a instead of |m_a|: on the −X, −Y and −Z faces m_a < 0 mirrors s and t"
+TIE_FALLTHROUGH = ("a tie fell through to a face that is not tied: with a strict > in every comparison, x = y > z "
+                   "picks the z face; use >= (any of the tied faces is right, but it must be one of them)")
 NOT_HALVED = "(s_c/|m_a|) is in [−1, 1]: s = (s_c/|m_a| + 1)/2 maps it onto [0, 1]"
 CUBE = "the major axis picks the face (+X, −X, +Y, −Y, +Z, −Z = 0 … 5); s = (s_c/|m_a| + 1)/2, t likewise (table 8.19)"
 
@@ -130,19 +140,18 @@ def _st_variant(r: np.ndarray, face: np.ndarray, f_only: int | None, how: str) -
     return np.column_stack([s, t])
 
 
-def expect_cube_face_uv(R) -> Expectation:
-    """The face exactly where the major axis is clear; at a tie any of the tied faces, so face, s and t are free
-    there (bounded: a face index in [0, 5], s and t in [0, 1]); (s, t) within float32 rounding of the division."""
+def expect_cube_face_uv(R, pick: int = 0) -> Expectation:
+    """The face exactly, (s, t) within float32 rounding of the division. Where the major axis is clear there is one
+    face; at a tie (an edge, a corner) every tied face is right, each with its own (s, t): this expectation holds the
+    pick-th (tied_face), and a test judges a tied row by the expectation of the face the hook chose
+    (autograder/environment.py), so that a face that is not a tied one fails there."""
     r = _f32(R)
-    faces = major_faces(r)
-    tie = faces.sum(axis=1) > 1
-    value = cube_face_uv(r)
+    value = cube_face_uv(r, pick)
     face = value[:, 0].astype(int)
     sc_tc = 2.0 * value[:, 1:] - 1.0  # s_c/|m_a|, t_c/|m_a|
     _, lo, hi = tolerance_from_float32(lambda c: 0.5 * (c + 1.0), [sc_tc], rel=ST_REL, floor=ST_FLOOR, out_rel=0.0)
     n = len(r)
     exp = Expectation(value=value, low=np.column_stack([value[:, 0], lo]), high=np.column_stack([value[:, 0], hi]),
-                      free=np.repeat(tie[:, None], 3, axis=1),
                       bounds=(np.zeros((n, 3)), np.tile([5.0, 1.0, 1.0], (n, 1))), components=FST)
     pairs = np.array([1, 0, 3, 2, 5, 4])[face]
     positives = np.array([0, 3, 1, 4, 2, 5])[face]  # GL face f written at its place in +X, +Y, +Z, −X, −Y, −Z
@@ -160,7 +169,14 @@ def expect_cube_face_uv(R) -> Expectation:
             mistakes.append(mistake(exp, f"{c} mirrored on the {_face_name(f)} face: there {_sc_text(f)} "
                                          "(table 8.19)", np.column_stack([face, _st_variant(r, face, f, how)]),
                                     compared=[1, 2]))
+    a = np.abs(r)
+    x_major, y_major = (a[:, 0] > a[:, 1]) & (a[:, 0] > a[:, 2]), (a[:, 1] > a[:, 0]) & (a[:, 1] > a[:, 2])
+    strict = np.where(x_major, np.where(r[:, 0] >= 0, 0, 1), np.where(y_major, np.where(r[:, 1] >= 0, 2, 3),
+                                                                    np.where(r[:, 2] >= 0, 4, 5)))
+    with np.errstate(divide="ignore", invalid="ignore"):  # the fallen-through face's axis may be 0
+        fallthrough = np.column_stack([strict, face_st(r, strict)])
     mistakes += [
+        mistake(exp, TIE_FALLTHROUGH, fallthrough),
         mistake(exp, SIGNED_MA, np.column_stack([face, 0.5 * (sc_tc * sgn + 1.0)]), compared=[1, 2]),
         mistake(exp, NOT_DIVIDED, np.column_stack([face, 0.5 * (sc_tc * ma_signed[:, None] * sgn + 1.0)]),
                 compared=[1, 2]),

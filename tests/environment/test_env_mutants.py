@@ -24,6 +24,9 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                                  "faces in the wrong order"),
     "s and t swapped on the +Y face": ("cube", [(PLUS_Y, "tc = R.x;\n        sc = R.y >= 0.0 ? R.z : -R.z;")],
                                        "s and t swapped on the +Y (2) face"),
+    "ties falling through strict >": ("cube", [("if (a.x >= a.y && a.x >= a.z) {", "if (a.x > a.y && a.x > a.z) {"),
+                                                ("} else if (a.y >= a.z) {", "} else if (a.y > a.x && a.y > a.z) {")],
+                                      "a tie fell through"),
     "lookup: s and t swapped": ("lookup", [("return texgl_cube_face(faces, int(f.x), f.yz);",
                                           "return texgl_cube_face(faces, int(f.x), f.zy);")],
                                 "s and t swapped in the lookup"),
@@ -36,8 +39,8 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
 FAMILIES = {"reflect": ("test_reflect_dir",), "cube": ("test_cube_face_uv",), "lookup": ("test_sample_cube",),
             "sphere": ("test_sphere_map_uv",)}
 GROUPS = [["reflecting −I", "faces in the wrong order", "sphere map: m without the + 1"],
-          ["reflection without the factor 2", "s and t swapped on the +Y face", "lookup: s and t swapped",
-           "sphere map: the singularity not guarded"]]
+          ["reflection without the factor 2", "s and t swapped on the +Y face", "ties falling through strict >",
+           "lookup: s and t swapped", "sphere map: the singularity not guarded"]]
 
 
 def test_every_mutant_is_in_one_submission():
