@@ -87,7 +87,7 @@ def test_junit_and_html(graded, tmp_path):
     assert text.count("not implemented") >= len(r.outcomes)
 
 
-@pytest.mark.parametrize("assignment", ASSIGNMENT_NAMES)
+@pytest.mark.parametrize("assignment", [*ASSIGNMENT_NAMES, "05_environment"])  # 05's grading: tests/environment/
 def test_references_are_current(sandbox, assignment):
     from autograder import references
 
