@@ -73,6 +73,23 @@ HOOKS: dict[str, HookSpec] = {s.name: s for s in [
     _spec("sample_sat", "03_prefiltering", "prefilter.glsl",
           "sample_sat(u_probe_sat_lo, u_probe_sat_hi, texgl_arg(3), texgl_arg(0).xy, texgl_arg(1).xy,"
           " texgl_arg(1).zw, int(texgl_arg(2).x))", ["st", "(dst_dx, dst_dy)", "wrap", "scale"], "vec4", 4),
+    # 07_solid: the model matrix goes up as its first three rows (an affine matrix's last row is 0 0 0 1); a volume
+    # probe's texture is a (D, H, W, 4) array, bound as the sampler3D u_probe_volume. solid_texture reads the
+    # scene's uniforms, so renders test it, not probes.
+    _spec("object_point", "07_solid", "solid.glsl",
+          "object_point(texgl_arg(0).xyz, transpose(mat4(texgl_arg(1), texgl_arg(2), texgl_arg(3), vec4(0, 0, 0, 1))))",
+          ["world_pos", "model row 0", "model row 1", "model row 2"], "vec3", 3),
+    _spec("turbulence", "07_solid", "solid.glsl", "turbulence(texgl_arg(0).xyz, texgl_arg(1).x)", ["p", "octaves"],
+          "float", 1),
+    _spec("octave_limit", "07_solid", "solid.glsl", "octave_limit(texgl_arg(0).xyz, texgl_arg(1).xyz, texgl_arg(2).x)",
+          ["dpdx", "dpdy", "octaves"], "float", 1),
+    _spec("marble", "07_solid", "solid.glsl",
+          "marble(texgl_arg(0).xyz, texgl_arg(1).x, texgl_arg(1).y, texgl_arg(1).z)",
+          ["p", "(frequency, amplitude, octaves)"], "float", 1),
+    _spec("wood", "07_solid", "solid.glsl", "wood(texgl_arg(0).xyz, texgl_arg(1).x, texgl_arg(1).y, texgl_arg(1).z)",
+          ["p", "(rings, amplitude, octaves)"], "float", 1),
+    _spec("sample_volume", "07_solid", "solid.glsl", "sample_volume(u_probe_volume, texgl_arg(0).xyz, int(texgl_arg(1).x))",
+          ["p", "wrap"], "vec4", 4),
 ]}
 
 # numpy hooks (run on the CPU by framework.gpu.prefiltered; tests call them directly): name → "assignment/file".

@@ -69,7 +69,8 @@ class Prober:
         instead (for a call that uses `texture()`; texelFetch ignores it), texture_repeat False makes it
         CLAMP_TO_EDGE instead of REPEAT. An integer `texture` (64-bit: 03's summed-area table,
         build_sat's uint64 table) goes up instead as two RGBA32UI textures, its low and high 32-bit words, bound
-        as `u_probe_sat_lo` and `u_probe_sat_hi` (framework.gpu.prefiltered.split_words).
+        as `u_probe_sat_lo` and `u_probe_sat_hi` (framework.gpu.prefiltered.split_words). A (D, H, W, 4) float
+        `texture` (07's volume, [k][j][i] = texel (i, j, k)) goes up as a 3D texture bound as `u_probe_volume`.
         """
         gl = self.gl
         rows = [np.asarray(a, dtype=np.float32).reshape(len(a), -1) for a in args]
@@ -101,7 +102,16 @@ class Prober:
                 resources.append(tex)
                 if name in program:
                     program[name].value = unit
-        if texture is not None and not integer:
+        if texture is not None and np.ndim(texture) == 4:  # (D, H, W, 4): a volume, as 07's u_probe_volume
+            vol = np.ascontiguousarray(texture, dtype=np.float32)
+            tex = gl.texture3d(vol.shape[2::-1], 4, vol.tobytes(), dtype="f4")
+            tex.filter = _FILTERS[texture_filter or "nearest"]
+            tex.repeat_x = tex.repeat_y = tex.repeat_z = texture_repeat
+            tex.use(7)
+            resources.append(tex)
+            if "u_probe_volume" in program:
+                program["u_probe_volume"].value = 7
+        elif texture is not None and not integer:
             img = np.ascontiguousarray(texture, dtype=np.float32)
             tex = gl.texture((img.shape[1], img.shape[0]), 4, img.tobytes(), dtype="f4")
             if texture_mipmaps:  # GL's own pyramid, with the sampler state the renderer gives 03's pyramid

@@ -172,8 +172,22 @@ def _check_scene(scene: s.Scene, t: _Table) -> None:
                           f"brings the scene to {total:,}; a scene has at most {MAX_VERTICES:,}")
 
 
+def _check_material(mat: s.Material, t: _Table) -> None:
+    if mat.texture is not None and mat.solid is not None:
+        raise t.error("solid", "a material has one albedo texture: a 2D [texture] or a 3D [solid], not both "
+                      "(the solid texture replaces the 2D texture's albedo)")
+
+
+def _check_solid(solid: s.Solid, t: _Table) -> None:
+    if (solid.procedure == "volume") != (solid.volume is not None):
+        raise t.error("volume", 'procedure = "volume" reads a volume file, and only it: give both or neither '
+                      f'(this solid is procedure "{solid.procedure}"' +
+                      (", with no volume)" if solid.volume is None else f", with volume {solid.volume.name})"))
+
+
 _CHECKS: dict[type, Callable[[Any, _Table], None]] = {
     s.Camera: _check_camera, s.Texture: _check_texture, s.Object: _check_object, s.Scene: _check_scene,
+    s.Material: _check_material, s.Solid: _check_solid,
 }
 
 

@@ -128,6 +128,30 @@ class Texture:
         return self.mapping != "uv" or self.filter not in GL_FILTERS
 
 
+# 07_solid: a solid texture, the colour as a function of the object-space point (slides "Textures 3D"): a procedure
+# on the framework's noise, or a 3D table (a volume file); it replaces a 2D texture's albedo.
+SOLID_PROCEDURES = ("turbulence", "marble", "wood", "volume")  # solid_support.glsl's SOLID_* numbers, in order
+# clamp: the solution's frequency clamping (octave_limit); none: every octave; supersample: samples² unclamped
+# points spread over the pixel's footprint (the brute-force filter clamping is measured against)
+SOLID_FILTERS = ("clamp", "none", "supersample")
+MAX_OCTAVES = 16  # solid_support.glsl's TEXGL_MAX_OCTAVES
+
+
+@dataclass(frozen=True)
+class Solid:
+    procedure: str = key("marble", Choice(SOLID_PROCEDURES))
+    scale: Vec3 = key((1.0, 1.0, 1.0), Vector(3, POSITIVE, broadcast=True))  # the point is scaled by this first
+    octaves: float = key(6.0, Number(0, MAX_OCTAVES))
+    frequency: float = key(4.0, NON_NEGATIVE)  # marble: radians per unit along x; wood: rings per unit of radius
+    amplitude: float = key(2.0, NON_NEGATIVE)  # the turbulence's weight in the phase
+    colour_a: Vec3 = key((0.2, 0.2, 0.25), COLOUR)  # at the procedure's value 0
+    colour_b: Vec3 = key((0.9, 0.88, 0.85), COLOUR)  # at 1
+    volume: Path | None = key(None, File())  # procedure "volume": a .npy (D, H, W[, C]) or an image of slices
+    wrap: str = key("repeat", Choice(WRAPS))  # the volume's
+    filter: str = key("clamp", Choice(SOLID_FILTERS))
+    samples: int = key(4, Integer(1, 16))  # supersample: per axis
+
+
 @dataclass(frozen=True)
 class Material:
     shading: str = key("lambert", Choice(SHADINGS))
@@ -136,6 +160,7 @@ class Material:
     specular: float = key(0.4, NON_NEGATIVE)  # phong
     shininess: float = key(32.0, POSITIVE)  # phong
     texture: Texture | None = table(Texture, optional=True)
+    solid: Solid | None = table(Solid, optional=True)
 
 
 @dataclass(frozen=True)

@@ -4,6 +4,7 @@
 uniform sampler2D u_arg0, u_arg1, u_arg2, u_arg3;
 uniform sampler2D u_probe_texture;  // for hooks that take a texture
 uniform usampler2D u_probe_sat_lo, u_probe_sat_hi;  // an integer texture: its low and high 32-bit words (03's summed-area table)
+uniform sampler3D u_probe_volume;  // a volume (07's 3D table texture)
 layout(location = 0) out vec4 probe_value;
 layout(location = 1) out vec4 probe_flags;
 
