@@ -19,6 +19,11 @@ FEATURE_HOOKS: dict[str, tuple[str, ...]] = {
     "filter:trilinear": ("mip_level", "sample_trilinear", "build_mip_pyramid"),
     "filter:rip": ("sample_rip", "build_rip_map"),
     "filter:sat": ("sample_sat", "sat_box", "build_sat"),
+    # 07_solid: every solid texture goes through object_point and solid_texture, then its procedure or the volume
+    "solid:turbulence": ("object_point", "solid_texture", "octave_limit", "turbulence"),
+    "solid:marble": ("object_point", "solid_texture", "octave_limit", "marble", "turbulence"),
+    "solid:wood": ("object_point", "solid_texture", "octave_limit", "wood", "turbulence"),
+    "solid:volume": ("object_point", "solid_texture", "sample_volume"),
 }
 SEAMLESS = ("TEXGL_SEAMLESS", "seamless_gradients")  # a define rather than a feature
 

@@ -2,7 +2,7 @@
 // the object itself, not of a 2D map, so the surface looks carved from the material (marble, wood) instead of
 // papered. The framework gives the noise, texgl_noise(p) (Perlin's improved noise: about [−1, 1], zero at integer
 // points, period 256), and the scene's parameters (solid_support.glsl); you write the rest.
-#include "solid/solid_support.glsl"
+#include "solid_support.glsl"
 
 // The point the texture is evaluated at: the fragment's world position taken back to object space by the inverse
 // of the model matrix (which takes object space to world space). Then the pattern moves with the object.

@@ -1,7 +1,7 @@
 // 07_solid: what the solid-texture hooks may use, besides hook_support.glsl (WRAP_REPEAT, WRAP_CLAMP, TEXGL_TODO):
 // the framework's noise, texgl_noise(p) (noise.glsl), the procedures' numbers, and the scene's
 // [objects.material.solid] parameters as uniforms, which the solid unit sets for each object (framework/features/
-// solid/unit.py; a probe leaves them at 0).
+// solid/unit.py; a probe leaves them at 0). It lives with the shared pieces, where a hook file may include it.
 #include "solid/noise.glsl"
 
 const int SOLID_TURBULENCE = 0;
