@@ -41,9 +41,16 @@ def _rgba(values: np.ndarray) -> np.ndarray:
 
 
 def _read_npy(path: Path) -> np.ndarray:
+    with open(path, "rb") as head:
+        if head.read(6) != b"\x93NUMPY":  # else np.load takes it for a pickle
+            raise TexglError("not a .npy file (numpy.save writes one)", file=path)
     try:
         values = np.load(path, allow_pickle=False)  # a pickle could run code: untrusted input
-    except (OSError, ValueError) as error:
+    except ValueError as error:
+        why = ("it holds Python objects (a pickle), which texgl never loads: save a numeric array"
+               if "allow_pickle" in str(error) else str(error))
+        raise TexglError(f"cannot read as a numpy array: {why}", file=path) from None
+    except OSError as error:
         raise TexglError(f"cannot read as a numpy array: {error}", file=path) from None
     if values.ndim == 3:
         values = values[..., None]
