@@ -13,10 +13,11 @@ oracle = oracles.load("solid")
 F = np.float32
 MODES = {"repeat": 0, "clamp": 1}
 
-TURBULENCE = "turbulence = Σ_k w_k |noise(2^k p)| / 2^k, w_k = 1 below ⌊octaves⌋, frac(octaves) for the last"
+TURBULENCE = ("turbulence = Σ_k [w_k(kept)·|noise(2^k p)| + (w_k(octaves) − w_k(kept))·TEXGL_NOISE_ABS_MEAN] / 2^k, "
+              "w_k(x) = clamp(x − k, 0, 1)")
 LIMIT = "octave_limit = clamp(−log2 w, 0, octaves), w = max(|∂p/∂x|, |∂p/∂y|)"
-MARBLE = "marble = ½ + ½ sin(frequency·x + amplitude·turbulence(p, octaves))"
-WOOD = "wood = frac(rings·√(x² + y²) + amplitude·turbulence(p, octaves))"
+MARBLE = "marble = ½ + ½ sin(frequency·x + amplitude·turbulence(p, octaves, kept))"
+WOOD = "wood = frac(rings·√(x² + y²) + amplitude·turbulence(p, octaves, kept))"
 POINT = "object_point = M⁻¹ (x, y, z, 1): back to object space with the inverse model matrix"
 VOLUME = ("trilinear: u = p·n − ½, i0 = ⌊u⌋, α = frac(u) per axis, the 8 texels texelFetch(tex, ivec3(i, j, k)) "
           "wrapped, weights products of (1 − α) and α")
@@ -28,43 +29,56 @@ def _rng(seed: int) -> np.random.Generator:
 
 # --- turbulence and the procedures --------------------------------------------------------------------------
 
+def _kept(rng: np.random.Generator, octaves: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """kept for each octaves: all kept (a third), some clamped away (a third, fractional), none kept; and the class."""
+    n = len(octaves)
+    which = np.arange(n) % 3
+    kept = np.where(which == 0, octaves, np.where(which == 1, rng.uniform(0.0, 1.0, n) * octaves, 0.0))
+    return kept, np.array(["all octaves kept", "some clamped", "all clamped"])[which]
+
+
 def turbulence_inputs(seed: int = 1, extent: float = 4.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(p, octaves, classes): whole and fractional octave counts, none, far points, lattice points."""
+    """(p, (octaves, kept), classes): whole and fractional octave counts, none, far points, lattice points, each
+    with every octave kept, some clamped away or all of them."""
     rng = _rng(seed)
-    p = rng.uniform(-extent, extent, (1400, 3))
-    octaves = np.concatenate([rng.integers(1, 9, 500), rng.uniform(0.0, 8.0, 500), np.zeros(40),
-                              rng.uniform(0.0, 1.0, 60), rng.integers(4, 9, 300)]).astype(float)
-    classes = np.repeat(["whole octaves", "fractional octaves", "no octave", "under one octave", "whole octaves"],
-                        [500, 500, 40, 60, 300])
-    far = rng.uniform(100.0, 1000.0, (200, 3)) * rng.choice([-1.0, 1.0], (200, 3))
+    p = rng.uniform(-extent, extent, (1500, 3))
+    octaves = np.concatenate([rng.integers(1, 9, 600), rng.uniform(0.0, 8.0, 600), np.zeros(30),
+                              rng.uniform(0.0, 1.0, 60), rng.integers(4, 9, 210)]).astype(float)
+    counts = np.repeat(["whole octaves", "fractional octaves", "no octave", "under one octave", "whole octaves"],
+                       [600, 600, 30, 60, 210])
+    far = rng.uniform(100.0, 1000.0, (210, 3)) * rng.choice([-1.0, 1.0], (210, 3))
     lattice = rng.integers(-20, 20, (60, 3)).astype(float)
     p = np.concatenate([p, far, lattice])
-    octaves = np.concatenate([octaves, rng.uniform(1.0, 6.0, 200), np.full(60, 5.0)])
-    classes = np.concatenate([classes, np.repeat(["far points", "lattice points"], [200, 60])])
-    return p.astype(F), octaves.astype(F), classes
+    octaves = np.concatenate([octaves, rng.uniform(1.0, 6.0, 210), np.full(60, 5.0)])
+    counts = np.concatenate([counts, np.repeat(["far points", "lattice points"], [210, 60])])
+    kept, clamping = _kept(rng, octaves)
+    return p.astype(F), np.stack([octaves, kept], axis=1).astype(F), np.char.add(np.char.add(counts, ", "), clamping)
 
 
-def check_turbulence(probe, expect, p, octaves, classes=None):
-    expect("turbulence", oracle.expect_turbulence(p, octaves), probe("turbulence", p, octaves),
-           {"p": p, "octaves": octaves}, default_hint=TURBULENCE, classes=classes)
+def check_turbulence(probe, expect, p, octaves_kept, classes=None):
+    expect("turbulence", oracle.expect_turbulence(p, octaves_kept[:, 0], octaves_kept[:, 1]),
+           probe("turbulence", p, octaves_kept), {"p": p, "(octaves, kept)": octaves_kept}, default_hint=TURBULENCE,
+           classes=classes)
 
 
 def procedure_inputs(seed: int = 2, n: int = 900) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(p, (frequency, amplitude, octaves), classes): with turbulence, without it (amplitude 0), and fractional
-    octaves."""
+    """(p, (frequency, amplitude, octaves, kept), classes): with turbulence, without it (amplitude 0), fractional
+    octaves; each with every octave kept, some clamped away or all of them."""
     rng = _rng(seed)
     p = rng.uniform(-2.0, 2.0, (n, 3))
     params = np.stack([rng.uniform(0.5, 8.0, n), rng.uniform(0.2, 4.0, n), rng.integers(1, 8, n)], axis=1)
     third = n // 3
     params[:third, 1] = 0.0
     params[third:2 * third, 2] = rng.uniform(0.0, 7.0, third)
-    classes = np.repeat(["amplitude 0", "fractional octaves", "whole octaves"], [third, third, n - 2 * third])
-    return p.astype(F), params.astype(F), classes
+    kept, clamping = _kept(rng, params[:, 2])
+    kinds = np.repeat(["amplitude 0", "fractional octaves", "whole octaves"], [third, third, n - 2 * third])
+    return (p.astype(F), np.concatenate([params, kept[:, None]], axis=1).astype(F),
+            np.char.add(np.char.add(kinds, ", "), clamping))
 
 
 def check_procedure(probe, expect, hook: str, p, params, classes=None):
-    exp = getattr(oracle, f"expect_{hook}")(p, params[:, 0], params[:, 1], params[:, 2])
-    names = "(rings, amplitude, octaves)" if hook == "wood" else "(frequency, amplitude, octaves)"
+    exp = getattr(oracle, f"expect_{hook}")(p, *params.T)
+    names = "(rings, amplitude, octaves, kept)" if hook == "wood" else "(frequency, amplitude, octaves, kept)"
     expect(hook, exp, probe(hook, p, params), {"p": p, names: params},
            default_hint=MARBLE if hook == "marble" else WOOD, classes=classes)
 

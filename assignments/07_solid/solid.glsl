@@ -12,15 +12,17 @@ vec3 object_point(vec3 world_pos, mat4 model) {
 }
 
 // Turbulence (Perlin 1985): Σ_k |noise(2^k p)| / 2^k over octaves k = 0, 1, …: each octave doubles the frequency
-// and halves the amplitude; |·| folds the noise into creases. octaves may be fractional: octaves k < ⌊octaves⌋
-// count fully, octave ⌊octaves⌋ is weighted by frac(octaves) (so the sum changes continuously when the filter
-// below drops octaves), at most TEXGL_MAX_OCTAVES.
-float turbulence(vec3 p, float octaves) {
-    // TODO: loop over k while k < octaves; frequency and amplitude 2^k (exp2); weight min(octaves − k, 1).
+// and halves the amplitude; |·| folds the noise into creases. Octave k weighs w_k(octaves) = clamp(octaves − k, 0, 1)
+// (1 for the whole octaves, frac(octaves) for the last: the sum changes continuously with octaves), at most
+// TEXGL_MAX_OCTAVES. Frequency clamping: only the first `kept` octaves (0 ≤ kept ≤ octaves, weighted w_k(kept)) are
+// evaluated; the rest of each octave's weight, w_k(octaves) − w_k(kept), takes the mean of |noise|,
+// TEXGL_NOISE_ABS_MEAN, which is what an octave finer than the pixel averages to (0 would darken the far field).
+float turbulence(vec3 p, float octaves, float kept) {
+    // TODO: for each k < octaves: frequency and amplitude 2^k (exp2), weights w_k(kept) and w_k(octaves).
     return TEXGL_TODO(0.0);
 }
 
-// Frequency clamping (the standard filter for procedural textures): how many octaves the pixel can show.
+// Frequency clamping (the standard filter for procedural textures): how many octaves the pixel can show (`kept`).
 // w = max(|∂p/∂x|, |∂p/∂y|) is the pixel's size in object-space units; octave k has cells 2^−k wide and is kept
 // while a cell spans at least two pixels (Nyquist), 2^−k ≥ 2w, that is for k < −log2 w. Return
 // clamp(−log2 w, 0, octaves) (w = 0: every octave).
@@ -29,15 +31,16 @@ float octave_limit(vec3 dpdx, vec3 dpdy, float octaves) {
     return TEXGL_TODO(octaves);
 }
 
-// Marble: stripes across x, bent by turbulence: ½ + ½ sin(frequency·x + amplitude·turbulence(p, octaves)), in [0, 1].
-float marble(vec3 p, float frequency, float amplitude, float octaves) {
+// Marble: stripes across x, bent by turbulence: ½ + ½ sin(frequency·x + amplitude·turbulence(p, octaves, kept)), in
+// [0, 1].
+float marble(vec3 p, float frequency, float amplitude, float octaves, float kept) {
     // TODO: the sine of the phase, remapped from [−1, 1] to [0, 1].
     return TEXGL_TODO(0.0);
 }
 
-// Wood: rings around the z axis, made wavy by turbulence: frac(rings·r + amplitude·turbulence(p, octaves)), with
-// r = √(x² + y²) the distance to the axis; in [0, 1).
-float wood(vec3 p, float rings, float amplitude, float octaves) {
+// Wood: rings around the z axis, made wavy by turbulence: frac(rings·r + amplitude·turbulence(p, octaves, kept)),
+// with r = √(x² + y²) the distance to the axis; in [0, 1).
+float wood(vec3 p, float rings, float amplitude, float octaves, float kept) {
     // TODO: r, then the fractional part of the ring's phase.
     return TEXGL_TODO(0.0);
 }
@@ -54,8 +57,8 @@ vec4 sample_volume(sampler3D tex, vec3 p, int wrap) {
 
 // The material's colour at the object-space point p, whose screen derivatives are dpdx, dpdy (zero: unfiltered).
 // Scale p (and its derivatives) by u_solid_scale; SOLID_VOLUME reads the volume at ½ + ½ q (its [0, 1]³ spans
-// [−1, 1]³) with u_solid_wrap; the procedures blend u_solid_colour_a and _b by their value, with the octaves
-// that octave_limit leaves of u_solid_octaves (u_solid_frequency is marble's frequency and wood's rings).
+// [−1, 1]³) with u_solid_wrap; the procedures blend u_solid_colour_a and _b by their value, with u_solid_octaves
+// octaves of which octave_limit keeps `kept` (u_solid_frequency is marble's frequency and wood's rings).
 vec3 solid_texture(vec3 p, vec3 dpdx, vec3 dpdy) {
     // TODO: the scaled point, the volume or the procedure with its clamped octaves, then the colour.
     return TEXGL_TODO(vec3(0.0));

@@ -38,4 +38,8 @@ def feature_tables(result: dict) -> str:
 
 
 def markdown(result: dict) -> str:
-    return f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}"
+    from framework.bench.solid import table
+
+    text = f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}"
+    solid = table(result.get("solid", []))  # results written before 07_solid have none
+    return text + (f"\n\n### Filtering solid textures\n\n{solid}" if solid else "")

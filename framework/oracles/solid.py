@@ -34,6 +34,14 @@ def _permutation() -> np.ndarray:
 PERM = _permutation()
 
 
+def _abs_mean() -> float:
+    """TEXGL_NOISE_ABS_MEAN, the mean of |noise| (noise.glsl states it; tests/solid/test_noise.py measures it)."""
+    return float(re.search(r"TEXGL_NOISE_ABS_MEAN\s*=\s*([0-9.]+)\s*;", NOISE_GLSL.read_text())[1])
+
+
+NOISE_ABS_MEAN = _abs_mean()
+
+
 def _rows(p, k: int = 3) -> np.ndarray:
     return np.asarray(p, dtype=np.float64).reshape(len(p), -1)[:, :k]
 
@@ -71,31 +79,35 @@ def noise(p) -> np.ndarray:
 
 
 def _octave_weights(octaves, n: int) -> np.ndarray:
-    """(N, MAX_OCTAVES): octave k's weight: 1 for the whole octaves, frac(octaves) for the next, then 0."""
+    """(N, MAX_OCTAVES): w_k = clamp(octaves − k, 0, 1): 1 for the whole octaves, frac(octaves) for the next, then 0."""
     o = np.broadcast_to(np.asarray(octaves, dtype=np.float64).reshape(-1), (n,))
     return np.clip(o[:, None] - np.arange(MAX_OCTAVES)[None, :], 0.0, 1.0)
 
 
-def turbulence(p, octaves, *, absolute: bool = True, frequency=lambda k: 2.0 ** k, amplitude=None,
-               faded: bool = True) -> np.ndarray:
-    """(N,): Σ_k w_k |noise(2^k p)| / 2^k over octaves k = 0, 1, …: w_k = 1 for k < ⌊octaves⌋, frac(octaves)
-    for k = ⌊octaves⌋ (the last octave fades in, so the sum is continuous in `octaves`), 0 beyond.
-    The keywords are the mistakes' variants (no abs, another frequency or amplitude per octave, no fade)."""
+def turbulence(p, octaves, kept=None, *, absolute: bool = True, frequency=lambda k: 2.0 ** k, amplitude=None,
+               faded: bool = True, mean: float | None = None) -> np.ndarray:
+    """(N,): Σ_k [w_k(kept)·|noise(2^k p)| + (w_k(octaves) − w_k(kept))·μ] / 2^k over octaves k = 0, 1, …, with
+    w_k(x) = clamp(x − k, 0, 1) and μ = NOISE_ABS_MEAN: the octaves past `kept` (frequency clamping) take the mean
+    of |noise| (kept None: all kept). The keywords are the mistakes' variants (no abs, another frequency or amplitude
+    per octave, no fade, another mean: 0 drops the clamped octaves)."""
     p = _rows(p)
-    weights = _octave_weights(octaves, len(p))
+    kept = octaves if kept is None else kept
+    full, near = _octave_weights(octaves, len(p)), _octave_weights(kept, len(p))
+    near = np.minimum(near, full)
     if not faded:
-        weights = np.floor(weights)
+        full, near = np.floor(full), np.floor(near)
+    mu = NOISE_ABS_MEAN if mean is None else mean
     total = np.zeros(len(p))
     with np.errstate(divide="ignore", invalid="ignore"):
         for k in range(MAX_OCTAVES):
-            used = weights[:, k] > 0
-            if not used.any():
+            if not (full[:, k] > 0).any():
                 break
             f = float(frequency(k))
             a = f if amplitude is None else float(amplitude(k))
-            n = noise(p * f)
-            term = weights[:, k] * (np.abs(n) if absolute else n) / a
-            total = total + np.where(used, term, 0.0)
+            n = noise(p * f) if (near[:, k] > 0).any() else np.zeros(len(p))
+            shown = np.abs(n) if absolute else n
+            term = np.where(near[:, k] > 0, near[:, k] * shown, 0.0) + (full[:, k] - near[:, k]) * mu
+            total = total + np.where(full[:, k] > 0, term / a, 0.0)
     return total
 
 
@@ -112,18 +124,18 @@ def octave_limit(dpdx, dpdy, octaves) -> np.ndarray:
     return np.clip(n, 0.0, np.asarray(octaves, dtype=np.float64).reshape(-1))
 
 
-def marble(p, frequency, amplitude, octaves, turb=turbulence) -> np.ndarray:
+def marble(p, frequency, amplitude, octaves, kept, turb=turbulence) -> np.ndarray:
     """(N,) in [0, 1]: ½ + ½ sin(frequency·x + amplitude·turbulence(p)): stripes across x, bent by turbulence."""
     p = _rows(p)
-    return 0.5 + 0.5 * np.sin(_col(frequency) * p[:, 0] + _col(amplitude) * turb(p, octaves))
+    return 0.5 + 0.5 * np.sin(_col(frequency) * p[:, 0] + _col(amplitude) * turb(p, octaves, kept))
 
 
-def wood(p, rings, amplitude, octaves, turb=turbulence, radius=None) -> np.ndarray:
+def wood(p, rings, amplitude, octaves, kept, turb=turbulence, radius=None) -> np.ndarray:
     """(N,) in [0, 1): frac(rings·r + amplitude·turbulence(p)), r = √(x² + y²) the distance to the z axis: rings
     around the trunk, wavy by turbulence."""
     p = _rows(p)
     r = np.hypot(p[:, 0], p[:, 1]) if radius is None else radius(p)
-    x = _col(rings) * r + _col(amplitude) * turb(p, octaves)
+    x = _col(rings) * r + _col(amplitude) * turb(p, octaves, kept)
     return x - np.floor(x)
 
 
@@ -198,6 +210,9 @@ T_FREQ_ONLY = "octave k is evaluated at 2^k p: the frequency is missing (only th
 T_FADE = ("the last octave fades in: octave ⌊octaves⌋ weighs frac(octaves) (the sum must be continuous in "
           "octaves), octaves beyond count 0")
 T_EXTRA = "octaves k = 0 … ⌈octaves⌉ − 1 only: one octave too many is summed"
+T_DROPPED = ("the octaves past `kept` were dropped: each takes the mean of |noise| instead, (w_k(octaves) − w_k(kept))·"
+             "TEXGL_NOISE_ABS_MEAN / 2^k (0 darkens what the pixel cannot resolve)")
+T_KEPT_IGNORED = "only the first `kept` octaves are evaluated (frequency clamping): the others take the mean of |noise|"
 
 
 def expect_noise(p) -> Expectation:
@@ -211,23 +226,25 @@ def _turbulence_floor(octaves) -> np.ndarray:
     return NOISE_FLOOR * (1.0 + np.minimum(_col(octaves), MAX_OCTAVES))[:, None]
 
 
-def expect_turbulence(p, octaves) -> Expectation:
-    p, octaves = _f32(p), _f32(octaves).reshape(-1)
-    value = turbulence(p, octaves)[:, None]
+def expect_turbulence(p, octaves, kept) -> Expectation:
+    p, octaves, kept = _f32(p), _f32(octaves).reshape(-1), _f32(kept).reshape(-1)
+    value = turbulence(p, octaves, kept)[:, None]
     floor = _turbulence_floor(octaves)
     exp = Expectation(value=value, low=value - floor, high=value + floor, components=("turbulence",))
-    return with_mistakes(exp, [mistake(exp, hint, wrong) for hint, wrong in _turbulence_mistakes(p, octaves)])
+    return with_mistakes(exp, [mistake(exp, hint, wrong) for hint, wrong in _turbulence_mistakes(p, octaves, kept)])
 
 
-def _turbulence_mistakes(p, octaves) -> list[tuple[str, np.ndarray]]:
+def _turbulence_mistakes(p, octaves, kept) -> list[tuple[str, np.ndarray]]:
     two_k = lambda k: max(2.0 * k, 1.0)  # noqa: E731
-    return [(T_ABS, turbulence(p, octaves, absolute=False)),
-            (T_LINEAR, turbulence(p, octaves, frequency=two_k)),
-            (T_LINEAR_ZERO, turbulence(p, octaves, frequency=lambda k: 2.0 * k)),
-            (T_UNWEIGHTED, turbulence(p, octaves, amplitude=lambda k: 1.0)),
-            (T_FREQ_ONLY, turbulence(p, octaves, frequency=lambda k: 1.0, amplitude=lambda k: 2.0 ** k)),
-            (T_FADE, turbulence(p, octaves, faded=False)),
-            (T_EXTRA, turbulence(p, np.ceil(octaves), faded=False))]
+    return [(T_ABS, turbulence(p, octaves, kept, absolute=False)),
+            (T_LINEAR, turbulence(p, octaves, kept, frequency=two_k)),
+            (T_LINEAR_ZERO, turbulence(p, octaves, kept, frequency=lambda k: 2.0 * k)),
+            (T_UNWEIGHTED, turbulence(p, octaves, kept, amplitude=lambda k: 1.0)),
+            (T_FREQ_ONLY, turbulence(p, octaves, kept, frequency=lambda k: 1.0, amplitude=lambda k: 2.0 ** k)),
+            (T_DROPPED, turbulence(p, octaves, kept, mean=0.0)),
+            (T_KEPT_IGNORED, turbulence(p, octaves)),
+            (T_FADE, turbulence(p, octaves, kept, faded=False)),
+            (T_EXTRA, turbulence(p, np.ceil(octaves), np.ceil(kept), faded=False))]
 
 
 L_SIGN = "−log2 w, not log2 w: smaller pixels (w → 0) keep more octaves"
@@ -259,11 +276,11 @@ def expect_octave_limit(dpdx, dpdy, octaves) -> Expectation:
 
 
 M_REMAP = "marble is ½ + ½ sin(…): sin is in [−1, 1], the colour blend wants [0, 1]"
-M_NO_TURB = "marble adds amplitude·turbulence(p, octaves) inside the sine: the veins are straight without it"
+M_NO_TURB = "marble adds amplitude·turbulence(p, octaves, kept) inside the sine: the veins are straight without it"
 M_AXIS = "marble's stripes run across x: sin(frequency·p.x + …), not another coordinate"
 W_ORIGIN = "wood's rings are around the z axis: r = √(x² + y²), the distance to the axis, not to the origin |p|"
-W_NO_FRACT = "wood takes frac(rings·r + amplitude·turbulence): the ring value repeats in [0, 1)"
-W_NO_TURB = "wood adds amplitude·turbulence(p, octaves) to rings·r: the rings are perfect circles without it"
+W_NO_FRACT = "wood takes frac(rings·r + amplitude·turbulence(…)): the ring value repeats in [0, 1)"
+W_NO_TURB = "wood adds amplitude·turbulence(p, octaves, kept) to rings·r: the rings are perfect circles without it"
 
 
 def _phase_expectation(f, x, t, octaves, period: tuple = ()) -> Expectation:
@@ -284,16 +301,17 @@ def _phase_expectation(f, x, t, octaves, period: tuple = ()) -> Expectation:
                        period=period, components=("value",))
 
 
-def expect_marble(p, frequency, amplitude, octaves) -> Expectation:
-    p, frequency, amplitude, octaves = _f32(p), _f32(frequency).reshape(-1), _f32(amplitude).reshape(-1), \
-        _f32(octaves).reshape(-1)
-    t = turbulence(p, octaves)
+def expect_marble(p, frequency, amplitude, octaves, kept) -> Expectation:
+    p, frequency, amplitude, octaves, kept = _f32(p), *(_f32(v).reshape(-1) for v in (frequency, amplitude, octaves,
+                                                                                     kept))
+    t = turbulence(p, octaves, kept)
     exp = _phase_expectation(lambda x, tt: 0.5 + 0.5 * np.sin(x + amplitude * tt), frequency * p[:, 0], t,
                              octaves)
-    wrong = [(T_ABS, marble(p, frequency, amplitude, octaves,
-                            turb=lambda q, o: turbulence(q, o, absolute=False))),
-             (T_LINEAR, marble(p, frequency, amplitude, octaves,
-                               turb=lambda q, o: turbulence(q, o, frequency=lambda k: max(2.0 * k, 1.0)))),
+    wrong = [(T_ABS, marble(p, frequency, amplitude, octaves, kept,
+                            turb=lambda q, o, c: turbulence(q, o, c, absolute=False))),
+             (T_LINEAR, marble(p, frequency, amplitude, octaves, kept,
+                               turb=lambda q, o, c: turbulence(q, o, c, frequency=lambda k: max(2.0 * k, 1.0)))),
+             (T_KEPT_IGNORED, marble(p, frequency, amplitude, octaves, octaves)),
              (M_REMAP, np.sin(frequency * p[:, 0] + amplitude * t)),
              (M_NO_TURB, 0.5 + 0.5 * np.sin(frequency * p[:, 0])),
              (M_AXIS, 0.5 + 0.5 * np.sin(frequency * p[:, 1] + amplitude * t)),
@@ -301,18 +319,18 @@ def expect_marble(p, frequency, amplitude, octaves) -> Expectation:
     return with_mistakes(exp, [mistake(exp, hint, v) for hint, v in wrong])
 
 
-def expect_wood(p, rings, amplitude, octaves) -> Expectation:
+def expect_wood(p, rings, amplitude, octaves, kept) -> Expectation:
     """Modulo 1 (a ring's edge: 0.999 and 0.001 are neighbours)."""
-    p, rings, amplitude, octaves = _f32(p), _f32(rings).reshape(-1), _f32(amplitude).reshape(-1), \
-        _f32(octaves).reshape(-1)
-    t = turbulence(p, octaves)
+    p, rings, amplitude, octaves, kept = _f32(p), *(_f32(v).reshape(-1) for v in (rings, amplitude, octaves, kept))
+    t = turbulence(p, octaves, kept)
     r = np.hypot(p[:, 0], p[:, 1])
     exp = _phase_expectation(lambda x, tt: np.mod(x + amplitude * tt, 1.0), rings * r, t, octaves,
                              period=(1.0,))
-    wrong = [(W_ORIGIN, wood(p, rings, amplitude, octaves, radius=lambda q: np.linalg.norm(q, axis=1))),
-             (T_ABS, wood(p, rings, amplitude, octaves, turb=lambda q, o: turbulence(q, o, absolute=False))),
-             (T_LINEAR, wood(p, rings, amplitude, octaves,
-                             turb=lambda q, o: turbulence(q, o, frequency=lambda k: max(2.0 * k, 1.0)))),
+    wrong = [(W_ORIGIN, wood(p, rings, amplitude, octaves, kept, radius=lambda q: np.linalg.norm(q, axis=1))),
+             (T_ABS, wood(p, rings, amplitude, octaves, kept, turb=lambda q, o, c: turbulence(q, o, c, absolute=False))),
+             (T_LINEAR, wood(p, rings, amplitude, octaves, kept,
+                             turb=lambda q, o, c: turbulence(q, o, c, frequency=lambda k: max(2.0 * k, 1.0)))),
+             (T_KEPT_IGNORED, wood(p, rings, amplitude, octaves, octaves)),
              (W_NO_TURB, np.mod(rings * r, 1.0))]
     ms = [mistake(exp, hint, v) for hint, v in wrong]
     ms.append(mistake(exp, W_NO_FRACT, rings * r + amplitude * t, periodic=False))

@@ -15,24 +15,28 @@ vec3 object_point(vec3 world_pos, mat4 model) {
 }
 
 // Turbulence (Perlin 1985): Σ_k |noise(2^k p)| / 2^k over octaves k = 0, 1, …: each octave doubles the frequency
-// and halves the amplitude; |·| folds the noise into creases. octaves may be fractional: octaves k < ⌊octaves⌋
-// count fully, octave ⌊octaves⌋ is weighted by frac(octaves) (so the sum changes continuously when the filter
-// below drops octaves), at most TEXGL_MAX_OCTAVES.
-float turbulence(vec3 p, float octaves) {
+// and halves the amplitude; |·| folds the noise into creases. Octave k weighs w_k(octaves) = clamp(octaves − k, 0, 1)
+// (1 for the whole octaves, frac(octaves) for the last: the sum changes continuously with octaves), at most
+// TEXGL_MAX_OCTAVES. Frequency clamping: only the first `kept` octaves (0 ≤ kept ≤ octaves, weighted w_k(kept)) are
+// evaluated; the rest of each octave's weight, w_k(octaves) − w_k(kept), takes the mean of |noise|,
+// TEXGL_NOISE_ABS_MEAN, which is what an octave finer than the pixel averages to (0 would darken the far field).
+float turbulence(vec3 p, float octaves, float kept) {
     // BEGIN SOLUTION
-    // TODO: loop over k while k < octaves; frequency and amplitude 2^k (exp2); weight min(octaves − k, 1).
+    // TODO: for each k < octaves: frequency and amplitude 2^k (exp2), weights w_k(kept) and w_k(octaves).
     // STUB: return TEXGL_TODO(0.0);
     float sum = 0.0;
     for (int k = 0; k < TEXGL_MAX_OCTAVES && float(k) < octaves; ++k) {
         float f = exp2(float(k));
-        float weight = min(octaves - float(k), 1.0);  // 1, then the last octave's fraction
-        sum += weight * abs(texgl_noise(f * p)) / f;
+        float near = clamp(kept - float(k), 0.0, 1.0);  // the part of octave k the pixel can show
+        float far = clamp(octaves - float(k), 0.0, 1.0) - near;  // the part it averages away
+        float n = near > 0.0 ? abs(texgl_noise(f * p)) : 0.0;
+        sum += (near * n + far * TEXGL_NOISE_ABS_MEAN) / f;
     }
     return sum;
     // END SOLUTION
 }
 
-// Frequency clamping (the standard filter for procedural textures): how many octaves the pixel can show.
+// Frequency clamping (the standard filter for procedural textures): how many octaves the pixel can show (`kept`).
 // w = max(|∂p/∂x|, |∂p/∂y|) is the pixel's size in object-space units; octave k has cells 2^−k wide and is kept
 // while a cell spans at least two pixels (Nyquist), 2^−k ≥ 2w, that is for k < −log2 w. Return
 // clamp(−log2 w, 0, octaves) (w = 0: every octave).
@@ -45,22 +49,23 @@ float octave_limit(vec3 dpdx, vec3 dpdy, float octaves) {
     // END SOLUTION
 }
 
-// Marble: stripes across x, bent by turbulence: ½ + ½ sin(frequency·x + amplitude·turbulence(p, octaves)), in [0, 1].
-float marble(vec3 p, float frequency, float amplitude, float octaves) {
+// Marble: stripes across x, bent by turbulence: ½ + ½ sin(frequency·x + amplitude·turbulence(p, octaves, kept)), in
+// [0, 1].
+float marble(vec3 p, float frequency, float amplitude, float octaves, float kept) {
     // BEGIN SOLUTION
     // TODO: the sine of the phase, remapped from [−1, 1] to [0, 1].
     // STUB: return TEXGL_TODO(0.0);
-    return 0.5 + 0.5 * sin(frequency * p.x + amplitude * turbulence(p, octaves));
+    return 0.5 + 0.5 * sin(frequency * p.x + amplitude * turbulence(p, octaves, kept));
     // END SOLUTION
 }
 
-// Wood: rings around the z axis, made wavy by turbulence: frac(rings·r + amplitude·turbulence(p, octaves)), with
-// r = √(x² + y²) the distance to the axis; in [0, 1).
-float wood(vec3 p, float rings, float amplitude, float octaves) {
+// Wood: rings around the z axis, made wavy by turbulence: frac(rings·r + amplitude·turbulence(p, octaves, kept)),
+// with r = √(x² + y²) the distance to the axis; in [0, 1).
+float wood(vec3 p, float rings, float amplitude, float octaves, float kept) {
     // BEGIN SOLUTION
     // TODO: r, then the fractional part of the ring's phase.
     // STUB: return TEXGL_TODO(0.0);
-    return fract(rings * length(p.xy) + amplitude * turbulence(p, octaves));
+    return fract(rings * length(p.xy) + amplitude * turbulence(p, octaves, kept));
     // END SOLUTION
 }
 
@@ -93,18 +98,19 @@ vec4 sample_volume(sampler3D tex, vec3 p, int wrap) {
 
 // The material's colour at the object-space point p, whose screen derivatives are dpdx, dpdy (zero: unfiltered).
 // Scale p (and its derivatives) by u_solid_scale; SOLID_VOLUME reads the volume at ½ + ½ q (its [0, 1]³ spans
-// [−1, 1]³) with u_solid_wrap; the procedures blend u_solid_colour_a and _b by their value, with the octaves
-// that octave_limit leaves of u_solid_octaves (u_solid_frequency is marble's frequency and wood's rings).
+// [−1, 1]³) with u_solid_wrap; the procedures blend u_solid_colour_a and _b by their value, with u_solid_octaves
+// octaves of which octave_limit keeps `kept` (u_solid_frequency is marble's frequency and wood's rings).
 vec3 solid_texture(vec3 p, vec3 dpdx, vec3 dpdy) {
     // BEGIN SOLUTION
     // TODO: the scaled point, the volume or the procedure with its clamped octaves, then the colour.
     // STUB: return TEXGL_TODO(vec3(0.0));
     vec3 q = p * u_solid_scale;
     if (u_solid_procedure == SOLID_VOLUME) return sample_volume(u_solid_volume, 0.5 + 0.5 * q, u_solid_wrap).rgb;
-    float octaves = octave_limit(dpdx * u_solid_scale, dpdy * u_solid_scale, u_solid_octaves);
-    float v = u_solid_procedure == SOLID_MARBLE ? marble(q, u_solid_frequency, u_solid_amplitude, octaves)
-            : u_solid_procedure == SOLID_WOOD ? wood(q, u_solid_frequency, u_solid_amplitude, octaves)
-            : turbulence(q, octaves);
+    float o = u_solid_octaves;
+    float kept = octave_limit(dpdx * u_solid_scale, dpdy * u_solid_scale, o);
+    float v = u_solid_procedure == SOLID_MARBLE ? marble(q, u_solid_frequency, u_solid_amplitude, o, kept)
+            : u_solid_procedure == SOLID_WOOD ? wood(q, u_solid_frequency, u_solid_amplitude, o, kept)
+            : turbulence(q, o, kept);
     return mix(u_solid_colour_a, u_solid_colour_b, v);
     // END SOLUTION
 }

@@ -12,7 +12,7 @@ pytestmark = pytest.mark.gl
 FETCH = "sum += w.x * w.y * w.z * texelFetch(tex, j, 0);"
 # name: ([(text in the solution, its mutant)], the tests that judge it, a phrase the failing message must contain)
 MUTANTS: dict[str, tuple[list[tuple[str, str]], tuple[str, ...], str]] = {
-    "turbulence without abs": ([("abs(texgl_noise(f * p))", "texgl_noise(f * p)")], ("test_turbulence",),
+    "turbulence without abs": ([("? abs(texgl_noise(f * p))", "? texgl_noise(f * p)")], ("test_turbulence",),
                                "absolute value is missing"),
     "octaves scaled by 2k instead of 2^k": ([("float f = exp2(float(k));", "float f = max(2.0 * float(k), 1.0);")],
                                             ("test_turbulence",), "not 2k"),
@@ -25,10 +25,12 @@ MUTANTS: dict[str, tuple[list[tuple[str, str]], tuple[str, ...], str]] = {
     "wood around the origin": ([("fract(rings * length(p.xy)", "fract(rings * length(p)")], ("test_procedure[wood]",),
                                "distance to the axis"),
     "marble not remapped": ([("return 0.5 + 0.5 * sin(", "return sin(")], ("test_procedure[marble]",), "[0, 1]"),
+    "clamped octaves dropped": ([("far * TEXGL_NOISE_ABS_MEAN", "far * 0.0")], ("test_turbulence",), "were dropped"),
 }
 # Submissions: no two mutants of one hook together (both turbulence mutants would meet in test_turbulence).
 GROUPS = [["turbulence without abs", "texture in world space", "volume indices swapped", "octave limit without the minus",
-           "wood around the origin", "marble not remapped"], ["octaves scaled by 2k instead of 2^k"]]
+           "wood around the origin", "marble not remapped"], ["octaves scaled by 2k instead of 2^k"],
+          ["clamped octaves dropped"]]
 
 
 def test_groups_cover_every_mutant():

@@ -57,3 +57,9 @@ def test_noise_has_period_256_along_each_axis(prober):
 def test_the_oracle_reads_the_glsl_table():
     assert sorted(oracle.PERM[:256].tolist()) == list(range(256))
     assert oracle.PERM[:12].tolist() == [151, 160, 137, 91, 90, 15, 131, 13, 201, 95, 96, 53]  # Perlin's
+
+
+def test_the_stated_mean_of_abs_noise_is_measured():
+    """TEXGL_NOISE_ABS_MEAN, what frequency clamping puts in place of an octave, is the noise's own mean of |n|."""
+    p = np.random.default_rng(3).uniform(0.0, oracle.PERIOD, (400_000, 3))
+    assert abs(np.abs(oracle.noise(p)).mean() - oracle.NOISE_ABS_MEAN) < 1e-3

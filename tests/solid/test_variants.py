@@ -12,8 +12,10 @@ pytestmark = pytest.mark.gl
 LOOP = """    float sum = 0.0;
     for (int k = 0; k < TEXGL_MAX_OCTAVES && float(k) < octaves; ++k) {
         float f = exp2(float(k));
-        float weight = min(octaves - float(k), 1.0);  // 1, then the last octave's fraction
-        sum += weight * abs(texgl_noise(f * p)) / f;
+        float near = clamp(kept - float(k), 0.0, 1.0);  // the part of octave k the pixel can show
+        float far = clamp(octaves - float(k), 0.0, 1.0) - near;  // the part it averages away
+        float n = near > 0.0 ? abs(texgl_noise(f * p)) : 0.0;
+        sum += (near * n + far * TEXGL_NOISE_ABS_MEAN) / f;
     }
     return sum;"""
 TRILINEAR = """    vec4 sum = vec4(0.0);
@@ -41,23 +43,24 @@ VARIANTS: list[tuple[str, str]] = [
     # object_point: the inverse of the 3×3 part applied after removing the translation
     ("return (inverse(model) * vec4(world_pos, 1.0)).xyz;",
      "return inverse(mat3(model)) * (world_pos - model[3].xyz);"),
-    # turbulence: the frequency doubled in the loop, the last octave's weight by fract, summed from the top octave
-    (LOOP, """    float sum = 0.0;
-    int whole = int(min(octaves, float(TEXGL_MAX_OCTAVES)));
-    float f = exp2(float(whole));
-    if (whole < TEXGL_MAX_OCTAVES) sum = fract(octaves) * abs(texgl_noise(f * p)) / f;
-    for (int k = whole - 1; k >= 0; --k) {
-        f *= 0.5;
-        sum += abs(texgl_noise(f * p)) / f;
+    # turbulence: the frequency doubled in the loop, the shown part and the mean apart, every octave evaluated
+    (LOOP, """    float shown = 0.0, mean = 0.0, f = 1.0;
+    for (int k = 0; k < TEXGL_MAX_OCTAVES; ++k) {
+        float all = clamp(octaves - float(k), 0.0, 1.0);
+        float near = min(clamp(kept - float(k), 0.0, 1.0), all);
+        shown += near * abs(texgl_noise(f * p)) / f;
+        mean += (all - near) / f;
+        f += f;
     }
-    return sum;"""),
+    return shown + TEXGL_NOISE_ABS_MEAN * mean;"""),
     # octave_limit: log2 of 1/w, w from the squared lengths
     ("float w = max(length(dpdx), length(dpdy));\n    return clamp(-log2(w), 0.0, octaves);",
      "float w = sqrt(max(dot(dpdx, dpdx), dot(dpdy, dpdy)));\n    return min(max(log2(1.0 / w), 0.0), octaves);"),
-    ("return 0.5 + 0.5 * sin(frequency * p.x + amplitude * turbulence(p, octaves));",
-     "float s = sin(frequency * p.x + amplitude * turbulence(p, octaves));\n    return 0.5 * (s + 1.0);"),
-    ("return fract(rings * length(p.xy) + amplitude * turbulence(p, octaves));",
-     "float x = rings * sqrt(p.x * p.x + p.y * p.y) + amplitude * turbulence(p, octaves);\n    return x - floor(x);"),
+    ("return 0.5 + 0.5 * sin(frequency * p.x + amplitude * turbulence(p, octaves, kept));",
+     "float s = sin(frequency * p.x + amplitude * turbulence(p, octaves, kept));\n    return 0.5 * (s + 1.0);"),
+    ("return fract(rings * length(p.xy) + amplitude * turbulence(p, octaves, kept));",
+     "float x = rings * sqrt(p.x * p.x + p.y * p.y) + amplitude * turbulence(p, octaves, kept);\n"
+     "    return x - floor(x);"),
     (TRILINEAR, LERPS),
 ]
 

@@ -1,5 +1,6 @@
 """07_solid, public tests: object_point on identity, translated, rotated, scaled and general model matrices;
-turbulence on whole and fractional octave counts, far points and lattice points; octave_limit (frequency clamping)
+turbulence on whole and fractional octave counts, far points and lattice points, with every octave kept or some
+or all clamped away (replaced by the mean of |noise|); octave_limit (frequency clamping)
 on footprints from 1e-5 to 10 units, at powers of two and with zero derivatives; marble and wood with and without
 turbulence; sample_volume on a 4×5×3 volume and on 1×1×N and N×1×1 ones, both wraps, texel edges one ulp either side;
 then renders: a marble cube, a wood sphere, a cube cut from a volume, and the same cube moved with its camera (the
@@ -22,7 +23,7 @@ def test_object_point(probe, expect):
 @pytest.mark.points(3)
 @pytest.mark.partial_credit
 def test_turbulence(probe, expect):
-    """turbulence: whole and fractional octaves, none, far points, lattice points"""
+    """turbulence: whole and fractional octaves, none, far points, lattice points; all kept, some or all clamped"""
     checks.check_turbulence(probe, expect, *checks.turbulence_inputs())
 
 

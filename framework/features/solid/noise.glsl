@@ -21,6 +21,11 @@ const int TEXGL_PERM[256] = int[256](
     49, 192, 214, 31, 181, 199, 106, 157, 184, 84, 204, 176, 115, 121, 50, 45, 127, 4, 150, 254, 138, 236, 205, 93,
     222, 114, 67, 29, 24, 72, 243, 141, 128, 195, 78, 66, 215, 61, 156, 180);
 
+// The mean of |texgl_noise| over its period (measured on 2·10⁶ uniform points, framework/oracles/solid.py and
+// tests/solid/test_noise.py: 0.2204): what an octave too fine for the pixel averages to, so frequency clamping
+// replaces such an octave of turbulence by this value rather than by 0 (which would darken it).
+const float TEXGL_NOISE_ABS_MEAN = 0.2204;
+
 int texgl_perm(int i) { return TEXGL_PERM[i & 255]; }
 
 // 6t⁵ − 15t⁴ + 10t³: C² at the cell faces (Perlin 2002), where 3t² − 2t³ was only C¹.
