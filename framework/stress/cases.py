@@ -13,6 +13,7 @@ import numpy as np
 
 from framework.hooks import SOLUTIONS, load_python
 from framework.oracles import mapping, prefiltering, reconstruction
+from framework.stress import solid
 from framework.stress.model import Group
 
 F32 = np.float32
@@ -222,6 +223,7 @@ BUILDERS: dict[str, Callable[[], list[Group]]] = {
     "sample_bilinear": lambda: sampler_cases("sample_bilinear", reconstruction.sample_bilinear),
     "sample_hermite": lambda: sampler_cases("sample_hermite", reconstruction.sample_hermite),
     "sample_sat": sat_cases,
+    **solid.BUILDERS,  # 07_solid (framework/stress/solid.py)
 }
 
 

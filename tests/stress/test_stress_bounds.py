@@ -39,6 +39,12 @@ BOUNDS = {
     "sample_bilinear": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
     "sample_hermite": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
     "sample_sat": lambda o: 1e-6,
+    # 07_solid: the point within 1e-6 of cond(M)·|p|; turbulence within 2e-6 (the noise's float32 arithmetic);
+    # octave_limit within 1e-6; marble and wood within 1e-5 for |p| ≤ 4 and 2e-3 to |p| = 1e3 (the phase's
+    # rounding: 4 ulps of 8e3); sample_volume's weights as bilinear's, 2 ulps of the largest texel coordinate.
+    "object_point": lambda o: 1e-6, "turbulence": lambda o: 2e-6, "octave_limit": lambda o: 1e-6,
+    "marble": lambda o: 1e-5 if "≤ 4" in o.label else 2e-3, "wood": lambda o: 1e-5 if "≤ 4" in o.label else 2e-3,
+    "sample_volume": lambda o: 2 * max(int(n) for n in o.label.split(":")[0].split("×")) * F24 + 1e-6,
 }
 
 
