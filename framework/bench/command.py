@@ -31,7 +31,7 @@ def run(quick: bool, size: tuple[int, int], backend: str | None, runs: int | Non
                 "backend": context.backend, "size": list(size), "runs": runs, "quick": quick,
                 "cases": [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
                 "features": [feature_cost.measure_case(context, c, size, runs) for c in (CASES if quick else feature_cost.feature_cases())],
-                "solid": [solid.measure_case(context, c, size, runs, ss, quick) for c in solid.SOLID_CASES]}
+                "solid": [solid.measure_case(context, c, solid.case_size(size), runs, ss, quick) for c in solid.cases(quick)]}
     finally:
         context.release()
 

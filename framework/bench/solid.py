@@ -30,8 +30,11 @@ class SolidMethod:
 
 SOLID_METHODS = (SolidMethod("every octave (no filter)", "none"), SolidMethod("frequency clamping", "clamp"),
                  SolidMethod("supersampling 2²", "supersample", 2), SolidMethod("supersampling 4²", "supersample", 4))
-QUICK_SOLID = ("none", "clamp", "supersampling 2²")
+QUICK_SOLID = ("every octave (no filter)", "frequency clamping", "supersampling 2²")
 BASE = "frequency clamping"
+# The solid cases render at half the bench's size: on llvmpipe a frame of 8-octave noise costs 10 to 100 times a
+# texture lookup (150 ms at 512² unfiltered, 2.4 s supersampled 4²), and the truth at 8² samples a pixel more.
+SCALE_DOWN = 2
 
 
 @dataclass(frozen=True)
@@ -42,6 +45,15 @@ class SolidCase:
 
 SOLID_CASES = (SolidCase("grazing turbulence plane", SCENES / "07_solid" / "plane_turbulence.toml"),
                SolidCase("marble teapot", SCENES / "07_solid" / "marble_teapot.toml"))
+QUICK_CASES = SOLID_CASES[:1]
+
+
+def cases(quick: bool) -> tuple[SolidCase, ...]:
+    return QUICK_CASES if quick else SOLID_CASES
+
+
+def case_size(size: tuple[int, int]) -> tuple[int, int]:
+    return max(1, size[0] // SCALE_DOWN), max(1, size[1] // SCALE_DOWN)
 
 
 def with_solid_filter(scene: Scene, method: SolidMethod, size: tuple[int, int]) -> Scene:
@@ -55,7 +67,7 @@ def measure_case(context, case: SolidCase, size: tuple[int, int], runs: int, ss:
     from framework.hooks import resolver
     from framework.renderer import Renderer
 
-    methods = [m for m in SOLID_METHODS if not quick or m.filter in QUICK_SOLID or m.name in QUICK_SOLID]
+    methods = [m for m in SOLID_METHODS if not quick or m.name in QUICK_SOLID]
     shipped = load(case, size)
     big = Renderer(context, resolver(solution=True)).render(
         with_solid_filter(shipped, SOLID_METHODS[0], (size[0] * ss, size[1] * ss))).pixels[..., :3]
@@ -72,13 +84,14 @@ def measure_case(context, case: SolidCase, size: tuple[int, int], runs: int, ss:
     for row, on in zip(rows, pareto.front([(r["ms"], r["rms"]) for r in rows])):
         row["pareto"] = on
     return {"name": case.name, "scene": case.path.relative_to(SCENES.parent).as_posix(), "truth_ss": ss,
-            "methods": rows}
+            "size": list(size), "methods": rows}
 
 
 def table(cases: list[dict]) -> str:
     if not cases:
         return ""
-    out = [f"Solid textures (07_solid): filtering against a ground truth of the unfiltered texture at "
+    w, h = cases[0].get("size", (0, 0))
+    out = [f"Solid textures (07_solid), at {w}×{h}: filtering against a ground truth of the unfiltered texture at "
            f"{cases[0]['truth_ss']}² samples a pixel, box-filtered. ★: on the Pareto front of (ms, RMS); × clamping: the "
            "median, over rounds, of the frame's time over frequency clamping's in the same round."]
     for case in cases:

@@ -63,3 +63,13 @@ def test_the_stated_mean_of_abs_noise_is_measured():
     """TEXGL_NOISE_ABS_MEAN, what frequency clamping puts in place of an octave, is the noise's own mean of |n|."""
     p = np.random.default_rng(3).uniform(0.0, oracle.PERIOD, (400_000, 3))
     assert abs(np.abs(oracle.noise(p)).mean() - oracle.NOISE_ABS_MEAN) < 1e-3
+
+
+def test_float32_points_lose_precision_as_the_readme_states(prober):
+    """The noise of a float64 point against the GLSL noise of its float32 rounding: within 2 float32 spacings
+    (ulp(|p|), the gradient of the noise is below 2) up to 2²⁰, as the README's table measures."""
+    rng = np.random.default_rng(4)
+    for e in (0, 8, 14, 20):
+        p = 2.0 ** e * (1 + rng.uniform(0, 1, (2000, 3))) * rng.choice([-1, 1], (2000, 3))
+        spacing = 2.0 ** (e + 1 - 23)  # the largest ulp in [2^e, 2^(e+1)]
+        assert np.abs(noise(prober, p) - oracle.noise(p)).max() <= 2 * spacing + 2e-6, e
