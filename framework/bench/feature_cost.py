@@ -13,6 +13,7 @@ import numpy as np
 
 from framework.bench import timing
 from framework.bench.cases import CASES, SCENES, Case, load
+from framework.features.solid.unit import SOLID_HOOKS
 from framework.features.texture import MAPPING_HOOKS, PREFILTER_HOOKS, RECONSTRUCTION_HOOKS
 from framework.plan import RenderPlan, make_plan
 from framework.scene.schema import LOD_FILTERS, PREFILTERED, Scene
@@ -50,6 +51,7 @@ UNUSED: dict[str, Callable[[RenderPlan], RenderPlan | None]] = {
     "01 hooks linked": _linked(MAPPING_HOOKS),
     "02 hooks linked": _linked(RECONSTRUCTION_HOOKS),
     "03 hooks linked": _linked(PREFILTER_HOOKS),
+    "07 hooks linked": _linked(SOLID_HOOKS),
 }
 
 
