@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import SOLUTION  # beside this file
+from solid_files import SOLUTION  # beside this file
 from framework.oracles import solid as oracle
 
 pytestmark = pytest.mark.gl

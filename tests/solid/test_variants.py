@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from conftest import edited  # beside this file
+from solid_files import edited  # beside this file
 
 pytestmark = pytest.mark.gl
 

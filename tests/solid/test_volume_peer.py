@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from autograder import solid as inputs
-from conftest import GL_VOLUME, SOLUTION  # beside this file
+from solid_files import GL_VOLUME, SOLUTION  # beside this file
 from framework.hookspec import HOOKS
 from framework.oracles.expect import EPS32
 
