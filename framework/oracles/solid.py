@@ -260,18 +260,17 @@ def expect_octave_limit(dpdx, dpdy, octaves) -> Expectation:
     """Within the spread of clamp(−log2 w, 0, octaves) over float32 rounding of the derivatives, plus a floor."""
     dpdx, dpdy, octaves = _f32(dpdx), _f32(dpdy), _f32(octaves).reshape(-1)
     w = footprint(dpdx, dpdy)
-    oct_ = octaves
-    value, low, high = tolerance_from_float32(lambda ww, o: np.clip(-np.log2(ww), 0.0, o), [w, oct_],
+    value, low, high = tolerance_from_float32(lambda ww, o: np.clip(-np.log2(ww), 0.0, o), [w, octaves],
                                               rel=(4 * EPS32, 0.0), floor=1e-6)
     exp = Expectation(value=value, low=low, high=high, components=("octaves",))
     with np.errstate(divide="ignore"):
         lw = np.log2(w)
         sum_w = np.linalg.norm(dpdx, axis=1) + np.linalg.norm(dpdy, axis=1)
         min_w = np.minimum(np.linalg.norm(dpdx, axis=1), np.linalg.norm(dpdy, axis=1))
-        wrong = [(L_SIGN, np.clip(lw, 0.0, oct_)), (L_SQUARE, np.clip(-2.0 * lw, 0.0, oct_)),
-                 (L_CLAMP, -lw), (L_CLAMP, np.minimum(-lw, oct_)), (L_CLAMP, np.maximum(-lw, 0.0)),
-                 (L_NYQUIST, np.clip(1.0 - lw, 0.0, oct_)), (L_SUM, np.clip(-np.log2(sum_w), 0.0, oct_)),
-                 (L_MIN, np.clip(-np.log2(min_w), 0.0, oct_))]
+        wrong = [(L_SIGN, np.clip(lw, 0.0, octaves)), (L_SQUARE, np.clip(-2.0 * lw, 0.0, octaves)),
+                 (L_CLAMP, -lw), (L_CLAMP, np.minimum(-lw, octaves)), (L_CLAMP, np.maximum(-lw, 0.0)),
+                 (L_NYQUIST, np.clip(1.0 - lw, 0.0, octaves)), (L_SUM, np.clip(-np.log2(sum_w), 0.0, octaves)),
+                 (L_MIN, np.clip(-np.log2(min_w), 0.0, octaves))]
     return with_mistakes(exp, [mistake(exp, hint, np.where(np.isfinite(v), v, np.nan)) for hint, v in wrong])
 
 
