@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from autograder import oracles
+from autograder.expect import ProbeFailure
 from autograder.grids import ulp_either_side
 
 oracle = oracles.load("solid")
@@ -202,8 +203,6 @@ MOVED_TOLERANCE = 0.01  # mean |difference|: the same object seen the same way f
 
 def check_moved(still: np.ndarray, moved: np.ndarray) -> None:
     """Fails (ProbeFailure, naming the mistake) unless the two renders, the object and the camera moved together, agree."""
-    from autograder.expect import ProbeFailure
-
     diff = float(np.abs(still[..., :3].astype(np.float64) - moved[..., :3]).mean())
     if diff > MOVED_TOLERANCE:
         raise ProbeFailure(f"object_a and object_b differ by {diff:.4f} on average (at most {MOVED_TOLERANCE}): "

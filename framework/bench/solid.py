@@ -28,8 +28,9 @@ class SolidMethod:
         return self.samples ** 2
 
 
-SOLID_METHODS = (SolidMethod("every octave (no filter)", "none"), SolidMethod("frequency clamping", "clamp"),
-                 SolidMethod("supersampling 2²", "supersample", 2), SolidMethod("supersampling 4²", "supersample", 4))
+UNFILTERED = SolidMethod("every octave (no filter)", "none")  # also what the ground truth samples
+SOLID_METHODS = (UNFILTERED, SolidMethod("frequency clamping", "clamp"), SolidMethod("supersampling 2²", "supersample", 2),
+                 SolidMethod("supersampling 4²", "supersample", 4))
 QUICK_SOLID = ("every octave (no filter)", "frequency clamping", "supersampling 2²")
 BASE = "frequency clamping"
 # The solid cases render at half the bench's size: on llvmpipe a frame of 8-octave noise costs 10 to 100 times a
@@ -70,7 +71,7 @@ def measure_case(context, case: SolidCase, size: tuple[int, int], runs: int, ss:
     methods = [m for m in SOLID_METHODS if not quick or m.name in QUICK_SOLID]
     shipped = load(case, size)
     big = Renderer(context, resolver(solution=True)).render(
-        with_solid_filter(shipped, SOLID_METHODS[0], (size[0] * ss, size[1] * ss))).pixels[..., :3]
+        with_solid_filter(shipped, UNFILTERED, (size[0] * ss, size[1] * ss))).pixels[..., :3]
     truth = box_down(big, ss)
     scenes = {m.name: with_solid_filter(shipped, m, size) for m in methods}
     renderers = {m.name: Renderer(context, resolver(solution=True)) for m in methods}

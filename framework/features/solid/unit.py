@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from framework.errors import TexglError
 from framework.features.base import Feature, Part
 from framework.features.solid.volume import read_volume
 from framework.hookspec import WRAP_MODES
@@ -90,8 +91,6 @@ class SolidTexture(Feature):
 
 
 def _read(path: Path, where: str) -> np.ndarray:
-    from framework.errors import TexglError
-
     try:
         return read_volume(path)
     except TexglError as error:
