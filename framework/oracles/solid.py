@@ -8,6 +8,7 @@ u = p.x·W, v = p.y·H, w = p.z·D, texel (i, j, k) centred at (i + ½, j + ½, 
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from pathlib import Path
 
@@ -260,8 +261,9 @@ def expect_octave_limit(dpdx, dpdy, octaves) -> Expectation:
     """Within the spread of clamp(−log2 w, 0, octaves) over float32 rounding of the derivatives, plus a floor."""
     dpdx, dpdy, octaves = _f32(dpdx), _f32(dpdy), _f32(octaves).reshape(-1)
     w = footprint(dpdx, dpdy)
-    value, low, high = tolerance_from_float32(lambda ww, o: np.clip(-np.log2(ww), 0.0, o), [w, octaves],
-                                              rel=(4 * EPS32, 0.0), floor=1e-6)
+    with np.errstate(divide="ignore"):  # w = 0: −log2 0 = ∞, clamped to octaves
+        value, low, high = tolerance_from_float32(lambda ww, o: np.clip(-np.log2(ww), 0.0, o), [w, octaves],
+                                                  rel=(4 * EPS32, 0.0), floor=1e-6)
     exp = Expectation(value=value, low=low, high=high, components=("octaves",))
     with np.errstate(divide="ignore"):
         lw = np.log2(w)
@@ -319,12 +321,13 @@ def expect_marble(p, frequency, amplitude, octaves, kept) -> Expectation:
 
 
 def expect_wood(p, rings, amplitude, octaves, kept) -> Expectation:
-    """Modulo 1 (a ring's edge: 0.999 and 0.001 are neighbours)."""
+    """Modulo 1 (a ring's edge: 0.999 and 0.001 are neighbours), and in [0, 1] (float32's fract(−tiny) is 1.0)."""
     p, rings, amplitude, octaves, kept = _f32(p), *(_f32(v).reshape(-1) for v in (rings, amplitude, octaves, kept))
     t = turbulence(p, octaves, kept)
     r = np.hypot(p[:, 0], p[:, 1])
     exp = _phase_expectation(lambda x, tt: np.mod(x + amplitude * tt, 1.0), rings * r, t, octaves,
                              period=(1.0,))
+    exp = dataclasses.replace(exp, bounds=(np.zeros_like(exp.value), np.ones_like(exp.value)))  # fract: [0, 1]
     wrong = [(W_ORIGIN, wood(p, rings, amplitude, octaves, kept, radius=lambda q: np.linalg.norm(q, axis=1))),
              (T_ABS, wood(p, rings, amplitude, octaves, kept, turb=lambda q, o, c: turbulence(q, o, c, absolute=False))),
              (T_LINEAR, wood(p, rings, amplitude, octaves, kept,
