@@ -73,6 +73,12 @@ HOOKS: dict[str, HookSpec] = {s.name: s for s in [
     _spec("sample_sat", "03_prefiltering", "prefilter.glsl",
           "sample_sat(u_probe_sat_lo, u_probe_sat_hi, texgl_arg(3), texgl_arg(0).xy, texgl_arg(1).xy,"
           " texgl_arg(1).zw, int(texgl_arg(2).x))", ["st", "(dst_dx, dst_dy)", "wrap", "scale"], "vec4", 4),
+    # 04_bump: the bump normal (fragment stage) and the displacement (vertex stage; probed in a fragment stage).
+    _spec("bump_normal", "04_bump", "bump.glsl",
+          "bump_normal(texgl_arg(0).xyz, texgl_arg(1).xyz, texgl_arg(2).xyz, texgl_arg(3).x, texgl_arg(3).y)",
+          ["N", "P_u", "P_v", "(d_u, d_v)"], "vec3", 3),
+    _spec("displace", "04_bump", "displace.glsl", "displace(texgl_arg(0).xyz, texgl_arg(1).xyz, texgl_arg(2).x)",
+          ["p", "n", "d"], "vec3", 3),
 ]}
 
 # numpy hooks (run on the CPU by framework.gpu.prefiltered; tests call them directly): name → "assignment/file".
@@ -80,6 +86,8 @@ PYTHON_HOOKS: dict[str, str] = {
     "build_mip_pyramid": "03_prefiltering/prefilter.py",
     "build_rip_map": "03_prefiltering/prefilter.py",
     "build_sat": "03_prefiltering/prefilter.py",
+    # 04_bump: the height image's two partial derivatives (the `precomputed` derivatives of a bump map)
+    "height_gradients": "04_bump/bump.py",
 }
 
 WRAP_MODES = {"repeat": 0, "clamp": 1}  # hook_support.glsl's WRAP_REPEAT, WRAP_CLAMP

@@ -13,16 +13,19 @@ class Mesh:
 
     positions (N,3), normals (N,3) unit length, uvs (N,2) float32; indices (M,3) uint32, counter-clockwise
     seen from outside. uvs are the shape's own parameterisation (u around, v up), in [0,1] for primitives.
+    tangents (N,6) float32: the tangent frame (P_u, P_v) = (∂P/∂u, ∂P/∂v) per vertex, object space, never
+    degenerate (framework/geometry/tangents.py says how each shape gets it and what replaces a degenerate one).
     """
 
     positions: np.ndarray
     normals: np.ndarray
     uvs: np.ndarray
     indices: np.ndarray
+    tangents: np.ndarray
 
     def __post_init__(self) -> None:
         n = len(self.positions)
-        for name, width in (("positions", 3), ("normals", 3), ("uvs", 2)):
+        for name, width in (("positions", 3), ("normals", 3), ("uvs", 2), ("tangents", 6)):
             arr = getattr(self, name)
             if arr.shape != (n, width) or arr.dtype != np.float32:
                 raise ValueError(f"Mesh.{name}: expected float32 ({n},{width}), got {arr.dtype} {arr.shape}")
@@ -31,6 +34,15 @@ class Mesh:
         if self.indices.size and int(self.indices.max()) >= n:
             raise ValueError(f"Mesh.indices: index {int(self.indices.max())} out of range for {n} vertices")
 
-    def interleaved(self) -> np.ndarray:
-        """Vertex data as one float32 array, position | normal | uv per vertex (the shaders' layout)."""
-        return np.hstack([self.positions, self.normals, self.uvs]).astype(np.float32, copy=False)
+    def interleaved(self, attributes: tuple[str, ...] = ()) -> np.ndarray:
+        """Vertex data as one float32 array, position | normal | uv per vertex (the shaders' layout), then each
+        extra attribute a plan asks for ("tangents": P_u | P_v, surface_vertex.glsl's in_tangent_u/_v)."""
+        unknown = set(attributes) - set(EXTRA_ATTRIBUTES)
+        if unknown:
+            raise ValueError(f"unknown mesh attribute(s) {sorted(unknown)}; allowed: {', '.join(EXTRA_ATTRIBUTES)}")
+        columns = [self.positions, self.normals, self.uvs] + [getattr(self, EXTRA_ATTRIBUTES[a]) for a in attributes]
+        return np.hstack(columns).astype(np.float32, copy=False)
+
+
+# An extra attribute's name in a plan → the Mesh field that holds it.
+EXTRA_ATTRIBUTES = {"tangents": "tangents"}

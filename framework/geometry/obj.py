@@ -13,6 +13,7 @@ import numpy as np
 
 from ..errors import TexglError
 from .mesh import Mesh
+from .tangents import from_triangles
 
 MAX_ELEMENTS = 10_000_000  # per list (v, vt, vn, triangles): far beyond any teaching model, bounded memory
 MAX_LINE_BYTES = 1 << 20
@@ -112,7 +113,7 @@ def _unit(vectors: np.ndarray, fallback: np.ndarray) -> np.ndarray:
 
 def load_obj(path: str | Path) -> Mesh:
     """Read an OBJ file into a Mesh: polygons are fan-triangulated, corners with equal (v, vt, vn) become
-    one vertex, missing uvs are (0, 0) and missing normals are area-weighted averages of the faces around
+    one vertex, missing uvs are (0, 0) (their tangent frames are tangents.py's fallback) and missing normals are area-weighted averages of the faces around
     the position. Statements other than v, vt, vn and f (o, g, s, usemtl, mtllib, ...) are ignored."""
     path = Path(path)
     reader = _Reader(path)
@@ -157,4 +158,5 @@ def load_obj(path: str | Path) -> Mesh:
         normals=normals.astype(np.float32),
         uvs=uvs.astype(np.float32),
         indices=triangles.astype(np.uint32),
+        tangents=from_triangles(positions, normals, uvs, triangles),
     )

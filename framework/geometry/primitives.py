@@ -13,6 +13,7 @@ import numpy as np
 
 from .grid import grid_triangles
 from .mesh import Mesh
+from .tangents import complete
 
 
 def _check_count(name: str, value: int, minimum: int) -> None:
@@ -27,13 +28,18 @@ def _check_length(name: str, value: float) -> None:
         raise ValueError(f"{name} must be a positive number, got {value!r}")
 
 
-def _mesh(positions: np.ndarray, normals: np.ndarray, uvs: np.ndarray, indices: np.ndarray) -> Mesh:
-    """Flatten (..., k) grids into a Mesh with the dtypes the GPU upload expects."""
+def _mesh(positions: np.ndarray, normals: np.ndarray, uvs: np.ndarray, indices: np.ndarray,
+          tangent_u: np.ndarray, tangent_v: np.ndarray) -> Mesh:
+    """Flatten (..., k) grids into a Mesh with the dtypes the GPU upload expects; the analytic tangents
+    ∂P/∂u, ∂P/∂v go through tangents.complete (its fallback where they degenerate: the poles)."""
+    frame = [np.broadcast_to(t, normals.shape).reshape(-1, 3) for t in (tangent_u, tangent_v)]
+    normals = normals.reshape(-1, 3)
     return Mesh(
         positions=np.ascontiguousarray(positions.reshape(-1, 3), dtype=np.float32),
-        normals=np.ascontiguousarray(normals.reshape(-1, 3), dtype=np.float32),
+        normals=np.ascontiguousarray(normals, dtype=np.float32),
         uvs=np.ascontiguousarray(uvs.reshape(-1, 2), dtype=np.float32),
         indices=np.ascontiguousarray(indices, dtype=np.uint32),
+        tangents=complete(normals, *frame),
     )
 
 
@@ -48,7 +54,8 @@ def plane(size: float = 2.0, segments: int = 1) -> Mesh:
     v, u = np.meshgrid(t, t, indexing="ij")
     positions = np.stack([(u - 0.5) * size, (v - 0.5) * size, np.zeros_like(u)], axis=-1)
     normals = np.broadcast_to([0.0, 0.0, 1.0], positions.shape)
-    return _mesh(positions, normals, np.stack([u, v], axis=-1), grid_triangles(segments, segments))
+    return _mesh(positions, normals, np.stack([u, v], axis=-1), grid_triangles(segments, segments),
+                 np.array([size, 0.0, 0.0]), np.array([0.0, size, 0.0]))
 
 
 # Each cube face as (normal, s, t): s x t = normal, u runs along s and v along t. Side faces have v up (+z).
@@ -67,14 +74,16 @@ def cube(size: float = 2.0) -> Mesh:
     normal and its own full [0,1] uv square (a shared corner cannot carry three normals)."""
     _check_length("size", size)
     corners = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=np.float64)
-    positions, normals, uvs, indices = [], [], [], []
+    positions, normals, uvs, indices, tangent_u, tangent_v = [], [], [], [], [], []
     for face, (n, s, t) in enumerate(_CUBE_FACES):
         n, s, t = (np.array(a, dtype=np.float64) for a in (n, s, t))
         positions.append(size / 2 * (n + np.outer(2 * corners[:, 0] - 1, s) + np.outer(2 * corners[:, 1] - 1, t)))
         normals.append(np.tile(n, (4, 1)))
         uvs.append(corners)
         indices.append(4 * face + np.array([[0, 1, 2], [0, 2, 3]]))
-    return _mesh(np.concatenate(positions), np.concatenate(normals), np.concatenate(uvs), np.concatenate(indices))
+        tangent_u.append(np.tile(size * s, (4, 1)))  # u runs the face's side along s
+        tangent_v.append(np.tile(size * t, (4, 1)))
+    return _mesh(*(np.concatenate(c) for c in (positions, normals, uvs, indices, tangent_u, tangent_v)))
 
 
 def uv_sphere(radius: float = 1.0, segments: int = 64, rings: int = 32) -> Mesh:
@@ -91,8 +100,15 @@ def uv_sphere(radius: float = 1.0, segments: int = 64, rings: int = 32) -> Mesh:
     v, u = np.meshgrid(np.linspace(0.0, 1.0, rings + 1), np.linspace(0.0, 1.0, segments + 1), indexing="ij")
     theta, phi = np.pi * v, 2 * np.pi * u
     normals = np.stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)], axis=-1)
+    # ∂P/∂u = 2π ∂P/∂φ; the mesh's v is 1 − θ/π, so ∂P/∂v = −π ∂P/∂θ (towards the north pole). P_u vanishes at the
+    # poles: the fallback frame there (tangents.complete).
+    tangent_u = 2 * np.pi * radius * np.stack([-np.sin(theta) * np.sin(phi), np.sin(theta) * np.cos(phi),
+                                               np.zeros_like(phi)], axis=-1)
+    tangent_v = -np.pi * radius * np.stack([np.cos(theta) * np.cos(phi), np.cos(theta) * np.sin(phi), -np.sin(theta)],
+                                           axis=-1)
     # d/dphi x d/dtheta points inward, hence flip.
-    return _mesh(radius * normals, normals, np.stack([u, 1.0 - v], axis=-1), grid_triangles(segments, rings, flip=True))
+    return _mesh(radius * normals, normals, np.stack([u, 1.0 - v], axis=-1), grid_triangles(segments, rings, flip=True),
+                 tangent_u, tangent_v)
 
 
 def _cap(radius: float, z: float, segments: int, first: int) -> tuple[np.ndarray, ...]:
@@ -107,7 +123,10 @@ def _cap(radius: float, z: float, segments: int, first: int) -> tuple[np.ndarray
     fan = np.stack([np.zeros(segments, dtype=int), 1 + i, 1 + (i + 1) % segments], axis=1)
     if z < 0:
         fan = fan[:, ::-1]
-    return positions, normals, (xy + 1) / 2, fan + first
+    # ∂P/∂u = (2r, 0, 0), ∂P/∂v = (0, 2r, 0): left-handed on the bottom cap (P_u × P_v = +z, the normal −z)
+    tangent_u = np.tile([2 * radius, 0.0, 0.0], (len(xy), 1))
+    tangent_v = np.tile([0.0, 2 * radius, 0.0], (len(xy), 1))
+    return positions, normals, (xy + 1) / 2, fan + first, tangent_u, tangent_v
 
 
 def cylinder(radius: float = 1.0, height: float = 2.0, segments: int = 64, caps: bool = True) -> Mesh:
@@ -124,8 +143,10 @@ def cylinder(radius: float = 1.0, height: float = 2.0, segments: int = 64, caps:
     theta = 2 * np.pi * u
     normals = np.stack([np.cos(theta), np.sin(theta), np.zeros_like(theta)], axis=-1)
     positions = np.stack([radius * normals[..., 0], radius * normals[..., 1], (v - 0.5) * height], axis=-1)
+    tangent_u = 2 * np.pi * radius * np.stack([-normals[..., 1], normals[..., 0], np.zeros_like(theta)], axis=-1)
+    tangent_v = np.broadcast_to([0.0, 0.0, height], positions.shape)
     parts = [(positions.reshape(-1, 3), normals.reshape(-1, 3), np.stack([u, v], axis=-1).reshape(-1, 2),
-              grid_triangles(segments, 1))]
+              grid_triangles(segments, 1), tangent_u.reshape(-1, 3), tangent_v.reshape(-1, 3))]
     if caps:
         side_count = positions.shape[0] * positions.shape[1]
         parts.append(_cap(radius, height / 2, segments, side_count))
@@ -150,4 +171,7 @@ def torus(major: float = 1.0, minor: float = 0.35, segments: int = 64, rings: in
     normals = np.stack([np.cos(psi) * np.cos(phi), np.cos(psi) * np.sin(phi), np.sin(psi)], axis=-1)
     ring_radius = major + minor * np.cos(psi)
     positions = np.stack([ring_radius * np.cos(phi), ring_radius * np.sin(phi), minor * np.sin(psi)], axis=-1)
-    return _mesh(positions, normals, np.stack([u, v], axis=-1), grid_triangles(segments, rings))
+    tangent_u = 2 * np.pi * ring_radius[..., None] * np.stack([-np.sin(phi), np.cos(phi), np.zeros_like(phi)], axis=-1)
+    tangent_v = 2 * np.pi * minor * np.stack([-np.sin(psi) * np.cos(phi), -np.sin(psi) * np.sin(phi), np.cos(psi)],
+                                             axis=-1)
+    return _mesh(positions, normals, np.stack([u, v], axis=-1), grid_triangles(segments, rings), tangent_u, tangent_v)

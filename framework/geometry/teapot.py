@@ -13,6 +13,7 @@ import numpy as np
 
 from .grid import grid_triangles
 from .mesh import Mesh
+from .tangents import complete
 from .teapot_data import PATCHES, VERTICES
 
 # Where d/du x d/dv vanishes (the lid's knob apex and the bottom's centre collapse a whole patch edge to one
@@ -30,15 +31,15 @@ def _bernstein(t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return basis, derivative
 
 
-def _patch_frame(control: np.ndarray, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Positions and unnormalised normals d/du x d/dv on the grid u x v of one patch (control is 4x4x3,
-    rows along v); results are (len(v), len(u), 3)."""
+def _patch_frame(control: np.ndarray, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Positions, unnormalised normals d/du x d/dv and the tangents d/du, d/dv on the grid u x v of one patch
+    (control is 4x4x3, rows along v); results are (len(v), len(u), 3)."""
     bu, du = _bernstein(u)
     bv, dv = _bernstein(v)
     position = np.einsum("vi,uj,ijk->vuk", bv, bu, control)
     tangent_u = np.einsum("vi,uj,ijk->vuk", bv, du, control)
     tangent_v = np.einsum("vi,uj,ijk->vuk", dv, bu, control)
-    return position, np.cross(tangent_u, tangent_v)
+    return position, np.cross(tangent_u, tangent_v), tangent_u, tangent_v
 
 
 def teapot(resolution: int = 8) -> Mesh:
@@ -54,14 +55,16 @@ def teapot(resolution: int = 8) -> Mesh:
     inside = 0.5 + (t - 0.5) * (1 - 2 * _NUDGE)
     uv = np.stack(np.meshgrid(t, t, indexing="xy"), axis=-1)  # uv[row, col] = (u, v)
     cell = grid_triangles(resolution, resolution)
-    positions, normals, uvs, indices = [], [], [], []
+    positions, normals, uvs, indices, tangents = [], [], [], [], []
     for number, patch in enumerate(PATCHES):
         control = points[np.array(patch) - 1].reshape(4, 4, 3)
-        position, normal = _patch_frame(control, t, t)
-        _, nudged = _patch_frame(control, inside, inside)
+        position, normal, tangent_u, tangent_v = _patch_frame(control, t, t)
+        _, nudged, _, _ = _patch_frame(control, inside, inside)
         normal = np.where(np.linalg.norm(normal, axis=-1, keepdims=True) > 1e-9, normal, nudged).reshape(-1, 3)
+        normal = normal / np.linalg.norm(normal, axis=-1, keepdims=True)
         positions.append(position.reshape(-1, 3))
-        normals.append(normal / np.linalg.norm(normal, axis=-1, keepdims=True))
+        normals.append(normal)
+        tangents.append(complete(normal, tangent_u.reshape(-1, 3), tangent_v.reshape(-1, 3)))  # the collapsed edges
         uvs.append(uv.reshape(-1, 2))
         indices.append(cell + number * (resolution + 1) ** 2)
     return Mesh(
@@ -69,4 +72,5 @@ def teapot(resolution: int = 8) -> Mesh:
         normals=np.concatenate(normals).astype(np.float32),
         uvs=np.concatenate(uvs).astype(np.float32),
         indices=np.concatenate(indices).astype(np.uint32),
+        tangents=np.concatenate(tangents),
     )
