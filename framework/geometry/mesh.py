@@ -35,14 +35,13 @@ class Mesh:
             raise ValueError(f"Mesh.indices: index {int(self.indices.max())} out of range for {n} vertices")
 
     def interleaved(self, attributes: tuple[str, ...] = ()) -> np.ndarray:
-        """Vertex data as one float32 array, position | normal | uv per vertex (the shaders' layout), then each
-        extra attribute a plan asks for ("tangents": P_u | P_v, surface_vertex.glsl's in_tangent_u/_v)."""
-        unknown = set(attributes) - set(EXTRA_ATTRIBUTES)
-        if unknown:
-            raise ValueError(f"unknown mesh attribute(s) {sorted(unknown)}; allowed: {', '.join(EXTRA_ATTRIBUTES)}")
-        columns = [self.positions, self.normals, self.uvs] + [getattr(self, EXTRA_ATTRIBUTES[a]) for a in attributes]
+        """Vertex data as one float32 array, position | normal | uv, then each of `attributes`, per vertex (the
+        shaders' layout, gpu/resources.py's `vertex_layout`)."""
+        columns = [self.positions, self.normals, self.uvs] + [self.attribute(a) for a in attributes]
         return np.hstack(columns).astype(np.float32, copy=False)
 
-
-# An extra attribute's name in a plan → the Mesh field that holds it.
-EXTRA_ATTRIBUTES = {"tangents": "tangents"}
+    def attribute(self, name: str) -> np.ndarray:
+        """An extra per-vertex attribute by name: (N, k) float32 ("tangents": P_u | P_v, (N, 6))."""
+        if name == "tangents":
+            return self.tangents
+        raise ValueError(f"Mesh has no vertex attribute {name!r}; allowed: tangents")
