@@ -29,6 +29,7 @@ class Part:
     vertex_pieces: list[str] = field(default_factory=list)  # before surface_vertex.glsl
     hooks: list[str] = field(default_factory=list)  # "assignment/file", included as "hooks/<file>"
     attributes: list[str] = field(default_factory=list)  # mesh attributes beyond position, normal, uv
+    tessellation: int = 1  # the mesh's triangles cut into tessellation² (the finest any unit asks for)
     data: object = None
 
 

@@ -17,6 +17,7 @@ import numpy as np
 from framework.errors import TexglError
 from framework.geometry import build
 from framework.geometry.obj import load_obj
+from framework.geometry.tessellate import subdivide
 from framework.plan.types import MeshPlan, ProgramPlan, TexturePlan
 from framework.shaders.compose import ShaderError, Source, compose
 from framework.textures.image_file import read_image
@@ -101,6 +102,7 @@ class Resources:
         version = (Path(plan.file).stat().st_mtime_ns,) if plan.file else ()
         if (plan, version) not in self._meshes:
             mesh = load_obj(Path(plan.file)) if plan.file else build(plan.shape, **dict(plan.params))
+            mesh = subdivide(mesh, plan.tessellation)
             data = mesh.interleaved(plan.attributes)
             self._meshes[plan, version] = (mesh, data, ("mesh", _digest(data.tobytes(), mesh.indices.tobytes())))
         mesh, data, key = self._meshes[plan, version]
@@ -176,6 +178,17 @@ class Resources:
         key = ("sampler", filt, repeat, plan.anisotropy)
         return self.cached(key, lambda: self.gl.sampler(filter=filt, repeat_x=repeat, repeat_y=repeat,
                                                          anisotropy=plan.anisotropy))
+
+    def content_digest(self, pixels: np.ndarray) -> str:
+        """A cached texture's pixels by content, for a unit's cache keys (what it derives from them)."""
+        return self._content(pixels)
+
+    def hook_version(self, hook: str) -> tuple[str, str]:
+        """(path, content digest) of a hook file, for the cache key of what it builds."""
+        if self.hooks is None:
+            raise TexglError(f"this scene needs the hook file {hook}, and no hook folder was given")
+        path = self.hooks(hook)
+        return str(path), _stamp(path)
 
     def run_python_hook(self, hook: str, function: str, *args: object) -> object:
         """A student's numpy hook `function` of the file `hook` ("assignment/file"): in the grader's sandbox when

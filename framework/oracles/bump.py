@@ -192,9 +192,14 @@ def displace_inputs(seed: int = 41) -> tuple[dict[str, np.ndarray], np.ndarray]:
 
 # --- height_gradients -----------------------------------------------------------------------------------------
 
-def _neighbours(h: np.ndarray, axis: int, wrap: str) -> tuple[np.ndarray, np.ndarray]:
+def _wrap_name(wrap) -> str:
+    """"repeat" or "clamp", from the name or height_gradients' integer (0 repeat, 1 clamp: hookspec.WRAP_MODES)."""
+    return wrap if isinstance(wrap, str) else WRAPS[int(wrap)]
+
+
+def _neighbours(h: np.ndarray, axis: int, wrap) -> tuple[np.ndarray, np.ndarray]:
     """h at index + 1 and index − 1 along `axis`, beyond the border by the wrap mode."""
-    if wrap == "repeat":
+    if _wrap_name(wrap) == "repeat":
         return np.roll(h, -1, axis=axis), np.roll(h, 1, axis=axis)
     n = h.shape[axis]
     idx = np.arange(n)
@@ -211,17 +216,18 @@ def _gradients(h, scale, wrap, spacing=True, half=True, wraps=None) -> np.ndarra
     return np.stack(out, axis=-1)
 
 
-def height_gradients(height, scale: float, wrap: str) -> np.ndarray:
+def height_gradients(height, scale: float, wrap) -> np.ndarray:
     """(H, W, 2) float64: (∂d/∂s, ∂d/∂t) of d = scale·h, per texel (module docstring)."""
     return _gradients(_f32(height), float(np.float32(scale)), wrap)
 
 
-def expect_height_gradients(height, scale: float, wrap: str) -> Expectation:
+def expect_height_gradients(height, scale: float, wrap) -> Expectation:
     """One row per texel, (∂d/∂s, ∂d/∂t), accepted to float32 rounding of the difference, the spacing and the
     scale; the mistakes: no texel spacing, one texel's spacing for a two-texel difference, the other wrap,
     s and t swapped, the scale left out."""
     h = _f32(height)
     s = float(np.float32(scale))
+    wrap = _wrap_name(wrap)
     value = _gradients(h, s, wrap).reshape(-1, 2)
     size = np.array([h.shape[1], h.shape[0]], dtype=np.float64)
     magnitude = np.abs(s) * np.max(np.abs(h)) * size  # the largest term before the difference cancels

@@ -54,7 +54,7 @@ def make_plan(scene: Scene) -> RenderPlan:
         parts = {f.name: part for f in FEATURES if (part := f.draw(obj, i, scene, plan)) is not None}
         attributes = tuple(sorted({a for part in parts.values() for a in part.attributes}))
         mesh = MeshPlan(shape=obj.shape, params=obj.params, file=str(obj.file) if obj.file else None,
-                        attributes=attributes)
+                        attributes=attributes, tessellation=max([1, *(p.tessellation for p in parts.values())]))
         units = tuple((name, part.data) for name, part in parts.items() if part.data is not None)
         plan.draws.append(DrawPlan(object=i, mesh=shared(plan.meshes, mesh),
                                    program=shared(plan.programs, _program(obj, list(parts.values()))), units=units))

@@ -17,6 +17,7 @@ class MeshPlan:
     params: Params
     file: str | None
     attributes: tuple[str, ...] = ()  # beyond position, normal and uv: e.g. "tangents" (only when a unit needs them)
+    tessellation: int = 1  # each triangle cut into tessellation² (geometry/tessellate.py; a displacement asks)
 
 
 @dataclass(frozen=True)

@@ -150,6 +150,14 @@ def _check_texture(tex: s.Texture, t: _Table) -> None:
                       f'it applies to: {", ".join(s.LOD_FILTERS)}')
 
 
+def _check_bump(bump: s.Bump, t: _Table) -> None:
+    if (bump.image is None) == (bump.procedural is None):
+        raise TexglError("give exactly one of image (a file of heights) or procedural (" + ", ".join(s.PROCEDURES)
+                         + ")", file=t.file, where=t.path)
+    if bump.tessellation > 1 and not bump.displace:
+        raise t.error("tessellation", "only a displacement (displace = true) needs a finer mesh")
+
+
 def _check_object(obj: s.Object, t: _Table) -> None:
     if obj.shape == "obj" and obj.file is None:
         raise t.error("file", 'missing; shape = "obj" reads its mesh from a file (a string)')
@@ -161,10 +169,13 @@ def _check_scene(scene: s.Scene, t: _Table) -> None:
     """The vertices of all the scene's meshes (each distinct shape and params once, as they are built once)."""
     total, seen = 0, set()
     for i, obj in enumerate(scene.objects):
-        if obj.shape == "obj" or (obj.shape, obj.params) in seen:
+        bump = obj.material.bump
+        k = bump.tessellation if bump is not None and bump.displace else 1
+        if obj.shape == "obj" or (obj.shape, obj.params, k) in seen:
             continue  # an OBJ file's size is bounded by its reader
-        seen.add((obj.shape, obj.params))
-        count = vertex_count(obj.shape, **dict(obj.params))
+        seen.add((obj.shape, obj.params, k))
+        # subdividing cuts each of at most 2·V triangles into (k+1)(k+2)/2 vertices: at most 6k²·V in all
+        count = vertex_count(obj.shape, **dict(obj.params)) * (1 if k == 1 else 6 * k * k)
         total += count
         if total > MAX_VERTICES:
             settings = ", ".join(f"{k} = {v!r}" for k, v in obj.params) or "its defaults"
@@ -174,6 +185,7 @@ def _check_scene(scene: s.Scene, t: _Table) -> None:
 
 _CHECKS: dict[type, Callable[[Any, _Table], None]] = {
     s.Camera: _check_camera, s.Texture: _check_texture, s.Object: _check_object, s.Scene: _check_scene,
+    s.Bump: _check_bump,
 }
 
 

@@ -12,7 +12,7 @@ from typing import Callable
 
 from framework.geometry import BUILDERS, MAX_VERTICES
 from framework.scene.values import Boolean, Integer, Kind, Number, Vector
-from framework.textures.procedural import MAX_SIZE, PROCEDURAL, uv_grid_problem
+from framework.textures.procedural import MAX_SIZE, PROCEDURAL, noise_problem, uv_grid_problem
 
 # A check across parameters: given all of them (defaults filled in), the key to blame and why, or None.
 Check = Callable[[dict[str, object]], tuple[str, str] | None]
@@ -49,6 +49,11 @@ def _labels_fit(p: dict[str, object]) -> tuple[str, str] | None:
     return ("cells", problem) if problem else None
 
 
+def _noise_fits(p: dict[str, object]) -> tuple[str, str] | None:
+    problem = noise_problem(p["size"], p["cells"], p["octaves"])
+    return ("cells", problem) if problem else None
+
+
 LENGTH = Number(0, low_open=True)  # world units; the vertex cap, not this, bounds memory
 
 
@@ -82,4 +87,14 @@ PROCEDURAL_PARAMS: dict[str, Params] = {
                       "mortar": Number(0, 1, high_open=True), "brick": UNIT_COLOUR, "mortar_colour": UNIT_COLOUR},
                      PROCEDURAL["bricks"], (_at_most("rows", "size"), _at_most("cols", "size"))),
     "mip_debug": Params({"size": TEXTURE_SIZE}, PROCEDURAL["mip_debug"]),
+    # 04_bump's height fields
+    "bumps": Params({"size": TEXTURE_SIZE, "count": Integer(1, MAX_SIZE)}, PROCEDURAL["bumps"],
+                    (_at_most("count", "size"),)),
+    "ridges": Params({"size": TEXTURE_SIZE, "count": Integer(1, MAX_SIZE)}, PROCEDURAL["ridges"],
+                     (_at_most("count", "size"),)),
+    "mortar": Params({"size": TEXTURE_SIZE, "rows": Integer(1, MAX_SIZE), "cols": Integer(1, MAX_SIZE),
+                      "width": Number(0, 0.5, low_open=True, high_open=True)}, PROCEDURAL["mortar"],
+                     (_at_most("rows", "size"), _at_most("cols", "size"))),
+    "noise": Params({"size": TEXTURE_SIZE, "cells": Integer(1, MAX_SIZE), "octaves": Integer(1, 8),
+                     "seed": Integer(0, 2**31 - 1)}, PROCEDURAL["noise"], (_noise_fits,)),
 }

@@ -16,7 +16,7 @@ from typing import Any
 
 from framework.hookspec import HOOKS
 from framework.scene.params import PROCEDURAL_PARAMS, SHAPE_PARAMS
-from framework.scene.values import Choice, File, Integer, Kind, Number, Vector
+from framework.scene.values import Boolean, Choice, File, Integer, Kind, Number, Vector
 
 Vec3 = tuple[float, float, float]
 
@@ -99,12 +99,23 @@ class Camera:
 
 
 @dataclass(frozen=True)
+class Shadow:
+    """04_bump: a directional light's shadow map (framework/features/shadow/): an orthographic depth image of the
+    square of half-width `extent` around the camera's target, seen along the light."""
+
+    size: int = key(1024, Integer(16, 4096))  # texels per side
+    extent: float = key(4.0, POSITIVE)  # world units
+    bias: float = key(0.02, NON_NEGATIVE)  # world units a surface must lie beyond the map's depth to be shadowed
+
+
+@dataclass(frozen=True)
 class Light:
     kind: str = key("directional", Choice(LIGHTS), "type")
     direction: Vec3 = key((-0.4, -0.6, -1.0), DIRECTION)  # directional: the way the light travels
     position: Vec3 = key((0.0, 0.0, 5.0), POINT)  # point
     colour: Vec3 = key((1.0, 1.0, 1.0), COLOUR)
     intensity: float = key(1.0, NON_NEGATIVE)
+    shadow: Shadow | None = table(Shadow, optional=True)  # directional lights only
 
 
 @dataclass(frozen=True)
@@ -128,6 +139,30 @@ class Texture:
         return self.mapping != "uv" or self.filter not in GL_FILTERS
 
 
+# 04_bump: how a bump map's height derivatives come (the slides' two ways): the numpy hook height_gradients
+# computes them once ("précalcul") into a texture, or the fragment stage differences the heights per pixel.
+BUMP_DERIVATIVES = ("precomputed", "on_the_fly")
+BUMP_MAPPINGS = ("uv",)  # the mesh's own uv: the only one the tangent frames (P_u, P_v) are the derivatives along
+MAX_TESSELLATION = 32  # triangles cut into at most 32² for displacement (the scene's vertex cap applies too)
+
+
+@dataclass(frozen=True)
+class Bump:
+    """04_bump: a height field on the surface, d = scale × the image's value (its red channel, linear), in object
+    units along the normal: a bump map perturbs the normal only; with `displace` the vertices move too."""
+
+    image: Path | None = key(None, File())
+    procedural: str | None = key(None, Choice(PROCEDURES))
+    params: tuple[tuple[str, object], ...] = params("procedural", PROCEDURAL_PARAMS)
+    scale: float = key(0.05, Number(-10, 10))  # negative: dents
+    mapping: str = key("uv", Choice(BUMP_MAPPINGS))
+    repeat: tuple[float, float] = key((1.0, 1.0), Vector(2, POSITIVE))
+    wrap: str = key("repeat", Choice(WRAPS))
+    derivatives: str = key("precomputed", Choice(BUMP_DERIVATIVES))
+    displace: bool = key(False, Boolean())
+    tessellation: int = key(1, Integer(1, MAX_TESSELLATION))  # each triangle cut into tessellation² (displace)
+
+
 @dataclass(frozen=True)
 class Material:
     shading: str = key("lambert", Choice(SHADINGS))
@@ -136,6 +171,7 @@ class Material:
     specular: float = key(0.4, NON_NEGATIVE)  # phong
     shininess: float = key(32.0, POSITIVE)  # phong
     texture: Texture | None = table(Texture, optional=True)
+    bump: Bump | None = table(Bump, optional=True)
 
 
 @dataclass(frozen=True)

@@ -172,12 +172,93 @@ def mip_debug(size: int = 256) -> np.ndarray:
     return mip_debug_pyramid(size)[0]
 
 
+# --- height fields (04_bump): grey images whose value is the height, in [0, 1]; every one tiles seamlessly. ---
+
+def _grey(height: np.ndarray) -> np.ndarray:
+    return _rgba(np.repeat(height.astype(np.float32)[..., None], 3, axis=2))
+
+
+def _texel_centres(size: int) -> np.ndarray:
+    return (np.arange(size, dtype=np.float64) + 0.5) / size
+
+
+def bumps(size: int = 256, count: int = 8) -> np.ndarray:
+    """count × count round bumps, h = sin²(π·count·s)·sin²(π·count·t): smooth, every slope a sine."""
+    _int_param("size", size, 1, MAX_SIZE)
+    _int_param("count", count, 1, size)
+    c = np.sin(np.pi * count * _texel_centres(size)) ** 2
+    return _grey(c[:, None] * c[None, :])
+
+
+def ridges(size: int = 256, count: int = 8) -> np.ndarray:
+    """`count` parallel ridges along t (varying with s only), h = |sin(π·count·s)|: sharp valleys, a kink the
+    finite differences smear."""
+    _int_param("size", size, 1, MAX_SIZE)
+    _int_param("count", count, 1, size)
+    row = np.abs(np.sin(np.pi * count * _texel_centres(size)))
+    return _grey(np.broadcast_to(row[None, :], (size, size)))
+
+
+def mortar(size: int = 256, rows: int = 8, cols: int = 4, width: float = 0.08) -> np.ndarray:
+    """bricks' layout as heights: the bricks at 1, the joints (`width` of a course's height) at 0, with a bevel
+    of the same width either side so the slope is finite and the bump has something to show."""
+    _int_param("size", size, 1, MAX_SIZE)
+    _int_param("rows", rows, 1, size)
+    _int_param("cols", cols, 1, size)
+    if isinstance(width, bool) or not isinstance(width, (int, float)) or not 0 < width < 0.5:
+        raise ValueError(f"mortar: width must be a number in (0, 0.5), got {width!r}")
+    t, s = _texel_centres(size) * rows, _texel_centres(size) * cols
+    course = np.floor(t)
+    along = (s[None, :] + (course[:, None] % 2) * 0.5) % 1.0  # running bond: every other course half a brick on
+    across = t % 1.0
+    gap_s = width * cols / rows  # the joint's width in units of a brick's length: the same width on the wall
+    edge = np.minimum(np.minimum(across, 1 - across)[:, None] / width, np.minimum(along, 1 - along) / gap_s)
+    return _grey(np.clip(edge - 1.0, 0.0, 1.0))  # 0 in the joint, a ramp over the bevel, 1 on the brick
+
+
+def noise(size: int = 256, cells: int = 8, octaves: int = 3, seed: int = 1) -> np.ndarray:
+    """Tiling value noise: `octaves` layers of smoothly interpolated random values on cells·2^k lattices
+    (amplitude halving), rescaled to [0, 1]."""
+    _int_param("size", size, 1, MAX_SIZE)
+    _int_param("cells", cells, 1, size)
+    _int_param("octaves", octaves, 1, 8)
+    _int_param("seed", seed, 0, 2**31 - 1)
+    problem = noise_problem(size, cells, octaves)
+    if problem:
+        raise ValueError(f"noise: {problem}")
+    rng = np.random.default_rng(seed)
+    x = _texel_centres(size)
+    total = np.zeros((size, size))
+    for k in range(octaves):
+        n = cells << k
+        lattice = rng.uniform(0, 1, (n, n))
+        f = x * n
+        i = np.floor(f).astype(int)
+        w = f - i
+        w = w * w * (3 - 2 * w)  # smoothstep: the slope is continuous across lattice lines
+        i0, i1 = i % n, (i + 1) % n  # wraps: the noise tiles
+        rows = lattice[i0] * (1 - w)[:, None] + lattice[i1] * w[:, None]
+        total += (rows[:, i0] * (1 - w)[None, :] + rows[:, i1] * w[None, :]) * 0.5**k
+    span = total.max() - total.min()
+    return _grey((total - total.min()) / (span if span > 0 else 1.0))
+
+
+def noise_problem(size: int, cells: int, octaves: int) -> str | None:
+    """Why these noise parameters are refused (its finest lattice, cells·2^(octaves−1), finer than the texels), or None."""
+    finest = cells << (octaves - 1)
+    return None if finest <= size else f"cells·2^(octaves−1) = {finest} lattice cells exceed the size ({size} texels)"
+
+
 PROCEDURAL: dict[str, Callable[..., np.ndarray]] = {
     "checker": checker,
     "uv_grid": uv_grid,
     "zone_plate": zone_plate,
     "bricks": bricks,
     "mip_debug": mip_debug,
+    "bumps": bumps,
+    "ridges": ridges,
+    "mortar": mortar,
+    "noise": noise,
 }
 
 

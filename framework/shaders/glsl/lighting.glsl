@@ -8,6 +8,13 @@ uniform vec3 u_camera_pos;
 uniform float u_ambient;
 uniform float u_specular;
 uniform float u_shininess;
+// How much of light i reaches p (a shadow map's test: framework/features/shadow/ defines the function); 1 without.
+#ifdef TEXGL_SHADOW
+float texgl_visibility(int light, vec3 p);
+#define TEXGL_VISIBILITY(i, p) texgl_visibility(i, p)
+#else
+#define TEXGL_VISIBILITY(i, p) 1.0
+#endif
 
 vec3 texgl_shade(vec3 albedo, vec3 n, vec3 p) {
 #ifdef TEXGL_SHADING_UNLIT
@@ -19,10 +26,11 @@ vec3 texgl_shade(vec3 albedo, vec3 n, vec3 p) {
     for (int i = 0; i < u_light_count; ++i) {
         vec3 l = u_light_kind[i] == 0 ? -normalize(u_light_vec[i]) : normalize(u_light_vec[i] - p);
         float ndotl = max(dot(n, l), 0.0);
-        colour += u_light_colour[i] * albedo * ndotl;
+        vec3 light = u_light_colour[i] * TEXGL_VISIBILITY(i, p);
+        colour += light * albedo * ndotl;
 #ifdef TEXGL_SHADING_PHONG
         vec3 r = reflect(-l, n);
-        if (ndotl > 0.0) colour += u_light_colour[i] * u_specular * pow(max(dot(r, v), 0.0), u_shininess);
+        if (ndotl > 0.0) colour += light * u_specular * pow(max(dot(r, v), 0.0), u_shininess);
 #endif
     }
     return colour;
