@@ -5,9 +5,11 @@ A new feature is a module (or a folder) here with its unit, its pieces and its p
 
 from framework.features.base import Feature, Part  # noqa: F401
 from framework.features.bump import BumpMap
+from framework.features.shadow import ShadowMap
 from framework.features.texture import SurfaceTexture
 
 FEATURES: tuple[Feature, ...] = (
     SurfaceTexture(),
     BumpMap(),
+    ShadowMap(),
 )
