@@ -55,3 +55,9 @@ NEAREST_PLANE = Rule(failthresh=0.05, failpercent=7.0,
 NEAREST_LEVEL_COLOURS = Rule(failthresh=0.05, failpercent=13.5,
                              reason="nearest-mip on the level colours: a legal λ moves each colour's border (11.3 % of "
                                     "pixels); a level off by one or ⌊λ⌋ for ⌈λ + ½⌉ − 1 moves 15 % or more")
+
+# 04_bump: a bump map's renders are smooth functions of the hooks' outputs (correct variants differ by float32
+# rounding, < 1e-5), so CONTINUOUS; with a shadow map, a depth comparison may flip at a shadow's edge when the
+# displaced positions round otherwise, which changes a few edge pixels by a PCF step (1/9 of the light).
+SHADOWED = Rule(failthresh=0.01, failpercent=0.5, hardfail=0.2,
+                reason="a shadow's edge: a depth test may flip where positions round otherwise (one 3×3 PCF step)")

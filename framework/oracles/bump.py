@@ -254,13 +254,13 @@ def height_images(seed: int = 42) -> list[tuple[str, np.ndarray]]:
     rng = np.random.default_rng(seed)
     y, x = np.mgrid[0:12, 0:16]
     return [
-        ("16×12 bumps", 0.5 + 0.5 * np.sin(2 * np.pi * x / 16) * np.cos(2 * np.pi * y / 12)),
-        ("9×7 noise", rng.uniform(0, 1, (7, 9))),
-        ("16×12 ramp", (x / 15.0 + 0.3 * y / 11.0)),
-        ("1×8", rng.uniform(0, 1, (8, 1))),
-        ("8×1", rng.uniform(0, 1, (1, 8))),
-        ("2×2", rng.uniform(0, 1, (2, 2))),
-        ("1×1", rng.uniform(0, 1, (1, 1))),
+        ("16x12 bumps", 0.5 + 0.5 * np.sin(2 * np.pi * x / 16) * np.cos(2 * np.pi * y / 12)),
+        ("9x7 noise", rng.uniform(0, 1, (7, 9))),
+        ("16x12 ramp", (x / 15.0 + 0.3 * y / 11.0)),
+        ("1x8", rng.uniform(0, 1, (8, 1))),
+        ("8x1", rng.uniform(0, 1, (1, 8))),
+        ("2x2", rng.uniform(0, 1, (2, 2))),
+        ("1x1", rng.uniform(0, 1, (1, 1))),
     ]
 
 
