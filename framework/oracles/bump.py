@@ -313,19 +313,33 @@ def displaced_normal(surface, height, u, v) -> np.ndarray:
     return _unit(np.cross(a, b))
 
 
-def bump_error_table(amplitudes=(0.001, 0.01, 0.03, 0.1), n: int = 64) -> list[tuple[str, float, float, float]]:
-    """(shape, amplitude, max angle, mean angle) in degrees between bump_normal (float64, exact d_u, d_v) and the
-    displaced surface's exact normal, on an n × n grid of (u, v) inside (0, 1)² (off the sphere's poles)."""
+def bump_error_cases(amplitude: float, n: int = 48) -> dict[str, tuple[dict[str, np.ndarray], np.ndarray]]:
+    """Per shape: bump_normal's inputs (N, P_u, P_v, d_u, d_v: exact, float64) on an n × n grid of (u, v) inside
+    (0, 1)² (v kept off the sphere's poles), and the displaced surface's exact unit normals there."""
     u, v = np.meshgrid((np.arange(n) + 0.5) / n, 0.05 + 0.9 * (np.arange(n) + 0.5) / n)
     u, v = u.ravel(), v.ravel()
+    cases = {}
+    for shape, (surface, height) in analytic_fields(amplitude).items():
+        _, pu, pv, nn, _, _ = surface(u, v)
+        _, du, dv = height(u, v)
+        inputs = {"N": np.array(nn, float), "P_u": np.array(pu, float), "P_v": np.array(pv, float), "d_u": du, "d_v": dv}
+        cases[shape] = (inputs, displaced_normal(surface, height, u, v))
+    return cases
+
+
+def angle_degrees(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The angle between unit vectors, well conditioned at small angles."""
+    return np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1), np.sum(a * b, axis=-1)))
+
+
+def bump_error_table(bump=None, amplitudes=(0.001, 0.01, 0.03, 0.1)) -> list[tuple[str, float, float, float]]:
+    """(shape, amplitude, max angle, mean angle) in degrees between a bump_normal (`bump(N, P_u, P_v, d_u, d_v)`;
+    default the float64 formula) and the displaced surface's exact normal (bump_error_cases)."""
+    bump = bump or _perturbed
     rows = []
     for amplitude in amplitudes:
-        for shape, (surface, height) in analytic_fields(amplitude).items():
-            _, pu, pv, nn, _, _ = surface(u, v)
-            _, du, dv = height(u, v)
-            bumped = _perturbed(np.asarray(nn, float), np.asarray(pu, float), np.asarray(pv, float), du, dv)
-            exact = displaced_normal(surface, height, u, v)
-            angle = np.degrees(np.arctan2(np.linalg.norm(np.cross(bumped, exact), axis=-1),
-                                          np.sum(bumped * exact, axis=-1)))  # well conditioned at small angles
+        for shape, (inputs, exact) in bump_error_cases(amplitude).items():
+            bumped = np.asarray(bump(*(inputs[k] for k in ("N", "P_u", "P_v", "d_u", "d_v"))), dtype=np.float64)
+            angle = angle_degrees(bumped / np.linalg.norm(bumped, axis=-1, keepdims=True), exact)
             rows.append((shape, amplitude, float(angle.max()), float(angle.mean())))
     return rows
