@@ -12,6 +12,9 @@
 //   N' = normalize(N + (d_u (N × P_v) + d_v (P_u × N)) / a)
 // Pitfalls: a left-handed frame flips the offset (divide by a, not by |P_u × P_v|); normalize the result; a tiny a
 // makes the quotient overflow: multiply N by |a| instead of dividing the offset (same direction); a = 0 → N.
+// Contract: |P_u|, |P_v| and the slopes' |d_u|, |d_v| (world units) within 1e-15 … 1e15 (or 0 for the slopes), so
+// that products of two stay in float32's range; normalize() squares its argument, so divide it by its largest
+// component first (a frame of 1e-10 has |a| ~ 1e-20, whose square flushes to 0).
 vec3 bump_normal(vec3 N, vec3 P_u, vec3 P_v, float d_u, float d_v) {
     // TODO: the offset d_u (N × P_v) + d_v (P_u × N), the signed area a, then N' (normalised); a = 0 gives N.
     return TEXGL_TODO(N);

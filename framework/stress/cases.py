@@ -12,7 +12,7 @@ from collections.abc import Callable
 import numpy as np
 
 from framework.hooks import SOLUTIONS, load_python
-from framework.oracles import mapping, prefiltering, reconstruction
+from framework.oracles import bump, mapping, prefiltering, reconstruction
 from framework.stress.model import Group
 
 F32 = np.float32
@@ -211,6 +211,52 @@ def sat_cases() -> list[Group]:
     return out
 
 
+# --- 04_bump ----------------------------------------------------------------------------------------------
+
+def _bump_group(label: str, inputs: dict[str, np.ndarray], exact: bool = True) -> Group:
+    args = [inputs[k].astype(F32) for k in ("N", "P_u", "P_v")] + [np.stack([inputs["d_u"], inputs["d_v"]], 1).astype(F32)]
+    shown = np.hstack([a.astype(np.float64) for a in args])
+    ref = bump.bump_normal(*args[:3], args[3][:, 0], args[3][:, 1])
+    low, high = _full(len(ref), 3, -1.0, 1.0)
+    return Group("bump_normal", label, args, shown, ref, low, high, exact=exact)
+
+
+def bump_cases() -> list[Group]:
+    """The probes' frames (every kind, slopes to ±40); the same scaled by 1e-12 … 1e11 (inside the contract's range,
+    |P| from 1e-15 to 3e14: the result is scale-free); near-degenerate frames, P_v turned towards P_u until
+    sin(angle) = 1e-7 (only a finite unit result is promised: the surface folds there); zero and huge slopes."""
+    inputs, _ = bump.bump_inputs(seed=7)
+    out = [_bump_group("every kind of frame, slopes to ±40", inputs)]
+    scaled = {k: np.concatenate([v * s if k != "N" else v for s in (1e-12, 1e-6, 1e6, 1e11)]) for k, v in inputs.items()}
+    out.append(_bump_group("frames and slopes scaled 1e-12 … 1e11 (|P| 1e-15 … 3e14)", scaled))
+    n = len(inputs["N"])
+    sines = np.repeat([1e-3, 1e-5, 1e-7], (n + 2) // 3)[:n]
+    pu = inputs["P_u"].astype(np.float64)
+    pv = inputs["P_v"].astype(np.float64)
+    unit_u = pu / np.linalg.norm(pu, axis=1, keepdims=True)
+    folded = unit_u * np.linalg.norm(pv, axis=1, keepdims=True) + sines[:, None] * pv
+    out.append(_bump_group("P_u × P_v nearly 0 (sin 1e-3 … 1e-7)", {**inputs, "P_v": folded}, exact=False))
+    slopes = np.repeat([0.0, 1e6, -1e10], (n + 2) // 3)[:n]
+    out.append(_bump_group("slopes 0, 1e6, −1e10", {**inputs, "d_u": slopes, "d_v": -0.5 * slopes}, exact=False))
+    return out
+
+
+def displace_cases() -> list[Group]:
+    """Heights of both signs, points on a sphere, a plane and far out, at scales 1e-15 … 1e15."""
+    inputs, _ = bump.displace_inputs(seed=8)
+    out = []
+    for label, s in {"ordinary (1e-3 … 1e3)": (1e-3, 1.0, 1e3), "tiny and huge (1e-15, 1e15)": (1e-15, 1e15)}.items():
+        p = np.concatenate([inputs["p"] * k for k in s]).astype(F32)
+        n = np.tile(inputs["n"], (len(s), 1)).astype(F32)
+        d = np.concatenate([inputs["d"] * k for k in s]).astype(F32)
+        ref = bump.displace(p, n, d)
+        low, high = _full(len(p), 3, -INF, INF)
+        unit = np.maximum(np.abs(p).max(axis=1), np.abs(d))[:, None].astype(np.float64)  # relative to the inputs
+        out.append(Group("displace", label, [p, n, d], np.column_stack([p, n, d]).astype(np.float64), ref, low, high,
+                         unit=unit))
+    return out
+
+
 BUILDERS: dict[str, Callable[[], list[Group]]] = {
     "cylinder_uv": lambda: _mapping_groups("cylinder_uv", mapping.cylinder_uv, (-INF, INF)),
     "cylinder_uv_atan": lambda: _mapping_groups("cylinder_uv_atan", mapping.cylinder_uv_atan, (-INF, INF)),
@@ -222,6 +268,8 @@ BUILDERS: dict[str, Callable[[], list[Group]]] = {
     "sample_bilinear": lambda: sampler_cases("sample_bilinear", reconstruction.sample_bilinear),
     "sample_hermite": lambda: sampler_cases("sample_hermite", reconstruction.sample_hermite),
     "sample_sat": sat_cases,
+    "bump_normal": bump_cases,
+    "displace": displace_cases,
 }
 
 

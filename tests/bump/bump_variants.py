@@ -10,7 +10,8 @@ from framework.hooks import SOLUTIONS
 SOLUTION_DIR = SOLUTIONS / "04_bump"
 FILES = ("bump.glsl", "bump.py", "displace.glsl")
 
-RESULT = "    return normalize(abs(a) * N + sign(a) * offset);"
+RESULT = ("    vec3 n = abs(a) * N + sign(a) * offset;\n    vec3 m = abs(n);\n"
+          "    return normalize(n / max(max(m.x, m.y), m.z));")
 OFFSET = "vec3 offset = d_u * cross(N, P_v) + d_v * cross(P_u, N);"
 NEIGHBOURS = """        if int(wrap) == WRAP_REPEAT:
             ahead, behind = np.roll(h, -1, axis=axis), np.roll(h, 1, axis=axis)

@@ -39,6 +39,7 @@ BOUNDS = {
     "sample_bilinear": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
     "sample_hermite": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
     "sample_sat": lambda o: 1e-6,
+    "bump_normal": lambda o: 2e-6, "displace": lambda o: 2 * F24,  # 04: a unit vector's components; p + d·n
 }
 
 
