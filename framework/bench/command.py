@@ -9,7 +9,7 @@ import argparse
 import json
 from pathlib import Path
 
-from framework.bench import feature_cost, method_table, readmes, report
+from framework.bench import bump_derivatives, feature_cost, method_table, readmes, report
 from framework.bench.cases import CASES
 from framework.bench.methods import METHODS, QUICK_METHODS
 from framework.errors import TexglError
@@ -30,7 +30,8 @@ def run(quick: bool, size: tuple[int, int], backend: str | None, runs: int | Non
         return {"device": f"{context.backend}: {info['GL_RENDERER']}", "renderer": info["GL_RENDERER"],
                 "backend": context.backend, "size": list(size), "runs": runs, "quick": quick,
                 "cases": [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
-                "features": [feature_cost.measure_case(context, c, size, runs) for c in (CASES if quick else feature_cost.feature_cases())]}
+                "features": [feature_cost.measure_case(context, c, size, runs) for c in (CASES if quick else feature_cost.feature_cases())],
+                "bump": bump_derivatives.measure(context, size, runs)}
     finally:
         context.release()
 

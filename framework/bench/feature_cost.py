@@ -13,6 +13,7 @@ import numpy as np
 
 from framework.bench import timing
 from framework.bench.cases import CASES, SCENES, Case, load
+from framework.features.bump.unit import BUMP_HOOKS
 from framework.features.texture import MAPPING_HOOKS, PREFILTER_HOOKS, RECONSTRUCTION_HOOKS
 from framework.plan import RenderPlan, make_plan
 from framework.scene.schema import LOD_FILTERS, PREFILTERED, Scene
@@ -44,12 +45,24 @@ def _linked(hook: str) -> Callable[[RenderPlan], RenderPlan | None]:
     return toggle
 
 
+def _tangents(plan: RenderPlan) -> RenderPlan | None:
+    """Every mesh with its tangent attribute uploaded and read by the vertex stage (TEXGL_TANGENTS), unused."""
+    if all("tangents" in m.attributes for m in plan.meshes):
+        return None
+    meshes = tuple(dataclasses.replace(m, attributes=tuple(sorted({*m.attributes, "tangents"}))) for m in plan.meshes)
+    programs = tuple(dataclasses.replace(p, defines=tuple(sorted({*p.defines, ("TEXGL_TANGENTS", "1")})))
+                     for p in plan.programs)
+    return dataclasses.replace(plan, meshes=meshes, programs=programs)
+
+
 UNUSED: dict[str, Callable[[RenderPlan], RenderPlan | None]] = {
     "mip pyramid built": _mipmaps,
     "LOD-bias variant": _lod_bias_variant,
     "01 hooks linked": _linked(MAPPING_HOOKS),
     "02 hooks linked": _linked(RECONSTRUCTION_HOOKS),
     "03 hooks linked": _linked(PREFILTER_HOOKS),
+    "tangent attribute": _tangents,
+    "04 hooks linked": _linked(BUMP_HOOKS),
 }
 
 
@@ -70,6 +83,20 @@ def _shading(shading: str) -> Callable[[Scene], Scene | None]:
     return change
 
 
+def _bumped(derivatives: str) -> Callable[[Scene], Scene | None]:
+    """A bump map (the procedure bumps) on every object that has none."""
+    def change(scene: Scene) -> Scene | None:
+        from framework.scene.schema import Bump
+
+        if all(o.material.bump is not None for o in scene.objects):
+            return None
+        bump = Bump(procedural="bumps", params=(("count", 8), ("size", 256)), scale=0.02, derivatives=derivatives)
+        objects = tuple(o if o.material.bump else dataclasses.replace(o, material=dataclasses.replace(o.material, bump=bump))
+                        for o in scene.objects)
+        return dataclasses.replace(scene, objects=objects)
+    return change
+
+
 def _filters(scene: Scene) -> set[str]:
     return {o.material.texture.filter for o in scene.objects if o.material.texture}
 
@@ -80,6 +107,8 @@ USED: dict[str, Callable[[Scene], Scene | None]] = {
     "Phong lighting": _shading("phong"),
     "LOD bias 1": lambda s: _textures(s, lod_bias=1.0) if _filters(s) <= set(LOD_FILTERS) else None,
     "seamless derivatives": lambda s: _textures(s, derivatives="tarini") if _filters(s) <= set(PREFILTERED) else None,
+    "bump map (precomputed)": _bumped("precomputed"),
+    "bump map (on the fly)": _bumped("on_the_fly"),
 }
 
 

@@ -38,4 +38,7 @@ def feature_tables(result: dict) -> str:
 
 
 def markdown(result: dict) -> str:
-    return f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}"
+    from framework.bench.bump_derivatives import table as bump_table
+
+    bump = f"\n\n{bump_table(result['bump'])}" if "bump" in result else ""
+    return f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}{bump}"

@@ -77,6 +77,8 @@ def test_quick_bench_writes_its_tables_json_and_chart(tmp_path):
     for case in result["features"]:
         assert all(u["same_image"] for u in case["unused"]), case  # switching an unused feature on changes nothing
     assert "| method | by | RMS |" in done.stdout and "What a feature costs" in done.stdout
+    bump = {r["derivatives"]: r for r in result["bump"]["rows"]}  # 04_bump's rows: both ways, against finer heights
+    assert set(bump) == {"precomputed", "on_the_fly"} and all(r["ratio"] > 0 and r["rms"] >= 0 for r in bump.values())
     assert (tmp_path / "bench.md").read_text().strip() == done.stdout.strip()
     assert (tmp_path / "pareto.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
