@@ -7,8 +7,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from framework.camera import model_matrix
 from framework.features.base import Feature, Part
-from framework.features.bump.gradients import GRADIENT_HOOKS, gradient_texture
+from framework.features.bump.gradients import gradient_texture
 from framework.plan.types import TexturePlan
 from framework.scene.schema import Object, Scene
 
@@ -73,8 +74,6 @@ class BumpMap(Feature):
         return found
 
     def bind(self, frame: Frame, draw: DrawPlan, obj: Object, binder: Binder) -> None:
-        from framework.camera import model_matrix
-
         data: BumpDraw = draw.unit(self.name)
         tplan = frame.plan.textures[data.height]
         resources = frame.resources
@@ -87,6 +86,3 @@ class BumpMap(Feature):
             todo = gradients.todo
         binder.set(u_bump_scale=data.scale, u_bump_repeat=data.repeat, u_bump_todo=int(todo),
                    u_bump_world=world_scale(model_matrix(obj.transform)))
-
-
-__all__ = ["BumpMap", "BumpDraw", "GRADIENT_HOOKS"]
