@@ -179,8 +179,9 @@ def _check_scene(scene: s.Scene, t: _Table) -> None:
         total += count
         if total > MAX_VERTICES:
             settings = ", ".join(f"{k} = {v!r}" for k, v in obj.params) or "its defaults"
-            raise t.error(f"objects[{i}].params", f"this {obj.shape} ({settings}) has {count:,} vertices, which "
-                          f"brings the scene to {total:,}; a scene has at most {MAX_VERTICES:,}")
+            finer = f", tessellated {k}² (up to 6k² times its vertices)," if k > 1 else ""
+            raise t.error(f"objects[{i}].params", f"this {obj.shape} ({settings}){finer} has {count:,} vertices, "
+                          f"which brings the scene to {total:,}; a scene has at most {MAX_VERTICES:,}")
 
 
 _CHECKS: dict[type, Callable[[Any, _Table], None]] = {
