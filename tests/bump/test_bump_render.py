@@ -85,3 +85,17 @@ def test_stubs_render_magenta_on_the_bumped_object_only(gl_context):
     floor_only = Renderer(gl_context, resolver()).render(dataclasses.replace(s, objects=s.objects[:1])).pixels
     assert magenta.sum() > 100
     assert not ((floor_only[..., 0] == 1) & (floor_only[..., 1] == 0) & (floor_only[..., 2] == 1)).any()
+
+
+def test_a_wrong_height_gradients_result_is_one_clear_error(gl_context, tmp_path):
+    from framework.errors import TexglError
+    from framework.hooks import SOLUTIONS
+
+    for name in ("bump.glsl", "displace.glsl"):
+        (tmp_path / name).write_text((SOLUTIONS / "04_bump" / name).read_text())
+    (tmp_path / "bump.py").write_text("import numpy as np\n\ndef height_gradients(height, scale, wrap):\n"
+                                      "    return np.zeros(height.shape)\n")
+    with pytest.raises(TexglError) as info:
+        Renderer(gl_context, resolver(tmp_path)).render(_load("sphere_precomputed", (16, 16)))
+    text = str(info.value)
+    assert "bump.py" in text and "objects[0].material.bump" in text and "(64, 64, 2)" in text

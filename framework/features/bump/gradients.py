@@ -29,23 +29,24 @@ def heights(pixels: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(pixels[::-1, :, 0], dtype=np.float32)
 
 
-def checked(result: object, shape: tuple[int, int], where: str) -> np.ndarray:
-    """The hook's result as (H, W, 2) float32, or a TexglError saying what was expected."""
+def checked(result: object, shape: tuple[int, int], file: str, where: str) -> np.ndarray:
+    """The hook's result as (H, W, 2) float32, or a TexglError naming the hook file, the scene's key and what was
+    expected."""
     array = np.asarray(result) if isinstance(result, np.ndarray) else None
     if array is None or array.shape != (*shape, 2) or array.dtype.kind not in "fiu":
         got = f"{type(result).__name__} {getattr(result, 'shape', '')}".strip()
-        raise TexglError(f"height_gradients returned {got}; expected an array of shape {(*shape, 2)} "
-                         f"(∂d/∂s, ∂d/∂t per texel)", where=where)
+        raise TexglError(f"height_gradients returned {got} for the heights of {where}; expected an array of shape "
+                         f"{(*shape, 2)} (∂d/∂s, ∂d/∂t per texel)", file=file)
     if not np.isfinite(array).all():
-        raise TexglError("height_gradients returned NaN or infinite values", where=where)
+        raise TexglError(f"height_gradients returned NaN or infinite values for the heights of {where}", file=file)
     return array.astype(np.float32)
 
 
 def gradient_texture(resources, plan: TexturePlan, scale: float) -> Gradients:
     pixels = resources.pixels(plan)
     h = heights(pixels)
-    key = ("height_gradients", resources.content_digest(pixels), float(scale), plan.wrap,
-           resources.hook_version(GRADIENT_HOOKS))
+    version = resources.hook_version(GRADIENT_HOOKS)
+    key = ("height_gradients", resources.content_digest(pixels), float(scale), plan.wrap, version)
 
     def make() -> Gradients:
         try:
@@ -53,7 +54,7 @@ def gradient_texture(resources, plan: TexturePlan, scale: float) -> Gradients:
                                                np.int32(WRAP_MODES[plan.wrap]))
         except NotImplementedHook:
             return Gradients(resources.gl.texture((1, 1), 4, np.zeros(4, np.float32).tobytes(), dtype="f4"), True)
-        slopes = checked(result, h.shape, plan.where)
+        slopes = checked(result, h.shape, version[0], plan.where)
         rgba = np.zeros((*h.shape, 4), np.float32)
         rgba[..., :2] = slopes
         return Gradients(resources.gl.texture((h.shape[1], h.shape[0]), 4, rgba.tobytes(), dtype="f4"), False)
