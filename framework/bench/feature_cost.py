@@ -16,7 +16,7 @@ from framework.bench.cases import CASES, SCENES, Case, load
 from framework.features.bump.unit import BUMP_HOOKS
 from framework.features.texture import MAPPING_HOOKS, PREFILTER_HOOKS, RECONSTRUCTION_HOOKS
 from framework.plan import RenderPlan, make_plan
-from framework.scene.schema import LOD_FILTERS, PREFILTERED, Scene
+from framework.scene.schema import LOD_FILTERS, PREFILTERED, Bump, Scene
 
 
 def _mipmaps(plan: RenderPlan) -> RenderPlan | None:
@@ -86,8 +86,6 @@ def _shading(shading: str) -> Callable[[Scene], Scene | None]:
 def _bumped(derivatives: str) -> Callable[[Scene], Scene | None]:
     """A bump map (the procedure bumps) on every object that has none."""
     def change(scene: Scene) -> Scene | None:
-        from framework.scene.schema import Bump
-
         if all(o.material.bump is not None for o in scene.objects):
             return None
         bump = Bump(procedural="bumps", params=(("count", 8), ("size", 256)), scale=0.02, derivatives=derivatives)

@@ -40,8 +40,10 @@ def _interpolate(values: np.ndarray, triangles: np.ndarray, weights: np.ndarray,
 
 
 def subdivide(mesh: Mesh, k: int) -> Mesh:
-    """The mesh with each triangle cut into k² (k = 1: the mesh itself). Normals are renormalised; tangents are
-    interpolated as they are (a frame interpolated between two non-degenerate ones of one surface stays one)."""
+    """The mesh with each triangle cut into k² (k = 1: the mesh itself). New positions lie on the flat triangles
+    (the shape's own `segments` give its curvature; this gives a displacement its vertices); normals are
+    interpolated and renormalised, tangents interpolated as they are (a frame interpolated between two
+    non-degenerate ones of one surface stays one)."""
     if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not 1 <= k <= MAX_FACTOR:
         raise ValueError(f"tessellation must be an integer in [1, {MAX_FACTOR}], got {k!r}")
     if k == 1:
