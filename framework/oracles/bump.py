@@ -43,6 +43,9 @@ HANDEDNESS = ("the frame's handedness ignored: divide by the signed area a = dot
 NO_AREA = ("the offset is not divided by the frame's area a = dot(cross(P_u, P_v), N): P_u × P_v = a·N, so "
            "N' ∝ N + (d_u (N × P_v) + d_v (P_u × N))/a")
 BOTH_SIGNS = "both terms with the wrong sign: N' ∝ N + d_u (N × P_v) + d_v (P_u × N), from P'_u × P'_v"
+FRAME_CROSS = ("N' taken as (P_u + d_u N) × (P_v + d_v N) itself: start from the given N (the interpolated normal, which "
+               "P_u × P_v only approximates, and which points outwards on a left-handed frame too): "
+               "N' ∝ N + (d_u (N × P_v) + d_v (P_u × N)) / a")
 
 
 def _f32(a) -> np.ndarray:
@@ -107,6 +110,7 @@ def expect_bump_normal(n, pu, pv, du, dv) -> Expectation:
         (NOT_NORMALISED, raw),
         (NOT_NORMALISED, np.abs(a)[:, None] * N + np.sign(a)[:, None] * g),
         (HANDEDNESS, _perturbed(N, PU, PV, DU, DV, area=np.linalg.norm(np.cross(PU, PV), axis=-1))),
+        (FRAME_CROSS, _unit(np.cross(PU + DU[:, None] * N, PV + DV[:, None] * N))),
         (NO_AREA, _perturbed(N, PU, PV, DU, DV, area=np.sign(a))),
     ]
     return with_mistakes(exp, [mistake(exp, hint, v) for hint, v in wrong])
