@@ -1,5 +1,5 @@
 # The two commands of the README: `make demo` (set up, render the demo scenes, grade the solutions and the
-# stubs of every assignment, 01_mapping to 04_bump, into out/grade/; in the student package, which has
+# stubs of every assignment, 01_mapping to 07_solid, into out/grade/; in the student package, which has
 # no solutions/, the stubs only) and `make test`.
 # Each installs what is missing: Debian packages (Mesa's EGL, llvmpipe, OSMesa) and a virtual environment.
 # Debian's interpreter when there is one: the grader's worker drops to `nobody`, who must be able to run the
