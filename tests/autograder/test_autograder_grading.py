@@ -17,6 +17,7 @@ from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 pytestmark = pytest.mark.gl
 ALTERNATIVES = ROOT / "tests" / "solutions" / "alternatives"
 ASSIGNMENT_NAMES = ["01_mapping", "02_reconstruction", "03_prefiltering"]
+EVERY_ASSIGNMENT = sorted(p.name for p in (ROOT / "autograder" / "tests").iterdir() if p.is_dir())  # each has references
 HOOK_FILE = {"01_mapping": "mapping.glsl", "02_reconstruction": "reconstruction.glsl"}
 
 
@@ -87,7 +88,7 @@ def test_junit_and_html(graded, tmp_path):
     assert text.count("not implemented") >= len(r.outcomes)
 
 
-@pytest.mark.parametrize("assignment", ASSIGNMENT_NAMES)
+@pytest.mark.parametrize("assignment", EVERY_ASSIGNMENT)
 def test_references_are_current(sandbox, assignment):
     from autograder import references
 
