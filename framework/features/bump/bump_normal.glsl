@@ -12,9 +12,6 @@ uniform int u_bump_todo;  // height_gradients is a stub
 #ifdef TEXGL_BUMP_PRECOMPUTED
 uniform sampler2D u_height_gradients;  // (∂d/∂s, ∂d/∂t) per texel, scale applied: the student's height_gradients
 #endif
-#ifdef TEXGL_DISPLACEMENT
-flat in int v_displace_todo;  // displace is a stub (displace_vertex.glsl)
-#endif
 
 // (∂d/∂s, ∂d/∂t) at st.
 vec2 texgl_height_slope(vec2 st) {
@@ -33,9 +30,6 @@ vec2 texgl_height_slope(vec2 st) {
 vec3 texgl_bumped(vec3 N) {
     vec2 slope = texgl_height_slope(v_uv * u_bump_repeat) * u_bump_repeat * u_bump_world;
     if (u_bump_todo != 0) texgl_not_implemented = true;
-#ifdef TEXGL_DISPLACEMENT
-    if (v_displace_todo != 0) texgl_not_implemented = true;
-#endif
     return bump_normal(N, v_tangent_u, v_tangent_v, slope.x, slope.y);
 }
 #define TEXGL_NORMAL(N) texgl_bumped(N)

@@ -27,7 +27,7 @@ class BumpDraw:
     """One bumped draw's plan data: its height texture (an index into RenderPlan.textures) and how it is used."""
 
     height: int
-    derivatives: str  # "precomputed" | "on_the_fly"
+    derivatives: str  # "precomputed" | "on_the_fly" (unused by a displacement)
     scale: float
     repeat: tuple[float, float]
     displace: bool
@@ -54,23 +54,22 @@ class BumpMap(Feature):
         bump = obj.material.bump
         if bump is None:
             return None
+        data = BumpDraw(height=plan.texture(height_plan(obj, index)), derivatives=bump.derivatives, scale=bump.scale,
+                        repeat=bump.repeat, displace=bump.displace)
+        if bump.displace:  # the displaced mesh's own normal (displace_vertex.glsl): no bump_normal, no slopes
+            return Part(defines={"TEXGL_BUMP": "1", "TEXGL_DISPLACEMENT": "1"}, pieces=["bump/displaced_normal.glsl"],
+                        vertex_pieces=["bump/displace_vertex.glsl"], hooks=[DISPLACE_HOOKS], attributes=["tangents"],
+                        data=data, tessellation=bump.tessellation)
         defines = {"TEXGL_BUMP": "1", f"TEXGL_BUMP_{bump.derivatives.upper()}": "1"}
-        part = Part(defines=defines, pieces=["bump/bump_normal.glsl"], hooks=[BUMP_HOOKS], attributes=["tangents"],
-                    data=BumpDraw(height=plan.texture(height_plan(obj, index)), derivatives=bump.derivatives,
-                                  scale=bump.scale, repeat=bump.repeat, displace=bump.displace))
-        if bump.displace:
-            part.defines["TEXGL_DISPLACEMENT"] = "1"
-            part.vertex_pieces.append("bump/displace_vertex.glsl")
-            part.hooks.append(DISPLACE_HOOKS)
-            part.tessellation = bump.tessellation
-        return part
+        return Part(defines=defines, pieces=["bump/bump_normal.glsl"], hooks=[BUMP_HOOKS], attributes=["tangents"],
+                    data=data)
 
     def names(self, scene: Scene, plan: PlanBuilder) -> set[str]:
         found = set()
         for draw in plan.draws:
             data = draw.unit(self.name)
             if data is not None:
-                found |= {"bump", f"bump:{data.derivatives}"} | ({"displacement"} if data.displace else set())
+                found |= {"bump", "displacement" if data.displace else f"bump:{data.derivatives}"}
         return found
 
     def bind(self, frame: Frame, draw: DrawPlan, obj: Object, binder: Binder) -> None:
@@ -79,10 +78,12 @@ class BumpMap(Feature):
         resources = frame.resources
         sampler = resources.sampler(tplan)
         binder.texture("u_height", resources.texture(tplan), sampler)
+        binder.set(u_bump_scale=data.scale, u_bump_repeat=data.repeat)
+        if data.displace:
+            return
         todo = False
         if data.derivatives == "precomputed":
             gradients = gradient_texture(resources, tplan, data.scale)
             binder.texture("u_height_gradients", gradients.texture, sampler)
             todo = gradients.todo
-        binder.set(u_bump_scale=data.scale, u_bump_repeat=data.repeat, u_bump_todo=int(todo),
-                   u_bump_world=world_scale(model_matrix(obj.transform)))
+        binder.set(u_bump_todo=int(todo), u_bump_world=world_scale(model_matrix(obj.transform)))
