@@ -6,6 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .tangents import normal_derivatives
+
 
 @dataclass(frozen=True)
 class Mesh:
@@ -41,7 +43,10 @@ class Mesh:
         return np.hstack(columns).astype(np.float32, copy=False)
 
     def attribute(self, name: str) -> np.ndarray:
-        """An extra per-vertex attribute by name: (N, k) float32 ("tangents": P_u | P_v, (N, 6))."""
+        """An extra per-vertex attribute by name: (N, k) float32 ("tangents": P_u | P_v, (N, 6);
+        "normal_derivatives": N_u | N_v, (N, 6), computed from the triangles when asked for)."""
         if name == "tangents":
             return self.tangents
-        raise ValueError(f"Mesh has no vertex attribute {name!r}; allowed: tangents")
+        if name == "normal_derivatives":
+            return normal_derivatives(self.positions, self.normals, self.uvs, self.indices)
+        raise ValueError(f"Mesh has no vertex attribute {name!r}; allowed: tangents, normal_derivatives")

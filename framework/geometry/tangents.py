@@ -71,22 +71,21 @@ def complete(normals: np.ndarray, pu: np.ndarray, pv: np.ndarray) -> np.ndarray:
     return np.hstack([out_u, out_v]).astype(np.float32)
 
 
-def from_triangles(positions: np.ndarray, normals: np.ndarray, uvs: np.ndarray, triangles: np.ndarray) -> np.ndarray:
-    """(N, 6) float32 per-vertex (P_u, P_v) from a mesh's triangles, MikkTSpace-like.
+def _uv_derivatives(values: np.ndarray, uvs: np.ndarray, triangles: np.ndarray,
+                    copies: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Per vertex, (∂f/∂u, ∂f/∂v) of a per-vertex quantity f (positions, normals) interpolated linearly over the
+    triangles: each triangle's solved from its f edges and uv edges, averaged over the vertex's triangles weighted by
+    their uv area (0 where none with a uv area reaches). `copies` (vertex → group) pools the triangles of vertices
+    that are one point of the surface (unwelded copies); default: each vertex alone.
 
-    Per triangle, with edges e1 = p1 − p0, e2 = p2 − p0 and uv edges (Δu1, Δv1), (Δu2, Δv2): e1 = P_u Δu1 + P_v Δv1
-    and e2 = P_u Δu2 + P_v Δv2, so with D = Δu1 Δv2 − Δu2 Δv1, P_u = (e1 Δv2 − e2 Δv1)/D and P_v = (e2 Δu1 − e1 Δu2)/D.
-    Each vertex sums its triangles' frames weighted by their uv area |D| (a big triangle in uv says more about
-    the mapping), then each vector loses its component along the vertex normal (Gram-Schmidt; the two are not
-    made orthogonal to each other: a sheared mapping has a sheared frame, and the bump formula wants it so).
-    Triangles with |D| tiny (no uv area: UV-less, or degenerate in uv) add nothing; the vertices they leave
-    without a frame, and frames that cancel out, get `complete`'s fallback.
-    """
-    p = np.asarray(positions, dtype=np.float64)
+    With e1 = f1 − f0, e2 = f2 − f0 and uv edges (Δu1, Δv1), (Δu2, Δv2): e1 = f_u Δu1 + f_v Δv1 and
+    e2 = f_u Δu2 + f_v Δv2, so with D = Δu1 Δv2 − Δu2 Δv1, f_u = (e1 Δv2 − e2 Δv1)/D and f_v = (e2 Δu1 − e1 Δu2)/D.
+    Triangles with |D| tiny (no uv area: UV-less, or degenerate in uv) add nothing."""
+    f = np.asarray(values, dtype=np.float64)
     t = np.asarray(triangles, dtype=np.int64)
     uv = np.asarray(uvs, dtype=np.float64)
-    n = np.asarray(normals, dtype=np.float64)
-    e1, e2 = p[t[:, 1]] - p[t[:, 0]], p[t[:, 2]] - p[t[:, 0]]
+    group = np.arange(len(f)) if copies is None else copies
+    e1, e2 = f[t[:, 1]] - f[t[:, 0]], f[t[:, 2]] - f[t[:, 0]]
     d1, d2 = uv[t[:, 1]] - uv[t[:, 0]], uv[t[:, 2]] - uv[t[:, 0]]
     det = d1[:, 0] * d2[:, 1] - d2[:, 0] * d1[:, 1]
     scale = np.maximum(np.abs(d1).max(axis=1), np.abs(d2).max(axis=1)) ** 2
@@ -95,14 +94,45 @@ def from_triangles(positions: np.ndarray, normals: np.ndarray, uvs: np.ndarray, 
     weight = np.abs(det)[:, None] * usable[:, None]
     face_u = (e1 * d2[:, 1:2] - e2 * d1[:, 1:2]) * inv * weight
     face_v = (e2 * d1[:, 0:1] - e1 * d2[:, 0:1]) * inv * weight
-    pu, pv, total = np.zeros_like(p), np.zeros_like(p), np.zeros(len(p))
+    groups = int(group.max()) + 1 if len(group) else 0
+    fu, fv, total = np.zeros((groups, f.shape[1])), np.zeros((groups, f.shape[1])), np.zeros(groups)
     for k in range(3):
-        np.add.at(pu, t[:, k], face_u)
-        np.add.at(pv, t[:, k], face_v)
-        np.add.at(total, t[:, k], weight[:, 0])
+        np.add.at(fu, group[t[:, k]], face_u)
+        np.add.at(fv, group[t[:, k]], face_v)
+        np.add.at(total, group[t[:, k]], weight[:, 0])
     total = np.where(total > 0, total, 1.0)[:, None]
-    pu, pv = pu / total, pv / total
+    return (fu / total)[group], (fv / total)[group]
+
+
+def _tangent(v: np.ndarray, unit: np.ndarray) -> np.ndarray:
+    """v without its component along the unit normal (Gram-Schmidt)."""
+    return v - np.sum(v * unit, axis=-1, keepdims=True) * unit
+
+
+def from_triangles(positions: np.ndarray, normals: np.ndarray, uvs: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """(N, 6) float32 per-vertex (P_u, P_v) from a mesh's triangles, MikkTSpace-like: each triangle's frame solved
+    from its edges and uv edges (`_uv_derivatives` of the positions), averaged per vertex weighted by the uv area
+    (a big triangle in uv says more about the mapping), then each vector loses its component along the vertex
+    normal (the two are not made orthogonal to each other: a sheared mapping has a sheared frame, and the bump
+    formula wants it so). The vertices no triangle with a uv area reaches, and frames that cancel out, get
+    `complete`'s fallback.
+    """
+    n = np.asarray(normals, dtype=np.float64)
     unit = n / np.maximum(_norm(n), 1e-30)
-    pu -= np.sum(pu * unit, axis=-1, keepdims=True) * unit
-    pv -= np.sum(pv * unit, axis=-1, keepdims=True) * unit
-    return complete(unit, pu, pv)
+    pu, pv = _uv_derivatives(positions, uvs, triangles)
+    return complete(unit, _tangent(pu, unit), _tangent(pv, unit))
+
+
+def normal_derivatives(positions: np.ndarray, normals: np.ndarray, uvs: np.ndarray,
+                       triangles: np.ndarray) -> np.ndarray:
+    """(N, 6) float32 per-vertex (N_u, N_v) = (∂N/∂u, ∂N/∂v) of the mesh's interpolated unit normal, for a
+    displacement's neighbours (framework/features/bump/displace_vertex.glsl): `_uv_derivatives` of the normals over
+    the triangles of every copy of the vertex (same position and uv bits: the builders' seams and subdivide's
+    triangles keep their own copies), made tangent (a unit vector's derivative is perpendicular to it). Zero where
+    no triangle with a uv area reaches: there the neighbours keep the vertex's own normal."""
+    n = np.asarray(normals, dtype=np.float64)
+    unit = n / np.maximum(_norm(n), 1e-30)
+    key = np.hstack([np.asarray(positions, np.float32), np.asarray(uvs, np.float32)])
+    _, copies = np.unique(key, axis=0, return_inverse=True)
+    nu, nv = _uv_derivatives(unit, uvs, triangles, copies.ravel())
+    return np.hstack([_tangent(nu, unit), _tangent(nv, unit)]).astype(np.float32)

@@ -231,7 +231,8 @@ class Resources:
 
 
 # Vertex attributes beyond position | normal | uv (Mesh.interleaved's order): their format and names.
-ATTRIBUTES = {"tangents": ("3f 3f", ("in_tangent_u", "in_tangent_v"))}
+ATTRIBUTES = {"tangents": ("3f 3f", ("in_tangent_u", "in_tangent_v")),
+              "normal_derivatives": ("3f 3f", ("in_normal_u", "in_normal_v"))}
 
 
 def vertex_layout(attributes: tuple[str, ...]) -> tuple[str, ...]:

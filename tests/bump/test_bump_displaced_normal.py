@@ -1,7 +1,9 @@
-"""A displaced object's shading normal is the displaced surface's own (framework/features/bump/displace_vertex.glsl):
-read back per vertex from the plan's own vertex stage (transform feedback), on a plane displaced by the analytic
-height field `bumps` (h = sin²(π c s)·sin²(π c t)), against the exact normal of P + d·N; it differs from the
-undisplaced normal, and a displace that moves inwards tilts it the other way (the normal comes from the hook)."""
+"""A displaced object's shading normal is the displaced surface's own (framework/features/bump/displace_vertex.glsl),
+read back per vertex from the plan's own vertex stage (transform feedback), with the analytic height field
+`bumps` (h = sin²(π c s)·sin²(π c t)) on a plane and a unit sphere, against the exact normal of P + d·N
+(framework/oracles/bump.py's displaced_normal, no term dropped): it differs from the undisplaced normal, on the
+sphere from the first-order formula too (bump_normal's), and a displace that moves inwards tilts it the other way
+(the normal comes from the student's hook)."""
 
 from __future__ import annotations
 
@@ -10,6 +12,7 @@ import pytest
 
 from framework.gpu.resources import vertex_layout
 from framework.hooks import SOLUTIONS, resolver
+from framework.oracles import bump as oracle
 from framework.plan import make_plan
 from framework.renderer import Renderer
 from framework.scene import load_scene
@@ -17,42 +20,36 @@ from framework.shaders.compose import compose
 
 pytestmark = pytest.mark.gl
 
-SIZE, COUNT, SCALE, REPEAT, TEXELS = 2.0, 2, 0.08, (2.0, 1.0), 256
-SCENE = f"""
+COUNT, SCALE, REPEAT, TEXELS = 2, 0.14, (2.0, 1.0), 256  # bump_vs_displacement's heights, at half its count
+SHAPES = {"plane": 'shape = "plane"\nparams = { size = 2.0, segments = 12 }\n[objects.material.bump]\ntessellation = 2',
+          # tessellation 1: every vertex on the sphere itself, whose exact displaced normal the oracle knows
+          "sphere": 'shape = "sphere"\nparams = { segments = 64, rings = 32 }\n[objects.material.bump]'}
+SCENE = """
 size = [16, 16]
 [camera]
 eye = [0.0, -3.0, 3.0]
 [[lights]]
 direction = [0.0, 0.0, -1.0]
 [[objects]]
-shape = "plane"
-params = {{ size = {SIZE}, segments = 12 }}
-[objects.material.bump]
+{shape}
 procedural = "bumps"
-params = {{ size = {TEXELS}, count = {COUNT} }}
-scale = {SCALE}
-repeat = [{REPEAT[0]}, {REPEAT[1]}]
+params = {{ size = {texels}, count = {count} }}
+scale = {scale}
+repeat = [{repeat[0]}, {repeat[1]}]
 displace = true
-tessellation = 2
 """
-# The central differences of the bilinear heights one texel either side against the analytic slope: measured
-# 0.015° at most (mean 0.0066°) on llvmpipe over 1,728 vertices; the displaced normals lean up to 23.5° from +z.
+# Central differences of the bilinear heights one texel either side against the analytic slopes, on llvmpipe:
+# measured 0.020° at most on the plane (mean 0.011°, 1,536 vertices), 0.015° on the sphere (mean 0.0073°, 1,885);
+# the first-order formula is 1.7° off on the sphere, and the normals lean up to 37° from the undisplaced ones.
 TOLERANCE_DEGREES = 0.05
 
 
-def exact_normals(uv: np.ndarray) -> np.ndarray:
-    """The unit normal of the plane P(u, v) = ((u − ½) SIZE, (v − ½) SIZE, 0) displaced by d = SCALE·h(u rs, v rt):
-    (P_u + d_u z) × (P_v + d_v z) ∝ (−d_u / SIZE, −d_v / SIZE, 1)."""
-    s, t = uv[:, 0] * REPEAT[0], uv[:, 1] * REPEAT[1]
-    a, b = np.sin(np.pi * COUNT * s) ** 2, np.sin(np.pi * COUNT * t) ** 2
-    da = np.pi * COUNT * np.sin(2 * np.pi * COUNT * s) * REPEAT[0]  # ∂a/∂u
-    db = np.pi * COUNT * np.sin(2 * np.pi * COUNT * t) * REPEAT[1]
-    n = np.stack([-SCALE * da * b / SIZE, -SCALE * a * db / SIZE, np.ones_like(s)], -1)
-    return n / np.linalg.norm(n, axis=-1, keepdims=True)
-
-
-def angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1), np.sum(a * b, axis=-1)))
+def bumps(u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(d, ∂d/∂u, ∂d/∂v) of d = SCALE·h(u·repeat_s, v·repeat_t), h the `bumps` procedure."""
+    s, t = np.pi * COUNT * u * REPEAT[0], np.pi * COUNT * v * REPEAT[1]
+    a, b = np.sin(s) ** 2, np.sin(t) ** 2
+    da, db = np.pi * COUNT * REPEAT[0] * np.sin(2 * s), np.pi * COUNT * REPEAT[1] * np.sin(2 * t)
+    return SCALE * a * b, SCALE * da * b, SCALE * a * db
 
 
 def vertex_outputs(gl_context, scene, hooks) -> tuple[np.ndarray, np.ndarray]:
@@ -74,9 +71,10 @@ def vertex_outputs(gl_context, scene, hooks) -> tuple[np.ndarray, np.ndarray]:
     program["u_bump_scale"].value = data.scale
     program["u_bump_repeat"].value = data.repeat
     vbo, _, _ = renderer.resources.mesh(mesh_plan)
-    vertices = vbo.size // (4 * 14)  # position, normal, uv, P_u, P_v
+    layout = vertex_layout(mesh_plan.attributes)
+    vertices = vbo.size // (4 * sum(int(f[:-1]) for f in layout[0].split()))
     out = gl.buffer(reserve=vertices * 5 * 4)
-    vao = gl.vertex_array(program, [(vbo, *vertex_layout(mesh_plan.attributes))], skip_errors=True)
+    vao = gl.vertex_array(program, [(vbo, *layout)], skip_errors=True)
     renderer.resources.framebuffer((1, 1)).use()  # a surfaceless context has no default framebuffer to bind
     vao.transform(out, mode=gl.POINTS, vertices=vertices)
     result = np.frombuffer(out.read(), np.float32).reshape(vertices, 5)
@@ -85,30 +83,44 @@ def vertex_outputs(gl_context, scene, hooks) -> tuple[np.ndarray, np.ndarray]:
     return result[:, :3].astype(np.float64), result[:, 3:].astype(np.float64)
 
 
-@pytest.fixture(scope="module")
-def plane(tmp_path_factory):
-    path = tmp_path_factory.mktemp("displaced") / "plane.toml"
-    path.write_text(SCENE)
+def load(tmp_path, shape: str):
+    path = tmp_path / f"{shape}.toml"
+    path.write_text(SCENE.format(shape=SHAPES[shape], texels=TEXELS, count=COUNT, scale=SCALE, repeat=REPEAT))
     return load_scene(path)
 
 
-def test_the_displaced_plane_shades_with_its_exact_normal(gl_context, plane):
-    normals, uv = vertex_outputs(gl_context, plane, None)
-    error = angles(normals, exact_normals(uv))
-    lean = angles(normals, np.array([0.0, 0.0, 1.0]))
-    print(f"\ndisplaced plane: {len(uv)} vertices, error max {error.max():.3g}° mean {error.mean():.3g}°, "
-          f"lean from +z up to {lean.max():.3g}°")
+def exact(shape: str, uv: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The displaced surface's exact unit normal, the undisplaced one and the first-order formula's, per vertex."""
+    surface = oracle.analytic_fields(SCALE)[shape][0]
+    u, v = uv[:, 0], uv[:, 1]
+    _, pu, pv, n, _, _ = surface(u, v)
+    _, du, dv = bumps(u, v)
+    return oracle.displaced_normal(surface, bumps, u, v), np.array(n), oracle.bump_normal(n, pu, pv, du, dv)
+
+
+@pytest.mark.parametrize("shape", SHAPES)
+def test_the_displaced_surface_shades_with_its_exact_normal(gl_context, tmp_path, shape):
+    normals, uv = vertex_outputs(gl_context, load(tmp_path, shape), None)
+    inside = (uv[:, 1] > 0.05) & (uv[:, 1] < 0.95)  # off the sphere's poles, whose frames are the fallback
+    normals, uv = normals[inside], uv[inside]
+    displaced, undisplaced, first_order = exact(shape, uv)
+    error = oracle.angle_degrees(normals, displaced)
+    lean = oracle.angle_degrees(normals, undisplaced)
+    print(f"\ndisplaced {shape}: {len(uv)} vertices, error max {error.max():.3g}° mean {error.mean():.3g}°, "
+          f"lean up to {lean.max():.3g}°, first-order formula off by {oracle.angle_degrees(first_order, displaced).max():.3g}°")
     assert error.max() <= TOLERANCE_DEGREES
     assert np.allclose(np.linalg.norm(normals, axis=-1), 1.0, atol=1e-5)
     assert np.median(lean) > 5.0, "the shading normal is the undisplaced one"
+    if shape == "sphere":  # the term d·∂N/∂u that bump_normal drops is there
+        assert oracle.angle_degrees(first_order, displaced).max() > 20 * TOLERANCE_DEGREES
 
 
-def test_a_displace_moving_inwards_tilts_the_normal_the_other_way(gl_context, plane, tmp_path):
+def test_a_displace_moving_inwards_tilts_the_normal_the_other_way(gl_context, tmp_path):
     solution = (SOLUTIONS / "04_bump" / "displace.glsl").read_text()
     (tmp_path / "displace.glsl").write_text(solution.replace("return p + d * n;", "return p - d * n;"))
-    inwards, uv = vertex_outputs(gl_context, plane, tmp_path)
-    exact = exact_normals(uv)
-    mirrored = exact * np.array([-1.0, -1.0, 1.0])  # the normal of P − d·N
-    leaning = angles(exact, np.array([0.0, 0.0, 1.0])) > 5.0
-    assert angles(inwards, mirrored)[leaning].max() <= TOLERANCE_DEGREES
-    assert angles(inwards, exact)[leaning].min() > 10.0
+    inwards, uv = vertex_outputs(gl_context, load(tmp_path, "plane"), tmp_path)
+    displaced, undisplaced, _ = exact("plane", uv)
+    mirrored = displaced * np.array([-1.0, -1.0, 1.0])  # the normal of P − d·N
+    leaning = oracle.angle_degrees(displaced, undisplaced) > 5.0
+    assert oracle.angle_degrees(inwards, mirrored)[leaning].max() <= TOLERANCE_DEGREES
+    assert oracle.angle_degrees(inwards, displaced)[leaning].min() > 10.0

@@ -58,8 +58,8 @@ class BumpMap(Feature):
                         repeat=bump.repeat, displace=bump.displace)
         if bump.displace:  # the displaced mesh's own normal (displace_vertex.glsl): no bump_normal, no slopes
             return Part(defines={"TEXGL_BUMP": "1", "TEXGL_DISPLACEMENT": "1"}, pieces=["bump/displaced_normal.glsl"],
-                        vertex_pieces=["bump/displace_vertex.glsl"], hooks=[DISPLACE_HOOKS], attributes=["tangents"],
-                        data=data, tessellation=bump.tessellation)
+                        vertex_pieces=["bump/displace_vertex.glsl"], hooks=[DISPLACE_HOOKS],
+                        attributes=["tangents", "normal_derivatives"], data=data, tessellation=bump.tessellation)
         defines = {"TEXGL_BUMP": "1", f"TEXGL_BUMP_{bump.derivatives.upper()}": "1"}
         return Part(defines=defines, pieces=["bump/bump_normal.glsl"], hooks=[BUMP_HOOKS], attributes=["tangents"],
                     data=data)
