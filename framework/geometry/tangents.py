@@ -95,12 +95,14 @@ def _uv_derivatives(values: np.ndarray, uvs: np.ndarray, triangles: np.ndarray,
     face_u = (e1 * d2[:, 1:2] - e2 * d1[:, 1:2]) * inv * weight
     face_v = (e2 * d1[:, 0:1] - e1 * d2[:, 0:1]) * inv * weight
     groups = int(group.max()) + 1 if len(group) else 0
-    fu, fv, total = np.zeros((groups, f.shape[1])), np.zeros((groups, f.shape[1])), np.zeros(groups)
-    for k in range(3):
-        np.add.at(fu, group[t[:, k]], face_u)
-        np.add.at(fv, group[t[:, k]], face_v)
-        np.add.at(total, group[t[:, k]], weight[:, 0])
-    total = np.where(total > 0, total, 1.0)[:, None]
+    corner = group[t].ravel()  # each triangle's three vertices' groups; bincount sums per group (np.add.at is slow)
+
+    def summed(per_face: np.ndarray) -> np.ndarray:
+        per_corner = np.repeat(per_face, 3, axis=0)
+        return np.stack([np.bincount(corner, per_corner[:, c], groups) for c in range(per_face.shape[1])], -1)
+
+    fu, fv, total = summed(face_u), summed(face_v), summed(weight)
+    total = np.where(total > 0, total, 1.0)
     return (fu / total)[group], (fv / total)[group]
 
 
@@ -132,7 +134,7 @@ def normal_derivatives(positions: np.ndarray, normals: np.ndarray, uvs: np.ndarr
     no triangle with a uv area reaches: there the neighbours keep the vertex's own normal."""
     n = np.asarray(normals, dtype=np.float64)
     unit = n / np.maximum(_norm(n), 1e-30)
-    key = np.hstack([np.asarray(positions, np.float32), np.asarray(uvs, np.float32)])
-    _, copies = np.unique(key, axis=0, return_inverse=True)
+    key = np.hstack([np.asarray(positions, np.float32), np.asarray(uvs, np.float32)]) + np.float32(0.0)  # -0 → +0
+    _, copies = np.unique(key.view(np.dtype((np.void, key.itemsize * 5))).ravel(), return_inverse=True)
     nu, nv = _uv_derivatives(unit, uvs, triangles, copies.ravel())
     return np.hstack([_tangent(nu, unit), _tangent(nv, unit)]).astype(np.float32)

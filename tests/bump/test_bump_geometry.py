@@ -139,3 +139,27 @@ def test_subdivision_is_crack_free_and_interpolates():
     assert subdivide(mesh, 1) is mesh
     with pytest.raises(ValueError, match="tessellation"):
         subdivide(mesh, 0)
+
+
+def test_normal_derivatives_on_the_unit_sphere_are_its_tangents():
+    """On the unit sphere N = P, so ∂N/∂u = P_u and ∂N/∂v = P_v: the mesh's interpolated normal's derivatives, from
+    its triangles, against the analytic frame off the poles; after subdivision every copy of a point (the
+    triangles keep their own) gets the same derivatives, so the displaced normals do not jump between triangles."""
+    mesh = build("sphere", segments=64, rings=32)
+    d = mesh.attribute("normal_derivatives").astype(np.float64)
+    frame = mesh.tangents.astype(np.float64)
+    rows = (mesh.uvs[:, 1] > 0.1) & (mesh.uvs[:, 1] < 0.9)
+    seam = (mesh.uvs[:, 0] == 0) | (mesh.uvs[:, 0] == 1)  # its two copies' uvs differ: one-sided differences
+    error = np.linalg.norm(d - frame, axis=-1) / np.linalg.norm(frame, axis=-1)
+    assert error[rows & ~seam].max() < 0.01, "N_u, N_v are not the normal's derivatives"  # measured 0.38 %
+    assert error[rows & seam].max() < 0.1  # measured 6.0 %: half the 1/64 turn a one-sided difference lags
+    assert np.abs(np.sum(d[:, :3] * mesh.normals, axis=-1)).max() < 1e-5, "N_u is not tangent"
+    fine = subdivide(mesh, 3)
+    fd = fine.attribute("normal_derivatives")
+    key = np.hstack([fine.positions, fine.uvs])
+    _, copies = np.unique(key, axis=0, return_inverse=True)
+    copies = copies.ravel()
+    first = np.full(copies.max() + 1, -1)
+    first[copies[::-1]] = np.arange(len(copies))[::-1]  # the first vertex of each point
+    assert (np.bincount(copies) > 1).sum() > 1000  # the triangles' shared points are there
+    np.testing.assert_array_equal(fd, fd[first[copies]])

@@ -75,6 +75,12 @@ def test_displacement_tessellates_and_adds_a_vertex_piece(write_scene):
     assert plan.meshes[sphere.mesh].tessellation == 3
     assert plan.programs[sphere.program].vertex_pieces == ("bump/displace_vertex.glsl", "surface_vertex.glsl")
     assert "04_bump/displace.glsl" in plan.programs[sphere.program].hooks and "displacement" in plan.features
+    # the displaced mesh's own normal: its neighbours need the normal's derivatives; bump_normal plays no part
+    assert plan.meshes[sphere.mesh].attributes == ("normal_derivatives", "tangents")
+    assert plan.programs[sphere.program].hooks == ("04_bump/displace.glsl",)
+    assert "bump/displaced_normal.glsl" in plan.programs[sphere.program].pieces
+    assert "bump/bump_normal.glsl" not in plan.programs[sphere.program].pieces
+    assert "bump:precomputed" not in plan.features
 
 
 def test_shadow_pass_only_when_a_light_asks(write_scene):
@@ -96,11 +102,13 @@ def test_a_point_light_shadow_is_refused(write_scene):
 
 @pytest.mark.gl
 def test_resources_built_follow_the_plan(gl_context, write_scene):
-    """Counters after one render each, on fresh resources: the gradient texture only for `precomputed` (once
-    however many frames), the shadow map only with a shadow, none of them without a bump map."""
+    """Counters after one render each, on fresh resources: the gradient texture only for a bump map's `precomputed`
+    (once however many frames; a displacement has no use for it), the shadow map only with a shadow, none of them
+    without a bump map."""
     built = {}
     for name, kwargs in {"none": {}, "precomputed": {"derivatives": "precomputed"},
                          "on_the_fly": {"derivatives": "on_the_fly"},
+                         "displaced": {"derivatives": "precomputed", "displace": True},
                          "shadow": {"shadow": True}}.items():
         r = Renderer(gl_context, resolver(solution=True))
         s = scene(write_scene, **kwargs)
@@ -111,4 +119,5 @@ def test_resources_built_follow_the_plan(gl_context, write_scene):
     assert built["none"]["shadow_map"] == 0
     assert built["precomputed"]["height_gradients"] == 1 and built["precomputed"]["texture"] == 1
     assert built["on_the_fly"]["height_gradients"] == 0 and built["on_the_fly"]["texture"] == 1
+    assert built["displaced"]["height_gradients"] == 0 and built["displaced"]["texture"] == 1
     assert built["shadow"]["shadow_map"] == 1 and built["shadow"]["height_gradients"] == 0
