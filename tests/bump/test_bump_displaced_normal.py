@@ -3,7 +3,7 @@ read back per vertex from the plan's own vertex stage (transform feedback), with
 `bumps` (h = sin²(π c s)·sin²(π c t)) on a plane and a unit sphere, against the exact normal of P + d·N
 (framework/oracles/bump.py's displaced_normal, no term dropped): it differs from the undisplaced normal, on the
 sphere from the first-order formula too (bump_normal's), and a displace that moves inwards tilts it the other way
-(the normal comes from the student's hook)."""
+(the normal comes from the student's hook); where the displaced differences degenerate, the undisplaced normal stands in."""
 
 from __future__ import annotations
 
@@ -67,9 +67,9 @@ def vertex_outputs(gl_context, scene, hooks) -> tuple[np.ndarray, np.ndarray]:
     tplan = plan.textures[data.height]
     renderer.resources.texture(tplan).use(0)
     renderer.resources.sampler(tplan).use(0)
-    program["u_height"].value = 0
-    program["u_bump_scale"].value = data.scale
-    program["u_bump_repeat"].value = data.repeat
+    for name, value in {"u_height": 0, "u_bump_scale": data.scale, "u_bump_repeat": data.repeat}.items():
+        if name in program:  # a displace that ignores d leaves them out
+            program[name].value = value
     vbo, _, _ = renderer.resources.mesh(mesh_plan)
     layout = vertex_layout(mesh_plan.attributes)
     vertices = vbo.size // (4 * sum(int(f[:-1]) for f in layout[0].split()))
@@ -124,3 +124,13 @@ def test_a_displace_moving_inwards_tilts_the_normal_the_other_way(gl_context, tm
     leaning = oracle.angle_degrees(displaced, undisplaced) > 5.0
     assert oracle.angle_degrees(inwards, mirrored)[leaning].max() <= TOLERANCE_DEGREES
     assert oracle.angle_degrees(inwards, displaced)[leaning].min() > 10.0
+
+
+def test_where_the_displaced_differences_degenerate_the_undisplaced_normal_stands_in(gl_context, tmp_path):
+    """A displace that collapses the surface to a point leaves no differences: the fallback is n, finite."""
+    solution = (SOLUTIONS / "04_bump" / "displace.glsl").read_text()
+    (tmp_path / "displace.glsl").write_text(solution.replace("return p + d * n;", "return vec3(0.0);"))
+    normals, uv = vertex_outputs(gl_context, load(tmp_path, "sphere"), tmp_path)
+    _, undisplaced, _ = exact("sphere", uv)
+    assert np.isfinite(normals).all()
+    assert oracle.angle_degrees(normals, undisplaced).max() < 0.01
