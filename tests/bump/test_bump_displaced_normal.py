@@ -3,7 +3,8 @@ read back per vertex from the plan's own vertex stage (transform feedback), with
 `bumps` (h = sin²(π c s)·sin²(π c t)) on a plane and a unit sphere, against the exact normal of P + d·N
 (framework/oracles/bump.py's displaced_normal, no term dropped): it differs from the undisplaced normal, on the
 sphere from the first-order formula too (bump_normal's), and a displace that moves inwards tilts it the other way
-(the normal comes from the student's hook); where the displaced differences degenerate, the undisplaced normal stands in."""
+(the normal comes from the student's hook); where the displaced differences degenerate, the undisplaced normal
+stands in."""
 
 from __future__ import annotations
 
@@ -106,13 +107,14 @@ def test_the_displaced_surface_shades_with_its_exact_normal(gl_context, tmp_path
     displaced, undisplaced, first_order = exact(shape, uv)
     error = oracle.angle_degrees(normals, displaced)
     lean = oracle.angle_degrees(normals, undisplaced)
+    first_order_error = oracle.angle_degrees(first_order, displaced)
     print(f"\ndisplaced {shape}: {len(uv)} vertices, error max {error.max():.3g}° mean {error.mean():.3g}°, "
-          f"lean up to {lean.max():.3g}°, first-order formula off by {oracle.angle_degrees(first_order, displaced).max():.3g}°")
+          f"lean up to {lean.max():.3g}°, first-order formula off by {first_order_error.max():.3g}°")
     assert error.max() <= TOLERANCE_DEGREES
     assert np.allclose(np.linalg.norm(normals, axis=-1), 1.0, atol=1e-5)
     assert np.median(lean) > 5.0, "the shading normal is the undisplaced one"
     if shape == "sphere":  # the term d·∂N/∂u that bump_normal drops is there
-        assert oracle.angle_degrees(first_order, displaced).max() > 20 * TOLERANCE_DEGREES
+        assert first_order_error.max() > 20 * TOLERANCE_DEGREES
 
 
 def test_a_displace_moving_inwards_tilts_the_normal_the_other_way(gl_context, tmp_path):
