@@ -14,6 +14,7 @@ import numpy as np
 from framework.bench import timing
 from framework.bench.cases import CASES, SCENES, Case, load
 from framework.features.bump.unit import BUMP_HOOKS
+from framework.features.solid.unit import SOLID_HOOKS
 from framework.features.texture import MAPPING_HOOKS, PREFILTER_HOOKS, RECONSTRUCTION_HOOKS
 from framework.plan import RenderPlan, make_plan
 from framework.scene.schema import LOD_FILTERS, PREFILTERED, Bump, Scene
@@ -63,6 +64,7 @@ UNUSED: dict[str, Callable[[RenderPlan], RenderPlan | None]] = {
     "03 hooks linked": _linked(PREFILTER_HOOKS),
     "tangent attribute": _tangents,
     "04 hooks linked": _linked(BUMP_HOOKS),
+    "07 hooks linked": _linked(SOLID_HOOKS),
 }
 
 

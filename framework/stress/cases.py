@@ -13,6 +13,7 @@ import numpy as np
 
 from framework.hooks import SOLUTIONS, load_python
 from framework.oracles import bump, mapping, prefiltering, reconstruction
+from framework.stress import solid
 from framework.stress.model import Group
 
 F32 = np.float32
@@ -270,6 +271,7 @@ BUILDERS: dict[str, Callable[[], list[Group]]] = {
     "sample_sat": sat_cases,
     "bump_normal": bump_cases,
     "displace": displace_cases,
+    **solid.BUILDERS,  # 07_solid (framework/stress/solid.py)
 }
 
 
