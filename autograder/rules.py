@@ -56,6 +56,12 @@ NEAREST_LEVEL_COLOURS = Rule(failthresh=0.05, failpercent=13.5,
                              reason="nearest-mip on the level colours: a legal λ moves each colour's border (11.3 % of "
                                     "pixels); a level off by one or ⌊λ⌋ for ⌈λ + ½⌉ − 1 moves 15 % or more")
 
+# 04_bump: a bump map's renders are smooth functions of the hooks' outputs (correct variants differ by float32
+# rounding, < 1e-5), so CONTINUOUS; with a shadow map, a depth comparison may flip at a shadow's edge when the
+# displaced positions round otherwise, which changes a few edge pixels by a PCF step (1/9 of the light).
+SHADOWED = Rule(failthresh=0.01, failpercent=0.5, hardfail=0.2,
+                reason="a shadow's edge: a depth test may flip where positions round otherwise (one 3×3 PCF step)")
+
 # 05_environment's renders: the reflection reads the captured faces by GL's LINEAR (continuous), so a correct
 # submission differs by float32 rounding only; on the cube's exact edges either face is legal (GL leaves ties to the
 # implementation) and the two faces' texels meet there only up to one captured texel's contrast. Measured at 128² on

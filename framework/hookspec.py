@@ -73,6 +73,30 @@ HOOKS: dict[str, HookSpec] = {s.name: s for s in [
     _spec("sample_sat", "03_prefiltering", "prefilter.glsl",
           "sample_sat(u_probe_sat_lo, u_probe_sat_hi, texgl_arg(3), texgl_arg(0).xy, texgl_arg(1).xy,"
           " texgl_arg(1).zw, int(texgl_arg(2).x))", ["st", "(dst_dx, dst_dy)", "wrap", "scale"], "vec4", 4),
+    # 04_bump: the bump normal (fragment stage) and the displacement (vertex stage; probed in a fragment stage).
+    _spec("bump_normal", "04_bump", "bump.glsl",
+          "bump_normal(texgl_arg(0).xyz, texgl_arg(1).xyz, texgl_arg(2).xyz, texgl_arg(3).x, texgl_arg(3).y)",
+          ["N", "P_u", "P_v", "(d_u, d_v)"], "vec3", 3),
+    _spec("displace", "04_bump", "displace.glsl", "displace(texgl_arg(0).xyz, texgl_arg(1).xyz, texgl_arg(2).x)",
+          ["p", "n", "d"], "vec3", 3),
+    # 07_solid: the model matrix goes up as its first three rows (an affine matrix's last row is 0 0 0 1); a volume
+    # probe's texture is a (D, H, W, 4) array, bound as the sampler3D u_probe_volume. solid_texture reads the
+    # scene's uniforms, so renders test it, not probes.
+    _spec("object_point", "07_solid", "solid.glsl",
+          "object_point(texgl_arg(0).xyz, transpose(mat4(texgl_arg(1), texgl_arg(2), texgl_arg(3), vec4(0, 0, 0, 1))))",
+          ["world_pos", "model row 0", "model row 1", "model row 2"], "vec3", 3),
+    _spec("turbulence", "07_solid", "solid.glsl", "turbulence(texgl_arg(0).xyz, texgl_arg(1).x, texgl_arg(1).y)",
+          ["p", "(octaves, kept)"], "float", 1),
+    _spec("octave_limit", "07_solid", "solid.glsl", "octave_limit(texgl_arg(0).xyz, texgl_arg(1).xyz, texgl_arg(2).x)",
+          ["dpdx", "dpdy", "octaves"], "float", 1),
+    _spec("marble", "07_solid", "solid.glsl",
+          "marble(texgl_arg(0).xyz, texgl_arg(1).x, texgl_arg(1).y, texgl_arg(1).z, texgl_arg(1).w)",
+          ["p", "(frequency, amplitude, octaves, kept)"], "float", 1),
+    _spec("wood", "07_solid", "solid.glsl",
+          "wood(texgl_arg(0).xyz, texgl_arg(1).x, texgl_arg(1).y, texgl_arg(1).z, texgl_arg(1).w)",
+          ["p", "(rings, amplitude, octaves, kept)"], "float", 1),
+    _spec("sample_volume", "07_solid", "solid.glsl", "sample_volume(u_probe_volume, texgl_arg(0).xyz, int(texgl_arg(1).x))",
+          ["p", "wrap"], "vec4", 4),
     # 05_environment: u_probe_texture is the six faces' strip (environment_support.glsl) or the sphere map.
     _spec("reflect_dir", "05_environment", "environment.glsl", "reflect_dir(texgl_arg(0).xyz, texgl_arg(1).xyz)",
           ["I", "N"], "vec3", 3),
@@ -90,6 +114,8 @@ PYTHON_HOOKS: dict[str, str] = {
     "build_mip_pyramid": "03_prefiltering/prefilter.py",
     "build_rip_map": "03_prefiltering/prefilter.py",
     "build_sat": "03_prefiltering/prefilter.py",
+    # 04_bump: the height image's two partial derivatives (the `precomputed` derivatives of a bump map)
+    "height_gradients": "04_bump/bump.py",
 }
 
 WRAP_MODES = {"repeat": 0, "clamp": 1}  # hook_support.glsl's WRAP_REPEAT, WRAP_CLAMP

@@ -38,9 +38,13 @@ def feature_tables(result: dict) -> str:
 
 
 def markdown(result: dict) -> str:
-    from framework.bench.environment import table
+    from framework.bench.bump_derivatives import table as bump_table
+    from framework.bench.environment import table as environment_table
+    from framework.bench.solid import table as solid_table
 
-    text = f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}"
-    if result.get("environment"):  # 05_environment's rows (a result written before them has none)
-        text += f"\n\n### What a reflection costs (05_environment)\n\n{table(result['environment'])}"
-    return text
+    bump = f"\n\n{bump_table(result['bump'])}" if "bump" in result else ""
+    solid = solid_table(result.get("solid", []))  # results written before 07_solid have none
+    solid = f"\n\n### Filtering solid textures\n\n{solid}" if solid else ""
+    environment = f"\n\n### What a reflection costs (05_environment)\n\n{environment_table(result['environment'])}" \
+        if result.get("environment") else ""  # results written before 05_environment have none
+    return f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}{bump}{solid}{environment}"

@@ -39,6 +39,13 @@ BOUNDS = {
     "sample_bilinear": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
     "sample_hermite": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
     "sample_sat": lambda o: 1e-6,
+    "bump_normal": lambda o: 2e-6, "displace": lambda o: 2 * F24,  # 04: a unit vector's components; p + d·n
+    # 07_solid: the point within 1e-6 of cond(M)·|p|; turbulence within 2e-6 (the noise's float32 arithmetic);
+    # octave_limit within 1e-6; marble and wood within 1e-5 for |p| ≤ 4 and 2e-3 to |p| = 1e3 (the phase's
+    # rounding: 4 ulps of 8e3); sample_volume's weights as bilinear's, 2 ulps of the largest texel coordinate.
+    "object_point": lambda o: 1e-6, "turbulence": lambda o: 2e-6, "octave_limit": lambda o: 1e-6,
+    "marble": lambda o: 1e-5 if "≤ 4" in o.label else 2e-3, "wood": lambda o: 1e-5 if "≤ 4" in o.label else 2e-3,
+    "sample_volume": lambda o: 2 * max(int(n) for n in o.label.split(":")[0].split("×")) * F24 + 1e-6,
     # 05_environment: R within 1e-6 of |I|; (face, s, t) and the sphere map's (s, t) within 4 ulps of 1 (the face
     # exact, either one at a tie); the lookups within 4 ulps of st times the face's width (the texel slope) + 1e-6
     "reflect_dir": lambda o: 1e-6, "cube_face_uv": lambda o: 4 * F24, "sphere_map_uv": lambda o: 4 * F24,
