@@ -57,7 +57,8 @@ class Prober:
             self.compiled += 1
         return self._programs[key]
 
-    def run(self, hook_file: Path, call: str, args: list[np.ndarray], texture: np.ndarray | None = None,
+    def run(self, hook_file: Path, call: str, args: list[np.ndarray],
+            texture: np.ndarray | list[np.ndarray] | None = None,
             texture_mipmaps: bool = False, texture_filter: str | None = None,
             texture_repeat: bool = True) -> ProbeResult:
         """`call` is GLSL reading argument k as `texgl_arg(k)` (a vec4), e.g. `sphere_uv(texgl_arg(0).xyz)`.
@@ -69,7 +70,8 @@ class Prober:
         instead (for a call that uses `texture()`; texelFetch ignores it), texture_repeat False makes it
         CLAMP_TO_EDGE instead of REPEAT. An integer `texture` (64-bit: 03's summed-area table,
         build_sat's uint64 table) goes up instead as two RGBA32UI textures, its low and high 32-bit words, bound
-        as `u_probe_sat_lo` and `u_probe_sat_hi` (framework.gpu.prefiltered.split_words).
+        as `u_probe_sat_lo` and `u_probe_sat_hi` (framework.gpu.prefiltered.split_words). A list of images is a
+        mip pyramid, level 0 first, uploaded level by level as the renderer uploads 03's (upload_pyramid).
         """
         gl = self.gl
         rows = [np.asarray(a, dtype=np.float32).reshape(len(a), -1) for a in args]
@@ -90,7 +92,8 @@ class Prober:
             resources.append(tex)
             if f"u_arg{k}" in program:
                 program[f"u_arg{k}"].value = k
-        integer = texture is not None and np.asarray(texture).dtype.kind in "iu"
+        pyramid = isinstance(texture, list)
+        integer = texture is not None and not pyramid and np.asarray(texture).dtype.kind in "iu"
         if integer or "u_probe_sat_lo" in program:  # an inactive-type sampler must not share unit 0 with u_arg0
             from framework.gpu.prefiltered import split_words, upload_words
 
@@ -101,10 +104,16 @@ class Prober:
                 resources.append(tex)
                 if name in program:
                     program[name].value = unit
-        if texture is not None and not integer:
+        if pyramid:
+            from framework.gpu.prefiltered import upload_pyramid
+
+            tex = upload_pyramid(gl, texture)
+        elif texture is not None and not integer:
             img = np.ascontiguousarray(texture, dtype=np.float32)
             tex = gl.texture((img.shape[1], img.shape[0]), 4, img.tobytes(), dtype="f4")
-            if texture_mipmaps:  # GL's own pyramid, with the sampler state the renderer gives 03's pyramid
+        if texture is not None and not integer:
+            # GL's own pyramid, with the sampler state the renderer gives 03's pyramid
+            if texture_mipmaps and not pyramid:
                 from framework.gpu.prefiltered import PYRAMID_SAMPLER
 
                 tex.build_mipmaps()

@@ -7,28 +7,23 @@ exactly first (np.mod is exact), since float64 cannot hold s·w − ½ for s = 1
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Iterator
 
 import numpy as np
 
-from framework.hooks import SOLUTIONS, load_python
-from framework.oracles import mapping, prefiltering, reconstruction
+from framework.oracles import mapping, reconstruction
+from framework.stress import prefiltering
+from framework.stress.inputs import F32, INF
+from framework.stress.inputs import reduced as _reduced
+from framework.stress.inputs import texture as _texture
+from framework.stress.inputs import ulps as _ulps
+from framework.stress.inputs import value_range as _value_range
 from framework.stress.model import Group
 
-F32 = np.float32
-EPS = float(np.finfo(np.float32).eps)
-INF = np.inf
 SCALES = {"tiny (1e-30 … 1e-20)": [1e-30, 1e-25, 1e-20], "ordinary (1e-3 … 1e3)": [1e-3, 1.0, 1e3],
           "huge (1e20 … 1e30)": [1e20, 1e25, 1e30]}
 
 
-def _ulps(x: np.ndarray) -> np.ndarray:
-    """x and its float32 neighbours one ulp either side; at 0 the smallest normals (±2⁻¹²⁶), since the device
-    flushes denormal inputs to zero (the contracts take 0 or normal floats)."""
-    x = np.asarray(x, F32)
-    up, down = np.nextafter(x, F32(INF)), np.nextafter(x, F32(-INF))
-    tiny = np.finfo(F32).tiny
-    return np.concatenate([x, np.where(x == 0, tiny, up), np.where(x == 0, -tiny, down)]).astype(F32)
 
 
 def _normal(d: np.ndarray) -> np.ndarray:
@@ -121,16 +116,8 @@ def wrap_cases() -> list[Group]:
     return out
 
 
-def _texture(w: int, h: int, seed: int) -> np.ndarray:
-    """Every texel distinct, HDR and negative values (−4 … 60) so a wrong texel or weight shows."""
-    rng = np.random.default_rng(seed)
-    return (rng.uniform(-4.0, 60.0, (h, w, 4))).astype(F32)
 
 
-def _reduced(st: np.ndarray, wrap: np.ndarray) -> np.ndarray:
-    """st with the same result, exactly: REPEAT is periodic (mod 1, exact), CLAMP constant outside [−1, 2]."""
-    st = np.asarray(st, np.float64)
-    return np.where(wrap[:, None] == 0, np.mod(st, 1.0), np.clip(st, -1.0, 2.0))
 
 
 def _st_groups(w: int, h: int, huge: bool) -> dict[str, np.ndarray]:
@@ -156,12 +143,6 @@ def _texel_centres(st: np.ndarray, w: int, h: int) -> np.ndarray:
     return (np.floor(st.astype(F32) * n).astype(np.float64) + 0.5) / n
 
 
-def _value_range(img: np.ndarray, rows: int) -> tuple[np.ndarray, np.ndarray, float]:
-    """A filter's results lie between the image's smallest and largest values (convex weights), within a few
-    ulps of rounding: (low, high) per row and channel, and the range itself (the samplers' error unit)."""
-    slack = 8 * EPS * float(np.abs(img).max())
-    low, high = float(img.min()), float(img.max())
-    return np.full((rows, 4), low - slack), np.full((rows, 4), high + slack), high - low
 
 
 def sampler_cases(hook: str, oracle: Callable, huge: bool = True, nearest: bool = False) -> list[Group]:
@@ -179,39 +160,7 @@ def sampler_cases(hook: str, oracle: Callable, huge: bool = True, nearest: bool 
     return out
 
 
-# --- 03_prefiltering ----------------------------------------------------------------------------------------
-
-def sat_cases() -> list[Group]:
-    """The solution's table (an input here: build_sat is tested on its own) of a 64×64 HDR, partly negative
-    image; footprints from one texel to the whole texture at st in [−1, 2] (away from the snapping points, where
-    float32 may pick either texel), far st up to 1e30 (1e6 is issue 12's NaN), and special derivatives; dyadic
-    values where the snapping is exact in float32 too."""
-    w = h = 64
-    img = _texture(w, h, 12)
-    table, scale = load_python(SOLUTIONS / "03_prefiltering" / "prefilter.py").build_sat(img)
-    st, dx, dy = prefiltering.sat_footprints(w, h, n=600, seed=4)
-    special = np.array([0.0, 1e-40, 1e-30, 1e30, INF, -INF, np.nan], F32)
-    sd = np.array([(a, b) for a in special for b in special], F32)
-    specials = (np.tile([[5 / 64 + 1 / 256, 0.3]], (len(sd), 1)), sd, sd[::-1])
-    far_st = np.array([[s * a, b] for s in (1e6, 1e7, 1e10, 1e20, 1e30) for a, b in ((1, 0.3), (-1, 0.5))])
-    far = (far_st, np.tile([[3 / 64, 0]], (len(far_st), 1)), np.tile([[0, 5 / 64]], (len(far_st), 1)))
-    out = []
-    for label, (s, x, y) in {"st in [−1, 2], footprints 1 texel … whole": (st, dx, dy),
-                             "derivatives 0, denormal, tiny, huge, ±inf, NaN": specials,
-                             "|s| 1e6 … 1e30": far}.items():
-        s, x, y = (np.tile(np.asarray(a, F32), (2, 1)) for a in (s, x, y))
-        wrap = np.repeat([0, 1], len(s) // 2).astype(F32)
-        red = _reduced(s, wrap)
-        ref = np.concatenate([prefiltering.sample_sat(img, red[wrap == m], x[wrap == m].astype(np.float64),
-                                                      y[wrap == m].astype(np.float64), m) for m in (0, 1)])
-        low, high, unit = _value_range(img, len(s))
-        out.append(Group("sample_sat", label, [s, np.hstack([x, y]), wrap, np.tile(scale, (len(s), 1))],
-                         np.column_stack([s, x, y, wrap]).astype(np.float64), ref, low, high, unit=unit,
-                         texture=table))
-    return out
-
-
-BUILDERS: dict[str, Callable[[], list[Group]]] = {
+BUILDERS: dict[str, Callable[[], Iterable[Group]]] = {
     "cylinder_uv": lambda: _mapping_groups("cylinder_uv", mapping.cylinder_uv, (-INF, INF)),
     "cylinder_uv_atan": lambda: _mapping_groups("cylinder_uv_atan", mapping.cylinder_uv_atan, (-INF, INF)),
     "sphere_uv": lambda: _mapping_groups("sphere_uv", mapping.sphere_uv, (0.0, 1.0)),
@@ -221,10 +170,31 @@ BUILDERS: dict[str, Callable[[], list[Group]]] = {
                                             nearest=True),
     "sample_bilinear": lambda: sampler_cases("sample_bilinear", reconstruction.sample_bilinear),
     "sample_hermite": lambda: sampler_cases("sample_hermite", reconstruction.sample_hermite),
-    "sample_sat": sat_cases,
+    # 03_prefiltering (framework/stress/prefiltering.py)
+    "mip_level": prefiltering.mip_level_cases,
+    "sample_mip_nearest": lambda: prefiltering.mip_sampler_cases("sample_mip_nearest"),
+    "sample_trilinear": lambda: prefiltering.mip_sampler_cases("sample_trilinear"),
+    "sample_rip": prefiltering.rip_cases,
+    "sat_box": prefiltering.sat_box_cases,
+    "sample_sat": prefiltering.sample_sat_cases,
+    "seamless_gradients": prefiltering.seamless_cases,
+    "build_mip_pyramid": lambda: prefiltering.pyramid_cases("build_mip_pyramid"),
+    "build_rip_map": lambda: prefiltering.pyramid_cases("build_rip_map"),
+    "build_sat": prefiltering.build_sat_cases,
+}
+
+# Groups too big for the tests (GiBs, a minute): `texgl stress` runs them after BUILDERS' groups of the same hook
+# unless --quick. The summed-area table's precision claim is measured here, up to 8192².
+LARGE: dict[str, Callable[[], Iterable[Group]]] = {
+    "sat_box": lambda: prefiltering.sat_box_cases((4096, 8192)),
+    "build_sat": lambda: prefiltering.build_sat_cases((4096, 8192)),
 }
 
 
-def groups(names: list[str]) -> list[Group]:
-    """The groups of the named hooks (BUILDERS' keys)."""
-    return [g for name in names for g in BUILDERS[name]()]
+def groups(names: list[str], large: bool = False) -> Iterator[Group]:
+    """The groups of the named hooks (BUILDERS' keys), with LARGE's when `large`; built one hook at a time (the
+    large ones hold GiBs)."""
+    for name in names:
+        yield from BUILDERS[name]()
+        if large and name in LARGE:
+            yield from LARGE[name]()

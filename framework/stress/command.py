@@ -1,4 +1,4 @@
-"""`texgl stress [--hooks DIR] [--hook NAME …] [--json]`: the tables of cases.py's groups, measured here.
+"""`texgl stress [--hooks DIR] [--hook NAME …] [--json] [--quick]`: the tables of cases.py's groups, measured here.
 
 It measures against the oracles, which the student package leaves out: the CLI calls it as instructors'."""
 
@@ -18,6 +18,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="a folder with ASSIGNMENT/hook files (default: solutions/)")
     p.add_argument("--hook", action="append", metavar="NAME", help="only this hook (repeatable)")
     p.add_argument("--json", action="store_true", help="JSON instead of the tables")
+    p.add_argument("--quick", action="store_true",
+                   help="without the large groups (summed-area tables of 4096² and 8192²: GiBs, a minute)")
 
 
 def main(args: argparse.Namespace, open_context: Callable) -> int:
@@ -34,8 +36,7 @@ def main(args: argparse.Namespace, open_context: Callable) -> int:
 
     context = open_context()
     prober = Prober(context.gl)
-    groups = cases.groups(wanted)
-    outcomes = [measure.run(prober, args.hooks, g) for g in groups]
+    outcomes = [measure.run(prober, args.hooks, g) for g in cases.groups(wanted, large=not args.quick)]
     device = f"{context.gl.info['GL_RENDERER']} ({context.backend})"
     print(json.dumps(table.as_json(outcomes, device), indent=1) if args.json else table.text(outcomes, device))
     return 0

@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 
 from framework.errors import TexglError
-from framework.hookspec import HOOKS
+from framework.hooks import NotImplementedHook, call_python
+from framework.hookspec import HOOKS, PYTHON_HOOKS
 from framework.probe import Prober
 from framework.stress.model import Group, Outcome
 
@@ -38,6 +39,8 @@ def outcome(group: Group, got: np.ndarray) -> Outcome:
 
 
 def run(prober: Prober, hooks_dir: Path, group: Group) -> Outcome:
+    if group.compute is not None:
+        return _run_python(hooks_dir, group)
     spec = HOOKS[group.hook]
     file = hooks_dir / spec.assignment / spec.file
     if not file.is_file():
@@ -46,3 +49,17 @@ def run(prober: Prober, hooks_dir: Path, group: Group) -> Outcome:
     if not got.implemented:
         raise TexglError(f"{file}: {group.hook} is not implemented (it returns TEXGL_TODO)")
     return outcome(group, got.values)
+
+
+def _run_python(hooks_dir: Path, group: Group) -> Outcome:
+    """A numpy hook, in this process (instructors' command: the hook folder is theirs, not a student's)."""
+    file = hooks_dir / PYTHON_HOOKS[group.hook]
+    if not file.is_file():
+        raise TexglError(f"{file}: no such hook file (--hooks: a folder with {PYTHON_HOOKS[group.hook]})")
+    try:
+        got = group.compute(lambda function, *args: call_python(file, function, *args))
+    except NotImplementedHook:
+        raise TexglError(f"{file}: {group.hook} is not implemented (it raises NotImplementedError)") from None
+    except ValueError as error:  # the hook's result has the wrong shape
+        raise TexglError(f"{file}: {error}") from None
+    return outcome(group, got)

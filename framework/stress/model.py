@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -17,7 +18,8 @@ class Group:
     axis); low/high: (N, k) the range every result must be in (the contract's "in range"); unit: (N, k) what an
     error is measured in (1: absolute; |value| for a relative error; a texture's range of values for a sampler, so
     the figure is a weight's error); exact: whether the contract bounds the error here (False: only finite and in
-    range are promised)."""
+    range are promised); compute: a numpy hook's group, compute(call) → (N, k) results, call(function, *args)
+    running the hook folder's file on the CPU (args unused)."""
 
     hook: str
     label: str
@@ -32,6 +34,7 @@ class Group:
     texture: np.ndarray | None = None
     exact: bool = True
     probe: dict = field(default_factory=dict)
+    compute: Callable[[Callable], np.ndarray] | None = None
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from framework.hooks import SOLUTIONS
-from framework.stress import cases, measure
+from framework.stress import cases, measure, prefiltering
 from framework.stress.model import Outcome
 
 F24 = 2.0**-24
@@ -30,15 +30,34 @@ def _texels(label: str) -> int:
     return max(int(w), int(h))
 
 
+def _sat_size(label: str) -> int:
+    """W·H of a summed-area group, from its label ("64×64, noise …")."""
+    w, h = label.split(",")[0].split("×")
+    return int(w) * int(h)
+
+
+def _within_texels(o: Outcome) -> float:
+    """A sampler's weights within 2 ulps of the largest texel coordinate (st wrapped first)."""
+    return 2 * _texels(o.label) * F24 + 1e-6
+
+
 # The README figures: u in turns (llvmpipe's acos is off by up to 1.25e-4 in the oracle's floor, 2.4e-5 here);
-# indices exact; bilinear and Hermite weights within 2 ulps of the largest texel coordinate (st wrapped first);
-# the SAT's average within 1e-6 of the image's range.
+# indices exact; the samplers' weights as _within_texels; the SAT's average within 1e-6 of the image's range;
+# λ within GLSL's log2 (3 ulps of λ ≤ 29: 1e-5); the SAT's lookups within the README's 2⁻²¹·|average| +
+# max|image|·W·H·2⁻⁶¹ (in units of max|image|), its table read exactly within the quantisation; the pyramids within
+# 16 float32 ulps of max|image| (a level is rounded once, and made of levels rounded before it); the seam's
+# derivatives within 16 ulps of the quad's max(|u|, |v|, 1), the grader's own tolerance.
 BOUNDS = {
     "cylinder_uv": lambda o: 1e-4, "sphere_uv": lambda o: 1e-4, "cylinder_uv_atan": lambda o: 1e-5,
     "tile_index": lambda o: 0.0, "wrap_texel": lambda o: 0.0, "sample_nearest": lambda o: 0.0,
-    "sample_bilinear": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
-    "sample_hermite": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
+    "sample_bilinear": _within_texels, "sample_hermite": _within_texels,
     "sample_sat": lambda o: 1e-6,
+    "mip_level": lambda o: 1e-5,
+    "sample_mip_nearest": _within_texels, "sample_trilinear": _within_texels, "sample_rip": _within_texels,
+    "sat_box": lambda o: 2.0**-21 + _sat_size(o.label) * 2.0**-61,
+    "build_sat": lambda o: _sat_size(o.label) * 2.0**-61 + 1e-15,
+    "build_mip_pyramid": lambda o: 16 * F24, "build_rip_map": lambda o: 16 * F24,
+    "seamless_gradients": lambda o: 16 * 2.0**-23,
 }
 
 
@@ -70,3 +89,17 @@ def test_the_reported_defects_are_among_the_cases():
     assert any(r[0] == np.float32(1e6) and r[1] == np.float32(0.3) for r in _shown("sample_sat"))
     scales = np.abs(_shown("cylinder_uv")[:, :2]).max(axis=1)
     assert scales[scales > 0].min() <= 1e-29 and scales.max() >= 1e29
+    # 03: the mip samplers in REPEAT at |st| ≈ 5e5 on 64×32 (0.57 of the range before the support's fract)
+    for hook in ("sample_mip_nearest", "sample_trilinear"):
+        far = [g for g in cases.BUILDERS[hook]() if g.label.startswith("64×32") and "to 1e6" in g.label]
+        assert far and any(((np.abs(g.shown[:, :2]) > 4e5).any(axis=1) & (g.shown[:, 3] == 0)).any() for g in far)
+
+
+def test_the_sat_bound_holds_on_a_larger_table(gl_context):
+    """The summed-area table's precision claim on 512² (the command measures 4096² and 8192²), every image kind."""
+    from framework.probe import Prober
+
+    prober = Prober(gl_context.gl)
+    outcomes = [measure.run(prober, SOLUTIONS, g) for g in prefiltering.sat_box_cases((512,))]
+    assert len(outcomes) == 5 and all(o.nonfinite == o.out_of_range == 0 for o in outcomes)
+    assert max(o.max_error for o in outcomes) <= 2.0**-21 + 512 * 512 * 2.0**-61

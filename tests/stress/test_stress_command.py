@@ -52,3 +52,14 @@ def test_command_refuses_a_stub(cli_in_process, capsys):
 
     assert cli_in_process(["stress", "--hooks", str(ASSIGNMENTS), "--hook", "wrap_texel"]) == 2
     assert "wrap_texel is not implemented" in capsys.readouterr().err
+
+
+def test_command_runs_numpy_hooks_and_refuses_their_stubs(cli_in_process, capsys):
+    from framework.hooks import ASSIGNMENTS
+
+    assert cli_in_process(["stress", "--quick", "--hook", "build_mip_pyramid", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert {r["label"].split(",")[0] for r in data["results"]} >= {"1×1", "127×1", "3×5"}
+    assert all(r["nonfinite"] == 0 and r["out_of_range"] == 0 for r in data["results"])
+    assert cli_in_process(["stress", "--hooks", str(ASSIGNMENTS), "--hook", "build_sat"]) == 2
+    assert "build_sat is not implemented" in capsys.readouterr().err

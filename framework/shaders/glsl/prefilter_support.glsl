@@ -12,12 +12,15 @@
 // the REPEAT sampler: st clamped to [½/n_k, 1 − ½/n_k], n_k the level's size. There u = s·n_k − ½ ∈ [0, n_k − 1],
 // so §8.14.2's weights are 0 on every texel outside [0, n_k − 1] (the wrapped neighbour): CLAMP_TO_EDGE's result
 // (Table 8.20, clamp(i, 0, n − 1)), to float rounding of the coordinate (≤ 1e-6 of a texel's difference).
+// REPEAT: st wrapped first (fract, exact), since llvmpipe's sampler computes s·n_k − ½ before wrapping and so loses
+// |s|·n_k·2⁻²⁴ texel (issue 12: 0.57 of the image's range at |st| ≈ 5e5 on 64×32, 2.3e-6 now); the REPEAT sampler
+// reads the same texels at fract(s) as at s, and textureLod at an explicit level takes no derivatives of st.
 // The level's size is computed from level 0's: llvmpipe's textureSize(tex, level) with a level that differs
 // between the pixels of one SIMD group (trilinear's ⌊λ⌋ near an integer) returns one pixel's answer for all.
 vec4 texgl_bilinear_level(sampler2D tex, vec2 st, int level, int wrap) {
     vec2 n = vec2(max(textureSize(tex, 0) >> level, ivec2(1)));
     vec2 half_texel = 0.5 / n;
-    st = wrap == WRAP_CLAMP ? clamp(st, half_texel, 1.0 - half_texel) : st;
+    st = wrap == WRAP_CLAMP ? clamp(st, half_texel, 1.0 - half_texel) : fract(st);
     return textureLod(tex, st, float(level));
 }
 
