@@ -9,13 +9,20 @@ def _g(x: float | None) -> str:
 
 def method_tables(result: dict) -> str:
     w, h = result["size"]
-    out = [f"{result['device']}, {w}×{h}, median of {result['runs']} interleaved frames; ground truth: "
-           f"GL_LINEAR at {result['cases'][0]['truth_ss']}² samples a pixel, box-filtered in float64. "
+    ss = result["cases"][0]["truth_ss"]
+    out = [f"{result['device']}, {w}×{h}, median of {result['runs']} interleaved frames; ground truth: where the "
+           f"scene has a closed form (the checker plane), the checker box-filtered exactly over {ss}² sub-cells a "
+           "pixel, in float64 on the CPU without GL (framework/bench/analytic.py); elsewhere GL_LINEAR at "
+           f"{ss}² samples a pixel, box-filtered in float64. "
            "★: on the Pareto front of (ms, RMS). × GL_LINEAR: the median, over rounds, of the frame's time over "
            "GL_LINEAR's in the same round."]
     for case in result["cases"]:
-        out += ["", f"**{case['name']}** (`{case['scene']}`; the ground truth's own RMS against "
-                    f"{case['truth_ss'] // 2}² samples: {case['truth_self_rms']:.3g})", "",
+        if case.get("truth_kind") == "closed form":
+            truth = (f"closed-form truth; its own RMS against {ss // 2}² sub-cells: {case['truth_self_rms']:.3g}; "
+                     f"the GL_LINEAR {ss}² truth against it: {case['truth_supersampled_rms']:.3g}")
+        else:
+            truth = f"the ground truth's own RMS against {ss // 2}² samples: {case['truth_self_rms']:.3g}"
+        out += ["", f"**{case['name']}** (`{case['scene']}`; {truth})", "",
                 "| method | by | RMS | max | FLIP | ms per frame | × GL_LINEAR | texels per pixel |",
                 "|---|---|---:|---:|---:|---:|---:|---:|"]
         for r in sorted(case["methods"], key=lambda r: r["rms"]):

@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from framework.bench import feature_cost, pareto, readmes
@@ -103,3 +104,59 @@ def test_bench_refuses_too_few_runs_and_a_file_for_out(capsys, tmp_path):
     assert main(["bench", "--out", str(tmp_path / "f")]) == 2
     err = capsys.readouterr().err
     assert "--out" in err and "folder" in err and "Traceback" not in err
+
+
+CHECKER_FROM_ABOVE = """
+size = [{n}, {n}]
+background = [0.2, 0.3, 0.4]
+[camera]
+type = "orthographic"
+eye = [0.0, 0.0, 5.0]
+target = [0.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+height = {height}
+[[objects]]
+shape = "plane"
+[objects.material]
+shading = "unlit"
+[objects.material.texture]
+procedural = "checker"
+params = {{ size = 64, squares = 8 }}
+"""
+
+
+@pytest.mark.parametrize("n,expected", [(8, "squares"), (4, "grey")])
+def test_the_closed_form_truth_box_filters_the_checker_exactly(write_scene, n, expected):
+    """Seen from above, the 2×2 plane fills the view: at 8² pixels each pixel is one square (0 or 1: colour_a,
+    white, in the image's top-left corner, which is the view's), at 4² each covers 2×2 squares (½ exactly); beyond
+    the plane, the background."""
+    from framework.bench import analytic
+    from framework.scene import load_scene
+
+    scene = load_scene(write_scene(CHECKER_FROM_ABOVE.format(n=n, height=2.0)))
+    assert analytic.is_checker_plane(scene)
+    rgb, coarse = analytic.checker_plane(scene, (n, n), cells=4)
+    if expected == "grey":
+        assert np.allclose(rgb, 0.5, atol=1e-12) and np.allclose(coarse, 0.5, atol=1e-12)
+    else:
+        rows, cols = np.mgrid[:n, :n]
+        white = (rows + cols) % 2 == 0
+        assert np.allclose(rgb[..., 0], np.where(white, 1.0, 0.0), atol=1e-12)
+    wide = load_scene(write_scene(CHECKER_FROM_ABOVE.format(n=n, height=4.0), "wide.toml"))
+    rgb, _ = analytic.checker_plane(wide, (n, n), cells=4)
+    assert np.allclose(rgb[0, 0], [0.2, 0.3, 0.4]) and np.allclose(rgb[n // 2, n // 2], rgb[n // 2, n // 2][0])
+
+
+@pytest.mark.gl
+def test_the_closed_form_and_the_supersampled_truths_agree_on_the_checker_plane(renderer):
+    """The grazing plane at 64²: the two truths differ only by GL_LINEAR's blur of the squares' edges and the
+    supersampling's aliasing near the horizon (RMS 0.058), not by a mapping, a flip or a parity (0.5)."""
+    from framework.bench import analytic
+    from framework.bench.truth import ground_truth
+
+    scene = load(CASES[0], (64, 64))
+    rgb, coarse = analytic.checker_plane(scene, (64, 64), cells=4)
+    sampled = ground_truth(renderer, scene, (64, 64), 4)
+    rms = float(np.sqrt(np.mean((rgb - sampled.rgb) ** 2)))
+    assert rms < 0.1 and float(np.sqrt(np.mean((rgb - coarse) ** 2))) < rms
+    assert not analytic.is_checker_plane(load(CASES[1], (64, 64)))  # the zone plate: no closed form here
