@@ -25,8 +25,9 @@ def is_checker_plane(scene: Scene) -> bool:
     def ok(o) -> bool:
         t = o.material.texture
         p = dict(t.params) if t is not None else {}
+        squares = p.get("squares", 8)
         return (o.shape == "plane" and o.material.shading == "unlit" and t is not None and t.procedural == "checker"
-                and t.mapping == "uv" and p.get("squares", 8) % 2 == 0 and p.get("size", 512) % p.get("squares", 8) == 0)
+                and t.mapping == "uv" and squares % 2 == 0 and p.get("size", 512) % squares == 0)
     return len(scene.objects) == 1 and ok(scene.objects[0])
 
 

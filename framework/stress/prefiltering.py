@@ -101,8 +101,8 @@ def _nearest_levels(lam: np.ndarray, q: int) -> np.ndarray:
 
 
 def mip_sampler_cases(hook: str) -> list[Group]:
-    """Each of MIP_SIZES' pyramids (the oracle's, float32) at texel edges and centres ±1 ulp, st to 1e6 and to
-    1e30, against the oracle's sampler on the same pyramid (errors in units of the image's range)."""
+    """Each of MIP_SIZES' pyramids (the oracle's, float32) at texel edges ±1 ulp, st to 1e6 and to 1e30, against
+    the oracle's sampler on the same pyramid (errors in units of the image's range)."""
     sampler = oracle.sample_mip_nearest if hook == "sample_mip_nearest" else oracle.sample_trilinear
     out = []
     for w, h in MIP_SIZES:
@@ -229,7 +229,7 @@ def sat_box_cases(sizes: tuple[int, ...] = (64,)) -> Iterator[Group]:
             slack = 8 * EPS * biggest
             yield Group("sat_box", f"{n}×{n}, {label}", [np.hstack([lo, hi]).astype(F32), np.tile(scale, (len(lo), 1))],
                         _stack(lo, hi), ref, low - slack, high + slack, unit=biggest, texture=table)
-            del table
+            del table, img  # before the next image is made: at 8192² each is GiBs
 
 
 def build_sat_cases(sizes: tuple[int, ...] = (1, 7, 64)) -> Iterator[Group]:
@@ -258,6 +258,7 @@ def build_sat_cases(sizes: tuple[int, ...] = (1, 7, 64)) -> Iterator[Group]:
             yield Group("build_sat", f"{w}×{h}, {label}", [], _stack(lo, hi), ref,
                         np.full(ref.shape, float(img.min()) - slack), np.full(ref.shape, float(img.max()) + slack),
                         unit=biggest, compute=compute)
+            del img, square, compute
 
 
 def sample_sat_cases() -> list[Group]:

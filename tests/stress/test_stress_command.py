@@ -54,11 +54,13 @@ def test_command_refuses_a_stub(cli_in_process, capsys):
     assert "wrap_texel is not implemented" in capsys.readouterr().err
 
 
-def test_command_runs_numpy_hooks_and_refuses_their_stubs(cli_in_process, capsys):
+def test_command_runs_numpy_hooks_and_refuses_their_stubs(cli_in_process, capsys, tmp_path):
     from framework.hooks import ASSIGNMENTS
 
-    assert cli_in_process(["stress", "--quick", "--hook", "build_mip_pyramid", "--json"]) == 0
+    assert cli_in_process(["stress", "--quick", "--hook", "build_mip_pyramid", "--json", "--out", str(tmp_path)]) == 0
     data = json.loads(capsys.readouterr().out)
+    assert json.loads((tmp_path / "stress.json").read_text()) == data
+    assert "### `build_mip_pyramid`" in (tmp_path / "stress.md").read_text()
     assert {r["label"].split(",")[0] for r in data["results"]} >= {"1×1", "127×1", "3×5"}
     assert all(r["nonfinite"] == 0 and r["out_of_range"] == 0 for r in data["results"])
     assert cli_in_process(["stress", "--hooks", str(ASSIGNMENTS), "--hook", "build_sat"]) == 2
