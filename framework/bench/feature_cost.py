@@ -1,7 +1,11 @@
 """What a feature costs. Unused: each bench scene as shipped against the same plan (framework/plan/) with one
 feature it does not use switched on, and the image checked unchanged; the ratio should be 1 within noise, which
 `noise` estimates from the shipped plan against itself (two renderers, same plan). Used: the scene with one feature switched on
-that changes the image (lighting, a LOD bias, seamless derivatives), as a ratio to the shipped scene."""
+that changes the image (lighting, a LOD bias, seamless derivatives), as a ratio to the shipped scene.
+
+A feature unit (framework/features/) adds its own entries: to UNUSED a toggle that switches it on in a plan without
+changing the image (its pieces linked, its resource built, its pass run unread), to USED a scene change that uses
+it. `within_noise` is the verdict the tables print: |ratio − 1| within the scene's noise and the ratio's spread."""
 
 from __future__ import annotations
 
@@ -83,6 +87,15 @@ USED: dict[str, Callable[[Scene], Scene | None]] = {
 }
 
 
+PAIRS_PER_RUN = 3  # the feature table's pairs per method run: its ratios are small, the noise is what limits them
+
+
+def within_noise(row: dict, noise: float) -> bool:
+    """Whether a ratio is 1 within what the measurement can tell apart: the shipped plan against itself (noise) and
+    the ratio's own spread (half its interquartile range)."""
+    return abs(row["ratio"] - 1.0) <= noise + row["spread"]
+
+
 def feature_cases() -> tuple[Case, ...]:
     """The bench scenes, then every other shipped scene of scenes/."""
     known = {c.path for c in CASES}
@@ -105,11 +118,12 @@ def measure_case(context, case: Case, size: tuple[int, int], runs: int) -> dict:
     same = {k: bool(np.array_equal(renderers[k].render(*frames[k]).pixels, reference)) for k in unused}
     base_s, ratio = timing.paired(lambda: base.render(shipped, plan),
                                   {k: (lambda k=k: renderers[k].render(*frames[k])) for k in frames},
-                                  context.gl.finish, runs)
+                                  context.gl.finish, PAIRS_PER_RUN * runs)
 
     def row(k: str) -> dict:
         return {"feature": k, "ratio": round(ratio[k][0], 3), "spread": round(ratio[k][1], 3)}
 
-    return {"name": case.name, "shipped_ms": round(base_s * 1e3, 3), "features": list(plan.features),
-            "noise": round(max(abs(ratio["as shipped, again"][0] - 1.0), ratio["as shipped, again"][1]), 3),
-            "unused": [{**row(k), "same_image": same[k]} for k in unused], "used": [row(k) for k in used]}
+    noise = round(max(abs(ratio["as shipped, again"][0] - 1.0), ratio["as shipped, again"][1]), 3)
+    return {"name": case.name, "shipped_ms": round(base_s * 1e3, 3), "features": list(plan.features), "noise": noise,
+            "unused": [{**row(k), "same_image": same[k]} for k in unused],
+            "used": [row(k) for k in used]}

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from framework.bench.feature_cost import within_noise
+
 
 def _g(x: float | None) -> str:
     return "–" if x is None else f"{x:.3g}"
@@ -32,13 +34,25 @@ def method_tables(result: dict) -> str:
     return "\n".join(out)
 
 
+def _unused(u: dict, noise: float) -> str:
+    marks = ("" if within_noise(u, noise) else " †") + ("" if u["same_image"] else " (image changed!)")
+    return f"{u['feature']} {u['ratio']:.2f} ±{u['spread']:.2f}{marks}"
+
+
+def _noise_summary(result: dict) -> str:
+    rows = [(u, c["noise"]) for c in result["features"] for u in c["unused"]]
+    above = sum(not within_noise(u, noise) for u, noise in rows)
+    return (f"Unused features switched on: {len(rows) - above} of {len(rows)} within noise of 1 (|ratio − 1| ≤ the "
+            "noise + the ratio's spread)" + (f"; † marks the {above} above it." if above else "."))
+
+
 def feature_tables(result: dict) -> str:
     out = ["Frame time as a ratio to the scene as shipped: the median of frames timed in neighbouring pairs (± half "
-           "their interquartile range); noise: the shipped plan against itself.", "", "| scene | ms as shipped | noise | unused feature switched on: ratio (image unchanged) |"
-           " feature used: ratio |", "|---|---:|---:|---|---|"]
+           "their interquartile range); noise: the shipped plan against itself. " + _noise_summary(result), "",
+           "| scene | ms as shipped | noise | unused feature switched on: ratio (image unchanged) | feature used: ratio |",
+           "|---|---:|---:|---|---|"]
     for c in result["features"]:
-        unused = ", ".join(f"{u['feature']} {u['ratio']:.2f} ±{u['spread']:.2f}{'' if u['same_image'] else ' (image changed!)'}"
-                           for u in c["unused"]) or "–"
+        unused = ", ".join(_unused(u, c["noise"]) for u in c["unused"]) or "–"
         used = ", ".join(f"{u['feature']} {u['ratio']:.2f} ±{u['spread']:.2f}" for u in c["used"]) or "–"
         out.append(f"| {c['name']} | {c['shipped_ms']:.2f} | ±{c['noise']:.2f} | {unused} | {used} |")
     return "\n".join(out)
