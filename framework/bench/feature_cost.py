@@ -5,7 +5,8 @@ that changes the image (lighting, a LOD bias, seamless derivatives), as a ratio 
 
 A feature unit (framework/features/) adds its own entries: to UNUSED a toggle that switches it on in a plan without
 changing the image (its pieces linked, its resource built, its pass run unread), to USED a scene change that uses
-it. `within_noise` is the verdict the tables print: |ratio − 1| within the scene's noise and the ratio's spread."""
+it. `within_noise` is the verdict the tables print: |ratio − 1| at most the scene's noise (the shipped plan against
+itself: its distance from 1 or its spread, the larger)."""
 
 from __future__ import annotations
 
@@ -91,9 +92,8 @@ PAIRS_PER_RUN = 3  # the feature table's pairs per method run: its ratios are sm
 
 
 def within_noise(row: dict, noise: float) -> bool:
-    """Whether a ratio is 1 within what the measurement can tell apart: the shipped plan against itself (noise) and
-    the ratio's own spread (half its interquartile range)."""
-    return abs(row["ratio"] - 1.0) <= noise + row["spread"]
+    """Whether a ratio is 1 within what the measurement tells apart from 1: the shipped plan against itself."""
+    return abs(row["ratio"] - 1.0) <= noise
 
 
 def feature_cases() -> tuple[Case, ...]:

@@ -43,7 +43,7 @@ def _noise_summary(result: dict) -> str:
     rows = [(u, c["noise"]) for c in result["features"] for u in c["unused"]]
     above = sum(not within_noise(u, noise) for u, noise in rows)
     return (f"Unused features switched on: {len(rows) - above} of {len(rows)} within noise of 1 (|ratio − 1| ≤ the "
-            "noise + the ratio's spread)" + (f"; † marks the {above} above it." if above else "."))
+            "noise)" + (f"; † marks the {above} above it." if above else "."))
 
 
 def feature_tables(result: dict) -> str:

@@ -183,7 +183,7 @@ BUILDERS: dict[str, Callable[[], Iterable[Group]]] = {
     "build_sat": prefiltering.build_sat_cases,
 }
 
-# Groups too big for the tests (GiBs, a minute): `texgl stress` runs them after BUILDERS' groups of the same hook
+# Groups too big for the tests (GiBs, minutes): `texgl stress` runs them after BUILDERS' groups of the same hook
 # unless --quick. The summed-area table's precision claim is measured here, up to 8192².
 LARGE: dict[str, Callable[[], Iterable[Group]]] = {
     "sat_box": lambda: prefiltering.sat_box_cases((4096, 8192)),

@@ -17,11 +17,17 @@ F24 = 2.0**-24
 
 
 @pytest.fixture(scope="module")
-def outcomes(gl_context) -> list[Outcome]:
+def groups() -> dict[str, list]:
+    """Every hook's groups, built once (the mip samplers' references take a second)."""
+    return {hook: list(build()) for hook, build in cases.BUILDERS.items()}
+
+
+@pytest.fixture(scope="module")
+def outcomes(gl_context, groups) -> list[Outcome]:
     from framework.probe import Prober
 
     prober = Prober(gl_context.gl)
-    return [measure.run(prober, SOLUTIONS, g) for g in cases.groups(list(cases.BUILDERS))]
+    return [measure.run(prober, SOLUTIONS, g) for hook_groups in groups.values() for g in hook_groups]
 
 
 def _texels(label: str) -> int:
@@ -77,12 +83,10 @@ def test_errors_within_the_stated_bounds(outcomes):
     assert not bad, "\n".join(bad)
 
 
-def _shown(hook: str) -> np.ndarray:
-    return np.concatenate([g.shown for g in cases.BUILDERS[hook]()])
-
-
-def test_the_reported_defects_are_among_the_cases():
+def test_the_reported_defects_are_among_the_cases(groups):
     """The inputs issue 12 found the defects with stay in the groups (so the bounds above cover them)."""
+    _shown = lambda hook: np.concatenate([g.shown for g in groups[hook]])  # noqa: E731
+
     assert any(np.array_equal(r[:2], [164153, 0.5]) and r[4] == 1662 for r in _shown("tile_index"))
     i = _shown("wrap_texel")[:, 0]
     assert (i == 123456792).any() and (i == -123456792).any()
@@ -91,7 +95,7 @@ def test_the_reported_defects_are_among_the_cases():
     assert scales[scales > 0].min() <= 1e-29 and scales.max() >= 1e29
     # 03: the mip samplers in REPEAT at |st| ≈ 5e5 on 64×32 (0.57 of the range before the support's fract)
     for hook in ("sample_mip_nearest", "sample_trilinear"):
-        far = [g for g in cases.BUILDERS[hook]() if g.label.startswith("64×32") and "to 1e6" in g.label]
+        far = [g for g in groups[hook] if g.label.startswith("64×32") and "to 1e6" in g.label]
         assert far and any(((np.abs(g.shown[:, :2]) > 4e5).any(axis=1) & (g.shown[:, 3] == 0)).any() for g in far)
 
 
