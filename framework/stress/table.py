@@ -25,9 +25,10 @@ def _row(o: Outcome) -> str:
 def text(outcomes: list[Outcome], device: str) -> str:
     """Markdown tables, one per hook; an error in parentheses is outside the contract's bound (in range only)."""
     out = [f"device: {device}", "",
-           "max error: against float64; absolute (u in turns, texel indices), relative past 1 for the cylinder's v,",
-           "in units of the texture's range of values for the samplers (a weight's error); (in parentheses): no bound",
-           "is promised there, only finite and in range.", ""]
+           "max error: against float64; absolute (u in turns, texel indices, λ in levels), relative past 1 for the",
+           "cylinder's v, in units of the texture's range of values for the samplers (a weight's error), of max|image|",
+           "for the summed-area table and the numpy pyramids, of the quad's max(|u|, |v|, 1) for seamless_gradients;",
+           "(in parentheses): no bound is promised there, only finite and in range.", ""]
     for hook, rows in itertools.groupby(outcomes, key=lambda o: o.hook):
         out += [f"### `{hook}`", "", "| inputs | n | max error | worst input → result | NaN/Inf | out of range |",
                 "|---|---|---|---|---|---|"]
