@@ -64,6 +64,7 @@ BOUNDS = {
     "build_sat": lambda o: _sat_size(o.label) * 2.0**-61 + 1e-15,
     "build_mip_pyramid": lambda o: 16 * F24, "build_rip_map": lambda o: 16 * F24,
     "seamless_gradients": lambda o: 16 * 2.0**-23,
+    "bump_normal": lambda o: 2e-6, "displace": lambda o: 2 * F24,  # 04: a unit vector's components; p + d·n
 }
 
 
