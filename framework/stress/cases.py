@@ -12,7 +12,7 @@ from collections.abc import Callable, Iterable, Iterator
 import numpy as np
 
 from framework.oracles import bump, mapping, reconstruction
-from framework.stress import prefiltering
+from framework.stress import prefiltering, solid
 from framework.stress.inputs import F32, INF
 from framework.stress.inputs import reduced as _reduced
 from framework.stress.inputs import texture as _texture
@@ -22,8 +22,6 @@ from framework.stress.model import Group
 
 SCALES = {"tiny (1e-30 … 1e-20)": [1e-30, 1e-25, 1e-20], "ordinary (1e-3 … 1e3)": [1e-3, 1.0, 1e3],
           "huge (1e20 … 1e30)": [1e20, 1e25, 1e30]}
-
-
 
 
 def _normal(d: np.ndarray) -> np.ndarray:
@@ -230,6 +228,7 @@ BUILDERS: dict[str, Callable[[], Iterable[Group]]] = {
     # 04_bump
     "bump_normal": bump_cases,
     "displace": displace_cases,
+    **solid.BUILDERS,  # 07_solid (framework/stress/solid.py)
 }
 
 # Groups too big for the tests (GiBs, minutes): `texgl stress` runs them after BUILDERS' groups of the same hook
