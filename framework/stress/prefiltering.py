@@ -73,7 +73,7 @@ def mip_level_cases() -> list[Group]:
     bias = np.random.default_rng(2).choice(BIASES, len(dx))
     # ρ = 2^j texels along u on 64×32: λ = j + bias an integer (0 and max_level = 6 included), then ±1 ulp of ∂s/∂x
     j = np.arange(-18, 25)
-    edge_dx = np.column_stack([ulps(np.tile(2.0 ** j / 64, 1)), np.zeros(3 * len(j))])
+    edge_dx = np.column_stack([ulps(2.0 ** j / 64), np.zeros(3 * len(j))])
     edge_bias = np.tile(np.resize(BIASES, len(j)), 3)
     specials = _one_special(np.array([3 / 64, 1 / 64, -1 / 128, 5 / 64]))
     sp_size = np.tile([64.0, 32.0], (len(specials), 1))
