@@ -73,6 +73,15 @@ HOOKS: dict[str, HookSpec] = {s.name: s for s in [
     _spec("sample_sat", "03_prefiltering", "prefilter.glsl",
           "sample_sat(u_probe_sat_lo, u_probe_sat_hi, texgl_arg(3), texgl_arg(0).xy, texgl_arg(1).xy,"
           " texgl_arg(1).zw, int(texgl_arg(2).x))", ["st", "(dst_dx, dst_dy)", "wrap", "scale"], "vec4", 4),
+    # 06_antialiasing: u_probe_texture is a sample store (framework/features/antialiasing/store.py's layout).
+    _spec("filter_weight", "06_antialiasing", "antialiasing.glsl",
+          "filter_weight(texgl_arg(0).xy, texgl_arg(0).z, int(texgl_arg(0).w))", ["(d, radius, filter)"], "float", 1),
+    _spec("resolve_pixel", "06_antialiasing", "antialiasing.glsl",
+          "resolve_pixel(u_probe_texture, ivec2(texgl_arg(0).xy), texgl_arg(0).z, int(texgl_arg(0).w))",
+          ["(pixel, radius, filter)"], "vec4", 4),
+    _spec("adaptive_level", "06_antialiasing", "antialiasing.glsl",
+          "adaptive_level(u_probe_texture, ivec2(texgl_arg(0).xy), int(texgl_arg(0).z), texgl_arg(1).x,"
+          " int(texgl_arg(1).y))", ["(pixel, level)", "(threshold, max_level)"], "int", 1),
 ]}
 
 # numpy hooks (run on the CPU by framework.gpu.prefiltered; tests call them directly): name → "assignment/file".
@@ -80,6 +89,10 @@ PYTHON_HOOKS: dict[str, str] = {
     "build_mip_pyramid": "03_prefiltering/prefilter.py",
     "build_rip_map": "03_prefiltering/prefilter.py",
     "build_sat": "03_prefiltering/prefilter.py",
+    # 06_antialiasing: the sample patterns, (pixels, count, 2) positions in [0, 1)²
+    "regular_pattern": "06_antialiasing/patterns.py",
+    "jittered_pattern": "06_antialiasing/patterns.py",
+    "random_pattern": "06_antialiasing/patterns.py",
 }
 
 WRAP_MODES = {"repeat": 0, "clamp": 1}  # hook_support.glsl's WRAP_REPEAT, WRAP_CLAMP

@@ -1,0 +1,202 @@
+"""Float64 oracles for 06_antialiasing, from the slides ("Filtres", "Filtre idéal", "Échantillonnage adaptatif")
+and the README's contracts, independently of the solutions: the four filters, the normalised resolve, the adaptive
+refinement decision; plus the usual mistakes' outputs on the same inputs, which the judge matches to name one.
+
+The samples of an image are given as arrays (the framework's store, framework/features/antialiasing/store.py,
+lays the same data out for GL): `colours` (H, W, K, 3) linear RGB, `grids` (H, W, K) int, the position grid of
+each sample (−1: the pixel has no sample k), `positions` (L, K, 2) in [0, 1)², grid ℓ's position of sample k.
+Pixel (x, y) is column x, row y, with y up (GL's window coordinates, row 0 at the bottom).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from framework.oracles.expect import Expectation, mistake, tolerance_from_float32
+
+FILTERS = ("box", "tent", "gaussian", "lanczos")  # antialiasing_support.glsl's FILTER_* = index here
+
+
+# --- the filters -----------------------------------------------------------------------------------------
+
+
+def _sinc(x: np.ndarray) -> np.ndarray:
+    return np.sinc(x)  # numpy's sinc is sin(πx)/(πx), 1 at 0
+
+
+def weight(dx, dy, radius, kind, sigma_of=lambda r: r / 3.0, tent_radius=lambda r: r, gauss_square=True,
+           box_round=False, lanczos_window=True) -> np.ndarray:
+    """The filter's weight at offset (dx, dy) pixels, support `radius`, filter index `kind` (FILTERS). The
+    keyword arguments are the mistakes' knobs (a Gaussian with σ for σ², a tent of another radius…)."""
+    dx, dy, r = (np.asarray(a, np.float64) for a in (dx, dy, radius))
+    kind = np.rint(np.asarray(kind, np.float64)).astype(int)
+    d = np.hypot(dx, dy)
+    box = (np.hypot(dx, dy) <= r) if box_round else (np.maximum(np.abs(dx), np.abs(dy)) <= r)
+    tent = np.maximum(0.0, 1.0 - d / tent_radius(r))
+    s = sigma_of(r)
+    gauss = np.where(d <= r, np.exp(-d * d / (2.0 * (s * s if gauss_square else s))), 0.0)
+
+    def lobe(x):
+        win = _sinc(x / r) if lanczos_window else 1.0
+        return np.where(np.abs(x) < r, _sinc(x) * win, 0.0)
+
+    lanczos = lobe(dx) * lobe(dy)
+    return np.choose(np.clip(kind, 0, 3), [box.astype(np.float64), tent, gauss, lanczos])
+
+
+def weight_expectation(d: np.ndarray, radius: np.ndarray, kind: np.ndarray) -> Expectation:
+    """filter_weight(d, radius, kind) on rows of d (N, 2), radius (N,), kind (N,): the value, its float32
+    interval (a step at the support's edge accepts either side), and the mistakes."""
+    d = np.asarray(d, np.float64)
+    args = [d[:, 0], d[:, 1], np.asarray(radius, np.float64), np.asarray(kind, np.float64)]
+    value, low, high = tolerance_from_float32(lambda x, y, r, k: weight(x, y, r, np.rint(k)), args,
+                                              rel=[1e-6, 1e-6, 1e-6, 0.0], floor=2e-6)
+    exp = Expectation(value=value, low=low, high=high, components=("weight",))
+    kinds = np.rint(args[3])
+    only = lambda k, v: np.where(kinds == k, v, value[:, 0])  # noqa: E731 a mistake of one filter only
+    mistakes = [
+        mistake(exp, "the tent's radius is wrong: the weight is 1 − |d|/radius, reaching 0 at |d| = radius",
+                only(1, weight(*args[:3], 1, tent_radius=lambda r: 2 * r))),
+        mistake(exp, "the tent's radius is wrong: the weight is 1 − |d|/radius, reaching 0 at |d| = radius "
+                     "(here it ignores radius)", only(1, weight(*args[:3], 1, tent_radius=lambda r: 1.0 + 0 * r))),
+        mistake(exp, "the Gaussian divides by 2σ instead of 2σ²: exp(−|d|²/(2σ²)), σ = radius/3",
+                only(2, weight(*args[:3], 2, gauss_square=False))),
+        mistake(exp, "the Gaussian's σ is not radius/3 (σ = radius/3: the support is cut at 3σ)",
+                only(2, weight(*args[:3], 2, sigma_of=lambda r: r))),
+        mistake(exp, "the box is a square, max(|d.x|, |d.y|) ≤ radius, not the disc |d| ≤ radius",
+                only(0, weight(*args[:3], 0, box_round=True))),
+        mistake(exp, "Lanczos is sinc(x)·sinc(x/radius) inside |x| < radius: the window sinc(x/radius) is missing",
+                only(3, weight(*args[:3], 3, lanczos_window=False))),
+    ]
+    return Expectation(value=value, low=low, high=high, components=("weight",), mistakes=tuple(mistakes))
+
+
+def weight_classes(d: np.ndarray, radius: np.ndarray, kind: np.ndarray) -> np.ndarray:
+    """A class per row: the filter, and whether d lies at its support's edge (within 1e-3 of it)."""
+    d, r = np.asarray(d, np.float64), np.asarray(radius, np.float64)
+    names = np.array(FILTERS)[np.clip(np.rint(np.asarray(kind, np.float64)).astype(int), 0, 3)]
+    edge = np.isclose(np.hypot(d[:, 0], d[:, 1]), r, atol=1e-3) | np.isclose(np.abs(d).max(axis=1), r, atol=1e-3)
+    return np.char.add(names, np.where(edge, " at the support's edge", ""))
+
+
+# --- the resolve -----------------------------------------------------------------------------------------
+
+
+def _gather(colours, grids, positions, pixel, reach: int):
+    """(offsets (N, M, 2) from the pixel's centre, colours (N, M, 3), present (N, M)) of every sample of every
+    pixel within `reach` pixels of each row's pixel."""
+    colours, grids = np.asarray(colours, np.float64), np.asarray(grids)
+    positions = np.asarray(positions, np.float64)
+    h, w, k = grids.shape
+    pixel = np.asarray(pixel).astype(int)
+    offs, cols, present = [], [], []
+    for oy in range(-reach, reach + 1):
+        for ox in range(-reach, reach + 1):
+            q = pixel + np.array([ox, oy])
+            inside = (q[:, 0] >= 0) & (q[:, 0] < w) & (q[:, 1] >= 0) & (q[:, 1] < h)
+            qx, qy = np.clip(q[:, 0], 0, w - 1), np.clip(q[:, 1], 0, h - 1)
+            g = grids[qy, qx]  # (N, K)
+            pos = positions[np.maximum(g, 0), np.arange(k)[None, :]]  # (N, K, 2)
+            offs.append(q[:, None, :] + pos - (pixel[:, None, :] + 0.5))
+            cols.append(colours[qy, qx])
+            present.append((g >= 0) & inside[:, None])
+    return np.concatenate(offs, 1), np.concatenate(cols, 1), np.concatenate(present, 1)
+
+
+def resolve(colours, grids, positions, pixel, radius: float, kind: int, normalise: bool = True,
+            clamp: bool = True, reach: int | None = None, by_count: bool = False) -> np.ndarray:
+    """(N, 3): Σ w·c / Σ w over the samples within the filter's support, clamped to ≥ 0 (0 where Σ w = 0).
+    The keywords are the mistakes' knobs."""
+    reach = int(np.floor(radius + 0.5)) if reach is None else reach
+    off, col, present = _gather(colours, grids, positions, pixel, reach)
+    w = weight(off[..., 0], off[..., 1], radius, kind) * present
+    total = (present.sum(1) if by_count else w.sum(1))[:, None]
+    s = (w[..., None] * col).sum(1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out = np.where(total != 0, s / total, 0.0) if normalise else s
+    return np.maximum(out, 0.0) if clamp else out
+
+
+def resolve_expectation(colours, grids, positions, pixel, radius: float, kind: int, tol: float = 2e-5) -> Expectation:
+    """resolve_pixel on these samples at each row's pixel (N, 2): rgb and alpha 1, within tol (float32 sums of up
+    to a few hundred weighted samples) of the colours' largest magnitude, and the usual mistakes."""
+    value = resolve(colours, grids, positions, pixel, radius, kind)
+    value = np.column_stack([value, np.ones(len(value))])
+    slack = tol * max(1.0, float(np.abs(colours).max()))
+    exp = Expectation(value=value, low=value - slack, high=value + slack, components=("r", "g", "b", "a"))
+    one = lambda rgb: np.column_stack([rgb, np.ones(len(rgb))])  # noqa: E731
+    args = (colours, grids, positions, pixel, radius, kind)
+    mistakes = [
+        mistake(exp, "the weights are not normalised: divide Σ w·colour by Σ w, the weights this pixel's samples "
+                     "actually have", one(resolve(*args, normalise=False))),
+        mistake(exp, "divided by the number of samples, not by Σ w: the weights must add up to 1",
+                one(resolve(*args, by_count=True))),
+        mistake(exp, "negative results are not clamped: Lanczos's negative lobes may undershoot, the output is "
+                     "max(Σ w·c / Σ w, 0)", one(resolve(*args, clamp=False))),
+        mistake(exp, "only the pixel's own samples are filtered: a filter wider than ½ reaches its neighbours' "
+                     "samples (pixels within ⌊radius + ½⌋)", one(resolve(*args, reach=0))),
+    ]
+    return Expectation(value=value, low=exp.low, high=exp.high, components=exp.components, mistakes=tuple(mistakes))
+
+
+def resolve_classes(pixel, size: tuple[int, int], radius: float) -> np.ndarray:
+    """'border' where the filter's support leaves the image, else 'inside'."""
+    w, h = size
+    reach = int(np.floor(radius + 0.5))
+    p = np.asarray(pixel)
+    border = (p[:, 0] < reach) | (p[:, 1] < reach) | (p[:, 0] >= w - reach) | (p[:, 1] >= h - reach)
+    return np.where(border, "pixels at the image's border", "pixels inside")
+
+
+# --- adaptive supersampling ---------------------------------------------------------------------------------
+
+
+def _differs(colours, level, threshold, axes=("x", "y")) -> np.ndarray:
+    """(H, W) bool: some two adjacent samples of the level grid (along `axes`) differ by more than threshold."""
+    m = 1 << level
+    h, w = np.shape(colours)[:2]
+    c = np.asarray(colours, np.float64)[:, :, : m * m].reshape(h, w, m, m, 3)  # [y, x, j, i]: sample j·m + i
+    out = np.zeros((h, w), bool)
+    if "x" in axes:
+        out |= (np.abs(np.diff(c, axis=3)) > threshold).any(axis=(2, 3, 4))
+    if "y" in axes:
+        out |= (np.abs(np.diff(c, axis=2)) > threshold).any(axis=(2, 3, 4))
+    return out
+
+
+def adaptive_level(colours, level: int, threshold: float, max_level: int, axes=("x", "y"),
+                   capped: bool = True) -> np.ndarray:
+    """(H, W) int: level + 1 where the pixel's level grid has adjacent samples that differ by more than
+    threshold and level < max_level, else level."""
+    refine = _differs(colours, level, threshold, axes)
+    if capped:
+        refine &= level < max_level
+    return np.where(refine, level + 1, level)
+
+
+def adaptive_expectation(colours, level: int, threshold: float, max_level: int, margin: float = 1e-6) -> Expectation:
+    """adaptive_level at every pixel of `colours` (H, W, K ≥ 4^level, 3), row-major (y, x): the decision, with
+    either accepted where some difference lies within `margin` of the threshold; and the mistakes."""
+    lo = adaptive_level(colours, level, threshold + margin, max_level).ravel().astype(np.float64)
+    hi = adaptive_level(colours, level, threshold - margin, max_level).ravel().astype(np.float64)
+    value = adaptive_level(colours, level, threshold, max_level).ravel().astype(np.float64)
+    exp = Expectation(value=value[:, None], low=lo[:, None], high=hi[:, None], components=("level",))
+    mistakes = [
+        mistake(exp, "the maximum level is not enforced: at level = max_level the pixel is done, whatever its "
+                     "samples", adaptive_level(colours, level, threshold, max_level, capped=False).ravel()),
+        mistake(exp, "only horizontal neighbours are compared: vertical neighbours (sample k and k + m) differ "
+                     "too", adaptive_level(colours, level, threshold, max_level, axes=("x",)).ravel()),
+        mistake(exp, "only vertical neighbours are compared: horizontal neighbours (sample k and k + 1) differ "
+                     "too", adaptive_level(colours, level, threshold, max_level, axes=("y",)).ravel()),
+    ]
+    return Expectation(value=exp.value, low=exp.low, high=exp.high, components=exp.components,
+                       mistakes=tuple(mistakes))
+
+
+def adaptive_classes(colours, level: int, threshold: float) -> np.ndarray:
+    """Which neighbours differ: 'flat', 'horizontal edge only', 'vertical edge only', 'both'."""
+    x = _differs(colours, level, threshold, ("x",)).ravel()
+    y = _differs(colours, level, threshold, ("y",)).ravel()
+    names = np.array(["flat pixels", "only horizontal neighbours differ", "only vertical neighbours differ",
+                      "both differ"])
+    return names[x.astype(int) + 2 * y.astype(int)]

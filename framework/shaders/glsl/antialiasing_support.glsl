@@ -1,0 +1,41 @@
+// Framework-provided for 06_antialiasing (its hook file includes this): the filters' names, and how to read the
+// samples the accumulation passes shaded.
+//
+// `samples` is the framework's sample store: for each pixel of the W×H image, up to texgl_aa_max_count(samples)
+// samples, each a sub-pixel position in [0, 1)² of its pixel (x right, y up: GL's window coordinates) and the
+// linear RGB colour shaded there. Layout (framework/features/antialiasing/store.py writes it): row 0 texel 0 holds
+// (W, H, n, L); rows 1 … L hold the positions of each sample grid (row 1 + ℓ, texel k: (x, y) of sample k of grid
+// ℓ); then an n×n mosaic of W×H blocks, block k = (k mod n, k div n) holding sample k of every pixel: rgb, and in
+// alpha 1 + ℓ, the grid its position comes from (0: the pixel has no sample k).
+
+const int FILTER_BOX = 0;       // the scene's filter = "box"
+const int FILTER_TENT = 1;      // "tent"
+const int FILTER_GAUSSIAN = 2;  // "gaussian"
+const int FILTER_LANCZOS = 3;   // "lanczos"
+
+vec4 texgl_aa_header(sampler2D samples) { return texelFetch(samples, ivec2(0, 0), 0); }
+
+// (W, H): the image's size in pixels.
+ivec2 texgl_aa_image_size(sampler2D samples) { return ivec2(texgl_aa_header(samples).xy); }
+
+// The most samples a pixel may have (n²): sample indices run from 0 to this − 1.
+int texgl_aa_max_count(sampler2D samples) {
+    int n = int(texgl_aa_header(samples).z);
+    return n * n;
+}
+
+// The k-th sample of `pixel`: false when there is none (k beyond the pixel's samples, or a pixel outside the
+// image); else its position in the pixel ([0, 1)², add vec2(pixel) for window coordinates) and its colour.
+bool texgl_aa_sample(sampler2D samples, ivec2 pixel, int k, out vec2 position, out vec3 colour) {
+    vec4 head = texgl_aa_header(samples);
+    ivec2 size = ivec2(head.xy);
+    int n = int(head.z);
+    position = vec2(0.0);
+    colour = vec3(0.0);
+    if (any(lessThan(pixel, ivec2(0))) || any(greaterThanEqual(pixel, size)) || k < 0 || k >= n * n) return false;
+    vec4 texel = texelFetch(samples, ivec2(k % n, k / n) * size + pixel + ivec2(0, 1 + int(head.w)), 0);
+    if (texel.a < 0.5) return false;
+    position = texelFetch(samples, ivec2(k, int(texel.a + 0.5)), 0).xy;
+    colour = texel.rgb;
+    return true;
+}
