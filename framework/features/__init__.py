@@ -5,7 +5,9 @@ A new feature is a module (or a folder) here with its unit, its pieces and its p
 
 from framework.features.base import Feature, Part  # noqa: F401
 from framework.features.texture import SurfaceTexture
+from framework.features.antialiasing import Antialiasing
 
 FEATURES: tuple[Feature, ...] = (
     SurfaceTexture(),
+    Antialiasing(),  # 06_antialiasing
 )

@@ -8,6 +8,8 @@ keys of a section are in `_CHECKS`. A later feature adds a field to a dataclass,
 
 from __future__ import annotations
 
+import math
+
 import sys
 from dataclasses import MISSING, Field, fields
 from pathlib import Path
@@ -170,10 +172,43 @@ def _check_scene(scene: s.Scene, t: _Table) -> None:
             settings = ", ".join(f"{k} = {v!r}" for k, v in obj.params) or "its defaults"
             raise t.error(f"objects[{i}].params", f"this {obj.shape} ({settings}) has {count:,} vertices, which "
                           f"brings the scene to {total:,}; a scene has at most {MAX_VERTICES:,}")
+    _check_store(scene, t)
+
+
+AA_STORE_TEXELS = 2**25  # 06's sample store: every sample of a frame kept, float32 RGBA (512 MiB at most)
+
+
+def _check_store(scene: s.Scene, t: _Table) -> None:
+    """06_antialiasing keeps every sample of the frame (framework/features/antialiasing/store.py)."""
+    aa = scene.antialiasing
+    if aa is None or aa.pattern == "msaa":
+        return
+    count = 4 ** aa.levels[1] if aa.pattern == "adaptive" else aa.samples
+    n = math.ceil(math.sqrt(count))
+    w, h = scene.size
+    if w * n > 16384 or h * n > 16384 or w * h * n * n > AA_STORE_TEXELS:
+        raise t.error("antialiasing", f"{count} samples a pixel at {w}×{h} keep {w * h * n * n:,} samples; at most "
+                      f"{AA_STORE_TEXELS:,} (and 16384 / {n} = {16384 // n} pixels a side): fewer samples or a "
+                      "smaller size")
+
+
+def _check_antialiasing(aa: s.Antialiasing, t: _Table) -> None:
+    """06_antialiasing: a square count for the grids, GL's MSAA counts, adaptive levels in order."""
+    if aa.pattern in ("regular", "jittered") and round(aa.samples ** 0.5) ** 2 != aa.samples:
+        raise t.error("samples", f"{aa.samples} is not a square; pattern \"{aa.pattern}\" takes n² samples "
+                      "(1, 4, 9, 16, … 256)")
+    if aa.pattern == "msaa" and aa.samples not in (2, 4, 8, 16):
+        raise t.error("samples", f"{aa.samples}: GL's multisampling takes 2, 4, 8 or 16")
+    low, high = aa.levels
+    if low > high:
+        raise t.error("levels", f"(min, max) = ({low}, {high}): min must not exceed max")
+    if aa.pattern == "adaptive" and low == 0 and high > 0:
+        raise t.error("levels", "min 0 with max > 0: one sample has no neighbour to compare; start at min 1")
 
 
 _CHECKS: dict[type, Callable[[Any, _Table], None]] = {
     s.Camera: _check_camera, s.Texture: _check_texture, s.Object: _check_object, s.Scene: _check_scene,
+    s.Antialiasing: _check_antialiasing,
 }
 
 

@@ -154,6 +154,23 @@ class Object:
     material: Material = table(Material)
 
 
+# 06_antialiasing: how each pixel is sampled and filtered (framework/features/antialiasing/)
+AA_PATTERNS = ("regular", "jittered", "random", "adaptive", "msaa")  # msaa: GL's multisampling, the peer
+AA_FILTERS = ("box", "tent", "gaussian", "lanczos")  # antialiasing_support.glsl's FILTER_*, in this order
+AA_MAX_LEVEL = 4  # adaptive: 2^4 × 2^4 = 256 samples in a pixel at most
+
+
+@dataclass(frozen=True)
+class Antialiasing:
+    pattern: str = key("jittered", Choice(AA_PATTERNS))
+    samples: int = key(16, Integer(1, 256))  # per pixel; regular and jittered: a square n²; msaa: 2, 4, 8 or 16
+    filter: str = key("box", Choice(AA_FILTERS))
+    radius: float = key(0.5, Number(0, 4, low_open=True))  # the filter's support, in pixels (box ½: the pixel)
+    threshold: float = key(0.1, NON_NEGATIVE)  # adaptive: subdivide where adjacent samples differ by more
+    levels: tuple[int, int] = key((1, 2), Vector(2, Integer(0, AA_MAX_LEVEL)))  # adaptive: (min, max)
+    seed: int = key(0, Integer(0, 2**31 - 1))  # jittered and random
+
+
 @dataclass(frozen=True)
 class Scene:
     path: Path  # the scene file (not a key: the loader gives it)
@@ -163,3 +180,4 @@ class Scene:
     camera: Camera = table(Camera)
     lights: tuple[Light, ...] = tables(Light, MAX_LIGHTS, (Light(),))
     objects: tuple[Object, ...] = tables(Object, MAX_OBJECTS)
+    antialiasing: Antialiasing | None = table(Antialiasing, optional=True)

@@ -1,0 +1,35 @@
+"""06_antialiasing, the sample patterns (slides "Sur-échantillonnage", "Perturbations stochastiques"): where in
+each pixel the framework shades the scene before the resolve filters the samples into pixels.
+
+Every function returns a float64 array of shape (pixels, count, 2): for each of `pixels` pixels, `count`
+positions (x, y) in [0, 1)², the pixel's own square ((0, 0) its lower-left corner, GL's window y up). The
+framework shades one pass per sample index (a sub-pixel offset of the whole projection), so a render uses the
+first pixel's pattern everywhere; the grader asks for many pixels at once and checks them statistically.
+`seed` makes a pattern reproducible: the same seed gives the same array (np.random.default_rng(seed)).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def regular_pattern(n: int, pixels: int, seed: int) -> np.ndarray:
+    """n×n samples at the centres of an n×n grid of strata: ((i + ½)/n, (j + ½)/n), the same in every pixel
+    (`seed` is not used: nothing is random). count = n²."""
+    # TODO: the n×n centres (i + 0.5)/n, (j + 0.5)/n, repeated for every pixel: shape (pixels, n·n, 2).
+    raise NotImplementedError("TODO")
+
+
+def jittered_pattern(n: int, pixels: int, seed: int) -> np.ndarray:
+    """One sample per stratum of an n×n grid, uniformly distributed inside its stratum
+    [i/n, (i+1)/n) × [j/n, (j+1)/n), independently in every stratum of every pixel. count = n²."""
+    # TODO: rng = np.random.default_rng(seed); each stratum's corner (i/n, j/n) plus a uniform jitter of
+    # TODO: [0, 1/n)² drawn afresh for every stratum of every pixel.
+    raise NotImplementedError("TODO")
+
+
+def random_pattern(count: int, pixels: int, seed: int) -> np.ndarray:
+    """`count` samples uniformly distributed over the pixel, independently of each other and of every other
+    pixel (no strata)."""
+    # TODO: rng = np.random.default_rng(seed), then uniform positions in [0, 1)²: shape (pixels, count, 2).
+    raise NotImplementedError("TODO")

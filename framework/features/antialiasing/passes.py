@@ -1,0 +1,176 @@
+"""06_antialiasing's pass runners: the accumulation (one pass per sample position, each the scene's draws through a
+sub-pixel-offset projection, into its block of the sample store), adaptive supersampling (more passes only where the
+student's adaptive_level subdivides, masked by depth), the resolve (the student's resolve_pixel, one fullscreen
+pass) and GL's MSAA. Each counts the samples it shaded in `frame.counters["samples shaded"]`."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import moderngl
+import numpy as np
+
+from framework.features.antialiasing import sampling
+from framework.features.antialiasing.store import StoreLayout, header_rows, layout_for
+from framework.passes import register
+
+if TYPE_CHECKING:
+    from framework.passes.frame import Frame
+    from framework.plan.types import PassPlan
+
+RGB = (True, True, True, False)  # the scene's passes write colour; the store's alpha says which grid it is
+
+
+def _store(frame: Frame, layout: StoreLayout, positions: np.ndarray):
+    """The store's framebuffer (float32 texture + depth) for this layout, cleared, its header written."""
+    gl = frame.gl
+
+    def make():
+        tex = gl.texture(layout.size, 4, dtype="f4")
+        tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        return gl.framebuffer(color_attachments=[tex], depth_attachment=gl.depth_renderbuffer(layout.size))
+
+    fbo = frame.resources.cached(("aa_store", layout), make)
+    fbo.color_mask = (True, True, True, True)
+    fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+    w, _ = layout.size
+    fbo.color_attachments[0].write(header_rows(layout, positions).tobytes(), viewport=(0, 0, w, 1 + layout.grids))
+    frame.targets["aa_store"] = fbo
+    frame.targets["aa_layout"] = layout
+    return fbo
+
+
+def _shade(frame: Frame, fbo, layout: StoreLayout, k: int, offset, grid: int, masked: bool = False) -> None:
+    """Sample k of every pixel (or of the masked ones) at `offset` in the pixel, into its block, with alpha 1 + grid."""
+    x, y, w, h = layout.block(k)
+    camera = frame.scene.camera
+    if not masked:
+        fbo.color_mask = (True, True, True, True)
+        fbo.clear(*frame.scene.background, 1.0 + grid, depth=1.0, viewport=(x, y, w, h))
+    fbo.color_mask = RGB
+    frame.draw(frame.plan.draws, fbo, (x, y, w, h), sampling.offset_projection(camera, (w, h), offset), camera.eye,
+               clear=False)
+    fbo.color_mask = (True, True, True, True)
+
+
+@register("aa_accumulate")
+def accumulate(frame: Frame, step: PassPlan) -> None:
+    aa = frame.plan.unit("antialiasing")
+    positions = sampling.pattern(frame.resources, aa)  # (K, 2)
+    w, h = frame.size
+    layout = layout_for(w, h, len(positions))
+    fbo = _store(frame, layout, positions[None])
+    for k, offset in enumerate(positions):
+        _shade(frame, fbo, layout, k, offset, 0)
+    frame.counters["samples shaded"] += w * h * len(positions)
+    frame.counters["aa passes"] += len(positions)
+
+
+@register("aa_adaptive")
+def adaptive(frame: Frame, step: PassPlan) -> None:
+    """Level `min` everywhere; then, level by level, the pixels adaptive_level subdivides get the next grid."""
+    from framework.features.antialiasing.programs import decide_program, fill_program
+
+    aa = frame.plan.unit("antialiasing")
+    low, high = aa.levels
+    w, h = frame.size
+    grids = [sampling.grid(level) for level in range(high + 1)]
+    layout = StoreLayout(w, h, 1 << high, high + 1)
+    padded = np.zeros((high + 1, 4 ** high, 2))
+    for level, g in enumerate(grids):
+        padded[level, : len(g)] = g
+    fbo = _store(frame, layout, padded)
+    for k, offset in enumerate(grids[low]):
+        _shade(frame, fbo, layout, k, offset, low)
+    frame.counters["samples shaded"] += w * h * len(grids[low])
+    frame.counters["aa passes"] += len(grids[low])
+    gl = frame.gl
+    levels = frame.resources.cached(("aa_levels", (w, h)), lambda: gl.framebuffer(
+        color_attachments=[gl.texture((w, h), 1, dtype="f4")]))
+    decide, fill = decide_program(frame), fill_program(frame)
+    vao_decide, vao_fill = gl.vertex_array(decide, []), gl.vertex_array(fill, [])
+    store = fbo.color_attachments[0]
+    for level in range(low, high):
+        levels.use()
+        gl.viewport = (0, 0, w, h)
+        gl.disable(moderngl.DEPTH_TEST)
+        store.use(0)
+        decide["u_samples"].value = 0
+        for name, value in (("u_level", level), ("u_max_level", high), ("u_threshold", aa.threshold)):
+            if name in decide:
+                decide[name].value = value
+        vao_decide.render(moderngl.TRIANGLES, vertices=3)
+        chosen = np.frombuffer(levels.read(components=1, dtype="f4"), np.float32)
+        if (chosen < 0).any():  # adaptive_level is a stub: no subdivision (the resolve shows it)
+            break
+        refined = int((np.rint(chosen) == level + 1).sum())
+        frame.counters[f"aa pixels at level {level + 1}"] = refined
+        if refined == 0:
+            break
+        levels.color_attachments[0].use(1)
+        for k, offset in enumerate(grids[level + 1]):
+            x, y, bw, bh = layout.block(k)
+            fbo.color_mask = (False, False, False, False)
+            fbo.clear(depth=0.0, viewport=(x, y, bw, bh))  # depth 0: nothing shades here …
+            fbo.color_mask = (True, True, True, True)
+            fbo.use()
+            gl.viewport = (x, y, bw, bh)
+            gl.enable(moderngl.DEPTH_TEST)
+            gl.depth_func = "1"  # … except where fill.glsl writes the far depth (the pixels that subdivide)
+            fill["u_levels"].value = 1
+            fill["u_origin"].value = (x, y)
+            fill["u_level"].value = level + 1
+            fill["u_background"].value = tuple(frame.scene.background)
+            vao_fill.render(moderngl.TRIANGLES, vertices=3)
+            gl.depth_func = "<"
+            _shade(frame, fbo, layout, k, offset, level + 1, masked=True)
+        frame.counters["samples shaded"] += refined * len(grids[level + 1])
+        frame.counters["aa passes"] += len(grids[level + 1])
+    vao_decide.release()
+    vao_fill.release()
+
+
+@register("aa_resolve")
+def resolve(frame: Frame, step: PassPlan) -> None:
+    from framework.features.antialiasing.programs import resolve_program
+    from framework.passes.core import colour_target
+    from framework.scene.schema import AA_FILTERS
+
+    aa = frame.plan.unit("antialiasing")
+    gl = frame.gl
+    program = resolve_program(frame)
+    target = colour_target(frame)
+    target.use()
+    w, h = frame.size
+    gl.viewport = (0, 0, w, h)
+    gl.disable(moderngl.DEPTH_TEST)
+    frame.targets["aa_store"].color_attachments[0].use(0)
+    program["u_samples"].value = 0
+    for name, value in (("u_radius", aa.radius), ("u_filter", AA_FILTERS.index(aa.filter))):
+        if name in program:
+            program[name].value = value
+    vao = gl.vertex_array(program, [])
+    vao.render(moderngl.TRIANGLES, vertices=3)
+    vao.release()
+
+
+@register("aa_msaa")
+def msaa(frame: Frame, step: PassPlan) -> None:
+    """GL's multisampling (the peer): the scene into a multisampled target, resolved by GL into the colour target."""
+    from framework.errors import TexglError
+    from framework.passes.core import colour_target
+
+    gl = frame.gl
+    samples = int(step.param("samples"))
+    most = gl.info.get("GL_MAX_SAMPLES", 0)
+    if samples > most:
+        raise TexglError(f"{samples} samples: this context's multisampling goes to {most}", where="antialiasing.samples")
+    w, h = frame.size
+    fbo = frame.resources.cached(("aa_msaa", (w, h), samples), lambda: gl.framebuffer(
+        color_attachments=[gl.renderbuffer((w, h), 4, samples=samples, dtype="f4")],
+        depth_attachment=gl.depth_renderbuffer((w, h), samples=samples)))
+    camera = frame.scene.camera
+    frame.draw(frame.plan.draws, fbo, (0, 0, w, h), sampling.offset_projection(camera, (w, h), (0.5, 0.5)),
+               camera.eye)
+    gl.copy_framebuffer(colour_target(frame), fbo)
+    frame.counters["samples shaded"] += w * h * samples  # coverage samples; MSAA shades once per pixel and primitive

@@ -1,0 +1,44 @@
+"""Where the samples go: the pattern (the student's numpy hook), the adaptive grids, and the projection that moves
+a pixel's sample point to a sub-pixel offset."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from framework.camera import view_projection
+from framework.errors import TexglError
+
+PATTERNS = "06_antialiasing/patterns.py"
+
+
+def offset_projection(camera, size: tuple[int, int], offset) -> np.ndarray:
+    """The camera's world → clip matrix shifted so that each pixel (x, y) samples the scene at (x, y) + offset
+    (offset in [0, 1)², y up) instead of its centre (x + ½, y + ½): the image moves by ½ − offset pixels."""
+    w, h = size
+    shift = np.eye(4)
+    shift[0, 3] = 2.0 * (0.5 - float(offset[0])) / w  # NDC spans 2 over w pixels; × clip w (the matrix product)
+    shift[1, 3] = 2.0 * (0.5 - float(offset[1])) / h
+    return shift @ view_projection(camera, w / h)
+
+
+def grid(level: int) -> np.ndarray:
+    """Adaptive level `level`: the 2^level × 2^level stratum centres, sample k = j·m + i at ((i + ½)/m, (j + ½)/m)."""
+    m = 1 << level
+    c = (np.arange(m) + 0.5) / m
+    x, y = np.meshgrid(c, c)
+    return np.stack([x.ravel(), y.ravel()], axis=-1)
+
+
+def pattern(resources, aa) -> np.ndarray:
+    """(K, 2): the scene's pattern from the student's hook (one pixel's: every pass offsets the whole image)."""
+    n = math.isqrt(aa.samples) if aa.pattern in ("regular", "jittered") else aa.samples
+    function = f"{aa.pattern}_pattern"
+    out = np.asarray(resources.run_python_hook(PATTERNS, function, n, 1, aa.seed), dtype=np.float64)
+    if out.shape != (1, aa.samples, 2):
+        raise TexglError(f"{function}({n}, 1, {aa.seed}) returned shape {out.shape}, expected (1, {aa.samples}, 2)",
+                         where=PATTERNS)
+    if not np.isfinite(out).all() or (out < 0).any() or (out >= 1).any():
+        raise TexglError(f"{function}: positions must be finite and in [0, 1)", where=PATTERNS)
+    return out[0]
