@@ -5,6 +5,7 @@ Every function returns a float64 array of shape (pixels, count, 2): for each of 
 positions (x, y) in [0, 1)², the pixel's own square ((0, 0) its lower-left corner, GL's window y up). The
 framework shades one pass per sample index (a sub-pixel offset of the whole projection), so a render uses the
 first pixel's pattern everywhere; the grader asks for many pixels at once and checks them statistically.
+n, count, pixels and seed are integers (numpy 0-d arrays in a render: each hook int()s them first).
 `seed` makes a pattern reproducible: the same seed gives the same array (np.random.default_rng(seed)).
 """
 
@@ -16,6 +17,7 @@ import numpy as np
 def regular_pattern(n: int, pixels: int, seed: int) -> np.ndarray:
     """n×n samples at the centres of an n×n grid of strata: ((i + ½)/n, (j + ½)/n), the same in every pixel
     (`seed` is not used: nothing is random). count = n²."""
+    n, pixels, seed = int(n), int(pixels), int(seed)  # they may come as numpy 0-d arrays
     # TODO: the n×n centres (i + 0.5)/n, (j + 0.5)/n, repeated for every pixel: shape (pixels, n·n, 2).
     raise NotImplementedError("TODO")
 
@@ -23,6 +25,7 @@ def regular_pattern(n: int, pixels: int, seed: int) -> np.ndarray:
 def jittered_pattern(n: int, pixels: int, seed: int) -> np.ndarray:
     """One sample per stratum of an n×n grid, uniformly distributed inside its stratum
     [i/n, (i+1)/n) × [j/n, (j+1)/n), independently in every stratum of every pixel. count = n²."""
+    n, pixels, seed = int(n), int(pixels), int(seed)  # they may come as numpy 0-d arrays
     # TODO: rng = np.random.default_rng(seed); each stratum's corner (i/n, j/n) plus a uniform jitter of
     # TODO: [0, 1/n)² drawn afresh for every stratum of every pixel.
     raise NotImplementedError("TODO")
@@ -31,5 +34,6 @@ def jittered_pattern(n: int, pixels: int, seed: int) -> np.ndarray:
 def random_pattern(count: int, pixels: int, seed: int) -> np.ndarray:
     """`count` samples uniformly distributed over the pixel, independently of each other and of every other
     pixel (no strata)."""
+    count, pixels, seed = int(count), int(pixels), int(seed)  # they may come as numpy 0-d arrays
     # TODO: rng = np.random.default_rng(seed), then uniform positions in [0, 1)²: shape (pixels, count, 2).
     raise NotImplementedError("TODO")

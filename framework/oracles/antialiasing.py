@@ -103,23 +103,29 @@ def _gather(colours, grids, positions, pixel, reach: int):
     return np.concatenate(offs, 1), np.concatenate(cols, 1), np.concatenate(present, 1)
 
 
-def resolve(colours, grids, positions, pixel, radius: float, kind: int, normalise: bool = True,
-            clamp: bool = True, reach: int | None = None, by_count: bool = False) -> np.ndarray:
-    """(N, 3): Σ w·c / Σ w over the samples within the filter's support, clamped to ≥ 0 (0 where Σ w = 0).
-    The keywords are the mistakes' knobs."""
-    reach = int(np.floor(radius + 0.5)) if reach is None else reach
-    off, col, present = _gather(colours, grids, positions, pixel, reach)
-    w = weight(off[..., 0], off[..., 1], radius, kind) * present
-    total = (present.sum(1) if by_count else w.sum(1))[:, None]
-    s = (w[..., None] * col).sum(1)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        out = np.where(total != 0, s / total, 0.0) if normalise else s
+def resolve(colours, grids, positions, pixel, radius, kind, normalise: bool = True, clamp: bool = True,
+            own_only: bool = False, by_count: bool = False) -> np.ndarray:
+    """(N, 3): Σ w·c / Σ w over the samples within each row's filter support (radius, kind: (N,) or scalars),
+    clamped to ≥ 0 (0 where Σ w = 0). The keywords are the mistakes' knobs."""
+    pixel = np.asarray(pixel).astype(int)
+    n = len(pixel)
+    radius, kind = (np.broadcast_to(np.asarray(a, np.float64), (n,)) for a in (radius, kind))
+    out = np.zeros((n, 3))
+    for r, k in set(zip(radius.tolist(), kind.tolist())):
+        rows = (radius == r) & (kind == k)
+        off, col, present = _gather(colours, grids, positions, pixel[rows], 0 if own_only else int(np.floor(r + 0.5)))
+        w = weight(off[..., 0], off[..., 1], r, k) * present
+        total = (present.sum(1) if by_count else w.sum(1))[:, None]
+        sums = (w[..., None] * col).sum(1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out[rows] = np.where(total != 0, sums / total, 0.0) if normalise else sums
     return np.maximum(out, 0.0) if clamp else out
 
 
-def resolve_expectation(colours, grids, positions, pixel, radius: float, kind: int, tol: float = 2e-5) -> Expectation:
-    """resolve_pixel on these samples at each row's pixel (N, 2): rgb and alpha 1, within tol (float32 sums of up
-    to a few hundred weighted samples) of the colours' largest magnitude, and the usual mistakes."""
+def resolve_expectation(colours, grids, positions, pixel, radius, kind, tol: float = 2e-5) -> Expectation:
+    """resolve_pixel on these samples at each row's pixel (N, 2), radius and filter (N,): rgb and alpha 1,
+    within tol (float32 sums of up to a few hundred weighted samples) of the colours' largest magnitude, and
+    the usual mistakes."""
     value = resolve(colours, grids, positions, pixel, radius, kind)
     value = np.column_stack([value, np.ones(len(value))])
     slack = tol * max(1.0, float(np.abs(colours).max()))
@@ -134,69 +140,79 @@ def resolve_expectation(colours, grids, positions, pixel, radius: float, kind: i
         mistake(exp, "negative results are not clamped: Lanczos's negative lobes may undershoot, the output is "
                      "max(Σ w·c / Σ w, 0)", one(resolve(*args, clamp=False))),
         mistake(exp, "only the pixel's own samples are filtered: a filter wider than ½ reaches its neighbours' "
-                     "samples (pixels within ⌊radius + ½⌋)", one(resolve(*args, reach=0))),
+                     "samples (pixels within ⌊radius + ½⌋)", one(resolve(*args, own_only=True))),
     ]
     return Expectation(value=value, low=exp.low, high=exp.high, components=exp.components, mistakes=tuple(mistakes))
 
 
-def resolve_classes(pixel, size: tuple[int, int], radius: float) -> np.ndarray:
-    """'border' where the filter's support leaves the image, else 'inside'."""
+def resolve_classes(pixel, size: tuple[int, int], radius, kind) -> np.ndarray:
+    """The filter, and whether its support leaves the image."""
     w, h = size
-    reach = int(np.floor(radius + 0.5))
     p = np.asarray(pixel)
+    reach = np.floor(np.broadcast_to(np.asarray(radius, np.float64), (len(p),)) + 0.5)
     border = (p[:, 0] < reach) | (p[:, 1] < reach) | (p[:, 0] >= w - reach) | (p[:, 1] >= h - reach)
-    return np.where(border, "pixels at the image's border", "pixels inside")
+    names = np.array(FILTERS)[np.broadcast_to(np.asarray(kind).astype(int), (len(p),))]
+    return np.char.add(names, np.where(border, " at the image's border", " inside"))
 
 
 # --- adaptive supersampling ---------------------------------------------------------------------------------
 
 
-def _differs(colours, level, threshold, axes=("x", "y")) -> np.ndarray:
-    """(H, W) bool: some two adjacent samples of the level grid (along `axes`) differ by more than threshold."""
-    m = 1 << level
-    h, w = np.shape(colours)[:2]
-    c = np.asarray(colours, np.float64)[:, :, : m * m].reshape(h, w, m, m, 3)  # [y, x, j, i]: sample j·m + i
-    out = np.zeros((h, w), bool)
-    if "x" in axes:
-        out |= (np.abs(np.diff(c, axis=3)) > threshold).any(axis=(2, 3, 4))
-    if "y" in axes:
-        out |= (np.abs(np.diff(c, axis=2)) > threshold).any(axis=(2, 3, 4))
+def _differs(colours, pixel, level, threshold, axes=("x", "y")) -> np.ndarray:
+    """(N,) bool: some two adjacent samples of each row's level grid (along `axes`) differ by more than its threshold."""
+    pixel = np.asarray(pixel).astype(int)
+    level = np.asarray(level).astype(int)
+    threshold = np.broadcast_to(np.asarray(threshold, np.float64), (len(pixel),))
+    out = np.zeros(len(pixel), bool)
+    for lv in set(level.tolist()):
+        rows = level == lv
+        m = 1 << lv
+        c = np.asarray(colours, np.float64)[pixel[rows, 1], pixel[rows, 0], : m * m].reshape(-1, m, m, 3)  # [j, i]
+        t = threshold[rows][:, None, None, None]
+        hit = np.zeros(int(rows.sum()), bool)
+        if "x" in axes:
+            hit |= (np.abs(np.diff(c, axis=2)) > t).any(axis=(1, 2, 3))
+        if "y" in axes:
+            hit |= (np.abs(np.diff(c, axis=1)) > t).any(axis=(1, 2, 3))
+        out[rows] = hit
     return out
 
 
-def adaptive_level(colours, level: int, threshold: float, max_level: int, axes=("x", "y"),
-                   capped: bool = True) -> np.ndarray:
-    """(H, W) int: level + 1 where the pixel's level grid has adjacent samples that differ by more than
+def adaptive_level(colours, pixel, level, threshold, max_level, axes=("x", "y"), capped: bool = True) -> np.ndarray:
+    """(N,): level + 1 where the row's pixel has adjacent samples in its level grid that differ by more than
     threshold and level < max_level, else level."""
-    refine = _differs(colours, level, threshold, axes)
+    level = np.asarray(level).astype(int)
+    refine = _differs(colours, pixel, level, threshold, axes)
     if capped:
-        refine &= level < max_level
-    return np.where(refine, level + 1, level)
+        refine &= level < np.asarray(max_level).astype(int)
+    return np.where(refine, level + 1, level).astype(np.float64)
 
 
-def adaptive_expectation(colours, level: int, threshold: float, max_level: int, margin: float = 1e-6) -> Expectation:
-    """adaptive_level at every pixel of `colours` (H, W, K ≥ 4^level, 3), row-major (y, x): the decision, with
-    either accepted where some difference lies within `margin` of the threshold; and the mistakes."""
-    lo = adaptive_level(colours, level, threshold + margin, max_level).ravel().astype(np.float64)
-    hi = adaptive_level(colours, level, threshold - margin, max_level).ravel().astype(np.float64)
-    value = adaptive_level(colours, level, threshold, max_level).ravel().astype(np.float64)
+def adaptive_expectation(colours, pixel, level, threshold, max_level, margin: float = 1e-6) -> Expectation:
+    """adaptive_level at each row (pixel (N, 2), level, threshold, max_level (N,)) on `colours` (H, W, K, 3): the
+    decision, either accepted where some difference lies within `margin` of the threshold; and the mistakes."""
+    threshold = np.asarray(threshold, np.float64)
+    args = (colours, pixel, level)
+    value = adaptive_level(*args, threshold, max_level)
+    lo = np.minimum(adaptive_level(*args, threshold + margin, max_level), value)
+    hi = np.maximum(adaptive_level(*args, threshold - margin, max_level), value)
     exp = Expectation(value=value[:, None], low=lo[:, None], high=hi[:, None], components=("level",))
     mistakes = [
         mistake(exp, "the maximum level is not enforced: at level = max_level the pixel is done, whatever its "
-                     "samples", adaptive_level(colours, level, threshold, max_level, capped=False).ravel()),
-        mistake(exp, "only horizontal neighbours are compared: vertical neighbours (sample k and k + m) differ "
-                     "too", adaptive_level(colours, level, threshold, max_level, axes=("x",)).ravel()),
-        mistake(exp, "only vertical neighbours are compared: horizontal neighbours (sample k and k + 1) differ "
-                     "too", adaptive_level(colours, level, threshold, max_level, axes=("y",)).ravel()),
+                     "samples", adaptive_level(*args, threshold, max_level, capped=False)),
+        mistake(exp, "only horizontal neighbours are compared: vertical neighbours (samples k and k + m) differ too",
+                adaptive_level(*args, threshold, max_level, axes=("x",))),
+        mistake(exp, "only vertical neighbours are compared: horizontal neighbours (samples k and k + 1) differ too",
+                adaptive_level(*args, threshold, max_level, axes=("y",))),
     ]
     return Expectation(value=exp.value, low=exp.low, high=exp.high, components=exp.components,
                        mistakes=tuple(mistakes))
 
 
-def adaptive_classes(colours, level: int, threshold: float) -> np.ndarray:
-    """Which neighbours differ: 'flat', 'horizontal edge only', 'vertical edge only', 'both'."""
-    x = _differs(colours, level, threshold, ("x",)).ravel()
-    y = _differs(colours, level, threshold, ("y",)).ravel()
-    names = np.array(["flat pixels", "only horizontal neighbours differ", "only vertical neighbours differ",
-                      "both differ"])
-    return names[x.astype(int) + 2 * y.astype(int)]
+def adaptive_classes(colours, pixel, level, threshold, max_level) -> np.ndarray:
+    """Which neighbours differ (none, horizontal only, vertical only, both), and level = max_level apart."""
+    x = _differs(colours, pixel, level, threshold, ("x",))
+    y = _differs(colours, pixel, level, threshold, ("y",))
+    names = np.array(["flat", "horizontal neighbours differ", "vertical neighbours differ", "both differ"])
+    at_max = np.asarray(level) >= np.asarray(max_level)
+    return np.char.add(names[x.astype(int) + 2 * y.astype(int)], np.where(at_max, ", at max_level", ""))

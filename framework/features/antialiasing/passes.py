@@ -21,6 +21,14 @@ if TYPE_CHECKING:
 RGB = (True, True, True, False)  # the scene's passes write colour; the store's alpha says which grid it is
 
 
+def _uniforms(program, **values) -> None:
+    """Set the uniforms the program uses (a stub's program may have optimised some away)."""
+    from framework.passes.frame import set_uniform
+
+    for name, value in values.items():
+        set_uniform(program, name, value)
+
+
 def _store(frame: Frame, layout: StoreLayout, positions: np.ndarray):
     """The store's framebuffer (float32 texture + depth) for this layout, cleared, its header written."""
     gl = frame.gl
@@ -95,10 +103,7 @@ def adaptive(frame: Frame, step: PassPlan) -> None:
         gl.viewport = (0, 0, w, h)
         gl.disable(moderngl.DEPTH_TEST)
         store.use(0)
-        decide["u_samples"].value = 0
-        for name, value in (("u_level", level), ("u_max_level", high), ("u_threshold", aa.threshold)):
-            if name in decide:
-                decide[name].value = value
+        _uniforms(decide, u_samples=0, u_level=level, u_max_level=high, u_threshold=aa.threshold)
         vao_decide.render(moderngl.TRIANGLES, vertices=3)
         chosen = np.frombuffer(levels.read(components=1, dtype="f4"), np.float32)
         if (chosen < 0).any():  # adaptive_level is a stub: no subdivision (the resolve shows it)
@@ -117,10 +122,7 @@ def adaptive(frame: Frame, step: PassPlan) -> None:
             gl.viewport = (x, y, bw, bh)
             gl.enable(moderngl.DEPTH_TEST)
             gl.depth_func = "1"  # … except where fill.glsl writes the far depth (the pixels that subdivide)
-            fill["u_levels"].value = 1
-            fill["u_origin"].value = (x, y)
-            fill["u_level"].value = level + 1
-            fill["u_background"].value = tuple(frame.scene.background)
+            _uniforms(fill, u_levels=1, u_origin=(x, y), u_level=level + 1, u_background=tuple(frame.scene.background))
             vao_fill.render(moderngl.TRIANGLES, vertices=3)
             gl.depth_func = "<"
             _shade(frame, fbo, layout, k, offset, level + 1, masked=True)
@@ -145,10 +147,7 @@ def resolve(frame: Frame, step: PassPlan) -> None:
     gl.viewport = (0, 0, w, h)
     gl.disable(moderngl.DEPTH_TEST)
     frame.targets["aa_store"].color_attachments[0].use(0)
-    program["u_samples"].value = 0
-    for name, value in (("u_radius", aa.radius), ("u_filter", AA_FILTERS.index(aa.filter))):
-        if name in program:
-            program[name].value = value
+    _uniforms(program, u_samples=0, u_radius=aa.radius, u_filter=AA_FILTERS.index(aa.filter))
     vao = gl.vertex_array(program, [])
     vao.render(moderngl.TRIANGLES, vertices=3)
     vao.release()

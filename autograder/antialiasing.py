@@ -1,0 +1,280 @@
+"""What the 06_antialiasing tests share. The filter, resolve and adaptive probes take their expectations from the
+oracles (`oracles.load("antialiasing")`), on samples the tests build, with the usual mistakes named by the judge.
+
+The sample patterns are random: the grader never compares them with the solution's stream. It checks what every
+correct pattern satisfies — the shape, [0, 1)², one sample per stratum (jittered), the regular grid's centres — and
+the distribution statistically, on fixed seeds, at significance ALPHA for each statistic: uniformity inside the
+strata (jittered) or over the pixel (random) by Kolmogorov–Smirnov on each axis and a χ² over cells, and
+independence from pixel to pixel by a χ² over (sample, cell) across pixels (the same jitter in every pixel fails
+it). A correct pattern fails one test with probability ALPHA; the seeds are fixed, so a submission's verdict does
+not change from run to run.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from autograder import oracles
+from autograder.expect import ProbeFailure
+from framework.features.antialiasing.store import store_array
+
+oracle = oracles.load("antialiasing")
+
+ALPHA = 1e-3  # per statistic
+CELLS = 4  # χ² cells per axis
+
+
+# --- statistics (pure: the student package ships no scipy) ----------------------------------------------------
+
+
+def ks_uniform(x: np.ndarray) -> tuple[float, float]:
+    """Kolmogorov–Smirnov against U[0, 1): (D, p), p by the asymptotic series with Stephens' correction."""
+    x = np.sort(np.asarray(x, np.float64).ravel())
+    n = len(x)
+    i = np.arange(1, n + 1)
+    d = float(max((i / n - x).max(), (x - (i - 1) / n).max()))
+    lam = (math.sqrt(n) + 0.12 + 0.11 / math.sqrt(n)) * d
+    p = 2.0 * sum((-1) ** (k - 1) * math.exp(-2.0 * k * k * lam * lam) for k in range(1, 101))
+    return d, float(min(1.0, max(0.0, p)))
+
+
+def chi2_sf(x: float, dof: int) -> float:
+    """P(χ²_dof ≥ x), by the Wilson–Hilferty cube-root normal approximation (accurate to ~1e-3 for dof ≥ 10)."""
+    z = ((x / dof) ** (1.0 / 3.0) - (1.0 - 2.0 / (9.0 * dof))) / math.sqrt(2.0 / (9.0 * dof))
+    return 0.5 * math.erfc(z / math.sqrt(2.0))
+
+
+def chi2_cells(table: np.ndarray) -> tuple[float, int, float]:
+    """χ² of counts `table` (rows, cells) against the same expectation in every cell: (χ², dof, p)."""
+    table = np.asarray(table, np.float64)
+    expected = table.sum(axis=1, keepdims=True) / table.shape[1]
+    x = float(((table - expected) ** 2 / expected).sum())
+    dof = table.shape[0] * (table.shape[1] - 1)
+    return x, dof, chi2_sf(x, dof)
+
+
+def _cell(u: np.ndarray) -> np.ndarray:
+    """The CELLS × CELLS cell of points u (…, 2) in [0, 1)²."""
+    c = np.clip(np.floor(u * CELLS).astype(int), 0, CELLS - 1)
+    return c[..., 1] * CELLS + c[..., 0]
+
+
+def _per_index_table(u: np.ndarray) -> np.ndarray:
+    """(count, CELLS²): how many pixels put sample k (or stratum k's sample) in each cell."""
+    cells = _cell(u)  # (pixels, count)
+    return np.stack([np.bincount(cells[:, k], minlength=CELLS * CELLS) for k in range(cells.shape[1])])
+
+
+# --- the patterns ---------------------------------------------------------------------------------------------
+
+
+def judge_pattern(name: str, got, n: int, pixels: int) -> str:
+    """'' when `got` is a correct `name` pattern (regular, jittered, random) of n (n² for the grids, n for random)
+    samples in each of `pixels` pixels, else one message naming the mistake."""
+    count = n if name == "random" else n * n
+    what = f"{name}_pattern({n}, {pixels}, seed)"
+    got = np.asarray(got, np.float64)
+    if got.shape != (pixels, count, 2):
+        return f"{what} has shape {got.shape}, expected ({pixels}, {count}, 2): (pixels, samples, (x, y))"
+    if not np.isfinite(got).all() or (got < 0).any() or (got >= 1).any():
+        p, k, _ = np.argwhere(~np.isfinite(got) | (got < 0) | (got >= 1))[0]
+        return f"{what}: pixel {p} sample {k} is {tuple(got[p, k])}: positions are finite and in [0, 1)² (1 excluded)"
+    if name == "regular":
+        c = (np.arange(n) + 0.5) / n
+        want = np.sort(np.stack(np.meshgrid(c, c), -1).reshape(-1, 2).view("f8,f8"), axis=0).view("f8").reshape(-1, 2)
+        for p in range(pixels):
+            have = np.sort(got[p].copy().view("f8,f8"), axis=0).view("f8").reshape(-1, 2)
+            if np.abs(have - want).max() > 1e-9:
+                return (f"{what}: pixel {p} has {tuple(np.round(have[0], 4))}…, expected the {n}×{n} stratum centres "
+                        f"((i + ½)/n, (j + ½)/n), e.g. {tuple(want[0])} (any order)")
+        return ""
+    if pixels > 1 and (got == got[:1]).all():
+        return (f"{what}: the same jitter in every pixel: every pixel's samples are at the same positions; draw "
+                f"them afresh for each pixel (the rng's stream, not a pattern repeated), or the error turns into a "
+                f"regular pattern again")
+    if name == "jittered":
+        strata = np.clip(np.floor(got * n).astype(int), 0, n - 1)
+        index = strata[..., 1] * n + strata[..., 0]
+        for p in range(pixels):
+            counts = np.bincount(index[p], minlength=n * n)
+            if (counts != 1).any():
+                full, empty = int(np.argmax(counts)), int(np.argmin(counts))
+                return (f"{what}: a sample outside its stratum: pixel {p} has {counts[full]} samples in stratum "
+                        f"({full % n}, {full // n}) and none in ({empty % n}, {empty // n}): one sample per stratum, "
+                        f"stratum (i, j) = [i/n, (i+1)/n) × [j/n, (j+1)/n), jittered inside it only")
+        u = got * n - strata  # the position inside the stratum, in [0, 1)²
+        order = np.argsort(index, axis=1)
+        u = np.take_along_axis(u, order[..., None], axis=1)  # sorted by stratum: column k is stratum k
+        where = "inside its stratum"
+    else:
+        u = got
+        where = "over the pixel"
+    for axis, label in ((0, "x"), (1, "y")):
+        d, p = ks_uniform(u[..., axis])
+        if p < ALPHA:
+            return (f"{what}: the positions are not uniform {where} along {label} (Kolmogorov–Smirnov D = {d:.3g}, "
+                    f"p = {p:.2g} < {ALPHA:g}): each sample is uniform {where}")
+    x, dof, p = chi2_cells(np.bincount(_cell(u).ravel(), minlength=CELLS * CELLS)[None])
+    if p < ALPHA:
+        return (f"{what}: the positions are not uniform {where} (χ² = {x:.1f} over {CELLS}×{CELLS} cells, {dof} "
+                f"degrees of freedom, p = {p:.2g} < {ALPHA:g}): x and y uniform and independent")
+    if pixels >= 5 * CELLS * CELLS:
+        x, dof, p = chi2_cells(_per_index_table(u))
+        if p < ALPHA:
+            return (f"{what}: the pixels' samples are not independent (χ² = {x:.1f}, {dof} degrees of freedom, "
+                    f"p = {p:.2g} < {ALPHA:g}, sample by sample across pixels): close to the same jitter in every "
+                    "pixel; draw each pixel's samples afresh")
+    return ""
+
+
+def check_pattern(call, name: str, n: int, pixels: int, seed: int) -> np.ndarray:
+    """The student's pattern hook on (n, pixels, seed) in the runner, judged; ProbeFailure naming the mistake."""
+    got = call("patterns.py", f"{name}_pattern", n, pixels, seed)[0]
+    message = judge_pattern(name, got, n, pixels)
+    if message:
+        raise ProbeFailure(message)
+    return np.asarray(got)
+
+
+def check_reproducible(call, name: str, n: int, seed: int) -> None:
+    """The same seed gives the same pattern, another seed another one."""
+    a, b, c = (np.asarray(call("patterns.py", f"{name}_pattern", n, 8, s)[0]) for s in (seed, seed, seed + 1))
+    if a.shape != b.shape or not np.array_equal(a, b):
+        raise ProbeFailure(f"{name}_pattern({n}, 8, {seed}) differs between two calls: make it from "
+                           "np.random.default_rng(seed) alone, so a seed gives one pattern")
+    if a.shape == c.shape and np.array_equal(a, c):
+        raise ProbeFailure(f"{name}_pattern gives the same pattern for seeds {seed} and {seed + 1}: use the seed")
+
+
+# --- the GLSL hooks -----------------------------------------------------------------------------------------------
+
+
+def weight_inputs(seed: int, n: int = 1200, radii=(0.5, 0.75, 1.0, 1.5, 2.0, 2.5)) -> np.ndarray:
+    """(N, 4) float32 rows (d.x, d.y, radius, filter): offsets inside and beyond the support, 0, and the support's
+    edge one float32 ulp either side, along the axes and the diagonal, for every filter."""
+    rng = np.random.default_rng(seed)
+    r = rng.choice(radii, n)
+    d = rng.uniform(-1.3, 1.3, (n, 2)) * r[:, None]
+    rows = [np.column_stack([d, r])]
+    for radius in radii:
+        edge = np.float32(radius)
+        for e in (np.nextafter(edge, np.float32(0)), edge, np.nextafter(edge, np.float32(9))):
+            for direction in ((1, 0), (0, -1), (np.sqrt(0.5), np.sqrt(0.5)), (-0.6, 0.8)):
+                rows.append(np.array([[e * direction[0], e * direction[1], radius]]))
+        rows.append(np.array([[0.0, 0.0, radius], [0.0, 0.3 * radius, radius], [0.4 * radius, 0.0, radius]]))
+    base = np.vstack(rows)
+    out = np.vstack([np.column_stack([base, np.full(len(base), k)]) for k in range(4)])
+    return out.astype(np.float32)
+
+
+def check_weights(probe, expect, rows: np.ndarray):
+    d, r, k = rows[:, :2].astype(np.float64), rows[:, 2].astype(np.float64), rows[:, 3].astype(np.float64)
+    exp = oracle.weight_expectation(d, r, k)
+    probed = probe("filter_weight", rows)
+    return expect("filter_weight", exp, probed, {"d": d, "radius": r, "filter": k},
+                  default_hint="box: max(|d.x|, |d.y|) ≤ radius; tent: max(0, 1 − |d|/radius); gaussian: "
+                               "exp(−|d|²/(2σ²)), σ = radius/3, inside |d| ≤ radius; lanczos: L(d.x)·L(d.y), "
+                               "L(x) = sinc(x)·sinc(x/radius) inside |x| < radius",
+                  classes=oracle.weight_classes(d, r, k))
+
+
+def resolve_samples(w: int, h: int, count: int, seed: int, missing: float = 0.2):
+    """(colours (H, W, K, 3), grids (H, W, K), positions (1, K, 2)): jittered positions, colours in [0, 1] with a
+    few HDR spikes (Lanczos's lobes then undershoot beside them), and some pixels with fewer samples."""
+    rng = np.random.default_rng(seed)
+    n = int(round(math.sqrt(count)))
+    i = np.arange(n)
+    corner = np.stack(np.meshgrid(i, i), -1).reshape(-1, 2)
+    positions = ((corner + rng.random((count, 2))) / n)[None]
+    colours = rng.random((h, w, count, 3))
+    spikes = rng.random((h, w)) < 0.12
+    colours[spikes] *= 12.0
+    grids = np.zeros((h, w, count), int)
+    short = rng.random((h, w)) < missing
+    grids[short, count // 2:] = -1  # these pixels keep only their first half
+    return colours, grids, positions
+
+
+def check_resolve(probe, expect, colours, grids, positions, rows: np.ndarray):
+    """resolve_pixel at rows (x, y, radius, filter) on the store of these samples, against the oracle."""
+    pixel = rows[:, :2].astype(int)
+    r, k = rows[:, 2].astype(np.float64), rows[:, 3].astype(np.float64)
+    h, w = np.shape(grids)[:2]
+    exp = oracle.resolve_expectation(colours, grids, positions, pixel, r, k)
+    probed = probe("resolve_pixel", rows.astype(np.float32), texture=store_array(colours, grids, positions))
+    return expect("resolve_pixel", exp, probed, {"pixel": pixel, "radius": r, "filter": k},
+                  default_hint="Σ w·colour / Σ w over every sample of the pixels within ⌊radius + ½⌋, "
+                               "w = filter_weight(q + position − (pixel + ½), radius, filter); 0 where Σ w = 0; "
+                               "max(…, 0)",
+                  classes=oracle.resolve_classes(pixel, (w, h), r, k))
+
+
+def resolve_rows(w: int, h: int, combos) -> np.ndarray:
+    """Every pixel of a w×h image for each (radius, filter) of `combos`: rows (x, y, radius, filter)."""
+    ys, xs = np.mgrid[0:h, 0:w]
+    pix = np.column_stack([xs.ravel(), ys.ravel()])
+    return np.vstack([np.column_stack([pix, np.full(len(pix), r), np.full(len(pix), k)]) for r, k in combos])
+
+
+def adaptive_samples(w: int, h: int, level: int, seed: int):
+    """colours (H, W, 4^level, 3) of level-`level` grids: flat pixels, pixels with a vertical edge (horizontal
+    neighbours differ), a horizontal edge (vertical neighbours differ), both, and noise near the threshold 0.1."""
+    rng = np.random.default_rng(seed)
+    m = 1 << level
+    base = rng.random((h, w, 1, 1, 3))
+    colours = np.broadcast_to(base, (h, w, m, m, 3)).copy()
+    kind = rng.integers(0, 4, (h, w))
+    cut = rng.integers(1, max(m, 2), (h, w)) if m > 1 else np.ones((h, w), int)
+    step = rng.choice([-1, 1], (h, w, 1, 1, 1)) * rng.uniform(0.2, 0.6, (h, w, 1, 1, 1))
+    jj, ii = np.mgrid[0:m, 0:m]
+    vertical_edge = (ii[None, None] >= cut[..., None, None])[..., None]  # left | right: horizontal neighbours
+    horizontal_edge = (jj[None, None] >= cut[..., None, None])[..., None]
+    colours += np.where((kind == 1)[..., None, None, None] & vertical_edge, step, 0.0)
+    colours += np.where((kind == 2)[..., None, None, None] & horizontal_edge, step, 0.0)
+    colours += np.where((kind == 3)[..., None, None, None] & (vertical_edge ^ horizontal_edge), step, 0.0)
+    noise = rng.random((h, w)) < 0.15  # differences of 0.05: below the threshold
+    colours += np.where(noise[..., None, None, None], rng.uniform(-0.025, 0.025, (h, w, m, m, 3)), 0.0)
+    return colours.reshape(h, w, m * m, 3)
+
+
+def check_adaptive(probe, expect, colours, rows: np.ndarray):
+    """adaptive_level at rows (x, y, level, threshold, max_level) on the store of `colours` (all of one level)."""
+    h, w, count = np.shape(colours)[:3]
+    pixel, level = rows[:, :2].astype(int), rows[:, 2].astype(int)
+    threshold, max_level = rows[:, 3].astype(np.float64), rows[:, 4].astype(int)
+    grids = np.zeros((h, w, count), int)
+    positions = np.zeros((1, count, 2))
+    exp = oracle.adaptive_expectation(colours, pixel, level, threshold, max_level)
+    a0 = np.column_stack([pixel, level]).astype(np.float32)
+    a1 = np.column_stack([threshold, max_level]).astype(np.float32)
+    probed = probe("adaptive_level", a0, a1, texture=store_array(colours, grids, positions))
+    return expect("adaptive_level", exp, probed,
+                  {"pixel": pixel, "level": level, "threshold": threshold, "max_level": max_level},
+                  default_hint="level + 1 when two horizontally or vertically adjacent samples of the level's grid "
+                               "differ by more than threshold in some channel, and level < max_level; else level",
+                  classes=oracle.adaptive_classes(colours, pixel, level, threshold, max_level))
+
+
+def adaptive_rows(w: int, h: int, level: int, thresholds=(0.1,), max_levels=(2, 4)) -> np.ndarray:
+    ys, xs = np.mgrid[0:h, 0:w]
+    pix = np.column_stack([xs.ravel(), ys.ravel()])
+    return np.vstack([np.column_stack([pix, np.full(len(pix), level), np.full(len(pix), t), np.full(len(pix), m)])
+                      for t in thresholds for m in max_levels])
+
+
+# --- render rules ---------------------------------------------------------------------------------------------------
+from autograder.compare import Rule  # noqa: E402
+
+# A deterministic pattern (regular, adaptive's grids) on the GL_NEAREST checker: where a sample's u·n rounds to an
+# integer either square is legal (GL 4.6 §8.14), and one sample of a pixel's 16 moves its colour by about 1/16 (a
+# tent's largest weight is under 0.1 of the total); a wrong filter or resolve moves whole regions by more.
+RENDER = Rule(failthresh=0.1, failpercent=1.0,
+              reason="one of 16 samples may take the neighbouring square where its u·n rounds to an integer")
+# Another correct jittered stream puts each sample elsewhere in its stratum: edge pixels then differ by the
+# estimator's noise. Measured on llvmpipe at 128² (the solution with seeds 4 … 13 against the reference's seed 3):
+# at most 0.98 % of the pixels over 0.15, max 0.315; a mistake of the filter or the resolve moves whole regions.
+JITTERED_RENDER = Rule(failthresh=0.15, failpercent=3.0, hardfail=0.5,
+                       reason="another correct jittered stream: edge pixels differ by the estimator's noise "
+                              "(≤ 1 % of pixels over 0.15, max 0.32 with other seeds)")
