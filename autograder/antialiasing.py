@@ -181,16 +181,18 @@ def check_weights(probe, expect, rows: np.ndarray):
 
 
 def resolve_samples(w: int, h: int, count: int, seed: int, missing: float = 0.2):
-    """(colours (H, W, K, 3), grids (H, W, K), positions (1, K, 2)): jittered positions, colours in [0, 1] with a
-    few HDR spikes (Lanczos's lobes then undershoot beside them), and some pixels with fewer samples."""
+    """(colours (H, W, K, 3), grids (H, W, K), positions (1, K, 2)): jittered positions; colours in [0, 1] below, HDR
+    columns between black ones above (Lanczos's negative lobes undershoot there); some pixels with fewer samples."""
     rng = np.random.default_rng(seed)
     n = int(round(math.sqrt(count)))
     i = np.arange(n)
     corner = np.stack(np.meshgrid(i, i), -1).reshape(-1, 2)
     positions = ((corner + rng.random((count, 2))) / n)[None]
     colours = rng.random((h, w, count, 3))
-    spikes = rng.random((h, w)) < 0.12
-    colours[spikes] *= 12.0
+    top = slice(h // 2, h)  # above: HDR columns (up to 20) three black ones apart, where Lanczos undershoots
+    colours[top, ::4] *= 20.0
+    for c in (1, 2, 3):
+        colours[top, c::4] = 0.0
     grids = np.zeros((h, w, count), int)
     short = rng.random((h, w)) < missing
     grids[short, count // 2:] = -1  # these pixels keep only their first half

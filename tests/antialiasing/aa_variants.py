@@ -1,0 +1,120 @@
+"""Correct variants and mutants of the 06_antialiasing solution, as edits of its text (each old text must occur
+once: the solution changed otherwise). Variants: other stratum orders, other random calls, the grid by linspace,
+the resolve normalised in another order or visiting more pixels, the filters written otherwise. Mutants: the
+issue's list and a few more, each with a phrase its failing message must contain."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from framework.hooks import SOLUTIONS
+
+SOLUTION_DIR = SOLUTIONS / "06_antialiasing"
+G, P = "antialiasing.glsl", "patterns.py"
+FILES = (G, P)
+
+RESOLVE_RETURN = "return vec4(total != 0.0 ? max(sum / total, vec3(0.0)) : vec3(0.0), 1.0);"
+JITTER = "jitter = rng.random((pixels, n * n, 2))"
+TENT = "if (kind == FILTER_TENT) return max(0.0, 1.0 - r / radius);"
+GAUSS = "return r <= radius ? exp(-r * r / (2.0 * sigma * sigma)) : 0.0;"
+MAX_LEVEL = "if (level >= max_level) return level;"
+UP = """            if (j + 1 < m && texgl_aa_sample(samples, pixel, (j + 1) * m + i, p, up)
+                && any(greaterThan(abs(up - c), vec3(threshold)))) return level + 1;
+"""
+ACCUMULATE = """                float w = filter_weight(vec2(q) + position - centre, radius, kind);
+                sum += w * colour;
+                total += w;"""
+
+# name: (file, [(old, new)])
+VARIANTS: dict[str, tuple[str, list[tuple[str, str]]]] = {
+    "jittered, strata in column order": (P, [("    x, y = np.meshgrid(i, i)\n    corner",
+                                              "    y, x = np.meshgrid(i, i)\n    corner")]),
+    "jittered by rng.uniform, pixel by pixel": (P, [(JITTER, "jitter = np.stack([rng.uniform(0.0, 1.0, (n * n, 2)) "
+                                                             "for _ in range(pixels)])")]),
+    "random by rng.uniform": (P, [("return np.random.default_rng(seed).random((pixels, count, 2))",
+                                   "return np.random.default_rng(seed).uniform(0.0, 1.0, (pixels, count, 2))")]),
+    "regular by linspace": (P, [("    c = (np.arange(n) + 0.5) / n\n    x, y = np.meshgrid(c, c)\n    grid",
+                                 "    c = np.linspace(0.5 / n, 1.0 - 0.5 / n, n)\n    y, x = np.meshgrid(c, c)\n"
+                                 "    grid")]),
+    "resolve: weights normalised first, then summed": (G, [(ACCUMULATE, """                total += filter_weight(vec2(q) + position - centre, radius, kind);"""),
+        (RESOLVE_RETURN, """if (total == 0.0) return vec4(0.0, 0.0, 0.0, 1.0);
+    for (int dy = -reach; dy <= reach; ++dy) {
+        for (int dx = -reach; dx <= reach; ++dx) {
+            ivec2 q = pixel + ivec2(dx, dy);
+            for (int k = 0; k < count; ++k) {
+                vec2 position;
+                vec3 colour;
+                if (!texgl_aa_sample(samples, q, k, position, colour)) continue;
+                sum += filter_weight(vec2(q) + position - centre, radius, kind) / total * colour;
+            }
+        }
+    }
+    return vec4(max(sum, vec3(0.0)), 1.0);""")]),
+    "resolve: one pixel further than needed": (G, [("int reach = int(floor(radius + 0.5));",
+                                                   "int reach = int(ceil(radius)) + 1;")]),
+    "tent by clamp": (G, [(TENT, "if (kind == FILTER_TENT) return clamp(1.0 - r / radius, 0.0, 1.0);")]),
+    "Gaussian with 9|d|²/(2r²)": (G, [(GAUSS, "return r <= radius ? exp(-4.5 * r * r / (radius * radius)) : 0.0;")]),
+    "adaptive: left and lower neighbours": (G, [(
+        "if (i + 1 < m && texgl_aa_sample(samples, pixel, j * m + i + 1, p, right)",
+        "if (i > 0 && texgl_aa_sample(samples, pixel, j * m + i - 1, p, right)"), (
+        "if (j + 1 < m && texgl_aa_sample(samples, pixel, (j + 1) * m + i, p, up)",
+        "if (j > 0 && texgl_aa_sample(samples, pixel, (j - 1) * m + i, p, up)")]),
+}
+
+# name: (file, [(old, new)], a phrase the failing message must contain)
+MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
+    "jitter outside its stratum": (P, [(JITTER, "jitter = rng.random((pixels, n * n, 2)) * 2.0")],
+                                   "outside its stratum"),
+    "the same jitter in every pixel": (P, [(JITTER, "jitter = np.broadcast_to(rng.random((n * n, 2)), (pixels, n * n, 2))")],
+                                       "same jitter in every pixel"),
+    "regular grid at the strata's corners": (P, [("    c = (np.arange(n) + 0.5) / n", "    c = np.arange(n) / n")],
+                                             "stratum centres"),
+    "random samples stratified (jitter)": (P, [(
+        "return np.random.default_rng(seed).random((pixels, count, 2))",
+        "u = np.random.default_rng(seed).random((pixels, count, 2))\n    return (np.arange(count)[None, :, None] "
+        "+ u) / count")], "not uniform over the pixel"),
+    "filter weights not normalised": (G, [(RESOLVE_RETURN, "return vec4(max(sum, vec3(0.0)), 1.0);")],
+                                      "not normalised"),
+    "resolve: no clamp of negative lobes": (G, [(RESOLVE_RETURN,
+                                                 "return vec4(total != 0.0 ? sum / total : vec3(0.0), 1.0);")],
+                                            "not clamped"),
+    "resolve: the pixel's own samples only": (G, [("int reach = int(floor(radius + 0.5));", "int reach = 0;")],
+                                              "own samples"),
+    "tent of the wrong radius": (G, [(TENT, "if (kind == FILTER_TENT) return max(0.0, 1.0 - r / (2.0 * radius));")],
+                                 "tent's radius is wrong"),
+    "Gaussian with σ for σ²": (G, [(GAUSS, "return r <= radius ? exp(-r * r / (2.0 * sigma)) : 0.0;")],
+                               "2σ instead of 2σ²"),
+    "box as a disc": (G, [("if (kind == FILTER_BOX) return max(abs(d.x), abs(d.y)) <= radius ? 1.0 : 0.0;",
+                           "if (kind == FILTER_BOX) return length(d) <= radius ? 1.0 : 0.0;")], "not the disc"),
+    "adaptive without its maximum level": (G, [(MAX_LEVEL, "")], "maximum level is not enforced"),
+    "adaptive comparing only horizontal neighbours": (G, [(UP, "")], "only horizontal neighbours"),
+}
+
+# Which public tests judge a mutant, by the first word of its name's family; mutants of different families share
+# a submission (a probe calls one hook). The filters and the resolve are one family: resolve_pixel calls filter_weight.
+FAMILIES = {"patterns": ("test_regular_pattern", "test_jittered_pattern", "test_random_pattern", "test_pattern_seeded"),
+            "filters": ("test_filter_weight", "test_resolve_pixel"), "adaptive": ("test_adaptive_level",)}
+
+
+def family(name: str) -> str:
+    file, edits, _ = MUTANTS[name]
+    if file == P:
+        return "patterns"
+    return "adaptive" if name.startswith("adaptive") else "filters"
+
+
+def apply(file: str, edits: list[tuple[str, str]]) -> str:
+    text = (SOLUTION_DIR / file).read_text()
+    for old, new in edits:
+        if text.count(old) != 1:
+            raise AssertionError(f"{file}: the edit no longer applies ({text.count(old)} matches): {old!r}")
+        text = text.replace(old, new)
+    return text
+
+
+def write(folder: Path, edits: dict[str, list[tuple[str, str]]]) -> Path:
+    """A hook folder: the solution's files with these edits (file → edits)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    for name in FILES:
+        (folder / name).write_text(apply(name, edits.get(name, [])))
+    return folder

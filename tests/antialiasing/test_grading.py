@@ -1,0 +1,64 @@
+"""The grader on 06_antialiasing: every correct variant at full marks (public and hidden); every mutant loses
+points in the PUBLIC tests of its hook, with a message naming its mistake. The kill rate is printed (pytest -s)."""
+
+from __future__ import annotations
+
+import pytest
+
+import aa_variants as v  # beside this file
+
+pytestmark = pytest.mark.gl
+
+
+def test_solution_full_and_stubs_zero(grade_06):
+    from framework.hooks import ASSIGNMENTS
+
+    full = grade_06(v.SOLUTION_DIR)
+    assert full.score == full.max_score, [o.message[:300] for o in full.outcomes if o.status != "passed"]
+    stubs = grade_06(ASSIGNMENTS / "06_antialiasing")
+    assert stubs.score == 0
+    assert {o.status for o in stubs.outcomes} == {"not_implemented"}
+
+
+@pytest.mark.parametrize("name", list(v.VARIANTS))
+def test_correct_variant_gets_full_marks(grade_06, tmp_path, name):
+    file, edits = v.VARIANTS[name]
+    result = grade_06(v.write(tmp_path / "hooks", {file: edits}))
+    bad = [f"{o.nodeid.split('::')[-1]}: {o.message[:400]}" for o in result.outcomes if o.status != "passed"]
+    assert not bad, f"{name!r} is correct but lost points:\n" + "\n".join(bad)
+
+
+def _groups() -> list[list[str]]:
+    """Submissions of at most one mutant per family."""
+    by_family: dict[str, list[str]] = {}
+    for name in v.MUTANTS:
+        by_family.setdefault(v.family(name), []).append(name)
+    return [[names[k] for names in by_family.values() if k < len(names)]
+            for k in range(max(len(n) for n in by_family.values()))]
+
+
+KILLS: dict[str, bool] = {}
+
+
+@pytest.mark.parametrize("names", _groups(), ids=lambda names: " + ".join(names))
+def test_mutants_lose_public_points_with_their_hints(grade_06, tmp_path, names):
+    edits: dict[str, list] = {}
+    for name in names:
+        file, changes, _ = v.MUTANTS[name]
+        edits.setdefault(file, []).extend(changes)
+    result = grade_06(v.write(tmp_path / "hooks", edits), hidden=False)
+    missed = []
+    for name in names:
+        tests = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(v.FAMILIES[v.family(name)])]
+        failed = [o for o in tests if o.status in ("failed", "error")]
+        phrase = v.MUTANTS[name][2]
+        KILLS[name] = any(phrase in o.message for o in failed)
+        if not KILLS[name]:
+            missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
+                                          if failed else "passed every public test of its hook"))
+    assert not missed, "\n".join(missed)
+
+
+def test_kill_rate_printed():
+    """Runs after the mutants (file order)."""
+    print(f"\n06_antialiasing public kill rate: {sum(KILLS.values())}/{len(KILLS)}")
