@@ -221,42 +221,44 @@ def resolve_rows(w: int, h: int, combos) -> np.ndarray:
 
 
 def adaptive_samples(w: int, h: int, level: int, seed: int):
-    """colours (H, W, 4^level, 3) of level-`level` grids: flat pixels, pixels with a vertical edge (horizontal
-    neighbours differ), a horizontal edge (vertical neighbours differ), both, and noise near the threshold 0.1."""
+    """colours (H, W, 4^level, 3) of level-`level` grids on one grey with noise under the threshold 0.1: flat
+    pixels, and pixels with a vertical edge (horizontal neighbours differ), a horizontal one (vertical neighbours
+    differ) or both, some between the pixel's own samples only (the neighbours' samples show them)."""
     rng = np.random.default_rng(seed)
     m = 1 << level
-    base = rng.random((h, w, 1, 1, 3))
-    colours = np.broadcast_to(base, (h, w, m, m, 3)).copy()
-    kind = rng.integers(0, 4, (h, w))
-    cut = rng.integers(1, max(m, 2), (h, w)) if m > 1 else np.ones((h, w), int)
-    step = rng.choice([-1, 1], (h, w, 1, 1, 1)) * rng.uniform(0.2, 0.6, (h, w, 1, 1, 1))
+    colours = np.full((h, w, m, m, 3), 0.4) + rng.uniform(-0.02, 0.02, (h, w, m, m, 3))
+    kind = rng.choice(4, (h, w), p=[0.55, 0.15, 0.15, 0.15])
+    cut = rng.integers(0, m + 1, (h, w))  # 0 or m: the edge lies on the pixel's border, between it and a neighbour
+    step = rng.choice([-1, 1], (h, w, 1, 1, 1)) * rng.uniform(0.2, 0.5, (h, w, 1, 1, 1))
     jj, ii = np.mgrid[0:m, 0:m]
-    vertical_edge = (ii[None, None] >= cut[..., None, None])[..., None]  # left | right: horizontal neighbours
-    horizontal_edge = (jj[None, None] >= cut[..., None, None])[..., None]
-    colours += np.where((kind == 1)[..., None, None, None] & vertical_edge, step, 0.0)
-    colours += np.where((kind == 2)[..., None, None, None] & horizontal_edge, step, 0.0)
-    colours += np.where((kind == 3)[..., None, None, None] & (vertical_edge ^ horizontal_edge), step, 0.0)
-    noise = rng.random((h, w)) < 0.15  # differences of 0.05: below the threshold
-    colours += np.where(noise[..., None, None, None], rng.uniform(-0.025, 0.025, (h, w, m, m, 3)), 0.0)
+    right = (ii[None, None] >= cut[..., None, None])[..., None]  # a vertical edge: the right part steps
+    upper = (jj[None, None] >= cut[..., None, None])[..., None]  # a horizontal edge: the upper part steps
+    colours += np.where((kind == 1)[..., None, None, None] & right, step, 0.0)
+    colours += np.where((kind == 2)[..., None, None, None] & upper, step, 0.0)
+    colours += np.where((kind == 3)[..., None, None, None] & (right & upper), step, 0.0)
     return colours.reshape(h, w, m * m, 3)
 
 
 def check_adaptive(probe, expect, colours, rows: np.ndarray):
-    """adaptive_level at rows (x, y, level, threshold, max_level) on the store of `colours` (all of one level)."""
+    """adaptive_level at rows (x, y, level, threshold, max_level) on the store of `colours` (every pixel at the
+    rows' level)."""
     h, w, count = np.shape(colours)[:3]
     pixel, level = rows[:, :2].astype(int), rows[:, 2].astype(int)
     threshold, max_level = rows[:, 3].astype(np.float64), rows[:, 4].astype(int)
-    grids = np.zeros((h, w, count), int)
-    positions = np.zeros((1, count, 2))
-    exp = oracle.adaptive_expectation(colours, pixel, level, threshold, max_level)
+    lv = int(level[0])
+    grids = np.full((h, w, count), lv)
+    positions = np.zeros((lv + 1, count, 2))
+    levels = np.full((h, w), lv)
+    exp = oracle.adaptive_expectation(colours, levels, pixel, level, threshold, max_level)
     a0 = np.column_stack([pixel, level]).astype(np.float32)
     a1 = np.column_stack([threshold, max_level]).astype(np.float32)
     probed = probe("adaptive_level", a0, a1, texture=store_array(colours, grids, positions))
     return expect("adaptive_level", exp, probed,
                   {"pixel": pixel, "level": level, "threshold": threshold, "max_level": max_level},
-                  default_hint="level + 1 when two horizontally or vertically adjacent samples of the level's grid "
-                               "differ by more than threshold in some channel, and level < max_level; else level",
-                  classes=oracle.adaptive_classes(colours, pixel, level, threshold, max_level))
+                  default_hint="level + 1 when two horizontally or vertically adjacent samples (the neighbouring "
+                               "pixels' nearest ones included) differ by more than threshold in some channel, and "
+                               "level < max_level; else level",
+                  classes=oracle.adaptive_classes(colours, levels, pixel, level, threshold, max_level))
 
 
 def adaptive_rows(w: int, h: int, level: int, thresholds=(0.1,), max_levels=(2, 4)) -> np.ndarray:

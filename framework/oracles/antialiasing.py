@@ -158,41 +158,78 @@ def resolve_classes(pixel, size: tuple[int, int], radius, kind) -> np.ndarray:
 # --- adaptive supersampling ---------------------------------------------------------------------------------
 
 
-def _differs(colours, pixel, level, threshold, axes=("x", "y")) -> np.ndarray:
-    """(N,) bool: some two adjacent samples of each row's level grid (along `axes`) differ by more than its threshold."""
+def extended_grid(colours, levels, pixel, level: int) -> np.ndarray:
+    """(N, m + 2, m + 2, 3), [j + 1, i + 1] = grid sample (i, j) of each row's pixel at `level` (m = 2^level), its
+    border rows and columns the adjacent pixels' nearest samples (their own levels from `levels` (H, W), −1: no
+    sample), NaN where there is none (outside the image, the corners)."""
+    colours = np.asarray(colours, np.float64)
+    levels = np.asarray(levels).astype(int)
+    h, w = levels.shape
+    pixel = np.asarray(pixel).astype(int)
+    m = 1 << level
+    n = len(pixel)
+    out = np.full((n, m + 2, m + 2, 3), np.nan)
+    own = colours[pixel[:, 1], pixel[:, 0], : m * m].reshape(n, m, m, 3)
+    out[:, 1:-1, 1:-1] = own
+    r = np.arange(m)
+    for dx, dy in ((-1, 0), (1, 0), (0, -1), (0, 1)):
+        q = pixel + np.array([dx, dy])
+        inside = (q[:, 0] >= 0) & (q[:, 0] < w) & (q[:, 1] >= 0) & (q[:, 1] < h)
+        qx, qy = np.clip(q[:, 0], 0, w - 1), np.clip(q[:, 1], 0, h - 1)
+        lq = levels[qy, qx]
+        ok = inside & (lq >= 0)
+        mq = 1 << np.maximum(lq, 0)  # (N,)
+        along = ((2 * r[None, :] + 1) * mq[:, None]) // (2 * m)  # (N, m): the nearest index along the border
+        across = np.where(np.array(dx + dy) < 0, mq - 1, 0)[:, None] * np.ones((1, m), int)  # last or first
+        ii, jj = (across, along) if dx else (along, across)
+        vals = colours[qy[:, None], qx[:, None], jj * mq[:, None] + ii]  # (N, m, 3)
+        vals = np.where(ok[:, None, None], vals, np.nan)
+        if dx:
+            out[:, 1:-1, 0 if dx < 0 else -1] = vals
+        else:
+            out[:, 0 if dy < 0 else -1, 1:-1] = vals
+    return out
+
+
+def _differs(colours, levels, pixel, level, threshold, axes=("x", "y")) -> np.ndarray:
+    """(N,) bool: some two adjacent samples of each row's extended level grid (along `axes`) differ by more than
+    its threshold."""
     pixel = np.asarray(pixel).astype(int)
     level = np.asarray(level).astype(int)
     threshold = np.broadcast_to(np.asarray(threshold, np.float64), (len(pixel),))
     out = np.zeros(len(pixel), bool)
     for lv in set(level.tolist()):
         rows = level == lv
-        m = 1 << lv
-        c = np.asarray(colours, np.float64)[pixel[rows, 1], pixel[rows, 0], : m * m].reshape(-1, m, m, 3)  # [j, i]
+        e = extended_grid(colours, levels, pixel[rows], lv)
         t = threshold[rows][:, None, None, None]
         hit = np.zeros(int(rows.sum()), bool)
-        if "x" in axes:
-            hit |= (np.abs(np.diff(c, axis=2)) > t).any(axis=(1, 2, 3))
-        if "y" in axes:
-            hit |= (np.abs(np.diff(c, axis=1)) > t).any(axis=(1, 2, 3))
+        with np.errstate(invalid="ignore"):
+            if "x" in axes:
+                hit |= (np.abs(np.diff(e[:, 1:-1], axis=2)) > t).any(axis=(1, 2, 3))
+            if "y" in axes:
+                hit |= (np.abs(np.diff(e[:, :, 1:-1], axis=1)) > t).any(axis=(1, 2, 3))
         out[rows] = hit
     return out
 
 
-def adaptive_level(colours, pixel, level, threshold, max_level, axes=("x", "y"), capped: bool = True) -> np.ndarray:
-    """(N,): level + 1 where the row's pixel has adjacent samples in its level grid that differ by more than
-    threshold and level < max_level, else level."""
+def adaptive_level(colours, levels, pixel, level, threshold, max_level, axes=("x", "y"),
+                   capped: bool = True, own_only: bool = False) -> np.ndarray:
+    """(N,): level + 1 where the row's pixel has adjacent samples (its level grid, with the neighbouring pixels'
+    nearest samples around it) that differ by more than threshold and level < max_level, else level."""
     level = np.asarray(level).astype(int)
-    refine = _differs(colours, pixel, level, threshold, axes)
+    alone = np.full(np.shape(levels), -1) if own_only else levels  # the mistake: no neighbour has samples
+    refine = _differs(colours, alone, pixel, level, threshold, axes)
     if capped:
         refine &= level < np.asarray(max_level).astype(int)
     return np.where(refine, level + 1, level).astype(np.float64)
 
 
-def adaptive_expectation(colours, pixel, level, threshold, max_level, margin: float = 1e-6) -> Expectation:
-    """adaptive_level at each row (pixel (N, 2), level, threshold, max_level (N,)) on `colours` (H, W, K, 3): the
-    decision, either accepted where some difference lies within `margin` of the threshold; and the mistakes."""
+def adaptive_expectation(colours, levels, pixel, level, threshold, max_level, margin: float = 1e-6) -> Expectation:
+    """adaptive_level at each row (pixel (N, 2), level, threshold, max_level (N,)) on `colours` (H, W, K, 3) with
+    each pixel's level in `levels` (H, W): the decision, either accepted where some difference lies within `margin`
+    of the threshold; and the mistakes."""
     threshold = np.asarray(threshold, np.float64)
-    args = (colours, pixel, level)
+    args = (colours, levels, pixel, level)
     value = adaptive_level(*args, threshold, max_level)
     lo = np.minimum(adaptive_level(*args, threshold + margin, max_level), value)
     hi = np.maximum(adaptive_level(*args, threshold - margin, max_level), value)
@@ -200,19 +237,24 @@ def adaptive_expectation(colours, pixel, level, threshold, max_level, margin: fl
     mistakes = [
         mistake(exp, "the maximum level is not enforced: at level = max_level the pixel is done, whatever its "
                      "samples", adaptive_level(*args, threshold, max_level, capped=False)),
-        mistake(exp, "only horizontal neighbours are compared: vertical neighbours (samples k and k + m) differ too",
+        mistake(exp, "only horizontal neighbours are compared: vertical neighbours ((i, j) and (i, j + 1), the "
+                     "upper and lower pixels' included) differ too",
                 adaptive_level(*args, threshold, max_level, axes=("x",))),
-        mistake(exp, "only vertical neighbours are compared: horizontal neighbours (samples k and k + 1) differ too",
+        mistake(exp, "only vertical neighbours are compared: horizontal neighbours ((i, j) and (i + 1, j), the "
+                     "left and right pixels' included) differ too",
                 adaptive_level(*args, threshold, max_level, axes=("y",))),
+        mistake(exp, "the neighbouring pixels' samples are not compared: an edge between the pixel's own samples "
+                     "shows only against the adjacent pixels' (rows and columns −1 and m, texgl_aa_grid_sample)",
+                adaptive_level(*args, threshold, max_level, own_only=True)),
     ]
     return Expectation(value=exp.value, low=exp.low, high=exp.high, components=exp.components,
                        mistakes=tuple(mistakes))
 
 
-def adaptive_classes(colours, pixel, level, threshold, max_level) -> np.ndarray:
+def adaptive_classes(colours, levels, pixel, level, threshold, max_level) -> np.ndarray:
     """Which neighbours differ (none, horizontal only, vertical only, both), and level = max_level apart."""
-    x = _differs(colours, pixel, level, threshold, ("x",))
-    y = _differs(colours, pixel, level, threshold, ("y",))
+    x = _differs(colours, levels, pixel, level, threshold, ("x",))
+    y = _differs(colours, levels, pixel, level, threshold, ("y",))
     names = np.array(["flat", "horizontal neighbours differ", "vertical neighbours differ", "both differ"])
     at_max = np.asarray(level) >= np.asarray(max_level)
     return np.char.add(names[x.astype(int) + 2 * y.astype(int)], np.where(at_max, ", at max_level", ""))

@@ -3,7 +3,8 @@
 //
 // Distances are in pixels. The framework shades the scene at sub-pixel positions (patterns.py) and keeps every
 // sample; your resolve turns them into pixels. Framework-provided (antialiasing_support.glsl): FILTER_BOX,
-// FILTER_TENT, FILTER_GAUSSIAN, FILTER_LANCZOS, texgl_aa_image_size, texgl_aa_max_count, texgl_aa_sample; from
+// FILTER_TENT, FILTER_GAUSSIAN, FILTER_LANCZOS, texgl_aa_image_size, texgl_aa_max_count, texgl_aa_sample,
+// texgl_aa_level, texgl_aa_grid_sample; from
 // hook_support.glsl: PI, TEXGL_TODO.
 #include "antialiasing_support.glsl"
 
@@ -66,25 +67,28 @@ vec4 resolve_pixel(sampler2D samples, ivec2 pixel, float radius, int kind) {
     // END SOLUTION
 }
 
-// Adaptive supersampling: `pixel` holds the level-`level` grid, 2^level × 2^level samples at the centres of its
-// strata (sample k = j·m + i at ((i + ½)/m, (j + ½)/m), m = 2^level). Subdivide (return level + 1) when two
-// adjacent samples, horizontally or vertically, differ by more than `threshold` in some channel (the largest
-// |Δr|, |Δg|, |Δb|), unless level is already max_level; otherwise return level (the pixel is done).
+// Adaptive supersampling ("Échantillonnage adaptatif"): `pixel` holds the level-`level` grid, m × m samples at the
+// centres of its strata (m = 2^level; sample (i, j) is k = j·m + i, at ((i + ½)/m, (j + ½)/m)). Subdivide (return
+// level + 1) when two adjacent samples differ by more than `threshold` in some channel (the largest of |Δr|, |Δg|,
+// |Δb|), unless level is already max_level; otherwise return level (the pixel is done). Adjacent: horizontally,
+// (i, j) and (i + 1, j) for i from −1 to m − 1, and vertically, (i, j) and (i, j + 1) for j from −1 to m − 1, where
+// row and column −1 and m are the neighbouring pixels' nearest samples (texgl_aa_grid_sample): an edge that passes
+// between the pixel's own samples is caught by its neighbours'.
 int adaptive_level(sampler2D samples, ivec2 pixel, int level, float threshold, int max_level) {
     // BEGIN SOLUTION
-    // TODO: compare each sample with its right and its upper neighbour in the grid; stop at max_level.
+    // TODO: compare every horizontal and every vertical pair of adjacent samples (borders included); stop at max_level.
     // STUB: return TEXGL_TODO(level);
     if (level >= max_level) return level;
     int m = 1 << level;
-    for (int j = 0; j < m; ++j) {
-        for (int i = 0; i < m; ++i) {
-            vec2 p;
-            vec3 c, right, up;
-            texgl_aa_sample(samples, pixel, j * m + i, p, c);
-            if (i + 1 < m && texgl_aa_sample(samples, pixel, j * m + i + 1, p, right)
-                && any(greaterThan(abs(right - c), vec3(threshold)))) return level + 1;
-            if (j + 1 < m && texgl_aa_sample(samples, pixel, (j + 1) * m + i, p, up)
-                && any(greaterThan(abs(up - c), vec3(threshold)))) return level + 1;
+    for (int a = -1; a < m; ++a) {
+        for (int b = 0; b < m; ++b) {
+            vec3 c0, c1;
+            if (texgl_aa_grid_sample(samples, pixel, level, a, b, c0)
+                && texgl_aa_grid_sample(samples, pixel, level, a + 1, b, c1)
+                && any(greaterThan(abs(c1 - c0), vec3(threshold)))) return level + 1;  // horizontal pair
+            if (texgl_aa_grid_sample(samples, pixel, level, b, a, c0)
+                && texgl_aa_grid_sample(samples, pixel, level, b, a + 1, c1)
+                && any(greaterThan(abs(c1 - c0), vec3(threshold)))) return level + 1;  // vertical pair
         }
     }
     return level;

@@ -18,9 +18,10 @@ JITTER = "jitter = rng.random((pixels, n * n, 2))"
 TENT = "if (kind == FILTER_TENT) return max(0.0, 1.0 - r / radius);"
 GAUSS = "return r <= radius ? exp(-r * r / (2.0 * sigma * sigma)) : 0.0;"
 MAX_LEVEL = "if (level >= max_level) return level;"
-UP = """            if (j + 1 < m && texgl_aa_sample(samples, pixel, (j + 1) * m + i, p, up)
-                && any(greaterThan(abs(up - c), vec3(threshold)))) return level + 1;
-"""
+VERTICAL = """
+            if (texgl_aa_grid_sample(samples, pixel, level, b, a, c0)
+                && texgl_aa_grid_sample(samples, pixel, level, b, a + 1, c1)
+                && any(greaterThan(abs(c1 - c0), vec3(threshold)))) return level + 1;  // vertical pair"""
 ACCUMULATE = """                float w = filter_weight(vec2(q) + position - centre, radius, kind);
                 sum += w * colour;
                 total += w;"""
@@ -54,11 +55,9 @@ VARIANTS: dict[str, tuple[str, list[tuple[str, str]]]] = {
                                                    "int reach = int(ceil(radius)) + 1;")]),
     "tent by clamp": (G, [(TENT, "if (kind == FILTER_TENT) return clamp(1.0 - r / radius, 0.0, 1.0);")]),
     "Gaussian with 9|d|²/(2r²)": (G, [(GAUSS, "return r <= radius ? exp(-4.5 * r * r / (radius * radius)) : 0.0;")]),
-    "adaptive: left and lower neighbours": (G, [(
-        "if (i + 1 < m && texgl_aa_sample(samples, pixel, j * m + i + 1, p, right)",
-        "if (i > 0 && texgl_aa_sample(samples, pixel, j * m + i - 1, p, right)"), (
-        "if (j + 1 < m && texgl_aa_sample(samples, pixel, (j + 1) * m + i, p, up)",
-        "if (j > 0 && texgl_aa_sample(samples, pixel, (j - 1) * m + i, p, up)")]),
+    "adaptive: pairs from the other end": (G, [("for (int a = -1; a < m; ++a) {\n        for (int b = 0; b < m; ++b) {",
+                                                "for (int a = m - 1; a >= -1; --a) {\n        for (int b = m - 1; b >= 0; "
+                                                "--b) {")]),
 }
 
 # name: (file, [(old, new)], a phrase the failing message must contain)
@@ -75,11 +74,13 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
         "+ u) / count")], "not uniform over the pixel"),
     "filter weights not normalised": (G, [(RESOLVE_RETURN, "return vec4(max(sum, vec3(0.0)), 1.0);")],
                                       "not normalised"),
+    "resolve: the pixel's own samples only": (G, [("int reach = int(floor(radius + 0.5));", "int reach = 0;")],
+                                              "own samples"),
+    "resolve divided by the number of samples": (G, [("                total += w;", "                total += 1.0;")],
+                                                 "number of samples"),
     "resolve: no clamp of negative lobes": (G, [(RESOLVE_RETURN,
                                                  "return vec4(total != 0.0 ? sum / total : vec3(0.0), 1.0);")],
                                             "not clamped"),
-    "resolve: the pixel's own samples only": (G, [("int reach = int(floor(radius + 0.5));", "int reach = 0;")],
-                                              "own samples"),
     "tent of the wrong radius": (G, [(TENT, "if (kind == FILTER_TENT) return max(0.0, 1.0 - r / (2.0 * radius));")],
                                  "tent's radius is wrong"),
     "Gaussian with σ for σ²": (G, [(GAUSS, "return r <= radius ? exp(-r * r / (2.0 * sigma)) : 0.0;")],
@@ -87,20 +88,51 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "box as a disc": (G, [("if (kind == FILTER_BOX) return max(abs(d.x), abs(d.y)) <= radius ? 1.0 : 0.0;",
                            "if (kind == FILTER_BOX) return length(d) <= radius ? 1.0 : 0.0;")], "not the disc"),
     "adaptive without its maximum level": (G, [(MAX_LEVEL, "")], "maximum level is not enforced"),
-    "adaptive comparing only horizontal neighbours": (G, [(UP, "")], "only horizontal neighbours"),
+    "adaptive comparing only horizontal neighbours": (G, [(VERTICAL, "")], "only horizontal neighbours"),
+    "adaptive without the neighbouring pixels": (G, [("texgl_aa_grid_sample(samples, pixel, level, a, b, c0)",
+                                                      "a >= 0 && texgl_aa_grid_sample(samples, pixel, level, a, b, c0)"),
+                                                     ("texgl_aa_grid_sample(samples, pixel, level, a + 1, b, c1)",
+                                                      "a + 1 < m && texgl_aa_grid_sample(samples, pixel, level, a + 1, "
+                                                      "b, c1)"),
+                                                     ("texgl_aa_grid_sample(samples, pixel, level, b, a, c0)",
+                                                      "a >= 0 && texgl_aa_grid_sample(samples, pixel, level, b, a, c0)"),
+                                                     ("texgl_aa_grid_sample(samples, pixel, level, b, a + 1, c1)",
+                                                      "a + 1 < m && texgl_aa_grid_sample(samples, pixel, level, b, "
+                                                      "a + 1, c1)")],
+                                                    "neighbouring pixels' samples are not compared"),
 }
 
-# Which public tests judge a mutant, by the first word of its name's family; mutants of different families share
-# a submission (a probe calls one hook). The filters and the resolve are one family: resolve_pixel calls filter_weight.
+# Which public tests judge a mutant or a variant, by family; one of each family shares a submission (a probe calls
+# one hook; resolve_pixel calls filter_weight, but each weight mutant changes one filter, and the resolve's
+# mistakes still explain most of its wrong rows).
 FAMILIES = {"patterns": ("test_regular_pattern", "test_jittered_pattern", "test_random_pattern", "test_pattern_seeded"),
-            "filters": ("test_filter_weight", "test_resolve_pixel"), "adaptive": ("test_adaptive_level",)}
+            "weights": ("test_filter_weight",), "resolve": ("test_resolve_pixel",), "adaptive": ("test_adaptive_level",)}
+WEIGHT_EDITS = ("tent", "Gaussian", "box")  # names that start so edit filter_weight
 
 
 def family(name: str) -> str:
-    file, edits, _ = MUTANTS[name]
+    file = (MUTANTS.get(name) or VARIANTS[name])[0]
     if file == P:
         return "patterns"
-    return "adaptive" if name.startswith("adaptive") else "filters"
+    if name.startswith("adaptive"):
+        return "adaptive"
+    return "weights" if name.startswith(WEIGHT_EDITS) else "resolve"
+
+
+def groups(names) -> list[list[str]]:
+    """Submissions of at most one of `names` per family: the k-th of every family in submission k."""
+    by_family: dict[str, list[str]] = {}
+    for name in names:
+        by_family.setdefault(family(name), []).append(name)
+    return [[items[k] for items in by_family.values() if k < len(items)]
+            for k in range(max(len(v) for v in by_family.values()))]
+
+
+def edits_of(table: dict, names: list[str]) -> dict[str, list[tuple[str, str]]]:
+    out: dict[str, list[tuple[str, str]]] = {}
+    for name in names:
+        out.setdefault(table[name][0], []).extend(table[name][1])
+    return out
 
 
 def apply(file: str, edits: list[tuple[str, str]]) -> str:

@@ -20,33 +20,19 @@ def test_solution_full_and_stubs_zero(grade_06):
     assert {o.status for o in stubs.outcomes} == {"not_implemented"}
 
 
-@pytest.mark.parametrize("name", list(v.VARIANTS))
-def test_correct_variant_gets_full_marks(grade_06, tmp_path, name):
-    file, edits = v.VARIANTS[name]
-    result = grade_06(v.write(tmp_path / "hooks", {file: edits}))
+@pytest.mark.parametrize("names", v.groups(v.VARIANTS), ids=lambda names: " + ".join(names))
+def test_correct_variants_get_full_marks(grade_06, tmp_path, names):
+    result = grade_06(v.write(tmp_path / "hooks", v.edits_of(v.VARIANTS, names)))
     bad = [f"{o.nodeid.split('::')[-1]}: {o.message[:400]}" for o in result.outcomes if o.status != "passed"]
-    assert not bad, f"{name!r} is correct but lost points:\n" + "\n".join(bad)
-
-
-def _groups() -> list[list[str]]:
-    """Submissions of at most one mutant per family."""
-    by_family: dict[str, list[str]] = {}
-    for name in v.MUTANTS:
-        by_family.setdefault(v.family(name), []).append(name)
-    return [[names[k] for names in by_family.values() if k < len(names)]
-            for k in range(max(len(n) for n in by_family.values()))]
+    assert not bad, f"{names!r} are correct but lost points:\n" + "\n".join(bad)
 
 
 KILLS: dict[str, bool] = {}
 
 
-@pytest.mark.parametrize("names", _groups(), ids=lambda names: " + ".join(names))
+@pytest.mark.parametrize("names", v.groups(v.MUTANTS), ids=lambda names: " + ".join(names))
 def test_mutants_lose_public_points_with_their_hints(grade_06, tmp_path, names):
-    edits: dict[str, list] = {}
-    for name in names:
-        file, changes, _ = v.MUTANTS[name]
-        edits.setdefault(file, []).extend(changes)
-    result = grade_06(v.write(tmp_path / "hooks", edits), hidden=False)
+    result = grade_06(v.write(tmp_path / "hooks", v.edits_of(v.MUTANTS, names)), hidden=False)
     missed = []
     for name in names:
         tests = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(v.FAMILIES[v.family(name)])]

@@ -39,3 +39,31 @@ bool texgl_aa_sample(sampler2D samples, ivec2 pixel, int k, out vec2 position, o
     colour = texel.rgb;
     return true;
 }
+
+// The grid of `pixel`'s samples: in adaptive supersampling its level (2^level × 2^level samples at the strata's
+// centres, sample k = j·2^level + i); −1 outside the image.
+int texgl_aa_level(sampler2D samples, ivec2 pixel) {
+    vec4 head = texgl_aa_header(samples);
+    if (any(lessThan(pixel, ivec2(0))) || any(greaterThanEqual(pixel, ivec2(head.xy)))) return -1;
+    return int(texelFetch(samples, pixel + ivec2(0, 1 + int(head.w)), 0).a + 0.5) - 1;
+}
+
+// Sample (i, j) of `pixel`'s grid of side m = 2^level, for i, j in [−1, m]: inside the grid its own sample; on the
+// row or column just outside it, the adjacent pixel's nearest sample (that pixel's grid may be finer or coarser):
+// i = −1 the left pixel's last column, i = m the right pixel's first, j = −1 the lower pixel's last row, j = m the
+// upper pixel's first. False where there is none (outside the image, or a corner (−1 or m on both axes)).
+bool texgl_aa_grid_sample(sampler2D samples, ivec2 pixel, int level, int i, int j, out vec3 colour) {
+    int m = 1 << level;
+    colour = vec3(0.0);
+    bool out_i = i < 0 || i >= m, out_j = j < 0 || j >= m;
+    if (out_i && out_j) return false;
+    vec2 position;
+    if (!out_i && !out_j) return texgl_aa_sample(samples, pixel, j * m + i, position, colour);
+    ivec2 q = pixel + ivec2(i < 0 ? -1 : (i >= m ? 1 : 0), j < 0 ? -1 : (j >= m ? 1 : 0));
+    int level_q = texgl_aa_level(samples, q);
+    if (level_q < 0) return false;
+    int mq = 1 << level_q;
+    int iq = i < 0 ? mq - 1 : (i >= m ? 0 : ((2 * i + 1) * mq) / (2 * m));  // ⌊(i + ½)·mq/m⌋
+    int jq = j < 0 ? mq - 1 : (j >= m ? 0 : ((2 * j + 1) * mq) / (2 * m));
+    return texgl_aa_sample(samples, q, jq * mq + iq, position, colour);
+}

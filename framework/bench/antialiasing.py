@@ -1,0 +1,177 @@
+"""`texgl bench`'s antialiasing section (06): each pattern, filter and sample count of the solution, adaptive
+supersampling and GL's MSAA, on the four analytic scenes, against the CPU ground truth of the same filter
+(framework/features/antialiasing/truth.py; the slanted edge's box truth in closed form): RMS, max, FLIP, samples
+shaded a pixel, ms per frame (medians of interleaved frames); the convergence slopes (log RMS against log samples,
+least squares over 4 samples a pixel and more); adaptive against the uniform 4×4 on the checker plane; a log-log
+chart. Frames are timed in one process, all methods of a scene interleaved."""
+
+from __future__ import annotations
+
+import dataclasses
+import statistics
+from pathlib import Path
+
+import numpy as np
+
+from framework.bench import metrics, timing
+from framework.scene import load_scene
+from framework.scene.schema import Antialiasing
+
+SCENES = Path(__file__).resolve().parents[2] / "scenes" / "06_antialiasing"
+CASES = {"checker plane": "checker_plane.toml", "zone plate": "zone_plate.toml", "star of thin lines": "star.toml",
+         "slanted edge": "slanted_edge.toml"}
+QUICK_CASES = ("checker plane", "zone plate", "slanted edge")
+FILTERS = {"box": 0.5, "tent": 1.0, "gaussian": 1.5, "lanczos": 2.0}  # the radius each is benched at
+ADAPTIVE = Antialiasing("adaptive", filter="box", radius=0.5, threshold=0.05, levels=(1, 2))
+
+
+def methods(quick: bool) -> list[tuple[str, Antialiasing | None]]:
+    counts = (1, 4, 16) if quick else (1, 4, 16, 64)
+    out: list[tuple[str, Antialiasing | None]] = [("1 sample (no antialiasing)", None)]
+    for pattern in ("regular", "jittered", "random"):
+        out += [(f"{pattern} {n}", Antialiasing(pattern, n, "box", 0.5, seed=7)) for n in counts if n > 1]
+    if not quick:
+        out += [(f"jittered 16, {f}", Antialiasing("jittered", 16, f, r, seed=7)) for f, r in FILTERS.items()
+                if f != "box"]
+        out.append(("adaptive (1, 3)", dataclasses.replace(ADAPTIVE, levels=(1, 3))))
+    out.append(("adaptive (1, 2)", ADAPTIVE))
+    out += [(f"MSAA {n}×", Antialiasing("msaa", n)) for n in ((4,) if quick else (4, 8))]
+    return out
+
+
+def _truth(scene, aa: Antialiasing | None, name: str) -> np.ndarray:
+    from framework.features.antialiasing import truth
+
+    filt, radius = (aa.filter, aa.radius) if aa is not None and aa.pattern != "msaa" else ("box", 0.5)
+    if name == "slanted edge" and filt == "box":
+        return np.repeat(truth.edge_coverage(*slanted_edge(scene), scene.size)[..., None], 3, axis=2)
+    return truth.ground_truth(scene, filt, radius)
+
+
+def slanted_edge(scene) -> tuple[np.ndarray, np.ndarray]:
+    """The edge of slanted_edge.toml's plane in pixels: a point on it and the normal toward the plane."""
+    from framework.camera import model_matrix, view_projection
+
+    obj = scene.objects[0]
+    half = float(dict(obj.params)["size"]) / 2
+    m = model_matrix(obj.transform)
+    w, h = scene.size
+    vp = view_projection(scene.camera, w / h)
+
+    def pixel(p):
+        c = vp @ (m @ np.array([*p, 0.0, 1.0]))
+        return np.array([(c[0] / c[3] + 1) * w / 2, (c[1] / c[3] + 1) * h / 2])
+
+    a, b, inner = pixel((-half, -half)), pixel((-half, half)), pixel((0.0, 0.0))
+    t = (b - a) / np.linalg.norm(b - a)
+    n = np.array([t[1], -t[0]])
+    return a, (n if np.dot(inner - a, n) > 0 else -n)
+
+
+def slope(counts: list[int], rms: list[float]) -> float:
+    """d log RMS / d log N, least squares."""
+    return float(np.polyfit(np.log(counts), np.log(rms), 1)[0])
+
+
+def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
+    from framework.hooks import resolver
+    from framework.renderer import Renderer
+
+    renderer = Renderer(context, resolver(solution=True))
+    cases = []
+    for name in (QUICK_CASES if quick else CASES):
+        base = dataclasses.replace(load_scene(SCENES / CASES[name]), size=size)
+        rows, frames = [], {}
+        for label, aa in methods(quick):
+            if aa is not None and aa.pattern == "msaa" and context.gl.info.get("GL_MAX_SAMPLES", 0) < aa.samples:
+                continue
+            scene = dataclasses.replace(base, antialiasing=aa)
+            image = renderer.render(scene)
+            err = metrics.error(image.pixels[..., :3], _truth(base, aa, name))
+            shaded = image.metadata.get("counters", {}).get("samples shaded", size[0] * size[1])
+            rows.append({"method": label, "pattern": aa.pattern if aa else "none",
+                         "filter": aa.filter if aa and aa.pattern != "msaa" else "box",
+                         "rms": err.rms, "max": err.max, "flip": err.flip,
+                         "spp": shaded / (size[0] * size[1])})
+            frames[label] = (lambda s=scene: renderer.render(s))
+        times = timing.interleaved(frames, context.gl.finish, runs)
+        for row in rows:
+            row["ms"] = 1000 * statistics.median(times[row["method"]])
+        cases.append({"name": name, "scene": f"scenes/06_antialiasing/{CASES[name]}", "rows": rows,
+                      "slopes": _slopes(rows)})
+    return {"size": list(size), "runs": runs, "cases": cases, "adaptive": _adaptive(cases)}
+
+
+def _slopes(rows: list[dict]) -> dict[str, float]:
+    out = {}
+    for pattern in ("regular", "jittered", "random"):
+        pts = [(r["spp"], r["rms"]) for r in rows if r["pattern"] == pattern and r["filter"] == "box" and r["spp"] >= 4]
+        if len(pts) >= 2 and all(e > 0 for _, e in pts):
+            out[pattern] = slope([p for p, _ in pts], [e for _, e in pts])
+    return out
+
+
+def _adaptive(cases: list[dict]) -> dict | None:
+    """On the checker plane: adaptive (1, 2) against the uniform 4×4 (regular 16): error and samples ratios."""
+    rows = {r["method"]: r for c in cases if c["name"] == "checker plane" for r in c["rows"]}
+    a, u = rows.get("adaptive (1, 2)"), rows.get("regular 16")
+    if a is None or u is None:
+        return None
+    return {"rms_ratio": a["rms"] / u["rms"], "samples_ratio": a["spp"] / u["spp"], "adaptive_spp": a["spp"],
+            "threshold": ADAPTIVE.threshold}
+
+
+def _g(x) -> str:
+    return "—" if x is None else f"{x:.3g}"
+
+
+def markdown(section: dict) -> str:
+    w, h = section["size"]
+    out = [f"### Antialiasing (06)\n\n{w}×{h}, median of {section['runs']} interleaved frames; ground truth: the "
+           "scene evaluated on the CPU in float64 at 16×16 samples a pixel and filtered like resolve_pixel (the "
+           "slanted edge's box truth: each pixel's covered area, in closed form). Each method against the truth of "
+           "its own filter; spp: samples shaded a pixel (MSAA: coverage samples, shaded once a pixel)."]
+    for case in section["cases"]:
+        out.append(f"\n**{case['name']}** (`{case['scene']}`)\n")
+        out.append("| method | filter | RMS | max | FLIP | spp | ms per frame |\n|---|---|---:|---:|---:|---:|---:|")
+        for r in case["rows"]:
+            out.append(f"| {r['method']} | {r['filter']} | {r['rms']:.4f} | {r['max']:.3f} | {_g(r['flip'])} | "
+                       f"{r['spp']:.2f} | {r['ms']:.2f} |")
+        if case["slopes"]:
+            out.append("\nconvergence, d log RMS / d log spp: " + ", ".join(
+                f"{p} {s:.2f}" for p, s in case["slopes"].items()))
+    a = section.get("adaptive")
+    if a:
+        out.append(f"\nAdaptive (levels 1 to 2, threshold {a['threshold']}) on the checker plane: RMS "
+                   f"{a['rms_ratio']:.2f}× the uniform 4×4's with {a['samples_ratio']:.2f}× its samples "
+                   f"({a['adaptive_spp']:.2f} a pixel against 16).")
+    return "\n".join(out)
+
+
+def chart(section: dict, path: Path) -> None:
+    """RMS against samples a pixel, log-log, a panel per scene (matplotlib)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cases = section["cases"]
+    fig, axes = plt.subplots(1, len(cases), figsize=(4 * len(cases), 3.4), squeeze=False)
+    for ax, case in zip(axes[0], cases):
+        for pattern, style in (("regular", "o-"), ("jittered", "s-"), ("random", "^-")):
+            pts = sorted((r["spp"], r["rms"]) for r in case["rows"]
+                         if r["filter"] == "box" and (r["pattern"] == pattern or r["pattern"] == "none"))
+            ax.loglog(*zip(*pts), style, label=pattern)
+        for r in case["rows"]:
+            if r["pattern"] in ("adaptive", "msaa") and r["filter"] == "box":
+                ax.loglog(r["spp"], r["rms"], "k*" if r["pattern"] == "adaptive" else "kx")
+                ax.annotate(r["method"], (r["spp"], r["rms"]), fontsize=7)
+        ax.set_title(case["name"])
+        ax.set_xlabel("samples a pixel")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0][0].set_ylabel("RMS against the ground truth")
+    axes[0][0].legend()
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
