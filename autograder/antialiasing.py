@@ -5,9 +5,9 @@ The sample patterns are random: the grader never compares them with the solution
 correct pattern satisfies — the shape, [0, 1)², one sample per stratum (jittered), the regular grid's centres — and
 the distribution statistically, on fixed seeds, at significance ALPHA for each statistic: uniformity inside the
 strata (jittered) or over the pixel (random) by Kolmogorov–Smirnov on each axis and a χ² over cells, and
-independence from pixel to pixel by a χ² over (sample, cell) across pixels (the same jitter in every pixel fails
-it). A correct pattern fails one test with probability ALPHA; the seeds are fixed, so a submission's verdict does
-not change from run to run.
+independence from pixel to pixel by a χ² of the (sample index, cell) contingency table across pixels (the same
+jitter in every pixel fails it). A correct pattern fails one statistic with probability ALPHA; the seeds are
+fixed, so a submission's verdict does not change from run to run.
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from framework.features.antialiasing.store import store_array
 
 oracle = oracles.load("antialiasing")
 
-ALPHA = 1e-3  # per statistic
+ALPHA = 1e-4  # per statistic (the solution on 1000 seeds: see tests/antialiasing/test_statistics.py)
 CELLS = 4  # χ² cells per axis
 
 
@@ -53,6 +53,17 @@ def chi2_cells(table: np.ndarray) -> tuple[float, int, float]:
     x = float(((table - expected) ** 2 / expected).sum())
     dof = table.shape[0] * (table.shape[1] - 1)
     return x, dof, chi2_sf(x, dof)
+
+
+def chi2_independence(table: np.ndarray) -> tuple[float, int, float]:
+    """χ² of a contingency table (rows, cells) against independence of row and cell (each cell's expectation from
+    its row's and its column's totals): (χ², dof, p). Non-uniform but independent rows pass it."""
+    table = np.asarray(table, np.float64)
+    expected = table.sum(1, keepdims=True) * table.sum(0, keepdims=True) / table.sum()
+    keep = expected > 0
+    x = float(((table - expected) ** 2 / np.where(keep, expected, 1.0))[keep].sum())
+    dof = (table.shape[0] - 1) * (int((table.sum(0) > 0).sum()) - 1)
+    return x, dof, chi2_sf(x, dof) if dof > 0 else 1.0
 
 
 def _cell(u: np.ndarray) -> np.ndarray:
@@ -111,6 +122,12 @@ def judge_pattern(name: str, got, n: int, pixels: int) -> str:
     else:
         u = got
         where = "over the pixel"
+    if pixels >= 5 * CELLS * CELLS and u.shape[1] > 1:  # first: a dependent pattern may still be uniform overall
+        x, dof, p = chi2_independence(_per_index_table(u))
+        if p < ALPHA:
+            return (f"{what}: the pixels' samples are not independent (χ² = {x:.1f}, {dof} degrees of freedom, "
+                    f"p = {p:.2g} < {ALPHA:g}: where sample k lands depends on k across pixels): close to the same "
+                    "jitter in every pixel; draw each pixel's samples afresh")
     for axis, label in ((0, "x"), (1, "y")):
         d, p = ks_uniform(u[..., axis])
         if p < ALPHA:
@@ -120,12 +137,6 @@ def judge_pattern(name: str, got, n: int, pixels: int) -> str:
     if p < ALPHA:
         return (f"{what}: the positions are not uniform {where} (χ² = {x:.1f} over {CELLS}×{CELLS} cells, {dof} "
                 f"degrees of freedom, p = {p:.2g} < {ALPHA:g}): x and y uniform and independent")
-    if pixels >= 5 * CELLS * CELLS:
-        x, dof, p = chi2_cells(_per_index_table(u))
-        if p < ALPHA:
-            return (f"{what}: the pixels' samples are not independent (χ² = {x:.1f}, {dof} degrees of freedom, "
-                    f"p = {p:.2g} < {ALPHA:g}, sample by sample across pixels): close to the same jitter in every "
-                    "pixel; draw each pixel's samples afresh")
     return ""
 
 
