@@ -25,6 +25,11 @@ FILTERS = {"box": 0.5, "tent": 1.0, "gaussian": 1.5, "lanczos": 2.0}  # the radi
 ADAPTIVE = Antialiasing("adaptive", filter="box", radius=0.5, threshold=0.05, levels=(1, 2))
 
 
+def size(quick: bool) -> tuple[int, int]:
+    """The section's render size: every sample is kept (the store), so smaller than the filtering bench's."""
+    return (64, 64) if quick else (128, 128)
+
+
 def methods(quick: bool) -> list[tuple[str, Antialiasing | None]]:
     counts = (1, 4, 16) if quick else (1, 4, 16, 64)
     out: list[tuple[str, Antialiasing | None]] = [("1 sample (no antialiasing)", None)]
@@ -68,6 +73,15 @@ def slanted_edge(scene) -> tuple[np.ndarray, np.ndarray]:
     return a, (n if np.dot(inner - a, n) > 0 else -n)
 
 
+def beyond_nyquist(size: tuple[int, int], cycles: float) -> np.ndarray:
+    """(H, W) bool: the zone plate's pixels whose local frequency exceeds `cycles` a pixel. zone_plate.toml: 2048
+    texels on the image's width, k = π/4096, so at ρ pixels from the centre k·r/π = ρ·(2048/w)²/4096 cycles."""
+    w, h = size
+    y, x = np.mgrid[0:h, 0:w]
+    rho = np.hypot(x + 0.5 - w / 2, y + 0.5 - h / 2)
+    return rho * (2048 / w) ** 2 / 4096 > cycles
+
+
 def slope(counts: list[int], rms: list[float]) -> float:
     """d log RMS / d log N, least squares."""
     return float(np.polyfit(np.log(counts), np.log(rms), 1)[0])
@@ -87,25 +101,31 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
                 continue
             scene = dataclasses.replace(base, antialiasing=aa)
             image = renderer.render(scene)
-            err = metrics.error(image.pixels[..., :3], _truth(base, aa, name))
+            truth = _truth(base, aa, name)
+            err = metrics.error(image.pixels[..., :3], truth)
             shaded = image.metadata.get("counters", {}).get("samples shaded", size[0] * size[1])
             rows.append({"method": label, "pattern": aa.pattern if aa else "none",
                          "filter": aa.filter if aa and aa.pattern != "msaa" else "box",
                          "rms": err.rms, "max": err.max, "flip": err.flip,
                          "spp": shaded / (size[0] * size[1])})
+            if name == "zone plate":  # where even the 8×8 grid undersamples: 4 cycles a pixel and more
+                high = beyond_nyquist(size, 4.0)
+                rows[-1]["rms_beyond_nyquist"] = float(np.sqrt(np.mean((image.pixels[..., :3] - truth)[high] ** 2)))
             frames[label] = (lambda s=scene: renderer.render(s))
         times = timing.interleaved(frames, context.gl.finish, runs)
         for row in rows:
             row["ms"] = 1000 * statistics.median(times[row["method"]])
         cases.append({"name": name, "scene": f"scenes/06_antialiasing/{CASES[name]}", "rows": rows,
                       "slopes": _slopes(rows)})
+        if name == "zone plate":
+            cases[-1]["slopes_beyond_nyquist"] = _slopes(rows, "rms_beyond_nyquist")
     return {"size": list(size), "runs": runs, "cases": cases, "adaptive": _adaptive(cases)}
 
 
-def _slopes(rows: list[dict]) -> dict[str, float]:
+def _slopes(rows: list[dict], key: str = "rms") -> dict[str, float]:
     out = {}
     for pattern in ("regular", "jittered", "random"):
-        pts = [(r["spp"], r["rms"]) for r in rows if r["pattern"] == pattern and r["filter"] == "box" and r["spp"] >= 4]
+        pts = [(r["spp"], r[key]) for r in rows if r["pattern"] == pattern and r["filter"] == "box" and r["spp"] >= 4]
         if len(pts) >= 2 and all(e > 0 for _, e in pts):
             out[pattern] = slope([p for p, _ in pts], [e for _, e in pts])
     return out
@@ -140,6 +160,11 @@ def markdown(section: dict) -> str:
         if case["slopes"]:
             out.append("\nconvergence, d log RMS / d log spp: " + ", ".join(
                 f"{p} {s:.2f}" for p, s in case["slopes"].items()))
+        if case.get("slopes_beyond_nyquist"):
+            shown = "; ".join(f"{r['method']} {r['rms_beyond_nyquist']:.4f}" for r in case["rows"]
+                              if r["pattern"] in ("regular", "jittered") and r["filter"] == "box")
+            out.append("\nbeyond 4 cycles a pixel (the corners, past the 8×8 grid's Nyquist limit): RMS " + shown +
+                       "; slopes " + ", ".join(f"{p} {s:.2f}" for p, s in case["slopes_beyond_nyquist"].items()))
     a = section.get("adaptive")
     if a:
         out.append(f"\nAdaptive (levels 1 to 2, threshold {a['threshold']}) on the checker plane: RMS "

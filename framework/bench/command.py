@@ -9,7 +9,7 @@ import argparse
 import json
 from pathlib import Path
 
-from framework.bench import feature_cost, method_table, readmes, report
+from framework.bench import antialiasing, feature_cost, method_table, readmes, report
 from framework.bench.cases import CASES
 from framework.bench.methods import METHODS, QUICK_METHODS
 from framework.errors import TexglError
@@ -30,7 +30,8 @@ def run(quick: bool, size: tuple[int, int], backend: str | None, runs: int | Non
         return {"device": f"{context.backend}: {info['GL_RENDERER']}", "renderer": info["GL_RENDERER"],
                 "backend": context.backend, "size": list(size), "runs": runs, "quick": quick,
                 "cases": [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
-                "features": [feature_cost.measure_case(context, c, size, runs) for c in (CASES if quick else feature_cost.feature_cases())]}
+                "features": [feature_cost.measure_case(context, c, size, runs) for c in (CASES if quick else feature_cost.feature_cases())],
+                "antialiasing": antialiasing.measure(context, quick, antialiasing.size(quick), 3)}
     finally:
         context.release()
 
@@ -41,6 +42,8 @@ def write_chart(result: dict, path: Path) -> str | None:
         from framework.bench import pareto
 
         pareto.chart(result, path)
+        if "antialiasing" in result:
+            antialiasing.chart(result["antialiasing"], path.with_name("antialiasing.png"))
     except ImportError:
         return "no chart: matplotlib is missing (pip install 'texgl[chart]')"
     return None

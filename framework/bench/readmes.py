@@ -16,7 +16,7 @@ JSON = ROOT / "docs" / "bench" / "bench.json"
 SOURCES = ("framework/bench", "framework/renderer.py", "framework/plan", "framework/features", "framework/passes", "framework/hooks.py", "framework/gpu",
            "framework/shaders", "framework/textures", "framework/geometry", "framework/scene", "solutions",
            "scenes/03_prefiltering/plane_trilinear.toml", "scenes/03_prefiltering/zone_plate_trilinear.toml",
-           "scenes/teapot.toml", "scenes/textures/chelsea.png")
+           "scenes/teapot.toml", "scenes/textures/chelsea.png", "scenes/06_antialiasing")
 CODE = {".py", ".glsl", ".toml", ".png"}
 BLOCK = re.compile(r"<!-- bench:begin sources=(?P<digest>[0-9a-f]*) -->\n.*?<!-- bench:end -->", re.S)
 HEADING = {"README.fr.md": "## Temps de calcul contre erreur (`texgl bench`)",

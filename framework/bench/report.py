@@ -38,4 +38,9 @@ def feature_tables(result: dict) -> str:
 
 
 def markdown(result: dict) -> str:
-    return f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}"
+    from framework.bench import antialiasing
+
+    text = f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}"
+    if "antialiasing" in result:
+        text += "\n\n" + antialiasing.markdown(result["antialiasing"])
+    return text

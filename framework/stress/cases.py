@@ -11,6 +11,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from framework.features.antialiasing.stress import filter_cases
 from framework.hooks import SOLUTIONS, load_python
 from framework.oracles import mapping, prefiltering, reconstruction
 from framework.stress.model import Group
@@ -222,6 +223,7 @@ BUILDERS: dict[str, Callable[[], list[Group]]] = {
     "sample_bilinear": lambda: sampler_cases("sample_bilinear", reconstruction.sample_bilinear),
     "sample_hermite": lambda: sampler_cases("sample_hermite", reconstruction.sample_hermite),
     "sample_sat": sat_cases,
+    "filter_weight": filter_cases,  # 06_antialiasing
 }
 
 

@@ -39,6 +39,8 @@ BOUNDS = {
     "sample_bilinear": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
     "sample_hermite": lambda o: 2 * _texels(o.label) * F24 + 1e-6,
     "sample_sat": lambda o: 1e-6,
+    # 06: the Gaussian's weight steps by exp(−4.5) at its cut (|d| = radius, where one ulp of length(d) picks the side)
+    "filter_weight": lambda o: float(np.exp(-4.5)) + 1e-6 if o.label.startswith("gaussian") else 2.5e-7,
 }
 
 

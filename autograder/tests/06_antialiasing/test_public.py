@@ -23,7 +23,7 @@ def test_regular_pattern(n, call):
 @pytest.mark.parametrize("n", [2, 4])
 def test_jittered_pattern(n, call):
     """jittered_pattern on 400 pixels: one sample per stratum, uniform inside it (KS, χ²), independent between
-    pixels (χ² sample by sample), at significance 1e-3 each"""
+    pixels (a contingency χ², sample by sample), at significance 1e-4 each"""
     checks.check_pattern(call, "jittered", n, pixels=400, seed=11)
 
 

@@ -102,12 +102,15 @@ def filtered(samples: np.ndarray, filt: str, radius: float) -> np.ndarray:
     return np.maximum(acc / total[..., None], 0.0)
 
 
-def _digest(scene: Scene, m: int, filt: str, radius: float) -> str:
+def _digest(scene: Scene, m: int, *extra) -> str:
     from dataclasses import replace
 
     code = inspect.getsource(inspect.getmodule(_digest)) + inspect.getsource(procedural)
-    key = repr((replace(scene, path=Path(scene.path).name, antialiasing=None), m, filt, radius))
+    key = repr((replace(scene, path=Path(scene.path).name, antialiasing=None), m, *extra))
     return hashlib.blake2b((code + key).encode(), digest_size=12).hexdigest()
+
+
+_DENSE: dict[str, np.ndarray] = {}  # the last scene's dense samples: its filters' truths share them
 
 
 def ground_truth(scene: Scene, filt: str = "box", radius: float = 0.5, m: int = 16) -> np.ndarray:
@@ -116,7 +119,11 @@ def ground_truth(scene: Scene, filt: str = "box", radius: float = 0.5, m: int = 
     path = CACHE / f"{_digest(scene, m, filt, radius)}.npy"
     if path.is_file():
         return np.load(path)
-    out = filtered(dense(scene, m), filt, radius)[::-1]
+    key = _digest(scene, m)
+    if key not in _DENSE:
+        _DENSE.clear()
+        _DENSE[key] = dense(scene, m)
+    out = filtered(_DENSE[key], filt, radius)[::-1]
     path.parent.mkdir(parents=True, exist_ok=True)
     np.save(path, out)
     return out
