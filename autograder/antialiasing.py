@@ -125,9 +125,10 @@ def judge_pattern(name: str, got, n: int, pixels: int) -> str:
     if pixels >= 5 * CELLS * CELLS and u.shape[1] > 1:  # first: a dependent pattern may still be uniform overall
         x, dof, p = chi2_independence(_per_index_table(u))
         if p < ALPHA:
+            why = ("random samples are independent of their index: no strata, no order" if name == "random" else
+                   "close to the same jitter in every pixel; draw each pixel's samples afresh")
             return (f"{what}: the pixels' samples are not independent (χ² = {x:.1f}, {dof} degrees of freedom, "
-                    f"p = {p:.2g} < {ALPHA:g}: where sample k lands depends on k across pixels): close to the same "
-                    "jitter in every pixel; draw each pixel's samples afresh")
+                    f"p = {p:.2g} < {ALPHA:g}: where sample k lands depends on k across pixels): {why}")
     for axis, label in ((0, "x"), (1, "y")):
         d, p = ks_uniform(u[..., axis])
         if p < ALPHA:

@@ -71,7 +71,7 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "random samples stratified (jitter)": (P, [(
         "return np.random.default_rng(seed).random((pixels, count, 2))",
         "u = np.random.default_rng(seed).random((pixels, count, 2))\n    return (np.arange(count)[None, :, None] "
-        "+ u) / count")], "not uniform over the pixel"),
+        "+ u) / count")], "independent of their index"),
     "filter weights not normalised": (G, [(RESOLVE_RETURN, "return vec4(max(sum, vec3(0.0)), 1.0);")],
                                       "not normalised"),
     "resolve: the pixel's own samples only": (G, [("int reach = int(floor(radius + 0.5));", "int reach = 0;")],
