@@ -93,10 +93,9 @@ def judge_pattern(name: str, got, n: int, pixels: int) -> str:
         p, k, _ = np.argwhere(~np.isfinite(got) | (got < 0) | (got >= 1))[0]
         return f"{what}: pixel {p} sample {k} is {tuple(got[p, k])}: positions are finite and in [0, 1)² (1 excluded)"
     if name == "regular":
-        c = (np.arange(n) + 0.5) / n
-        want = np.sort(np.stack(np.meshgrid(c, c), -1).reshape(-1, 2).view("f8,f8"), axis=0).view("f8").reshape(-1, 2)
+        want = oracle.regular_grid(n)  # sorted by (x, y)
         for p in range(pixels):
-            have = np.sort(got[p].copy().view("f8,f8"), axis=0).view("f8").reshape(-1, 2)
+            have = got[p][np.lexsort((got[p][:, 1], got[p][:, 0]))]
             if np.abs(have - want).max() > 1e-9:
                 return (f"{what}: pixel {p} has {tuple(np.round(have[0], 4))}…, expected the {n}×{n} stratum centres "
                         f"((i + ½)/n, (j + ½)/n), e.g. {tuple(want[0])} (any order)")

@@ -26,7 +26,7 @@ def jittered_pattern(n: int, pixels: int, seed: int) -> np.ndarray:
     """One sample per stratum of an n×n grid, uniformly distributed inside its stratum
     [i/n, (i+1)/n) × [j/n, (j+1)/n), independently in every stratum of every pixel. count = n²."""
     n, pixels, seed = int(n), int(pixels), int(seed)  # they may come as numpy 0-d arrays
-    # TODO: rng = np.random.default_rng(seed); each stratum's corner (i/n, j/n) plus a uniform jitter of
+    # TODO: np.random.default_rng(seed); each stratum's corner (i/n, j/n) plus a uniform jitter of
     # TODO: [0, 1/n)² drawn afresh for every stratum of every pixel.
     raise NotImplementedError("TODO")
 

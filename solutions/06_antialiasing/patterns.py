@@ -32,13 +32,13 @@ def jittered_pattern(n: int, pixels: int, seed: int) -> np.ndarray:
     [i/n, (i+1)/n) × [j/n, (j+1)/n), independently in every stratum of every pixel. count = n²."""
     n, pixels, seed = int(n), int(pixels), int(seed)  # they may come as numpy 0-d arrays
     # BEGIN SOLUTION
-    # TODO: rng = np.random.default_rng(seed); each stratum's corner (i/n, j/n) plus a uniform jitter of
+    # TODO: np.random.default_rng(seed); each stratum's corner (i/n, j/n) plus a uniform jitter of
     # TODO: [0, 1/n)² drawn afresh for every stratum of every pixel.
-    rng = np.random.default_rng(seed)
+    generator = np.random.default_rng(seed)
     i = np.arange(n)
     x, y = np.meshgrid(i, i)
     corner = np.stack([x.ravel(), y.ravel()], axis=-1).astype(np.float64)
-    jitter = rng.random((pixels, n * n, 2))
+    jitter = generator.random((pixels, n * n, 2))
     return np.minimum((corner + jitter) / n, np.nextafter(1.0, 0.0))  # (n − 1 + u)/n may round to 1
     # END SOLUTION
 

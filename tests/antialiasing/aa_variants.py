@@ -14,7 +14,7 @@ G, P = "antialiasing.glsl", "patterns.py"
 FILES = (G, P)
 
 RESOLVE_RETURN = "return vec4(total != 0.0 ? max(sum / total, vec3(0.0)) : vec3(0.0), 1.0);"
-JITTER = "jitter = rng.random((pixels, n * n, 2))"
+JITTER = "jitter = generator.random((pixels, n * n, 2))"
 TENT = "if (kind == FILTER_TENT) return max(0.0, 1.0 - r / radius);"
 GAUSS = "return r <= radius ? exp(-r * r / (2.0 * sigma * sigma)) : 0.0;"
 MAX_LEVEL = "if (level >= max_level) return level;"
@@ -30,7 +30,7 @@ ACCUMULATE = """                float w = filter_weight(vec2(q) + position - cen
 VARIANTS: dict[str, tuple[str, list[tuple[str, str]]]] = {
     "jittered, strata in column order": (P, [("    x, y = np.meshgrid(i, i)\n    corner",
                                               "    y, x = np.meshgrid(i, i)\n    corner")]),
-    "jittered by rng.uniform, pixel by pixel": (P, [(JITTER, "jitter = np.stack([rng.uniform(0.0, 1.0, (n * n, 2)) "
+    "jittered by rng.uniform, pixel by pixel": (P, [(JITTER, "jitter = np.stack([generator.uniform(0.0, 1.0, (n * n, 2)) "
                                                              "for _ in range(pixels)])")]),
     "random by rng.uniform": (P, [("return np.random.default_rng(seed).random((pixels, count, 2))",
                                    "return np.random.default_rng(seed).uniform(0.0, 1.0, (pixels, count, 2))")]),
@@ -62,9 +62,9 @@ VARIANTS: dict[str, tuple[str, list[tuple[str, str]]]] = {
 
 # name: (file, [(old, new)], a phrase the failing message must contain)
 MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
-    "jitter outside its stratum": (P, [(JITTER, "jitter = rng.random((pixels, n * n, 2)) * 2.0")],
+    "jitter outside its stratum": (P, [(JITTER, "jitter = generator.random((pixels, n * n, 2)) * 2.0")],
                                    "outside its stratum"),
-    "the same jitter in every pixel": (P, [(JITTER, "jitter = np.broadcast_to(rng.random((n * n, 2)), (pixels, n * n, 2))")],
+    "the same jitter in every pixel": (P, [(JITTER, "jitter = np.broadcast_to(generator.random((n * n, 2)), (pixels, n * n, 2))")],
                                        "same jitter in every pixel"),
     "regular grid at the strata's corners": (P, [("    c = (np.arange(n) + 0.5) / n", "    c = np.arange(n) / n")],
                                              "stratum centres"),

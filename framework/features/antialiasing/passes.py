@@ -82,7 +82,7 @@ def adaptive(frame: Frame, step: PassPlan) -> None:
     aa = frame.plan.unit("antialiasing")
     low, high = aa.levels
     w, h = frame.size
-    grids = [sampling.grid(level) for level in range(high + 1)]
+    grids = [sampling.grid(frame.resources, level) for level in range(high + 1)]
     layout = StoreLayout(w, h, 1 << high, high + 1)
     padded = np.zeros((high + 1, 4 ** high, 2))
     for level, g in enumerate(grids):

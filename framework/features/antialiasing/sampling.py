@@ -23,22 +23,26 @@ def offset_projection(camera, size: tuple[int, int], offset) -> np.ndarray:
     return shift @ view_projection(camera, w / h)
 
 
-def grid(level: int) -> np.ndarray:
-    """Adaptive level `level`: the 2^level × 2^level stratum centres, sample k = j·m + i at ((i + ½)/m, (j + ½)/m)."""
+def grid(resources, level: int) -> np.ndarray:
+    """Adaptive level `level`: the student's regular 2^level × 2^level pattern, put in the order adaptive_level
+    reads it (sample k = j·m + i: rows of increasing y, each of increasing x)."""
     m = 1 << level
-    c = (np.arange(m) + 0.5) / m
-    x, y = np.meshgrid(c, c)
-    return np.stack([x.ravel(), y.ravel()], axis=-1)
+    out = _checked(resources, "regular_pattern", m, m * m, 0)
+    return out[np.lexsort((out[:, 0], out[:, 1]))]
+
+
+def _checked(resources, pattern: str, n: int, count: int, seed: int) -> np.ndarray:
+    """(count, 2): one pixel's pattern from the student's hook, its shape and range checked."""
+    out = np.asarray(resources.run_python_hook(PATTERNS, pattern, n, 1, seed), dtype=np.float64)
+    if out.shape != (1, count, 2):
+        raise TexglError(f"{pattern}({n}, 1, {seed}) returned shape {out.shape}, expected (1, {count}, 2)",
+                         where=PATTERNS)
+    if not np.isfinite(out).all() or (out < 0).any() or (out >= 1).any():
+        raise TexglError(f"{pattern}: positions must be finite and in [0, 1)", where=PATTERNS)
+    return out[0]
 
 
 def pattern(resources, aa) -> np.ndarray:
     """(K, 2): the scene's pattern from the student's hook (one pixel's: every pass offsets the whole image)."""
     n = math.isqrt(aa.samples) if aa.pattern in ("regular", "jittered") else aa.samples
-    function = f"{aa.pattern}_pattern"
-    out = np.asarray(resources.run_python_hook(PATTERNS, function, n, 1, aa.seed), dtype=np.float64)
-    if out.shape != (1, aa.samples, 2):
-        raise TexglError(f"{function}({n}, 1, {aa.seed}) returned shape {out.shape}, expected (1, {aa.samples}, 2)",
-                         where=PATTERNS)
-    if not np.isfinite(out).all() or (out < 0).any() or (out >= 1).any():
-        raise TexglError(f"{function}: positions must be finite and in [0, 1)", where=PATTERNS)
-    return out[0]
+    return _checked(resources, f"{aa.pattern}_pattern", n, aa.samples, aa.seed)
