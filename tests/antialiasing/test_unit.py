@@ -159,3 +159,17 @@ def test_a_store_too_large_is_refused(write_scene, cli_in_process, capsys):
     path = write_scene('size = [4096, 4096]\n[antialiasing]\npattern = "random"\nsamples = 64\n')
     assert cli_in_process(["render", str(path), "--plan"]) == 2
     assert "at most" in capsys.readouterr().err
+
+
+@pytest.mark.gl
+def test_a_stub_pattern_renders_magenta(gl_context, tmp_path):
+    from framework.hooks import ASSIGNMENTS, SOLUTIONS
+    from framework.renderer import Renderer
+
+    (tmp_path / "antialiasing.glsl").write_text((SOLUTIONS / "06_antialiasing/antialiasing.glsl").read_text())
+    (tmp_path / "patterns.py").write_text((ASSIGNMENTS / "06_antialiasing/patterns.py").read_text())
+    renderer = Renderer(gl_context, resolver(tmp_path))
+    scene = load_scene(CHECKER)
+    for aa in (Antialiasing("jittered", 4), Antialiasing("adaptive", levels=(1, 2))):
+        pixels = renderer.render(_small(scene, aa, (8, 8))).pixels
+        assert np.array_equal(pixels[..., :3], np.broadcast_to([1.0, 0.0, 1.0], (8, 8, 3)))

@@ -16,10 +16,6 @@ if TYPE_CHECKING:
     from framework.plan.build import PlanBuilder
     from framework.scene.schema import Scene
 
-HOOKS = "06_antialiasing/antialiasing.glsl"  # filter_weight, resolve_pixel, adaptive_level
-PATTERNS = "06_antialiasing/patterns.py"  # regular_pattern, jittered_pattern, random_pattern
-
-
 @dataclass(frozen=True)
 class AntialiasingPlan:
     pattern: str

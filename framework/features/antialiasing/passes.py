@@ -61,10 +61,18 @@ def _shade(frame: Frame, fbo, layout: StoreLayout, k: int, offset, grid: int, ma
     fbo.color_mask = (True, True, True, True)
 
 
+def _todo(frame: Frame) -> None:
+    """A pattern hook is a stub: no samples; the resolve paints the frame magenta, as a stub hook renders."""
+    frame.targets["aa_todo"] = True
+
+
 @register("aa_accumulate")
 def accumulate(frame: Frame, step: PassPlan) -> None:
     aa = frame.plan.unit("antialiasing")
-    positions = sampling.pattern(frame.resources, aa)  # (K, 2)
+    try:
+        positions = sampling.pattern(frame.resources, aa)  # (K, 2)
+    except sampling.PatternTodo:
+        return _todo(frame)
     w, h = frame.size
     layout = layout_for(w, h, len(positions))
     fbo = _store(frame, layout, positions[None])
@@ -82,7 +90,10 @@ def adaptive(frame: Frame, step: PassPlan) -> None:
     aa = frame.plan.unit("antialiasing")
     low, high = aa.levels
     w, h = frame.size
-    grids = [sampling.grid(frame.resources, level) for level in range(high + 1)]
+    try:
+        grids = [sampling.grid(frame.resources, level) for level in range(high + 1)]
+    except sampling.PatternTodo:
+        return _todo(frame)
     layout = StoreLayout(w, h, 1 << high, high + 1)
     padded = np.zeros((high + 1, 4 ** high, 2))
     for level, g in enumerate(grids):
@@ -140,8 +151,11 @@ def resolve(frame: Frame, step: PassPlan) -> None:
 
     aa = frame.plan.unit("antialiasing")
     gl = frame.gl
-    program = resolve_program(frame)
     target = colour_target(frame)
+    if frame.targets.get("aa_todo"):
+        target.clear(1.0, 0.0, 1.0, 1.0)  # hook_support.glsl's TEXGL_SENTINEL
+        return
+    program = resolve_program(frame)
     target.use()
     w, h = frame.size
     gl.viewport = (0, 0, w, h)

@@ -31,9 +31,18 @@ def grid(resources, level: int) -> np.ndarray:
     return out[np.lexsort((out[:, 0], out[:, 1]))]
 
 
+class PatternTodo(Exception):
+    """The pattern hook is still its stub: the frame renders magenta (the resolve pass says so)."""
+
+
 def _checked(resources, pattern: str, n: int, count: int, seed: int) -> np.ndarray:
     """(count, 2): one pixel's pattern from the student's hook, its shape and range checked."""
-    out = np.asarray(resources.run_python_hook(PATTERNS, pattern, n, 1, seed), dtype=np.float64)
+    from framework.hooks import NotImplementedHook
+
+    try:
+        out = np.asarray(resources.run_python_hook(PATTERNS, pattern, n, 1, seed), dtype=np.float64)
+    except NotImplementedHook:
+        raise PatternTodo(pattern) from None
     if out.shape != (1, count, 2):
         raise TexglError(f"{pattern}({n}, 1, {seed}) returned shape {out.shape}, expected (1, {count}, 2)",
                          where=PATTERNS)
