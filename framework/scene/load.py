@@ -202,6 +202,8 @@ def _check_antialiasing(aa: s.Antialiasing, t: _Table) -> None:
     low, high = aa.levels
     if low > high:
         raise t.error("levels", f"(min, max) = ({low}, {high}): min must not exceed max")
+    if aa.tile > 1 and aa.pattern not in ("jittered", "random"):
+        raise t.error("tile", f"{aa.tile}: only the jittered and random patterns differ from pixel to pixel")
     if aa.pattern == "adaptive" and low == 0 and high > 0:
         raise t.error("levels", "min 0 with max > 0: one sample has no neighbour to compare; start at min 1")
 

@@ -169,6 +169,9 @@ class Antialiasing:
     threshold: float = key(0.1, NON_NEGATIVE)  # adaptive: subdivide where adjacent samples differ by more
     levels: tuple[int, int] = key((1, 2), Vector(2, Integer(0, AA_MAX_LEVEL)))  # adaptive: (min, max)
     seed: int = key(0, Integer(0, 2**31 - 1))  # jittered and random
+    # jittered and random: each pixel of a tile × tile block its own pattern (tile² × the passes, each masked to its
+    # pixels); 1: one pattern in every pixel (the accumulation buffer's way)
+    tile: int = key(1, Integer(1, 8))
 
 
 @dataclass(frozen=True)

@@ -173,3 +173,25 @@ def test_a_stub_pattern_renders_magenta(gl_context, tmp_path):
     for aa in (Antialiasing("jittered", 4), Antialiasing("adaptive", levels=(1, 2))):
         pixels = renderer.render(_small(scene, aa, (8, 8))).pixels
         assert np.array_equal(pixels[..., :3], np.broadcast_to([1.0, 0.0, 1.0], (8, 8, 3)))
+
+
+@pytest.mark.gl
+def test_tiles_give_each_pixel_of_a_tile_its_own_pattern(solution_renderer):
+    """tile = 2, one jittered sample a pixel, on the slanted edge: each pixel is 1 or 0 as its class's position
+    (the hook's pattern for 4 pixels) falls on the plane or not, so the render is predicted pixel by pixel."""
+    from framework.bench.antialiasing import slanted_edge
+    from framework.hooks import SOLUTIONS, load_python
+
+    scene = _small(load_scene(ROOT / "scenes/06_antialiasing/slanted_edge.toml"), Antialiasing("jittered", 1, seed=9,
+                                                                                                tile=2), (24, 24))
+    image = solution_renderer.render(scene)
+    pos = load_python(SOLUTIONS / "06_antialiasing/patterns.py").jittered_pattern(1, 4, 9)[:, 0]  # (4, 2)
+    p0, n = slanted_edge(scene)
+    y, x = np.mgrid[0:24, 0:24]
+    sample = np.stack([x, y], -1) + pos[(y % 2) * 2 + x % 2]
+    side = (sample - p0) @ n
+    expected = (side > 0).astype(np.float32)[::-1]  # rows top first
+    clear = np.abs(side[::-1]) > 1e-4  # away from the edge itself, where float32 rounding decides
+    assert np.array_equal(image.pixels[..., 0][clear], expected[clear])
+    assert image.metadata["counters"] == {"samples shaded": 24 * 24, "aa passes": 4}
+    assert len({tuple(p) for p in pos}) == 4

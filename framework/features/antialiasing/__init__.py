@@ -25,6 +25,7 @@ class AntialiasingPlan:
     threshold: float
     levels: tuple[int, int]
     seed: int
+    tile: int = 1
 
 
 class Antialiasing(Feature):
@@ -35,7 +36,7 @@ class Antialiasing(Feature):
         if aa is None:
             return None
         return AntialiasingPlan(aa.pattern, aa.samples, aa.filter, aa.radius, aa.threshold, tuple(aa.levels),
-                                aa.seed)
+                                aa.seed, aa.tile)
 
     def passes(self, scene: Scene, plan: PlanBuilder, passes: list[PassPlan]) -> list[PassPlan]:
         aa = scene.antialiasing

@@ -143,9 +143,10 @@ def main(out: Path) -> None:
 
     # the zone plate: regular against jittered at 16 a pixel, the regular grid's false rings past its Nyquist limit
     zone = load_scene(SCENES / "zone_plate.toml")
-    fig, axes = plt.subplots(1, 3, figsize=(10.5, 3.7))
+    fig, axes = plt.subplots(1, 4, figsize=(13, 3.7))
     for ax, (label, aa) in zip(axes, (("1 a pixel", None), ("regular 4×4", Antialiasing("regular", 16)),
-                                      ("jittered 4×4", Antialiasing("jittered", 16, seed=3)))):
+                                      ("jittered 4×4, one pattern", Antialiasing("jittered", 16, seed=3)),
+                                      ("jittered 4×4, tile = 4", Antialiasing("jittered", 16, seed=3, tile=4)))):
         ax.imshow(_srgb(_render(renderer, zone, aa)[0]), interpolation="nearest")
         ax.set_title(label)
         ax.axis("off")

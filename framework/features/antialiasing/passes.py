@@ -66,20 +66,67 @@ def _todo(frame: Frame) -> None:
     frame.targets["aa_todo"] = True
 
 
+def _masked(frame: Frame, fbo, layout: StoreLayout, k: int, offset, mask, value: int, fill, vao) -> None:
+    """Sample k, at `offset`, of the pixels whose `mask` texel (bound on unit 1) is `value` only: their block texels
+    get the background and grid `value` at the far depth (fill.glsl), the others depth 0, so the scene's fragments
+    there fail the depth test before they are shaded."""
+    gl = frame.gl
+    x, y, bw, bh = layout.block(k)
+    fbo.color_mask = (False, False, False, False)
+    fbo.clear(depth=0.0, viewport=(x, y, bw, bh))
+    fbo.color_mask = (True, True, True, True)
+    fbo.use()
+    gl.viewport = (x, y, bw, bh)
+    gl.enable(moderngl.DEPTH_TEST)
+    gl.depth_func = "1"  # always: fill.glsl writes the far depth where the mask holds `value`
+    mask.use(1)
+    _uniforms(fill, u_levels=1, u_origin=(x, y), u_level=value, u_background=tuple(frame.scene.background))
+    vao.render(moderngl.TRIANGLES, vertices=3)
+    gl.depth_func = "<"
+    _shade(frame, fbo, layout, k, offset, value, masked=True)
+
+
+def _tile_classes(frame: Frame, tile: int):
+    """(W, H) float texture: each pixel's class in its tile × tile block, (y mod tile)·tile + (x mod tile)."""
+    w, h = frame.size
+
+    def make():
+        y, x = np.mgrid[0:h, 0:w]
+        tex = frame.gl.texture((w, h), 1, ((y % tile) * tile + x % tile).astype("f4").tobytes(), dtype="f4")
+        tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        return tex
+
+    return frame.resources.cached(("aa_tile_classes", (w, h), tile), make)
+
+
 @register("aa_accumulate")
 def accumulate(frame: Frame, step: PassPlan) -> None:
+    """One pass per sample (and per pixel class of a tile, each masked to its pixels): the store's block k holds
+    sample k of every pixel, its alpha the class whose positions it took."""
+    from framework.features.antialiasing.programs import fill_program
+
     aa = frame.plan.unit("antialiasing")
     try:
-        positions = sampling.pattern(frame.resources, aa)  # (K, 2)
+        patterns = sampling.pattern(frame.resources, aa)  # (tile², K, 2)
     except sampling.PatternTodo:
         return _todo(frame)
+    classes, count = patterns.shape[:2]
     w, h = frame.size
-    layout = layout_for(w, h, len(positions))
-    fbo = _store(frame, layout, positions[None])
-    for k, offset in enumerate(positions):
-        _shade(frame, fbo, layout, k, offset, 0)
-    frame.counters["samples shaded"] += w * h * len(positions)
-    frame.counters["aa passes"] += len(positions)
+    layout = layout_for(w, h, count, classes)
+    fbo = _store(frame, layout, patterns)
+    if classes == 1:
+        for k, offset in enumerate(patterns[0]):
+            _shade(frame, fbo, layout, k, offset, 0)
+    else:
+        fill = fill_program(frame)
+        vao = frame.gl.vertex_array(fill, [])
+        mask = _tile_classes(frame, aa.tile)
+        for t in range(classes):
+            for k, offset in enumerate(patterns[t]):
+                _masked(frame, fbo, layout, k, offset, mask, t, fill, vao)
+        vao.release()
+    frame.counters["samples shaded"] += w * h * count
+    frame.counters["aa passes"] += classes * count
 
 
 @register("aa_adaptive")
@@ -123,20 +170,8 @@ def adaptive(frame: Frame, step: PassPlan) -> None:
         frame.counters[f"aa pixels at level {level + 1}"] = refined
         if refined == 0:
             break
-        levels.color_attachments[0].use(1)
         for k, offset in enumerate(grids[level + 1]):
-            x, y, bw, bh = layout.block(k)
-            fbo.color_mask = (False, False, False, False)
-            fbo.clear(depth=0.0, viewport=(x, y, bw, bh))  # depth 0: nothing shades here …
-            fbo.color_mask = (True, True, True, True)
-            fbo.use()
-            gl.viewport = (x, y, bw, bh)
-            gl.enable(moderngl.DEPTH_TEST)
-            gl.depth_func = "1"  # … except where fill.glsl writes the far depth (the pixels that subdivide)
-            _uniforms(fill, u_levels=1, u_origin=(x, y), u_level=level + 1, u_background=tuple(frame.scene.background))
-            vao_fill.render(moderngl.TRIANGLES, vertices=3)
-            gl.depth_func = "<"
-            _shade(frame, fbo, layout, k, offset, level + 1, masked=True)
+            _masked(frame, fbo, layout, k, offset, levels.color_attachments[0], level + 1, fill, vao_fill)
         frame.counters["samples shaded"] += refined * len(grids[level + 1])
         frame.counters["aa passes"] += len(grids[level + 1])
     vao_decide.release()

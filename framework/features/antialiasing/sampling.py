@@ -27,7 +27,7 @@ def grid(resources, level: int) -> np.ndarray:
     """Adaptive level `level`: the student's regular 2^level × 2^level pattern, put in the order adaptive_level
     reads it (sample k = j·m + i: rows of increasing y, each of increasing x)."""
     m = 1 << level
-    out = _checked(resources, "regular_pattern", m, m * m, 0)
+    out = _checked(resources, "regular_pattern", m, m * m, 0)[0]
     return out[np.lexsort((out[:, 0], out[:, 1]))]
 
 
@@ -35,23 +35,24 @@ class PatternTodo(Exception):
     """The pattern hook is still its stub: the frame renders magenta (the resolve pass says so)."""
 
 
-def _checked(resources, pattern: str, n: int, count: int, seed: int) -> np.ndarray:
-    """(count, 2): one pixel's pattern from the student's hook, its shape and range checked."""
+def _checked(resources, pattern: str, n: int, count: int, seed: int, pixels: int = 1) -> np.ndarray:
+    """(pixels, count, 2): the student's hook's pattern for `pixels` pixels, its shape and range checked."""
     from framework.hooks import NotImplementedHook
 
     try:
-        out = np.asarray(resources.run_python_hook(PATTERNS, pattern, n, 1, seed), dtype=np.float64)
+        out = np.asarray(resources.run_python_hook(PATTERNS, pattern, n, pixels, seed), dtype=np.float64)
     except NotImplementedHook:
         raise PatternTodo(pattern) from None
-    if out.shape != (1, count, 2):
-        raise TexglError(f"{pattern}({n}, 1, {seed}) returned shape {out.shape}, expected (1, {count}, 2)",
+    if out.shape != (pixels, count, 2):
+        raise TexglError(f"{pattern}({n}, {pixels}, {seed}) returned shape {out.shape}, expected ({pixels}, {count}, 2)",
                          where=PATTERNS)
     if not np.isfinite(out).all() or (out < 0).any() or (out >= 1).any():
         raise TexglError(f"{pattern}: positions must be finite and in [0, 1)", where=PATTERNS)
-    return out[0]
+    return out
 
 
 def pattern(resources, aa) -> np.ndarray:
-    """(K, 2): the scene's pattern from the student's hook (one pixel's: every pass offsets the whole image)."""
+    """(tile², K, 2): the scene's patterns from the student's hook, one for each pixel of a tile × tile block
+    (every pass offsets the whole image; with tile > 1 each pass is masked to one class of pixels)."""
     n = math.isqrt(aa.samples) if aa.pattern in ("regular", "jittered") else aa.samples
-    return _checked(resources, f"{aa.pattern}_pattern", n, aa.samples, aa.seed)
+    return _checked(resources, f"{aa.pattern}_pattern", n, aa.samples, aa.seed, aa.tile * aa.tile)
