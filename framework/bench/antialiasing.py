@@ -38,6 +38,7 @@ def methods(quick: bool) -> list[tuple[str, Antialiasing | None]]:
     if not quick:
         out += [(f"jittered 16, {f}", Antialiasing("jittered", 16, f, r, seed=7)) for f, r in FILTERS.items()
                 if f != "box"]
+        out.append(("jittered 16, tile 4", Antialiasing("jittered", 16, "box", 0.5, seed=7, tile=4)))
         out.append(("adaptive (1, 3)", dataclasses.replace(ADAPTIVE, levels=(1, 3))))
     out.append(("adaptive (1, 2)", ADAPTIVE))
     out += [(f"MSAA {n}×", Antialiasing("msaa", n)) for n in ((4,) if quick else (4, 8))]
@@ -107,7 +108,7 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
             rows.append({"method": label, "pattern": aa.pattern if aa else "none",
                          "filter": aa.filter if aa and aa.pattern != "msaa" else "box",
                          "rms": err.rms, "max": err.max, "flip": err.flip,
-                         "spp": shaded / (size[0] * size[1])})
+                         "spp": shaded / (size[0] * size[1]), "tile": aa.tile if aa else 1})
             if name == "zone plate":  # where even the 8×8 grid undersamples: 4 cycles a pixel and more
                 high = beyond_nyquist(size, 4.0)
                 rows[-1]["rms_beyond_nyquist"] = float(np.sqrt(np.mean((image.pixels[..., :3] - truth)[high] ** 2)))
@@ -125,7 +126,8 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
 def _slopes(rows: list[dict], key: str = "rms") -> dict[str, float]:
     out = {}
     for pattern in ("regular", "jittered", "random"):
-        pts = [(r["spp"], r[key]) for r in rows if r["pattern"] == pattern and r["filter"] == "box" and r["spp"] >= 4]
+        pts = [(r["spp"], r[key]) for r in rows
+               if r["pattern"] == pattern and r["filter"] == "box" and r["tile"] == 1 and r["spp"] >= 4]
         if len(pts) >= 2 and all(e > 0 for _, e in pts):
             out[pattern] = slope([p for p, _ in pts], [e for _, e in pts])
     return out
@@ -162,7 +164,7 @@ def markdown(section: dict) -> str:
                 f"{p} {s:.2f}" for p, s in case["slopes"].items()))
         if case.get("slopes_beyond_nyquist"):
             shown = "; ".join(f"{r['method']} {r['rms_beyond_nyquist']:.4f}" for r in case["rows"]
-                              if r["pattern"] in ("regular", "jittered") and r["filter"] == "box")
+                              if r["pattern"] in ("regular", "jittered") and r["filter"] == "box" and r["tile"] == 1)
             out.append("\nbeyond 4 cycles a pixel (the corners, past the 8×8 grid's Nyquist limit): RMS " + shown +
                        "; slopes " + ", ".join(f"{p} {s:.2f}" for p, s in case["slopes_beyond_nyquist"].items()))
     a = section.get("adaptive")
@@ -184,8 +186,8 @@ def chart(section: dict, path: Path) -> None:
     fig, axes = plt.subplots(1, len(cases), figsize=(4 * len(cases), 3.4), squeeze=False)
     for ax, case in zip(axes[0], cases):
         for pattern, style in (("regular", "o-"), ("jittered", "s-"), ("random", "^-")):
-            pts = sorted((r["spp"], r["rms"]) for r in case["rows"]
-                         if r["filter"] == "box" and (r["pattern"] == pattern or r["pattern"] == "none"))
+            pts = sorted((r["spp"], r["rms"]) for r in case["rows"] if r["filter"] == "box" and r["tile"] == 1
+                         and (r["pattern"] == pattern or r["pattern"] == "none"))
             ax.loglog(*zip(*pts), style, label=pattern)
         for r in case["rows"]:
             if r["pattern"] in ("adaptive", "msaa") and r["filter"] == "box":
