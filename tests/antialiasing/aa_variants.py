@@ -128,6 +128,14 @@ def groups(names) -> list[list[str]]:
             for k in range(max(len(v) for v in by_family.values()))]
 
 
+# Variants that edit different functions share a submission (a correct edit cannot hide another's mistake).
+VARIANT_GROUPS = [
+    ["jittered, strata in column order", "random by rng.uniform", "regular by linspace",
+     "resolve: weights normalised first, then summed", "tent by clamp", "adaptive: pairs from the other end"],
+    ["jittered by rng.uniform, pixel by pixel", "resolve: one pixel further than needed", "Gaussian with 9|d|²/(2r²)"],
+]
+
+
 def edits_of(table: dict, names: list[str]) -> dict[str, list[tuple[str, str]]]:
     out: dict[str, list[tuple[str, str]]] = {}
     for name in names:

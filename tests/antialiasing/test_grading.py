@@ -15,12 +15,16 @@ def test_solution_full_and_stubs_zero(grade_06):
 
     full = grade_06(v.SOLUTION_DIR)
     assert full.score == full.max_score, [o.message[:300] for o in full.outcomes if o.status != "passed"]
-    stubs = grade_06(ASSIGNMENTS / "06_antialiasing")
+    stubs = grade_06(ASSIGNMENTS / "06_antialiasing", hidden=False)
     assert stubs.score == 0
     assert {o.status for o in stubs.outcomes} == {"not_implemented"}
 
 
-@pytest.mark.parametrize("names", v.groups(v.VARIANTS), ids=lambda names: " + ".join(names))
+def test_the_variant_groups_hold_every_variant_once():
+    assert sorted(n for g in v.VARIANT_GROUPS for n in g) == sorted(v.VARIANTS)
+
+
+@pytest.mark.parametrize("names", v.VARIANT_GROUPS, ids=lambda names: " + ".join(names))
 def test_correct_variants_get_full_marks(grade_06, tmp_path, names):
     result = grade_06(v.write(tmp_path / "hooks", v.edits_of(v.VARIANTS, names)))
     bad = [f"{o.nodeid.split('::')[-1]}: {o.message[:400]}" for o in result.outcomes if o.status != "passed"]
