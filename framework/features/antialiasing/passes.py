@@ -48,11 +48,12 @@ def _store(frame: Frame, layout: StoreLayout, positions: np.ndarray):
     return fbo
 
 
-def _shade(frame: Frame, fbo, layout: StoreLayout, k: int, offset, grid: int, masked: bool = False) -> None:
-    """Sample k of every pixel (or of the masked ones) at `offset` in the pixel, into its block, with alpha 1 + grid."""
+def _shade(frame: Frame, fbo, layout: StoreLayout, k: int, offset, grid: int | None) -> None:
+    """Sample k at `offset` in the pixel, into its block: of every pixel, its block cleared to the background with
+    alpha 1 + grid first; or, grid None, of the pixels a mask prepared (`_masked`)."""
     x, y, w, h = layout.block(k)
     camera = frame.scene.camera
-    if not masked:
+    if grid is not None:
         fbo.color_mask = (True, True, True, True)
         fbo.clear(*frame.scene.background, 1.0 + grid, depth=1.0, viewport=(x, y, w, h))
     fbo.color_mask = RGB
@@ -83,7 +84,7 @@ def _masked(frame: Frame, fbo, layout: StoreLayout, k: int, offset, mask, value:
     _uniforms(fill, u_levels=1, u_origin=(x, y), u_level=value, u_background=tuple(frame.scene.background))
     vao.render(moderngl.TRIANGLES, vertices=3)
     gl.depth_func = "<"
-    _shade(frame, fbo, layout, k, offset, value, masked=True)
+    _shade(frame, fbo, layout, k, offset, None)
 
 
 def _tile_classes(frame: Frame, tile: int):
