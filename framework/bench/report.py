@@ -39,8 +39,11 @@ def feature_tables(result: dict) -> str:
 
 def markdown(result: dict) -> str:
     from framework.bench import antialiasing
+    from framework.bench.bump_derivatives import table as bump_table
+    from framework.bench.solid import table as solid_table
 
-    text = f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}"
-    if "antialiasing" in result:
-        text += "\n\n" + antialiasing.markdown(result["antialiasing"])
-    return text
+    bump = f"\n\n{bump_table(result['bump'])}" if "bump" in result else ""
+    solid = solid_table(result.get("solid", []))  # results written before 07_solid have none
+    solid = f"\n\n### Filtering solid textures\n\n{solid}" if solid else ""
+    aa = f"\n\n{antialiasing.markdown(result['antialiasing'])}" if "antialiasing" in result else ""
+    return f"{method_tables(result)}\n\n### What a feature costs\n\n{feature_tables(result)}{bump}{solid}{aa}"

@@ -152,6 +152,14 @@ def _check_texture(tex: s.Texture, t: _Table) -> None:
                       f'it applies to: {", ".join(s.LOD_FILTERS)}')
 
 
+def _check_bump(bump: s.Bump, t: _Table) -> None:
+    if (bump.image is None) == (bump.procedural is None):
+        raise TexglError("give exactly one of image (a file of heights) or procedural (" + ", ".join(s.PROCEDURES)
+                         + ")", file=t.file, where=t.path)
+    if bump.tessellation > 1 and not bump.displace:
+        raise t.error("tessellation", "only a displacement (displace = true) needs a finer mesh")
+
+
 def _check_object(obj: s.Object, t: _Table) -> None:
     if obj.shape == "obj" and obj.file is None:
         raise t.error("file", 'missing; shape = "obj" reads its mesh from a file (a string)')
@@ -163,16 +171,33 @@ def _check_scene(scene: s.Scene, t: _Table) -> None:
     """The vertices of all the scene's meshes (each distinct shape and params once, as they are built once)."""
     total, seen = 0, set()
     for i, obj in enumerate(scene.objects):
-        if obj.shape == "obj" or (obj.shape, obj.params) in seen:
+        bump = obj.material.bump
+        k = bump.tessellation if bump is not None and bump.displace else 1
+        if obj.shape == "obj" or (obj.shape, obj.params, k) in seen:
             continue  # an OBJ file's size is bounded by its reader
-        seen.add((obj.shape, obj.params))
-        count = vertex_count(obj.shape, **dict(obj.params))
+        seen.add((obj.shape, obj.params, k))
+        # subdividing cuts each of at most 2·V triangles into (k+1)(k+2)/2 vertices: at most 6k²·V in all
+        count = vertex_count(obj.shape, **dict(obj.params)) * (1 if k == 1 else 6 * k * k)
         total += count
         if total > MAX_VERTICES:
             settings = ", ".join(f"{k} = {v!r}" for k, v in obj.params) or "its defaults"
-            raise t.error(f"objects[{i}].params", f"this {obj.shape} ({settings}) has {count:,} vertices, which "
-                          f"brings the scene to {total:,}; a scene has at most {MAX_VERTICES:,}")
+            finer = f", tessellated {k}² (up to 6k² times its vertices)," if k > 1 else ""
+            raise t.error(f"objects[{i}].params", f"this {obj.shape} ({settings}){finer} has {count:,} vertices, "
+                          f"which brings the scene to {total:,}; a scene has at most {MAX_VERTICES:,}")
     _check_store(scene, t)
+
+
+def _check_material(mat: s.Material, t: _Table) -> None:
+    if mat.texture is not None and mat.solid is not None:
+        raise t.error("solid", "a material has one albedo texture: a 2D [texture] or a 3D [solid], not both "
+                      "(the solid texture replaces the 2D texture's albedo)")
+
+
+def _check_solid(solid: s.Solid, t: _Table) -> None:
+    if (solid.procedure == "volume") != (solid.volume is not None):
+        raise t.error("volume", 'procedure = "volume" reads a volume file, and only it: give both or neither '
+                      f'(this solid is procedure "{solid.procedure}"' +
+                      (", with no volume)" if solid.volume is None else f", with volume {solid.volume.name})"))
 
 
 AA_STORE_TEXELS = 2**25  # 06's sample store: every sample of a frame kept, float32 RGBA (512 MiB at most)
@@ -210,6 +235,8 @@ def _check_antialiasing(aa: s.Antialiasing, t: _Table) -> None:
 
 _CHECKS: dict[type, Callable[[Any, _Table], None]] = {
     s.Camera: _check_camera, s.Texture: _check_texture, s.Object: _check_object, s.Scene: _check_scene,
+    s.Bump: _check_bump,
+    s.Material: _check_material, s.Solid: _check_solid,
     s.Antialiasing: _check_antialiasing,
 }
 
