@@ -216,7 +216,7 @@ def mortar(size: int = 256, rows: int = 8, cols: int = 4, width: float = 0.08) -
     return _grey(np.clip(edge - 1.0, 0.0, 1.0))  # 0 in the joint, a ramp over the bevel, 1 on the brick
 
 
-def noise(size: int = 256, cells: int = 8, octaves: int = 3, seed: int = 1) -> np.ndarray:
+def value_noise(size: int = 256, cells: int = 8, octaves: int = 3, seed: int = 1) -> np.ndarray:
     """Tiling value noise: `octaves` layers of smoothly interpolated random values on cells·2^k lattices
     (amplitude halving), rescaled to [0, 1]."""
     _int_param("size", size, 1, MAX_SIZE)
@@ -258,7 +258,7 @@ PROCEDURAL: dict[str, Callable[..., np.ndarray]] = {
     "bumps": bumps,
     "ridges": ridges,
     "mortar": mortar,
-    "noise": noise,
+    "noise": value_noise,
 }
 
 
