@@ -8,10 +8,12 @@ from framework.features.bump import BumpMap
 from framework.features.shadow import ShadowMap
 from framework.features.solid import SolidTexture
 from framework.features.texture import SurfaceTexture
+from framework.features.antialiasing import Antialiasing
 
 FEATURES: tuple[Feature, ...] = (
     SurfaceTexture(),
     BumpMap(),
     ShadowMap(),
     SolidTexture(),
+    Antialiasing(),  # 06_antialiasing
 )

@@ -11,6 +11,7 @@ from collections.abc import Callable, Iterable, Iterator
 
 import numpy as np
 
+from framework.features.antialiasing.stress import filter_cases
 from framework.oracles import bump, mapping, reconstruction
 from framework.stress import prefiltering, solid
 from framework.stress.inputs import F32, INF
@@ -229,6 +230,7 @@ BUILDERS: dict[str, Callable[[], Iterable[Group]]] = {
     "bump_normal": bump_cases,
     "displace": displace_cases,
     **solid.BUILDERS,  # 07_solid (framework/stress/solid.py)
+    "filter_weight": filter_cases,  # 06_antialiasing
 }
 
 # Groups too big for the tests (GiBs, minutes): `texgl stress` runs them after BUILDERS' groups of the same hook
