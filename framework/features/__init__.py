@@ -9,6 +9,7 @@ from framework.features.environment import Environment
 from framework.features.shadow import ShadowMap
 from framework.features.solid import SolidTexture
 from framework.features.texture import SurfaceTexture
+from framework.features.antialiasing import Antialiasing
 
 FEATURES: tuple[Feature, ...] = (
     SurfaceTexture(),
@@ -16,4 +17,5 @@ FEATURES: tuple[Feature, ...] = (
     ShadowMap(),
     SolidTexture(),
     Environment(),
+    Antialiasing(),  # 06_antialiasing
 )
