@@ -1,6 +1,7 @@
 """`texgl bench`'s antialiasing section (06): each pattern, filter and sample count of the solution, adaptive
 supersampling and GL's MSAA, on the four analytic scenes, against the CPU ground truth of the same filter
-(framework/features/antialiasing/truth.py; the slanted edge's box truth in closed form): RMS, max, FLIP, samples
+(framework/features/antialiasing/truth.py; the box truth of the flat-coloured star and slanted edge exact, by area
+sampling): RMS, max, FLIP, samples
 shaded a pixel, ms per frame (medians of interleaved frames); the convergence slopes (log RMS against log samples,
 least squares over 4 samples a pixel and more); adaptive against the uniform 4×4 on the checker plane; a log-log
 chart. Frames are timed in one process, all methods of a scene interleaved."""
@@ -45,12 +46,10 @@ def methods(quick: bool) -> list[tuple[str, Antialiasing | None]]:
     return out
 
 
-def _truth(scene, aa: Antialiasing | None, name: str) -> np.ndarray:
+def _truth(scene, aa: Antialiasing | None) -> np.ndarray:
     from framework.features.antialiasing import truth
 
     filt, radius = (aa.filter, aa.radius) if aa is not None and aa.pattern != "msaa" else ("box", 0.5)
-    if name == "slanted edge" and filt == "box":
-        return np.repeat(truth.edge_coverage(*slanted_edge(scene), scene.size)[..., None], 3, axis=2)
     return truth.ground_truth(scene, filt, radius)
 
 
@@ -102,7 +101,7 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
                 continue
             scene = dataclasses.replace(base, antialiasing=aa)
             image = renderer.render(scene)
-            truth = _truth(base, aa, name)
+            truth = _truth(base, aa)
             err = metrics.error(image.pixels[..., :3], truth)
             shaded = image.metadata.get("counters", {}).get("samples shaded", size[0] * size[1])
             rows.append({"method": label, "pattern": aa.pattern if aa else "none",
@@ -151,7 +150,7 @@ def markdown(section: dict) -> str:
     w, h = section["size"]
     out = [f"### Antialiasing (06)\n\n{w}×{h}, median of {section['runs']} interleaved frames; ground truth: the "
            "scene evaluated on the CPU in float64 at 16×16 samples a pixel and filtered like resolve_pixel (the "
-           "slanted edge's box truth: each pixel's covered area, in closed form). Each method against the truth of "
+           "box truth of the flat-coloured star and slanted edge: each pixel's exact covered area, by polygon clipping). Each method against the truth of "
            "its own filter; spp: samples shaded a pixel (MSAA: coverage samples, shaded once a pixel)."]
     for case in section["cases"]:
         out.append(f"\n**{case['name']}** (`{case['scene']}`)\n")

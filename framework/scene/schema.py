@@ -231,6 +231,9 @@ class Antialiasing:
     # jittered and random: each pixel of a tile × tile block its own pattern (tile² × the passes, each masked to its
     # pixels); 1: one pattern in every pixel (the accumulation buffer's way)
     tile: int = key(1, Integer(1, 8))
+    # adaptive: the pixels up to `spread` steps (left, right, down, up) from one adaptive_level subdivides subdivide
+    # too; 0: only those it picks (the slides' rule)
+    spread: int = key(0, Integer(0, 2))
 
 
 @dataclass(frozen=True)

@@ -101,6 +101,36 @@ def test_adaptive_shades_the_next_level_only_where_it_subdivides(solution_render
     assert same.sum() >= refined
 
 
+def test_spread_subdivides_the_four_neighbours_still_at_the_level():
+    from framework.features.antialiasing.passes import _spread
+
+    chosen = np.full((5, 6), 1.0)
+    chosen[2, 2] = 2.0  # adaptive_level subdivides this one
+    chosen[0, 0] = 0.0  # done at an earlier level: stays
+    chosen[2, 3] = 0.0
+    one = _spread(chosen, 1, 1)
+    expected = chosen.copy()
+    expected[1, 2] = expected[3, 2] = expected[2, 1] = 2.0  # (2, 3) is not at level 1: not subdivided
+    assert np.array_equal(one, expected)
+    assert np.array_equal(_spread(chosen, 1, 0), chosen)
+    assert (_spread(chosen, 1, 2) == 2).sum() == 13 - 1  # the diamond of radius 2, less (2, 3)
+
+
+@pytest.mark.gl
+def test_spread_catches_pixels_whose_grid_aliases_like_their_neighbours(solution_renderer):
+    """On the checker plane, the pixels adaptive (1, 2) leaves unlike the regular 4×4 are those whose 2×2 samples
+    and their neighbours' all agree; with spread 1 their neighbours' subdivision reaches them."""
+    scene = load_scene(CHECKER)
+    regular = solution_renderer.render(_small(scene, Antialiasing("regular", 16, "box", 0.5), (64, 64))).pixels
+    unlike, refined = [], []
+    for spread in (0, 1):
+        aa = Antialiasing("adaptive", threshold=0.05, levels=(1, 2), spread=spread)
+        image = solution_renderer.render(_small(scene, aa, (64, 64)))
+        unlike.append(int((~np.isclose(image.pixels, regular, atol=1e-6).all(axis=-1)).sum()))
+        refined.append(image.metadata["counters"]["aa pixels at level 2"])
+    assert unlike[0] > 0 and unlike[1] < unlike[0] and refined[1] > refined[0]
+
+
 @pytest.mark.gl
 @pytest.mark.parametrize("filt,radius", [("box", 1.5), ("tent", 2.0), ("gaussian", 1.5), ("lanczos", 2.0)])
 def test_a_constant_image_resolves_to_its_colour(solution_renderer, write_scene, filt, radius):
@@ -147,6 +177,7 @@ def test_msaa_and_supersampling_converge_to_the_edges_closed_form(solution_rende
     ('pattern = "adaptive"\nlevels = [3, 1]', "min must not exceed max"),
     ('pattern = "adaptive"\nlevels = [0, 2]', "start at min 1"),
     ('pattern = "jittered"\nfilter = "sinc"', "lanczos"),
+    ('pattern = "adaptive"\nspread = 3', "spread"),
 ])
 def test_bad_tables_are_exit_2_naming_the_key(write_scene, cli_in_process, capsys, table, phrase):
     path = write_scene("size = [8, 8]\n[antialiasing]\n" + table + "\n")

@@ -26,6 +26,7 @@ class AntialiasingPlan:
     levels: tuple[int, int]
     seed: int
     tile: int = 1
+    spread: int = 0
 
 
 class Antialiasing(Feature):
@@ -36,7 +37,7 @@ class Antialiasing(Feature):
         if aa is None:
             return None
         return AntialiasingPlan(aa.pattern, aa.samples, aa.filter, aa.radius, aa.threshold, tuple(aa.levels),
-                                aa.seed, aa.tile)
+                                aa.seed, aa.tile, aa.spread)
 
     def passes(self, scene: Scene, plan: PlanBuilder, passes: list[PassPlan]) -> list[PassPlan]:
         aa = scene.antialiasing

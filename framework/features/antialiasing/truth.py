@@ -1,8 +1,9 @@
 """Ground truth for the antialiasing scenes, computed on the CPU in float64, independently of the GL path: the
 scene's continuous image (unlit planes, optionally with a GL_NEAREST texture: exactly what a sample sees) is
 evaluated on a dense regular grid of M×M points a pixel, then filtered with the scene's filter as resolve_pixel's
-contract says (weights normalised per pixel). The slanted edge has a closed form for the box filter (`edge_coverage`),
-which the tests compare this with. Results are cached by the digest of what made them (the scene as read, M, this
+contract says (weights normalised per pixel). Under the box filter of radius ½ a flat-coloured scene (the star, the
+slanted edge) has an exact truth instead, area sampling (coverage.py: each pixel's covered area by polygon clipping);
+the slanted edge also has a closed form (`edge_coverage`), which the tests compare both with. Results are cached by the digest of what made them (the scene as read, M, this
 file's and the procedural textures' code)."""
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from framework.camera import model_matrix, view_projection
+from framework.features.antialiasing import coverage
 from framework.oracles.antialiasing import weight
 from framework.scene.schema import AA_FILTERS, Scene
 from framework.textures import procedural
@@ -105,7 +107,7 @@ def filtered(samples: np.ndarray, filt: str, radius: float) -> np.ndarray:
 def _digest(scene: Scene, m: int, *extra) -> str:
     from dataclasses import replace
 
-    code = inspect.getsource(inspect.getmodule(_digest)) + inspect.getsource(procedural)
+    code = inspect.getsource(inspect.getmodule(_digest)) + inspect.getsource(procedural) + inspect.getsource(coverage)
     key = repr((replace(scene, path=Path(scene.path).name, antialiasing=None), m, *extra))
     return hashlib.blake2b((code + key).encode(), digest_size=12).hexdigest()
 
@@ -115,10 +117,16 @@ _DENSE: dict[str, np.ndarray] = {}  # the last scene's dense samples: its filter
 
 def ground_truth(scene: Scene, filt: str = "box", radius: float = 0.5, m: int = 16) -> np.ndarray:
     """(H, W, 3) float64, top row first (as `Image.pixels`): the scene's converged image under this filter, from
-    M×M samples a pixel; cached under ~/.cache/texgl/aa_truth by the digest of its sources."""
+    M×M samples a pixel, or exact (area sampling) for a flat-coloured scene under the box of radius ½; cached under
+    ~/.cache/texgl/aa_truth by the digest of its sources."""
     path = CACHE / f"{_digest(scene, m, filt, radius)}.npy"
     if path.is_file():
         return np.load(path)
+    if filt == "box" and radius == 0.5 and coverage.applies(scene):
+        out = coverage.image(scene)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        np.save(path, out)
+        return out
     key = _digest(scene, m)
     if key not in _DENSE:
         _DENSE.clear()
