@@ -42,6 +42,7 @@ def methods(quick: bool) -> list[tuple[str, Antialiasing | None]]:
         out.append(("jittered 16, tile 4", Antialiasing("jittered", 16, "box", 0.5, seed=7, tile=4)))
         out.append(("adaptive (1, 3)", dataclasses.replace(ADAPTIVE, levels=(1, 3))))
     out.append(("adaptive (1, 2)", ADAPTIVE))
+    out.append(("adaptive (1, 2), spread 1", dataclasses.replace(ADAPTIVE, spread=1)))
     out += [(f"MSAA {n}×", Antialiasing("msaa", n)) for n in ((4,) if quick else (4, 8))]
     return out
 
@@ -132,14 +133,14 @@ def _slopes(rows: list[dict], key: str = "rms") -> dict[str, float]:
     return out
 
 
-def _adaptive(cases: list[dict]) -> dict | None:
-    """On the checker plane: adaptive (1, 2) against the uniform 4×4 (regular 16): error and samples ratios."""
+def _adaptive(cases: list[dict]) -> list[dict]:
+    """On the checker plane: adaptive (1, 2), without and with spread, against the uniform 4×4 (regular 16): error
+    and samples ratios."""
     rows = {r["method"]: r for c in cases if c["name"] == "checker plane" for r in c["rows"]}
-    a, u = rows.get("adaptive (1, 2)"), rows.get("regular 16")
-    if a is None or u is None:
-        return None
-    return {"rms_ratio": a["rms"] / u["rms"], "samples_ratio": a["spp"] / u["spp"], "adaptive_spp": a["spp"],
-            "threshold": ADAPTIVE.threshold}
+    u = rows.get("regular 16")
+    return [{"method": m, "rms_ratio": rows[m]["rms"] / u["rms"], "samples_ratio": rows[m]["spp"] / u["spp"],
+             "adaptive_spp": rows[m]["spp"], "threshold": ADAPTIVE.threshold}
+            for m in ("adaptive (1, 2)", "adaptive (1, 2), spread 1") if u is not None and m in rows]
 
 
 def _g(x) -> str:
@@ -166,10 +167,9 @@ def markdown(section: dict) -> str:
                               if r["pattern"] in ("regular", "jittered") and r["filter"] == "box" and r["tile"] == 1)
             out.append("\nbeyond 4 cycles a pixel (the corners, past the 8×8 grid's Nyquist limit): RMS " + shown +
                        "; slopes " + ", ".join(f"{p} {s:.2f}" for p, s in case["slopes_beyond_nyquist"].items()))
-    a = section.get("adaptive")
-    if a:
-        out.append(f"\nAdaptive (levels 1 to 2, threshold {a['threshold']}) on the checker plane: RMS "
-                   f"{a['rms_ratio']:.2f}× the uniform 4×4's with {a['samples_ratio']:.2f}× its samples "
+    for a in section.get("adaptive") or ():
+        out.append(f"\n{a['method'].capitalize()} (threshold {a['threshold']}) on the checker plane: RMS "
+                   f"{a['rms_ratio']:.3f}× the uniform 4×4's with {a['samples_ratio']:.3f}× its samples "
                    f"({a['adaptive_spp']:.2f} a pixel against 16).")
     return "\n".join(out)
 

@@ -32,9 +32,10 @@ def _texture(obj) -> np.ndarray | None:
     return procedural.generate(tex.procedural, **dict(tex.params))[::-1].astype(np.float64)  # GL's rows: t up
 
 
-def radiance(scene: Scene, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+def radiance(scene: Scene, x: np.ndarray, y: np.ndarray, textures: list) -> np.ndarray:
     """(N, 3): the scene's colour at window points (x, y) (pixels, y up), float64: the nearest plane's unlit colour
-    × its texture's texel (GL_NEAREST), or the background."""
+    × its texture's texel (GL_NEAREST), or the background. `textures`: each object's texels (`_texture`), made once
+    by the caller for all its rows (a 2048² zone plate takes a good part of a second to generate)."""
     for obj in scene.objects:
         if obj.shape != "plane" or obj.material.shading != "unlit":
             raise ValueError("ground truth: unlit planes only")
@@ -47,7 +48,7 @@ def radiance(scene: Scene, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     d = d - o
     out = np.broadcast_to(np.asarray(scene.background, np.float64), (len(x), 3)).copy()
     best = np.full(len(x), np.inf)
-    for obj in scene.objects:
+    for obj, texels in zip(scene.objects, textures):
         m_inv = np.linalg.inv(model_matrix(obj.transform))
         oo = o @ m_inv[:3, :3].T + m_inv[:3, 3]
         dd = d @ m_inv[:3, :3].T
@@ -57,7 +58,6 @@ def radiance(scene: Scene, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         size = float(dict(obj.params).get("size", 2.0))
         hit = (t >= 0) & (t <= 1) & (np.abs(p[:, 0]) <= size / 2) & (np.abs(p[:, 1]) <= size / 2) & (t < best)
         colour = np.broadcast_to(np.asarray(obj.material.colour, np.float64), (len(x), 3)).copy()
-        texels = _texture(obj)
         if texels is not None:
             th, tw = texels.shape[:2]
             rep = obj.material.texture.repeat
@@ -76,11 +76,12 @@ def dense(scene: Scene, m: int) -> np.ndarray:
     w, h = scene.size
     a = (np.arange(m) + 0.5) / m
     out = np.empty((h, w, m, m, 3))
+    textures = [_texture(obj) for obj in scene.objects]
     for row in range(h):  # a row at a time: bounded memory
         px, sy, sx = np.meshgrid(np.arange(w), a, a, indexing="ij")
         x = (px + sx).ravel()
         y = (row + sy).ravel()
-        out[row] = radiance(scene, x, y).reshape(w, m, m, 3)
+        out[row] = radiance(scene, x, y, textures).reshape(w, m, m, 3)
     return out
 
 
