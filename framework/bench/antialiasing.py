@@ -31,12 +31,17 @@ def size(quick: bool) -> tuple[int, int]:
     return (64, 64) if quick else (128, 128)
 
 
-def methods(quick: bool) -> list[tuple[str, Antialiasing | None]]:
+# The filters, tiles and deeper adaptive levels only where texture detail shows them; the edges' scenes keep the
+# box patterns, adaptive (1, 2) and MSAA (the bench's 5-minute budget: their dense truths and 64-pass frames went)
+DETAIL = ("checker plane", "zone plate")
+
+
+def methods(quick: bool, case: str) -> list[tuple[str, Antialiasing | None]]:
     counts = (1, 4, 16) if quick else (1, 4, 16, 64)
     out: list[tuple[str, Antialiasing | None]] = [("1 sample (no antialiasing)", None)]
     for pattern in ("regular", "jittered", "random"):
         out += [(f"{pattern} {n}", Antialiasing(pattern, n, "box", 0.5, seed=7)) for n in counts if n > 1]
-    if not quick:
+    if not quick and case in DETAIL:
         out += [(f"jittered 16, {f}", Antialiasing("jittered", 16, f, r, seed=7)) for f, r in FILTERS.items()
                 if f != "box"]
         out.append(("jittered 16, tile 4", Antialiasing("jittered", 16, "box", 0.5, seed=7, tile=4)))
@@ -97,7 +102,7 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
     for name in (QUICK_CASES if quick else CASES):
         base = dataclasses.replace(load_scene(SCENES / CASES[name]), size=size)
         rows, frames = [], {}
-        for label, aa in methods(quick):
+        for label, aa in methods(quick, name):
             if aa is not None and aa.pattern == "msaa" and context.gl.info.get("GL_MAX_SAMPLES", 0) < aa.samples:
                 continue
             scene = dataclasses.replace(base, antialiasing=aa)
@@ -151,8 +156,8 @@ def markdown(section: dict) -> str:
     w, h = section["size"]
     out = [f"### Antialiasing (06)\n\n{w}×{h}, median of {section['runs']} interleaved frames; ground truth: the "
            "scene evaluated on the CPU in float64 at 16×16 samples a pixel and filtered like resolve_pixel (the "
-           "box truth of the flat-coloured star and slanted edge: each pixel's exact covered area, by polygon clipping). Each method against the truth of "
-           "its own filter; spp: samples shaded a pixel (MSAA: coverage samples, shaded once a pixel)."]
+           "box truth of the flat-coloured star and slanted edge: each pixel's exact covered area, by polygon "
+           "clipping). Each method against the truth of its own filter; spp: samples shaded a pixel (MSAA: coverage samples, shaded once a pixel)."]
     for case in section["cases"]:
         out.append(f"\n**{case['name']}** (`{case['scene']}`)\n")
         out.append("| method | filter | RMS | max | FLIP | spp | ms per frame |\n|---|---|---:|---:|---:|---:|---:|")

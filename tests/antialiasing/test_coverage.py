@@ -19,8 +19,8 @@ RED, GREEN, BLUE = np.eye(3)
 
 def _rotated(poly, degrees: float, centre=(0.5, 0.5)):
     c, s = np.cos(np.radians(degrees)), np.sin(np.radians(degrees))
-    return [(centre[0] + c * (x - centre[0]) - s * (y - centre[1]), centre[1] + s * (x - centre[0]) + c * (y - centre[1]))
-            for x, y in poly]
+    cx, cy = centre
+    return [(cx + c * (x - cx) - s * (y - cy), cy + s * (x - cx) + c * (y - cy)) for x, y in poly]
 
 
 def test_the_slides_example_pixel():

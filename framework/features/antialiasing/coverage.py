@@ -105,7 +105,8 @@ def projected(scene: Scene) -> tuple[list[Polygon], list[np.ndarray]]:
             raise ValueError("area sampling: a plane reaches behind the camera")
         ndc = clip_space[:, :3] / clip_space[:, 3:]
         window = np.column_stack([(ndc[:4, 0] + 1) * w / 2, (ndc[:4, 1] + 1) * h / 2])
-        found.append((ndc[4, 2], counter_clockwise([(float(x), float(y)) for x, y in window]), np.asarray(obj.material.colour, np.float64)))
+        quad = counter_clockwise([(float(x), float(y)) for x, y in window])
+        found.append((ndc[4, 2], quad, np.asarray(obj.material.colour, np.float64)))
     found.sort(key=lambda f: f[0])
     return [f[1] for f in found], [f[2] for f in found]
 

@@ -3,8 +3,9 @@ scene's continuous image (unlit planes, optionally with a GL_NEAREST texture: ex
 evaluated on a dense regular grid of M×M points a pixel, then filtered with the scene's filter as resolve_pixel's
 contract says (weights normalised per pixel). Under the box filter of radius ½ a flat-coloured scene (the star, the
 slanted edge) has an exact truth instead, area sampling (coverage.py: each pixel's covered area by polygon clipping);
-the slanted edge also has a closed form (`edge_coverage`), which the tests compare both with. Results are cached by the digest of what made them (the scene as read, M, this
-file's and the procedural textures' code)."""
+the slanted edge also has a closed form (`edge_coverage`), which the tests compare both with.
+Results are cached by the digest of what made them (the scene as read, M, this file's, coverage.py's and the
+procedural textures' code)."""
 
 from __future__ import annotations
 
