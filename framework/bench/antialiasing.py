@@ -196,7 +196,9 @@ def chart(section: dict, path: Path) -> None:
         for r in case["rows"]:
             if r["pattern"] in ("adaptive", "msaa") and r["filter"] == "box":
                 ax.loglog(r["spp"], r["rms"], "k*" if r["pattern"] == "adaptive" else "kx")
-                ax.annotate(r["method"], (r["spp"], r["rms"]), fontsize=7)
+                below = "spread" in r["method"]  # beside the same levels without spread: its label under it
+                ax.annotate(r["method"], (r["spp"], r["rms"]), xytext=(3, -9 if below else 3),
+                            textcoords="offset points", fontsize=7)
         ax.set_title(case["name"])
         ax.set_xlabel("samples a pixel")
         ax.grid(True, which="both", alpha=0.3)

@@ -178,6 +178,7 @@ def test_msaa_and_supersampling_converge_to_the_edges_closed_form(solution_rende
     ('pattern = "adaptive"\nlevels = [0, 2]', "start at min 1"),
     ('pattern = "jittered"\nfilter = "sinc"', "lanczos"),
     ('pattern = "adaptive"\nspread = 3', "spread"),
+    ('pattern = "jittered"\nspread = 1', "does not subdivide"),
 ])
 def test_bad_tables_are_exit_2_naming_the_key(write_scene, cli_in_process, capsys, table, phrase):
     path = write_scene("size = [8, 8]\n[antialiasing]\n" + table + "\n")
