@@ -47,7 +47,8 @@ def methods(quick: bool, case: str) -> list[tuple[str, Antialiasing | None]]:
         out.append(("jittered 16, tile 4", Antialiasing("jittered", 16, "box", 0.5, seed=7, tile=4)))
         out.append(("adaptive (1, 3)", dataclasses.replace(ADAPTIVE, levels=(1, 3))))
     out.append(("adaptive (1, 2)", ADAPTIVE))
-    out.append(("adaptive (1, 2), spread 1", dataclasses.replace(ADAPTIVE, spread=1)))
+    out.append(("adaptive (1, 2), once", dataclasses.replace(ADAPTIVE, recheck=False)))
+    out.append(("adaptive (1, 2), spread 1", dataclasses.replace(ADAPTIVE, spread=1, recheck=False)))
     out += [(f"MSAA {n}×", Antialiasing("msaa", n)) for n in ((4,) if quick else (4, 8))]
     return out
 
@@ -139,13 +140,14 @@ def _slopes(rows: list[dict], key: str = "rms") -> dict[str, float]:
 
 
 def _adaptive(cases: list[dict]) -> list[dict]:
-    """On the checker plane: adaptive (1, 2), without and with spread, against the uniform 4×4 (regular 16): error
-    and samples ratios."""
+    """On the checker plane: adaptive (1, 2) (rechecked, decided once, spread without recheck) against the uniform
+    4×4 (regular 16): error and samples ratios."""
     rows = {r["method"]: r for c in cases if c["name"] == "checker plane" for r in c["rows"]}
     u = rows.get("regular 16")
     return [{"method": m, "rms_ratio": rows[m]["rms"] / u["rms"], "samples_ratio": rows[m]["spp"] / u["spp"],
              "adaptive_spp": rows[m]["spp"], "threshold": ADAPTIVE.threshold}
-            for m in ("adaptive (1, 2)", "adaptive (1, 2), spread 1") if u is not None and m in rows]
+            for m in ("adaptive (1, 2)", "adaptive (1, 2), once", "adaptive (1, 2), spread 1")
+            if u is not None and m in rows]
 
 
 def _g(x) -> str:
@@ -196,8 +198,9 @@ def chart(section: dict, path: Path) -> None:
         for r in case["rows"]:
             if r["pattern"] in ("adaptive", "msaa") and r["filter"] == "box":
                 ax.loglog(r["spp"], r["rms"], "k*" if r["pattern"] == "adaptive" else "kx")
-                below = "spread" in r["method"]  # beside the same levels without spread: its label under it
-                ax.annotate(r["method"], (r["spp"], r["rms"]), xytext=(3, -9 if below else 3),
+                # the variants of adaptive (1, 2) sit beside it: their labels one and two lines under its own
+                dy = -18 if r["method"].endswith("spread 1") else (-9 if r["method"].endswith("once") else 3)
+                ax.annotate(r["method"], (r["spp"], r["rms"]), xytext=(3, dy),
                             textcoords="offset points", fontsize=7)
         ax.set_title(case["name"])
         ax.set_xlabel("samples a pixel")

@@ -229,9 +229,10 @@ def _check_antialiasing(aa: s.Antialiasing, t: _Table) -> None:
         raise t.error("levels", f"(min, max) = ({low}, {high}): min must not exceed max")
     if aa.tile > 1 and aa.pattern not in ("jittered", "random"):
         raise t.error("tile", f"{aa.tile}: only the jittered and random patterns differ from pixel to pixel")
-    if aa.spread > 0 and aa.pattern != "adaptive":
-        raise t.error("spread", f"{aa.spread}: spread widens adaptive supersampling's subdivision; pattern "
-                      f"\"{aa.pattern}\" does not subdivide")
+    if (aa.spread > 0 or not aa.recheck) and aa.pattern != "adaptive":
+        key = "spread" if aa.spread > 0 else "recheck"
+        raise t.error(key, f"{key} sets how adaptive supersampling subdivides; pattern \"{aa.pattern}\" does not "
+                      "subdivide")
     if aa.pattern == "adaptive" and low == 0 and high > 0:
         raise t.error("levels", "min 0 with max > 0: one sample has no neighbour to compare; start at min 1")
 

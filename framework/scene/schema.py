@@ -234,6 +234,9 @@ class Antialiasing:
     # adaptive: the pixels up to `spread` steps (left, right, down, up) from one adaptive_level subdivides subdivide
     # too; 0: only those it picks (the slides' rule)
     spread: int = key(0, Integer(0, 2))
+    # adaptive: decide a level again, until nothing changes, for the pixels whose neighbours got finer samples;
+    # false: one decision a level (the slides' rule as first stated)
+    recheck: bool = key(True, Boolean())
 
 
 @dataclass(frozen=True)

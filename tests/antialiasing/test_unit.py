@@ -117,18 +117,23 @@ def test_spread_subdivides_the_four_neighbours_still_at_the_level():
 
 
 @pytest.mark.gl
-def test_spread_catches_pixels_whose_grid_aliases_like_their_neighbours(solution_renderer):
-    """On the checker plane, the pixels adaptive (1, 2) leaves unlike the regular 4×4 are those whose 2×2 samples
-    and their neighbours' all agree; with spread 1 their neighbours' subdivision reaches them."""
+def test_recheck_and_spread_catch_pixels_whose_grid_aliases_like_their_neighbours(solution_renderer):
+    """On the checker plane, the pixels one decision a level leaves unlike the regular 4×4 are those whose 2×2
+    samples and their neighbours' all agree. Deciding again against the refined neighbours' finer samples (recheck)
+    or subdividing the neighbours of a subdivided pixel (spread 1) reaches them; recheck with fewer samples."""
     scene = load_scene(CHECKER)
     regular = solution_renderer.render(_small(scene, Antialiasing("regular", 16, "box", 0.5), (64, 64))).pixels
-    unlike, refined = [], []
-    for spread in (0, 1):
-        aa = Antialiasing("adaptive", threshold=0.05, levels=(1, 2), spread=spread)
+    unlike, refined = {}, {}
+    for label, spread, recheck in (("once", 0, False), ("spread", 1, False), ("recheck", 0, True)):
+        aa = Antialiasing("adaptive", threshold=0.05, levels=(1, 2), spread=spread, recheck=recheck)
         image = solution_renderer.render(_small(scene, aa, (64, 64)))
-        unlike.append(int((~np.isclose(image.pixels, regular, atol=1e-6).all(axis=-1)).sum()))
-        refined.append(image.metadata["counters"]["aa pixels at level 2"])
-    assert unlike[0] > 0 and unlike[1] < unlike[0] and refined[1] > refined[0]
+        c = image.metadata["counters"]
+        unlike[label] = int((~np.isclose(image.pixels, regular, atol=1e-6).all(axis=-1)).sum())
+        refined[label] = c["aa pixels at level 2"]
+        assert c["samples shaded"] == 4 * 64 * 64 + 16 * refined[label]
+        assert c["aa refining rounds at level 1"] >= 2 if recheck else c["aa refining rounds at level 1"] == 1
+    assert unlike["once"] > 0 and unlike["spread"] < unlike["once"] and unlike["recheck"] < unlike["once"]
+    assert refined["once"] < refined["recheck"] < refined["spread"]
 
 
 @pytest.mark.gl
@@ -179,6 +184,7 @@ def test_msaa_and_supersampling_converge_to_the_edges_closed_form(solution_rende
     ('pattern = "jittered"\nfilter = "sinc"', "lanczos"),
     ('pattern = "adaptive"\nspread = 3', "spread"),
     ('pattern = "jittered"\nspread = 1', "does not subdivide"),
+    ('pattern = "regular"\nsamples = 4\nrecheck = false', "does not subdivide"),
 ])
 def test_bad_tables_are_exit_2_naming_the_key(write_scene, cli_in_process, capsys, table, phrase):
     path = write_scene("size = [8, 8]\n[antialiasing]\n" + table + "\n")

@@ -27,6 +27,7 @@ class AntialiasingPlan:
     seed: int
     tile: int = 1
     spread: int = 0
+    recheck: bool = True
 
 
 class Antialiasing(Feature):
@@ -37,7 +38,7 @@ class Antialiasing(Feature):
         if aa is None:
             return None
         return AntialiasingPlan(aa.pattern, aa.samples, aa.filter, aa.radius, aa.threshold, tuple(aa.levels),
-                                aa.seed, aa.tile, aa.spread)
+                                aa.seed, aa.tile, aa.spread, aa.recheck)
 
     def passes(self, scene: Scene, plan: PlanBuilder, passes: list[PassPlan]) -> list[PassPlan]:
         aa = scene.antialiasing

@@ -146,7 +146,10 @@ def _spread(chosen: np.ndarray, level: int, spread: int) -> np.ndarray:
 
 @register("aa_adaptive")
 def adaptive(frame: Frame, step: PassPlan) -> None:
-    """Level `min` everywhere; then, level by level, the pixels adaptive_level subdivides get the next grid."""
+    """Level `min` everywhere; then, level by level, the pixels adaptive_level subdivides get the next grid. With
+    `recheck`, the pixels still at a level are decided again once their neighbours have finer samples (the border
+    samples texgl_aa_grid_sample reads are then at other positions: a texture a regular grid saw in phase in a pixel
+    and its neighbours shows there), until none more subdivides."""
     from framework.features.antialiasing.programs import decide_program, fill_program
 
     aa = frame.plan.unit("antialiasing")
@@ -171,26 +174,37 @@ def adaptive(frame: Frame, step: PassPlan) -> None:
     decide, fill = decide_program(frame), fill_program(frame)
     vao_decide, vao_fill = gl.vertex_array(decide, []), gl.vertex_array(fill, [])
     store = fbo.color_attachments[0]
+    current = np.full((h, w), low)  # each pixel's level
     for level in range(low, high):
-        levels.use()
-        gl.viewport = (0, 0, w, h)
-        gl.disable(moderngl.DEPTH_TEST)
-        store.use(0)
-        _uniforms(decide, u_samples=0, u_level=level, u_max_level=high, u_threshold=aa.threshold)
-        vao_decide.render(moderngl.TRIANGLES, vertices=3)
-        chosen = np.frombuffer(levels.read(components=1, dtype="f4"), np.float32)
-        if (chosen < 0).any():  # adaptive_level is a stub: no subdivision (the resolve shows it)
+        total = 0
+        while True:  # with recheck, until no pixel left at `level` differs from its neighbours' newer samples
+            levels.use()
+            gl.viewport = (0, 0, w, h)
+            gl.disable(moderngl.DEPTH_TEST)
+            store.use(0)
+            _uniforms(decide, u_samples=0, u_level=level, u_max_level=high, u_threshold=aa.threshold)
+            vao_decide.render(moderngl.TRIANGLES, vertices=3)
+            chosen = np.frombuffer(levels.read(components=1, dtype="f4"), np.float32)
+            if (chosen < 0).any():  # adaptive_level is a stub: no subdivision (the resolve shows it)
+                break
+            chosen = _spread(np.rint(chosen).reshape(h, w), level, aa.spread)
+            new = (chosen == level + 1) & (current == level)
+            levels.color_attachments[0].write(np.where(new, level + 1, -1).astype(np.float32).tobytes())
+            refined = int(new.sum())
+            if refined == 0:
+                break
+            current[new] = level + 1
+            total += refined
+            for k, offset in enumerate(grids[level + 1]):
+                _masked(frame, fbo, layout, k, offset, levels.color_attachments[0], level + 1, fill, vao_fill)
+            frame.counters["samples shaded"] += refined * len(grids[level + 1])
+            frame.counters["aa passes"] += len(grids[level + 1])
+            frame.counters[f"aa refining rounds at level {level}"] += 1
+            if not aa.recheck:
+                break
+        frame.counters[f"aa pixels at level {level + 1}"] = total
+        if total == 0:
             break
-        chosen = _spread(np.rint(chosen).reshape(h, w), level, aa.spread)
-        levels.color_attachments[0].write(chosen.astype(np.float32).tobytes())
-        refined = int((chosen == level + 1).sum())
-        frame.counters[f"aa pixels at level {level + 1}"] = refined
-        if refined == 0:
-            break
-        for k, offset in enumerate(grids[level + 1]):
-            _masked(frame, fbo, layout, k, offset, levels.color_attachments[0], level + 1, fill, vao_fill)
-        frame.counters["samples shaded"] += refined * len(grids[level + 1])
-        frame.counters["aa passes"] += len(grids[level + 1])
     vao_decide.release()
     vao_fill.release()
 
