@@ -32,7 +32,8 @@ def size(quick: bool) -> tuple[int, int]:
 
 
 # The filters, tiles and deeper adaptive levels only where texture detail shows them; the edges' scenes keep the
-# box patterns, adaptive (1, 2) and MSAA (the bench's 5-minute budget: their dense truths and 64-pass frames went)
+# box patterns, adaptive (1, 2) and MSAA (the bench's 5-minute budget: their dense truths and 64-pass frames went);
+# adaptive's variants (once a level, spread) on the checker plane only, where it is compared with the 4×4
 DETAIL = ("checker plane", "zone plate")
 
 
@@ -47,8 +48,9 @@ def methods(quick: bool, case: str) -> list[tuple[str, Antialiasing | None]]:
         out.append(("jittered 16, tile 4", Antialiasing("jittered", 16, "box", 0.5, seed=7, tile=4)))
         out.append(("adaptive (1, 3)", dataclasses.replace(ADAPTIVE, levels=(1, 3))))
     out.append(("adaptive (1, 2)", ADAPTIVE))
-    out.append(("adaptive (1, 2), once", dataclasses.replace(ADAPTIVE, recheck=False)))
-    out.append(("adaptive (1, 2), spread 1", dataclasses.replace(ADAPTIVE, spread=1, recheck=False)))
+    if case == "checker plane":  # the adaptive comparison's scene: its variants
+        out.append(("adaptive (1, 2), once", dataclasses.replace(ADAPTIVE, recheck=False)))
+        out.append(("adaptive (1, 2), spread 1", dataclasses.replace(ADAPTIVE, spread=1, recheck=False)))
     out += [(f"MSAA {n}×", Antialiasing("msaa", n)) for n in ((4,) if quick else (4, 8))]
     return out
 
@@ -198,10 +200,11 @@ def chart(section: dict, path: Path) -> None:
         for r in case["rows"]:
             if r["pattern"] in ("adaptive", "msaa") and r["filter"] == "box":
                 ax.loglog(r["spp"], r["rms"], "k*" if r["pattern"] == "adaptive" else "kx")
-                # the variants of adaptive (1, 2) sit beside it: their labels one and two lines under its own
-                dy = -18 if r["method"].endswith("spread 1") else (-9 if r["method"].endswith("once") else 3)
-                ax.annotate(r["method"], (r["spp"], r["rms"]), xytext=(3, dy),
-                            textcoords="offset points", fontsize=7)
+                # the variants of adaptive (1, 2) sit beside it: "once" labelled on the left, "spread 1" under
+                m = r["method"]
+                dx, dy, ha = (-3, 3, "right") if m.endswith("once") else ((3, -9, "left") if m.endswith("spread 1")
+                                                                        else (3, 3, "left"))
+                ax.annotate(m, (r["spp"], r["rms"]), xytext=(dx, dy), textcoords="offset points", fontsize=7, ha=ha)
         ax.set_title(case["name"])
         ax.set_xlabel("samples a pixel")
         ax.grid(True, which="both", alpha=0.3)
