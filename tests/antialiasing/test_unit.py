@@ -104,16 +104,15 @@ def test_adaptive_shades_the_next_level_only_where_it_subdivides(solution_render
 def test_spread_subdivides_the_four_neighbours_still_at_the_level():
     from framework.features.antialiasing.passes import _spread
 
-    chosen = np.full((5, 6), 1.0)
-    chosen[2, 2] = 2.0  # adaptive_level subdivides this one
-    chosen[0, 0] = 0.0  # done at an earlier level: stays
-    chosen[2, 3] = 0.0
-    one = _spread(chosen, 1, 1)
-    expected = chosen.copy()
-    expected[1, 2] = expected[3, 2] = expected[2, 1] = 2.0  # (2, 3) is not at level 1: not subdivided
-    assert np.array_equal(one, expected)
-    assert np.array_equal(_spread(chosen, 1, 0), chosen)
-    assert (_spread(chosen, 1, 2) == 2).sum() == 13 - 1  # the diamond of radius 2, less (2, 3)
+    picked = np.zeros((5, 6), bool)
+    picked[2, 2] = True  # adaptive_level subdivides this one
+    still = np.ones((5, 6), bool)
+    still[0, 0] = still[2, 3] = False  # done at another level: stay
+    expected = picked.copy()
+    expected[1, 2] = expected[3, 2] = expected[2, 1] = True  # (2, 3) is not at the level: not subdivided
+    assert np.array_equal(_spread(picked, still, 1), expected)
+    assert np.array_equal(_spread(picked, still, 0), picked)
+    assert _spread(picked, still, 2).sum() == 13 - 1  # the diamond of radius 2, less (2, 3)
 
 
 @pytest.mark.gl

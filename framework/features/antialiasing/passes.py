@@ -130,18 +130,17 @@ def accumulate(frame: Frame, step: PassPlan) -> None:
     frame.counters["aa passes"] += classes * count
 
 
-def _spread(chosen: np.ndarray, level: int, spread: int) -> np.ndarray:
-    """The pixels still at `level` within `spread` steps (left, right, down, up) of one adaptive_level subdivides
-    subdivide too: a regular grid can alias a texture coherently in a pixel and its neighbours (every sample of
-    both agreeing), and such pixels border the ones whose samples do differ (8 neighbours instead of 4 cost 0.4 %
-    more samples on the checker plane and caught nothing more)."""
-    refine = chosen == level + 1
-    grown = refine.copy()
+def _spread(picked: np.ndarray, eligible: np.ndarray, spread: int) -> np.ndarray:
+    """(H, W) bool: the `picked` pixels (those adaptive_level subdivides now) and the `eligible` ones (still at the
+    level) within `spread` steps (left, right, down, up) of one: a regular grid can alias a texture coherently in a
+    pixel and its neighbours (every sample of both agreeing), and such pixels border the ones whose samples do
+    differ (8 neighbours instead of 4 cost 0.4 % more samples on the checker plane and caught nothing more)."""
+    grown = picked.copy()
     for _ in range(spread):
         padded = np.pad(grown, 1)
         grown = np.logical_or.reduce([padded[1 + dy: padded.shape[0] - 1 + dy, 1 + dx: padded.shape[1] - 1 + dx]
                                       for dy, dx in ((0, 0), (-1, 0), (1, 0), (0, -1), (0, 1))])
-    return np.where(grown & (chosen == level), level + 1, chosen)
+    return picked | (grown & eligible)
 
 
 @register("aa_adaptive")
@@ -187,8 +186,8 @@ def adaptive(frame: Frame, step: PassPlan) -> None:
             chosen = np.frombuffer(levels.read(components=1, dtype="f4"), np.float32)
             if (chosen < 0).any():  # adaptive_level is a stub: no subdivision (the resolve shows it)
                 break
-            chosen = _spread(np.rint(chosen).reshape(h, w), level, aa.spread)
-            new = (chosen == level + 1) & (current == level)
+            still = current == level
+            new = _spread((np.rint(chosen).reshape(h, w) == level + 1) & still, still, aa.spread)
             levels.color_attachments[0].write(np.where(new, level + 1, -1).astype(np.float32).tobytes())
             refined = int(new.sum())
             if refined == 0:
