@@ -1,6 +1,7 @@
 """`texgl bench`'s antialiasing section (06): each pattern, filter and sample count of the solution, adaptive
 supersampling and GL's MSAA, on the four analytic scenes, against the CPU ground truth of the same filter
-(framework/features/antialiasing/truth.py; the slanted edge's box truth in closed form): RMS, max, FLIP, samples
+(framework/features/antialiasing/truth.py; the box truth of the flat-coloured star and slanted edge exact, by area
+sampling): RMS, max, FLIP, samples
 shaded a pixel, ms per frame (medians of interleaved frames); the convergence slopes (log RMS against log samples,
 least squares over 4 samples a pixel and more); adaptive against the uniform 4×4 on the checker plane; a log-log
 chart. Frames are timed in one process, all methods of a scene interleaved."""
@@ -30,27 +31,34 @@ def size(quick: bool) -> tuple[int, int]:
     return (64, 64) if quick else (128, 128)
 
 
-def methods(quick: bool) -> list[tuple[str, Antialiasing | None]]:
+# The filters, tiles and deeper adaptive levels only where texture detail shows them; the edges' scenes keep the
+# box patterns, adaptive (1, 2) and MSAA (the bench's 5-minute budget: their dense truths and 64-pass frames went);
+# adaptive's variants (once a level, spread) on the checker plane only, where it is compared with the 4×4
+DETAIL = ("checker plane", "zone plate")
+
+
+def methods(quick: bool, case: str) -> list[tuple[str, Antialiasing | None]]:
     counts = (1, 4, 16) if quick else (1, 4, 16, 64)
     out: list[tuple[str, Antialiasing | None]] = [("1 sample (no antialiasing)", None)]
     for pattern in ("regular", "jittered", "random"):
         out += [(f"{pattern} {n}", Antialiasing(pattern, n, "box", 0.5, seed=7)) for n in counts if n > 1]
-    if not quick:
+    if not quick and case in DETAIL:
         out += [(f"jittered 16, {f}", Antialiasing("jittered", 16, f, r, seed=7)) for f, r in FILTERS.items()
                 if f != "box"]
         out.append(("jittered 16, tile 4", Antialiasing("jittered", 16, "box", 0.5, seed=7, tile=4)))
         out.append(("adaptive (1, 3)", dataclasses.replace(ADAPTIVE, levels=(1, 3))))
     out.append(("adaptive (1, 2)", ADAPTIVE))
+    if case == "checker plane":  # the adaptive comparison's scene: its variants
+        out.append(("adaptive (1, 2), once", dataclasses.replace(ADAPTIVE, recheck=False)))
+        out.append(("adaptive (1, 2), spread 1", dataclasses.replace(ADAPTIVE, spread=1, recheck=False)))
     out += [(f"MSAA {n}×", Antialiasing("msaa", n)) for n in ((4,) if quick else (4, 8))]
     return out
 
 
-def _truth(scene, aa: Antialiasing | None, name: str) -> np.ndarray:
+def _truth(scene, aa: Antialiasing | None) -> np.ndarray:
     from framework.features.antialiasing import truth
 
     filt, radius = (aa.filter, aa.radius) if aa is not None and aa.pattern != "msaa" else ("box", 0.5)
-    if name == "slanted edge" and filt == "box":
-        return np.repeat(truth.edge_coverage(*slanted_edge(scene), scene.size)[..., None], 3, axis=2)
     return truth.ground_truth(scene, filt, radius)
 
 
@@ -97,12 +105,12 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
     for name in (QUICK_CASES if quick else CASES):
         base = dataclasses.replace(load_scene(SCENES / CASES[name]), size=size)
         rows, frames = [], {}
-        for label, aa in methods(quick):
+        for label, aa in methods(quick, name):
             if aa is not None and aa.pattern == "msaa" and context.gl.info.get("GL_MAX_SAMPLES", 0) < aa.samples:
                 continue
             scene = dataclasses.replace(base, antialiasing=aa)
             image = renderer.render(scene)
-            truth = _truth(base, aa, name)
+            truth = _truth(base, aa)
             err = metrics.error(image.pixels[..., :3], truth)
             shaded = image.metadata.get("counters", {}).get("samples shaded", size[0] * size[1])
             rows.append({"method": label, "pattern": aa.pattern if aa else "none",
@@ -133,14 +141,15 @@ def _slopes(rows: list[dict], key: str = "rms") -> dict[str, float]:
     return out
 
 
-def _adaptive(cases: list[dict]) -> dict | None:
-    """On the checker plane: adaptive (1, 2) against the uniform 4×4 (regular 16): error and samples ratios."""
+def _adaptive(cases: list[dict]) -> list[dict]:
+    """On the checker plane: adaptive (1, 2) (rechecked, decided once, spread without recheck) against the uniform
+    4×4 (regular 16): error and samples ratios."""
     rows = {r["method"]: r for c in cases if c["name"] == "checker plane" for r in c["rows"]}
-    a, u = rows.get("adaptive (1, 2)"), rows.get("regular 16")
-    if a is None or u is None:
-        return None
-    return {"rms_ratio": a["rms"] / u["rms"], "samples_ratio": a["spp"] / u["spp"], "adaptive_spp": a["spp"],
-            "threshold": ADAPTIVE.threshold}
+    u = rows.get("regular 16")
+    return [{"method": m, "rms_ratio": rows[m]["rms"] / u["rms"], "samples_ratio": rows[m]["spp"] / u["spp"],
+             "adaptive_spp": rows[m]["spp"], "threshold": ADAPTIVE.threshold}
+            for m in ("adaptive (1, 2)", "adaptive (1, 2), once", "adaptive (1, 2), spread 1")
+            if u is not None and m in rows]
 
 
 def _g(x) -> str:
@@ -151,8 +160,8 @@ def markdown(section: dict) -> str:
     w, h = section["size"]
     out = [f"### Antialiasing (06)\n\n{w}×{h}, median of {section['runs']} interleaved frames; ground truth: the "
            "scene evaluated on the CPU in float64 at 16×16 samples a pixel and filtered like resolve_pixel (the "
-           "slanted edge's box truth: each pixel's covered area, in closed form). Each method against the truth of "
-           "its own filter; spp: samples shaded a pixel (MSAA: coverage samples, shaded once a pixel)."]
+           "box truth of the flat-coloured star and slanted edge: each pixel's exact covered area, by polygon "
+           "clipping). Each method against the truth of its own filter; spp: samples shaded a pixel (MSAA: coverage samples, shaded once a pixel)."]
     for case in section["cases"]:
         out.append(f"\n**{case['name']}** (`{case['scene']}`)\n")
         out.append("| method | filter | RMS | max | FLIP | spp | ms per frame |\n|---|---|---:|---:|---:|---:|---:|")
@@ -167,10 +176,9 @@ def markdown(section: dict) -> str:
                               if r["pattern"] in ("regular", "jittered") and r["filter"] == "box" and r["tile"] == 1)
             out.append("\nbeyond 4 cycles a pixel (the corners, past the 8×8 grid's Nyquist limit): RMS " + shown +
                        "; slopes " + ", ".join(f"{p} {s:.2f}" for p, s in case["slopes_beyond_nyquist"].items()))
-    a = section.get("adaptive")
-    if a:
-        out.append(f"\nAdaptive (levels 1 to 2, threshold {a['threshold']}) on the checker plane: RMS "
-                   f"{a['rms_ratio']:.2f}× the uniform 4×4's with {a['samples_ratio']:.2f}× its samples "
+    for a in section.get("adaptive") or ():
+        out.append(f"\n{a['method'].capitalize()} (threshold {a['threshold']}) on the checker plane: RMS "
+                   f"{a['rms_ratio']:.3f}× the uniform 4×4's with {a['samples_ratio']:.3f}× its samples "
                    f"({a['adaptive_spp']:.2f} a pixel against 16).")
     return "\n".join(out)
 
@@ -192,7 +200,11 @@ def chart(section: dict, path: Path) -> None:
         for r in case["rows"]:
             if r["pattern"] in ("adaptive", "msaa") and r["filter"] == "box":
                 ax.loglog(r["spp"], r["rms"], "k*" if r["pattern"] == "adaptive" else "kx")
-                ax.annotate(r["method"], (r["spp"], r["rms"]), fontsize=7)
+                # the variants of adaptive (1, 2) sit beside it: "once" labelled on the left, "spread 1" under
+                m = r["method"]
+                dx, dy, ha = (-3, 3, "right") if m.endswith("once") else ((3, -9, "left") if m.endswith("spread 1")
+                                                                        else (3, 3, "left"))
+                ax.annotate(m, (r["spp"], r["rms"]), xytext=(dx, dy), textcoords="offset points", fontsize=7, ha=ha)
         ax.set_title(case["name"])
         ax.set_xlabel("samples a pixel")
         ax.grid(True, which="both", alpha=0.3)

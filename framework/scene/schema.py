@@ -269,6 +269,12 @@ class Antialiasing:
     # jittered and random: each pixel of a tile × tile block its own pattern (tile² × the passes, each masked to its
     # pixels); 1: one pattern in every pixel (the accumulation buffer's way)
     tile: int = key(1, Integer(1, 8))
+    # adaptive: the pixels up to `spread` steps (left, right, down, up) from one adaptive_level subdivides subdivide
+    # too; 0: only those it picks (the slides' rule)
+    spread: int = key(0, Integer(0, 2))
+    # adaptive: decide a level again, until nothing changes, for the pixels whose neighbours got finer samples;
+    # false: one decision a level (the slides' rule as first stated)
+    recheck: bool = key(True, Boolean())
 
 
 @dataclass(frozen=True)

@@ -101,6 +101,40 @@ def test_adaptive_shades_the_next_level_only_where_it_subdivides(solution_render
     assert same.sum() >= refined
 
 
+def test_spread_subdivides_the_four_neighbours_still_at_the_level():
+    from framework.features.antialiasing.passes import _spread
+
+    picked = np.zeros((5, 6), bool)
+    picked[2, 2] = True  # adaptive_level subdivides this one
+    still = np.ones((5, 6), bool)
+    still[0, 0] = still[2, 3] = False  # done at another level: stay
+    expected = picked.copy()
+    expected[1, 2] = expected[3, 2] = expected[2, 1] = True  # (2, 3) is not at the level: not subdivided
+    assert np.array_equal(_spread(picked, still, 1), expected)
+    assert np.array_equal(_spread(picked, still, 0), picked)
+    assert _spread(picked, still, 2).sum() == 13 - 1  # the diamond of radius 2, less (2, 3)
+
+
+@pytest.mark.gl
+def test_recheck_and_spread_catch_pixels_whose_grid_aliases_like_their_neighbours(solution_renderer):
+    """On the checker plane, the pixels one decision a level leaves unlike the regular 4×4 are those whose 2×2
+    samples and their neighbours' all agree. Deciding again against the refined neighbours' finer samples (recheck)
+    or subdividing the neighbours of a subdivided pixel (spread 1) reaches them; recheck with fewer samples."""
+    scene = load_scene(CHECKER)
+    regular = solution_renderer.render(_small(scene, Antialiasing("regular", 16, "box", 0.5), (64, 64))).pixels
+    unlike, refined = {}, {}
+    for label, spread, recheck in (("once", 0, False), ("spread", 1, False), ("recheck", 0, True)):
+        aa = Antialiasing("adaptive", threshold=0.05, levels=(1, 2), spread=spread, recheck=recheck)
+        image = solution_renderer.render(_small(scene, aa, (64, 64)))
+        c = image.metadata["counters"]
+        unlike[label] = int((~np.isclose(image.pixels, regular, atol=1e-6).all(axis=-1)).sum())
+        refined[label] = c["aa pixels at level 2"]
+        assert c["samples shaded"] == 4 * 64 * 64 + 16 * refined[label]
+        assert c["aa refining rounds at level 1"] >= 2 if recheck else c["aa refining rounds at level 1"] == 1
+    assert unlike["once"] > 0 and unlike["spread"] < unlike["once"] and unlike["recheck"] < unlike["once"]
+    assert refined["once"] < refined["recheck"] < refined["spread"]
+
+
 @pytest.mark.gl
 @pytest.mark.parametrize("filt,radius", [("box", 1.5), ("tent", 2.0), ("gaussian", 1.5), ("lanczos", 2.0)])
 def test_a_constant_image_resolves_to_its_colour(solution_renderer, write_scene, filt, radius):
@@ -147,6 +181,9 @@ def test_msaa_and_supersampling_converge_to_the_edges_closed_form(solution_rende
     ('pattern = "adaptive"\nlevels = [3, 1]', "min must not exceed max"),
     ('pattern = "adaptive"\nlevels = [0, 2]', "start at min 1"),
     ('pattern = "jittered"\nfilter = "sinc"', "lanczos"),
+    ('pattern = "adaptive"\nspread = 3', "spread"),
+    ('pattern = "jittered"\nspread = 1', "does not subdivide"),
+    ('pattern = "regular"\nsamples = 4\nrecheck = false', "does not subdivide"),
 ])
 def test_bad_tables_are_exit_2_naming_the_key(write_scene, cli_in_process, capsys, table, phrase):
     path = write_scene("size = [8, 8]\n[antialiasing]\n" + table + "\n")

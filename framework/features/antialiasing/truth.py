@@ -1,9 +1,11 @@
 """Ground truth for the antialiasing scenes, computed on the CPU in float64, independently of the GL path: the
 scene's continuous image (unlit planes, optionally with a GL_NEAREST texture: exactly what a sample sees) is
 evaluated on a dense regular grid of M×M points a pixel, then filtered with the scene's filter as resolve_pixel's
-contract says (weights normalised per pixel). The slanted edge has a closed form for the box filter (`edge_coverage`),
-which the tests compare this with. Results are cached by the digest of what made them (the scene as read, M, this
-file's and the procedural textures' code)."""
+contract says (weights normalised per pixel). Under the box filter of radius ½ a flat-coloured scene (the star, the
+slanted edge) has an exact truth instead, area sampling (coverage.py: each pixel's covered area by polygon clipping);
+the slanted edge also has a closed form (`edge_coverage`), which the tests compare both with.
+Results are cached by the digest of what made them (the scene as read, M, this file's, coverage.py's and the
+procedural textures' code)."""
 
 from __future__ import annotations
 
@@ -14,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from framework.camera import model_matrix, view_projection
+from framework.features.antialiasing import coverage
 from framework.oracles.antialiasing import weight
 from framework.scene.schema import AA_FILTERS, Scene
 from framework.textures import procedural
@@ -30,9 +33,10 @@ def _texture(obj) -> np.ndarray | None:
     return procedural.generate(tex.procedural, **dict(tex.params))[::-1].astype(np.float64)  # GL's rows: t up
 
 
-def radiance(scene: Scene, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+def radiance(scene: Scene, x: np.ndarray, y: np.ndarray, textures: list) -> np.ndarray:
     """(N, 3): the scene's colour at window points (x, y) (pixels, y up), float64: the nearest plane's unlit colour
-    × its texture's texel (GL_NEAREST), or the background."""
+    × its texture's texel (GL_NEAREST), or the background. `textures`: each object's texels (`_texture`), made once
+    by the caller for all its rows (a 2048² zone plate takes a good part of a second to generate)."""
     for obj in scene.objects:
         if obj.shape != "plane" or obj.material.shading != "unlit":
             raise ValueError("ground truth: unlit planes only")
@@ -45,7 +49,7 @@ def radiance(scene: Scene, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     d = d - o
     out = np.broadcast_to(np.asarray(scene.background, np.float64), (len(x), 3)).copy()
     best = np.full(len(x), np.inf)
-    for obj in scene.objects:
+    for obj, texels in zip(scene.objects, textures):
         m_inv = np.linalg.inv(model_matrix(obj.transform))
         oo = o @ m_inv[:3, :3].T + m_inv[:3, 3]
         dd = d @ m_inv[:3, :3].T
@@ -55,7 +59,6 @@ def radiance(scene: Scene, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         size = float(dict(obj.params).get("size", 2.0))
         hit = (t >= 0) & (t <= 1) & (np.abs(p[:, 0]) <= size / 2) & (np.abs(p[:, 1]) <= size / 2) & (t < best)
         colour = np.broadcast_to(np.asarray(obj.material.colour, np.float64), (len(x), 3)).copy()
-        texels = _texture(obj)
         if texels is not None:
             th, tw = texels.shape[:2]
             rep = obj.material.texture.repeat
@@ -74,11 +77,12 @@ def dense(scene: Scene, m: int) -> np.ndarray:
     w, h = scene.size
     a = (np.arange(m) + 0.5) / m
     out = np.empty((h, w, m, m, 3))
+    textures = [_texture(obj) for obj in scene.objects]
     for row in range(h):  # a row at a time: bounded memory
         px, sy, sx = np.meshgrid(np.arange(w), a, a, indexing="ij")
         x = (px + sx).ravel()
         y = (row + sy).ravel()
-        out[row] = radiance(scene, x, y).reshape(w, m, m, 3)
+        out[row] = radiance(scene, x, y, textures).reshape(w, m, m, 3)
     return out
 
 
@@ -105,7 +109,7 @@ def filtered(samples: np.ndarray, filt: str, radius: float) -> np.ndarray:
 def _digest(scene: Scene, m: int, *extra) -> str:
     from dataclasses import replace
 
-    code = inspect.getsource(inspect.getmodule(_digest)) + inspect.getsource(procedural)
+    code = inspect.getsource(inspect.getmodule(_digest)) + inspect.getsource(procedural) + inspect.getsource(coverage)
     key = repr((replace(scene, path=Path(scene.path).name, antialiasing=None), m, *extra))
     return hashlib.blake2b((code + key).encode(), digest_size=12).hexdigest()
 
@@ -115,10 +119,16 @@ _DENSE: dict[str, np.ndarray] = {}  # the last scene's dense samples: its filter
 
 def ground_truth(scene: Scene, filt: str = "box", radius: float = 0.5, m: int = 16) -> np.ndarray:
     """(H, W, 3) float64, top row first (as `Image.pixels`): the scene's converged image under this filter, from
-    M×M samples a pixel; cached under ~/.cache/texgl/aa_truth by the digest of its sources."""
+    M×M samples a pixel, or exact (area sampling) for a flat-coloured scene under the box of radius ½; cached under
+    ~/.cache/texgl/aa_truth by the digest of its sources."""
     path = CACHE / f"{_digest(scene, m, filt, radius)}.npy"
     if path.is_file():
         return np.load(path)
+    if filt == "box" and radius == 0.5 and coverage.applies(scene):
+        out = coverage.image(scene)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        np.save(path, out)
+        return out
     key = _digest(scene, m)
     if key not in _DENSE:
         _DENSE.clear()
