@@ -80,12 +80,25 @@ def apply(file: str, edits: list[tuple[str, str]]) -> str:
     return text
 
 
-def write(folder: Path, file: str, edits: list[tuple[str, str]]) -> Path:
-    """A hook folder: the solution's two files, `file` edited."""
+def write(folder: Path, *variants: tuple[str, list[tuple[str, str]]]) -> Path:
+    """A hook folder: the solution's two files with every variant's edits made (variants that edit different
+    lines: one grading checks them all, each keeping every point)."""
     folder.mkdir(parents=True, exist_ok=True)
     for name in ("prefilter.glsl", "prefilter.py"):
-        (folder / name).write_text(apply(name, edits) if name == file else (SOLUTION_DIR / name).read_text())
+        edits = [edit for file, file_edits in variants if file == name for edit in file_edits]
+        (folder / name).write_text(apply(name, edits))
     return folder
+
+
+# The variants graded together: within a group no two edit the same lines (grading is the expensive part).
+GROUPS: list[tuple[str, ...]] = [
+    ("λ at the lower end, f = max(m_u, m_v)", "nearest-mip d = ⌊λ + ½⌋", "trilinear blend written out",
+     "RIP λ as the max of the logs", "SAT corners subtracted in pairs", "build_sat with a smaller scale, 2^(52 − bits − k)"),
+    ("λ at the upper end, f = m_u + m_v", "nearest-mip d = round(λ)", "SAT average: / area, then / scale",
+     "build_sat sums along x first"),
+    ("λ = ½·log2 ρ²", "pyramid averaged in float32"),
+    ("upper-end λ with ⌊λ + ½⌋",),
+]
 
 
 def render_metrics(result) -> str:
