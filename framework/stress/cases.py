@@ -13,7 +13,7 @@ import numpy as np
 
 from framework.features.antialiasing.stress import filter_cases
 from framework.oracles import bump, mapping, reconstruction
-from framework.stress import environment, prefiltering, solid
+from framework.stress import environment, heights, patterns, prefiltering, solid
 from framework.stress.inputs import F32, INF
 from framework.stress.inputs import reduced as _reduced
 from framework.stress.inputs import texture as _texture
@@ -229,6 +229,7 @@ BUILDERS: dict[str, Callable[[], Iterable[Group]]] = {
     # 04_bump
     "bump_normal": bump_cases,
     "displace": displace_cases,
+    "height_gradients": heights.height_gradient_cases,  # framework/stress/heights.py
     **solid.BUILDERS,  # 07_solid (framework/stress/solid.py)
     # 05_environment
     "reflect_dir": environment.reflect_cases,
@@ -237,6 +238,9 @@ BUILDERS: dict[str, Callable[[], Iterable[Group]]] = {
     "sample_cube": environment.lookup_cases,
     "sample_sphere_map": environment.sphere_lookup_cases,
     "filter_weight": filter_cases,  # 06_antialiasing
+    "regular_pattern": lambda: patterns.pattern_cases("regular_pattern"),  # framework/stress/patterns.py
+    "jittered_pattern": lambda: patterns.pattern_cases("jittered_pattern"),
+    "random_pattern": lambda: patterns.pattern_cases("random_pattern"),
 }
 
 # Groups too big for the tests (GiBs, minutes): `texgl stress` runs them after BUILDERS' groups of the same hook

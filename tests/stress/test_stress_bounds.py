@@ -65,6 +65,7 @@ BOUNDS = {
     "build_mip_pyramid": lambda o: 16 * F24, "build_rip_map": lambda o: 16 * F24,
     "seamless_gradients": lambda o: 16 * 2.0**-23,
     "bump_normal": lambda o: 2e-6, "displace": lambda o: 2 * F24,  # 04: a unit vector's components; p + d·n
+    "height_gradients": lambda o: F24,  # relative: the float64 difference rounded once to float32
     # 07_solid: the point within 1e-6 of cond(M)·|p|; turbulence within 2e-6 (the noise's float32 arithmetic);
     # octave_limit within 1e-6; marble and wood within 1e-5 for |p| ≤ 4 and 2e-3 to |p| = 1e3 (the phase's
     # rounding: 4 ulps of 8e3); sample_volume's weights as bilinear's, 2 ulps of the largest texel coordinate.
@@ -78,6 +79,8 @@ BOUNDS = {
     "sample_sphere_map": lambda o: 4 * _texels(o.label) * F24 + 1e-6,
     # 06: the Gaussian's weight steps by exp(−4.5) at its cut (|d| = radius, where one ulp of length(d) picks the side)
     "filter_weight": lambda o: float(np.exp(-4.5)) + 1e-6 if o.label.startswith("gaussian") else 2.5e-7,
+    # the regular grid within an ulp of float64 (the jittered and random ones promise only their strata: no bound)
+    "regular_pattern": lambda o: 2.0**-52, "jittered_pattern": lambda o: 0.5, "random_pattern": lambda o: 0.5,
 }
 
 
