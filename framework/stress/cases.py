@@ -13,7 +13,7 @@ import numpy as np
 
 from framework.features.antialiasing.stress import filter_cases
 from framework.oracles import bump, mapping, reconstruction
-from framework.stress import environment, heights, patterns, prefiltering, solid
+from framework.stress import environment, heights, patterns, prefiltering, resolve, solid
 from framework.stress.inputs import F32, INF
 from framework.stress.inputs import reduced as _reduced
 from framework.stress.inputs import texture as _texture
@@ -241,6 +241,8 @@ BUILDERS: dict[str, Callable[[], Iterable[Group]]] = {
     "regular_pattern": lambda: patterns.pattern_cases("regular_pattern"),  # framework/stress/patterns.py
     "jittered_pattern": lambda: patterns.pattern_cases("jittered_pattern"),
     "random_pattern": lambda: patterns.pattern_cases("random_pattern"),
+    "resolve_pixel": resolve.resolve_cases,  # framework/stress/resolve.py
+    "adaptive_level": resolve.adaptive_cases,
 }
 
 # Groups too big for the tests (GiBs, minutes): `texgl stress` runs them after BUILDERS' groups of the same hook

@@ -80,6 +80,8 @@ BOUNDS = {
     # 06: the Gaussian's weight steps by exp(−4.5) at its cut (|d| = radius, where one ulp of length(d) picks the side)
     "filter_weight": lambda o: float(np.exp(-4.5)) + 1e-6 if o.label.startswith("gaussian") else 2.5e-7,
     # the regular grid within an ulp of float64 (the jittered and random ones promise only their strata: no bound)
+    # resolve_pixel within 2e-6 of max(1, max|colour|) (float32 sums of ≤ 400 weighted samples); adaptive_level exact
+    "resolve_pixel": lambda o: 2e-6, "adaptive_level": lambda o: 0.0,
     "regular_pattern": lambda o: 2.0**-52, "jittered_pattern": lambda o: 0.5, "random_pattern": lambda o: 0.5,
 }
 
