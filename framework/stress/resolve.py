@@ -19,6 +19,7 @@ import numpy as np
 from framework.features.antialiasing.store import store_array
 from framework.oracles import antialiasing as oracle
 from framework.oracles.antialiasing import FILTERS
+from framework.stress.inputs import ulps
 from framework.stress.model import Group
 
 F32 = np.float32
@@ -26,10 +27,11 @@ RADII = (0.5, 1.0, 1.5, 2.0)
 W, H = 7, 9
 
 
-def _ulps3(x: float) -> np.ndarray:
-    """x as float32 and its neighbours one ulp below and above."""
-    x = F32(x)
-    return np.array([np.nextafter(x, F32(-np.inf)), x, np.nextafter(x, F32(np.inf))], F32)
+def _edge_positions(radius: float) -> np.ndarray:
+    """(3,) float32 x positions in [0, 1) putting a sample at offset `radius` (x = frac(radius + ½)) and one ulp
+    of x either side (at 0: the smallest normal above; below 0, the previous pixel's last float32 below 1)."""
+    x = ulps(np.array([(radius + 0.5) % 1.0]))
+    return np.where(x < 0, np.nextafter(F32(1), F32(0)), x).astype(F32)
 
 
 def _every_pixel(w: int, h: int, radius: float, kinds=range(len(FILTERS))) -> np.ndarray:
@@ -66,14 +68,13 @@ def resolve_cases() -> list[Group]:
     out.append(_resolve_group("HDR and negative colours (±1e4), 16 jittered samples, radii ½ … 2",
                               hdr, np.zeros((H, W, 16), int), jittered,
                               np.vstack([_every_pixel(W, H, r) for r in RADII])))
-    for r in RADII:  # a sample at offset q + px − (x + ½) = radius + (−1, 0, 1) ulps of it: px = frac(r + ½ + ·)
-        px = np.mod((r + 0.5) + np.array([-1.0, 0.0, 1.0]) * float(np.spacing(F32(r))), 1.0)  # in [0, 1)
-        positions = np.stack([px.astype(F32), np.full(3, 0.5, F32)], axis=1)[:, None, :]
+    for r in RADII:  # a sample at offset q + px − (x + ½) = radius, px = frac(r + ½), and px one ulp either side
+        positions = np.stack([_edge_positions(r), np.full(3, 0.5, F32)], axis=1)[:, None, :]
         grids = np.broadcast_to((np.arange(H) % 3)[:, None, None], (H, W, 1)).copy()  # row y: grid y mod 3
         out.append(_resolve_group(f"samples at the support's edge ± 1 ulp, radius {r}", one, grids, positions,
                                   _every_pixel(W, H, r), exact=False))
     # Σ w ≈ 0: own sample missing (checkerboard of missing pixels), the neighbours' at x offsets ∓1 ± ulps
-    positions = np.stack([_ulps3(0.5), np.full(3, 0.5, F32)], axis=1)[:, None, :]
+    positions = np.stack([ulps(np.array([0.5])), np.full(3, 0.5, F32)], axis=1)[:, None, :]
     grids = np.broadcast_to((np.arange(H) % 3)[:, None, None], (H, W, 1)).copy()
     ys, xs = np.mgrid[0:H, 0:W]
     grids[(xs + ys) % 2 == 0] = -1
@@ -117,7 +118,7 @@ def adaptive_cases() -> list[Group]:
         ys, xs = np.mgrid[0:6, 0:5]
         step[ys, xs, hit, rng.integers(0, 3, (6, 5))] += d
         out.append(_adaptive_group(f"level {level}: a difference at the threshold ± 1 ulp", step, level,
-                                   _ulps3(d), level + 1))
+                                   ulps(np.array([d])), level + 1))
         special = flat.copy()
         special[ys, xs, hit] = rng.choice([np.nan, np.inf, -np.inf], (6, 5))[..., None]
         out.append(_adaptive_group(f"level {level}: NaN and ±Inf colours (range only)", special, level,

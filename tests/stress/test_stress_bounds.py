@@ -126,3 +126,19 @@ def test_the_sat_bound_holds_on_a_larger_table(gl_context):
     outcomes = [measure.run(prober, SOLUTIONS, g) for g in prefiltering.sat_box_cases((512,))]
     assert len(outcomes) == 5 and all(o.nonfinite == o.out_of_range == 0 for o in outcomes)
     assert max(o.max_error for o in outcomes) <= 2.0**-21 + 512 * 512 * 2.0**-61
+
+
+def test_the_edge_inputs_of_04_and_06_are_among_the_cases(groups):
+    """height_gradients on 1×1, 1×N and N×1, heights to 1e30, scales 1e-30 and 1e20, both wraps; the patterns for
+    n = 1 … 16 with seeds 0 and 2³¹−1; resolve_pixel with a sample one ulp either side of a support's edge."""
+    shown = np.concatenate([g.shown for g in groups["height_gradients"]])  # (H, W, height, scale, wrap)
+    sizes = {(int(h), int(w)) for h, w in shown[:, :2]}
+    assert {(1, 1), (1, 9), (9, 1)} <= sizes and np.abs(shown[:, 2]).max() >= 1e29
+    assert {np.float32(1e-30), np.float32(1e20)} <= set(shown[:, 3].astype(np.float32)) and set(shown[:, 4]) == {0, 1}
+    for hook in ("regular_pattern", "jittered_pattern", "random_pattern"):
+        p = np.concatenate([g.shown for g in groups[hook]])  # (n, pixels, seed)
+        assert set(p[:, 0]) == set(range(1, 17)) and set(p[:, 2]) == {0, 2**31 - 1}
+    edge = {g.label: g.texture[1:4, 0, 0] for g in groups["resolve_pixel"] if "edge" in g.label}  # the store's x
+    half, below_one = np.float32(0.5), np.nextafter(np.float32(1), np.float32(0))
+    assert list(edge["samples at the support's edge ± 1 ulp, radius 1.0"]) == [half, half + 2**-24, half - 2**-25]
+    assert list(edge["samples at the support's edge ± 1 ulp, radius 0.5"]) == [0, 2**-126, below_one]
