@@ -65,6 +65,7 @@ BOUNDS = {
     "build_mip_pyramid": lambda o: 16 * F24, "build_rip_map": lambda o: 16 * F24,
     "seamless_gradients": lambda o: 16 * 2.0**-23,
     "bump_normal": lambda o: 2e-6, "displace": lambda o: 2 * F24,  # 04: a unit vector's components; p + d·n
+    "height_gradients": lambda o: F24,  # relative: the float64 difference rounded once to float32
     # 07_solid: the point within 1e-6 of cond(M)·|p|; turbulence within 2e-6 (the noise's float32 arithmetic);
     # octave_limit within 1e-6; marble and wood within 1e-5 for |p| ≤ 4 and 2e-3 to |p| = 1e3 (the phase's
     # rounding: 4 ulps of 8e3); sample_volume's weights as bilinear's, 2 ulps of the largest texel coordinate.
@@ -78,6 +79,10 @@ BOUNDS = {
     "sample_sphere_map": lambda o: 4 * _texels(o.label) * F24 + 1e-6,
     # 06: the Gaussian's weight steps by exp(−4.5) at its cut (|d| = radius, where one ulp of length(d) picks the side)
     "filter_weight": lambda o: float(np.exp(-4.5)) + 1e-6 if o.label.startswith("gaussian") else 2.5e-7,
+    # the regular grid within an ulp of float64 (the jittered and random ones promise only their strata: no bound)
+    # resolve_pixel within 2e-6 of max(1, max|colour|) (float32 sums of ≤ 400 weighted samples); adaptive_level exact
+    "resolve_pixel": lambda o: 2e-6, "adaptive_level": lambda o: 0.0,
+    "regular_pattern": lambda o: 2.0**-52, "jittered_pattern": lambda o: 0.5, "random_pattern": lambda o: 0.5,
 }
 
 
@@ -121,3 +126,19 @@ def test_the_sat_bound_holds_on_a_larger_table(gl_context):
     outcomes = [measure.run(prober, SOLUTIONS, g) for g in prefiltering.sat_box_cases((512,))]
     assert len(outcomes) == 5 and all(o.nonfinite == o.out_of_range == 0 for o in outcomes)
     assert max(o.max_error for o in outcomes) <= 2.0**-21 + 512 * 512 * 2.0**-61
+
+
+def test_the_edge_inputs_of_04_and_06_are_among_the_cases(groups):
+    """height_gradients on 1×1, 1×N and N×1, heights to 1e30, scales 1e-30 and 1e20, both wraps; the patterns for
+    n = 1 … 16 with seeds 0 and 2³¹−1; resolve_pixel with a sample one ulp either side of a support's edge."""
+    shown = np.concatenate([g.shown for g in groups["height_gradients"]])  # (H, W, height, scale, wrap)
+    sizes = {(int(h), int(w)) for h, w in shown[:, :2]}
+    assert {(1, 1), (1, 9), (9, 1)} <= sizes and np.abs(shown[:, 2]).max() >= 1e29
+    assert {np.float32(1e-30), np.float32(1e20)} <= set(shown[:, 3].astype(np.float32)) and set(shown[:, 4]) == {0, 1}
+    for hook in ("regular_pattern", "jittered_pattern", "random_pattern"):
+        p = np.concatenate([g.shown for g in groups[hook]])  # (n, pixels, seed)
+        assert set(p[:, 0]) == set(range(1, 17)) and set(p[:, 2]) == {0, 2**31 - 1}
+    edge = {g.label: g.texture[1:4, 0, 0] for g in groups["resolve_pixel"] if "edge" in g.label}  # the store's x
+    half, below_one = np.float32(0.5), np.nextafter(np.float32(1), np.float32(0))
+    assert list(edge["samples at the support's edge ± 1 ulp, radius 1.0"]) == [half, half + 2**-24, half - 2**-25]
+    assert list(edge["samples at the support's edge ± 1 ulp, radius 0.5"]) == [0, 2**-126, below_one]
