@@ -37,6 +37,14 @@ def fresh_renderer(gl_context):
     return Renderer(gl_context)
 
 
+@pytest.fixture(scope="session")
+def prober(gl_context):
+    """One Prober (hooks probed on the GL device) on the session's context, for every test folder."""
+    from framework.probe import Prober
+
+    return Prober(gl_context.gl)
+
+
 @pytest.fixture
 def write_scene(tmp_path):
     """write_scene(toml_text, name="scene.toml") → the path of the scene file, in tmp_path."""
