@@ -1,6 +1,6 @@
 # The two commands of the README: `make demo` (set up, render the demo scenes, grade the solutions and the
 # stubs of every assignment, 01_mapping to 07_solid, into out/grade/; in the student package, which has
-# no solutions/, the stubs only) and `make test`.
+# no solutions/, the student's own work, into out/grade/ASSIGNMENT/submission/) and `make test`.
 # Each installs what is missing: Debian packages (Mesa's EGL, llvmpipe, OSMesa) and a virtual environment.
 # Debian's interpreter when there is one: the grader's worker drops to `nobody`, who must be able to run the
 # venv's interpreter (a pyenv or conda Python under /root, mode 700, is out of its reach).
@@ -17,7 +17,7 @@ demo: setup
 	@# grade exits 1 when a test fails (the stubs fail them all): only an exit code over 1 stops the demo
 	@for a in $(ASSIGNMENTS); do for who in solutions assignments; do \
 		[ -d $$who/$$a ] || continue; \
-		d=out/grade/$$a/$$( [ $$who = solutions ] && echo solutions || echo stubs ); \
+		d=out/grade/$$a/$$( [ $$who = solutions ] && echo solutions || { [ -d solutions ] && echo stubs || echo submission; } ); \
 		mkdir -p $$d; $(BIN)/texgl grade $$a --submission $$who/$$a --hidden --artifacts $$d/images \
 			--results $$d/results.json --junit $$d/junit.xml --report $$d/report.html > $$d/table.txt; \
 		code=$$?; grep " / " $$d/table.txt | tail -n 1; echo "  report: $$d/report.html"; \
@@ -25,13 +25,21 @@ demo: setup
 	done; done
 
 # The project's tests; in the student package (no tests/), the public autograder tests of every assignment
-# (each one's score, then the worst exit code: 1 while a test fails or is not implemented).
+# (each one's score, a summary line, then the worst exit code: 1 while a test fails or is not implemented, which
+# make reports as "Error 1" after the summary).
 test: setup
 	@if [ -d tests ]; then $(BIN)/pytest -q; else \
-		mkdir -p out; status=0; for a in $(ASSIGNMENTS); do \
-			$(BIN)/texgl grade $$a > out/grade-$$a.txt; code=$$?; grep " / " out/grade-$$a.txt | tail -n 1; \
-			[ $$code -le $$status ] || status=$$code; \
-		done; exit $$status; fi
+		mkdir -p out; status=0; done=0; for a in $(ASSIGNMENTS); do \
+			$(BIN)/texgl grade $$a > out/grade-$$a.txt; code=$$?; \
+			echo "$$a: $$(grep " / " out/grade-$$a.txt | tail -n 1)"; \
+			[ $$code -ne 0 ] || done=$$((done + 1)); [ $$code -le $$status ] || status=$$code; \
+		done; \
+		if [ $$status -eq 0 ]; then echo "make test: every public test of every assignment passes"; \
+		elif [ $$status -eq 1 ]; then echo "make test: the set-up works; $$done of $(words $(ASSIGNMENTS)) assignments pass" \
+			"every public test, the others have hooks left to write or to fix (out/grade/ASSIGNMENT/report.html)," \
+			"so make says Error 1 below"; \
+		else echo "make test: texgl grade could not run (exit $$status): see out/grade-ASSIGNMENT.txt"; fi; \
+		exit $$status; fi
 
 setup: system $(VENV)/.installed
 

@@ -46,7 +46,12 @@ def grade_command(args: argparse.Namespace) -> int:
     except WorkerError as error:
         raise TexglError(f"the grading worker failed: {error}") from None
     print(table(result))
-    for option, writer in ((args.results, write_results), (args.junit, write_junit), (args.report, write_html)):
+    # the HTML report and results.json by default (`texgl serve` shows the last grade's failing probes)
+    own = Path("out/grade") / args.assignment
+    report, results = args.report or own / "report.html", args.results or own / "results.json"
+    if not (args.report and args.results):
+        own.mkdir(parents=True, exist_ok=True)
+    for option, writer in ((results, write_results), (args.junit, write_junit), (report, write_html)):
         if option:
             writer(result, Path(option))
             print(f"wrote {option}")

@@ -108,9 +108,20 @@ def cmd_render(args: argparse.Namespace) -> int:
     return 0
 
 
+def require_display(command: str) -> None:
+    """A window needs an X or Wayland display: without one, glfw prints its own error before ours."""
+    import os
+
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise TexglError(f"texgl {command} opens a window and there is no display here (DISPLAY is not set): run "
+                         f"`xvfb-run -a texgl {command} ...` for a virtual one, or `texgl serve SCENE` and open the "
+                         "page it prints in a browser")
+
+
 def cmd_view(args: argparse.Namespace) -> int:
     from framework.viewer import view
 
+    require_display("view")
     hooks = _hooks(args)
     screenshot = Path(args.screenshot) if args.screenshot else None
     return view(Path(args.scene), hooks, frames=args.frames, screenshot=screenshot)
@@ -269,8 +280,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("grade", help="grade a submission: table, score, results.json, JUnit, HTML report")
     p.add_argument("assignment", metavar="ASSIGNMENT")
     p.add_argument("--submission", metavar="DIR", help="the hook folder (default assignments/ASSIGNMENT)")
-    p.add_argument("--results", metavar="FILE", help="write Gradescope's results.json")
-    p.add_argument("--report", metavar="FILE", help="write the HTML report")
+    p.add_argument("--results", metavar="FILE", help="write Gradescope's results.json (default "
+                   "out/grade/ASSIGNMENT/results.json)")
+    p.add_argument("--report", metavar="FILE", help="write the HTML report (default out/grade/ASSIGNMENT/report.html)")
     p.add_argument("--junit", metavar="FILE", help="write JUnit XML")
     p.add_argument("--hidden", action="store_true", help="run the hidden tests too")
     p.add_argument("--artifacts", metavar="DIR", help="where diff images go (default out/grade)")
@@ -318,6 +330,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     stress_arguments(p)
     p.set_defaults(run=cmd_stress)
+    for p in sub.choices.values():  # `texgl grade X --verbose` as well as `texgl --verbose grade X`
+        p.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
     return parser
 
 

@@ -29,7 +29,7 @@ from framework.errors import TexglError
 from framework.hooks import ROOT
 
 TOP_FILES = ["pyproject.toml", "Makefile", ".gitignore"]
-TOP_FOLDERS = ["framework", "scenes", "assignments", "docs"]  # docs/bench: the chart the READMEs show
+TOP_FOLDERS = ["framework", "scenes", "assignments"]  # not docs/: the instructors' measurements
 STUDENT_README = "framework/student_readme"  # README.md and README.fr.md: the package's top-level READMEs
 ORACLES = "framework/oracles/"
 ORACLES_SHIPPED = {"framework/oracles/__init__.py", "framework/oracles/expect.py"}  # the acceptance model

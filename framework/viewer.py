@@ -53,8 +53,11 @@ def view(scene_path: Path, hooks, *, frames: int | None = None, screenshot: Path
 
     from framework.scene import load_scene
 
+    glfw.ERROR_REPORTING = "ignore"  # its warning would come before ours, which says what to do
     if not glfw.init():
-        raise TexglError("no window system: texgl view needs a display (run it under xvfb-run, or use texgl render)")
+        raise TexglError("no window system: texgl view cannot open the display (run it under `xvfb-run -a`, or use "
+                         "`texgl serve SCENE` and a browser)")
+    glfw.ERROR_REPORTING = "warn"
     try:
         size = load_scene(scene_path).size
         for hint, value in ((glfw.CONTEXT_VERSION_MAJOR, 4), (glfw.CONTEXT_VERSION_MINOR, 5),

@@ -1,5 +1,5 @@
-"""The bench block of the READMEs: the top README and each assignment's (solutions/*/README.md and README.fr.md,
-from which `texgl handout --stubs` makes assignments/), between `<!-- bench:begin sources=DIGEST -->` and
+"""The bench block: in docs/bench.md (the instructors' measurements; the top README links to it, the handouts,
+which are the students', carry no bench tables), between `<!-- bench:begin sources=DIGEST -->` and
 `<!-- bench:end -->`. DIGEST is of the files the figures come from (the bench's code, the render code, the
 solutions' hooks, the bench scenes and their textures), so a test can say the block is stale without timing
 anything: the timings themselves differ on every run and are never compared."""
@@ -20,27 +20,19 @@ SOURCES = ("framework/bench", "framework/renderer.py", "framework/plan", "framew
            "scenes/07_solid/marble_teapot.toml", "scenes/06_antialiasing")
 CODE = {".py", ".glsl", ".toml", ".png"}
 BLOCK = re.compile(r"<!-- bench:begin sources=(?P<digest>[0-9a-f]*) -->\n.*?<!-- bench:end -->", re.S)
-HEADING = {"README.fr.md": "## Temps de calcul contre erreur (`texgl bench`)",
-           "README.md": "## Run time against error (`texgl bench`)"}
-INTRO = {"README.fr.md": (
-    "Chaque méthode de filtrage (celles de GL et les hooks des solutions) sur trois scènes, contre une vérité "
-    "terrain (exacte, calculée en float64 sans GL, pour le damier ; suréchantillonnée sinon) : erreur RMS, max et FLIP, ms par image (médiane, mesures entrelacées dans un "
-    "seul processus), texels lus par pixel ; puis ce que coûte chaque fonctionnalité. `.venv/bin/texgl bench "
-    "--out out/bench` (moins de 5 min sur 2 cœurs, `--quick` moins de 1 min) écrit bench.json, bench.md et "
-    "pareto.png ; `texgl bench --update-readmes` récrit ce bloc (tableaux en anglais) et docs/bench/, et un "
-    "test échoue quand leurs sources ont changé depuis. Les ms sont celles de cette machine ; les rapports "
-    "se comparent d'une machine à l'autre."),
-         "README.md": (
+HEADING = "## Run time against error (`texgl bench`)"
+INTRO = (
     "Every filtering method (GL's and the solutions' hooks) on three scenes against a ground truth (in closed form, "
     "float64 without GL, for the checker plane; supersampled elsewhere): RMS, max and FLIP error, ms per frame (medians, all methods interleaved in one process), texels fetched "
     "per pixel; then what each feature costs. `.venv/bin/texgl bench --out out/bench` (under 5 min on 2 cores, "
     "`--quick` under 1) writes bench.json, bench.md and pareto.png; `texgl bench --update-readmes` rewrites this "
     "block and docs/bench/, and a test fails when their sources have changed since. The milliseconds are this "
-    "machine's; the ratios are what compares across machines.")}
+    "machine's; the ratios are what compares across machines.")
 
 
 def readmes() -> list[Path]:
-    return [ROOT / "README.md", *sorted(ROOT.glob("solutions/*/README.md")), *sorted(ROOT.glob("solutions/*/README.fr.md"))]
+    """Where the block goes: docs/bench.md, the instructors' (the handouts are the students': no bench tables)."""
+    return [ROOT / "docs" / "bench.md"]
 
 
 def _files(entry: str) -> list[Path]:
@@ -66,8 +58,8 @@ def recorded(text: str) -> str | None:
 
 
 def block(path: Path, tables: str, sources: str) -> str:
-    chart = Path("docs/bench/pareto.png") if path.parent == ROOT else Path("../../docs/bench/pareto.png")
-    return (f"<!-- bench:begin sources={sources} -->\n{HEADING[path.name]}\n\n{INTRO[path.name]}\n\n"
+    chart = CHART.relative_to(path.parent)
+    return (f"<!-- bench:begin sources={sources} -->\n{HEADING}\n\n{INTRO}\n\n"
             f"![error against time, Pareto front marked]({chart.as_posix()})\n\n{tables}\n<!-- bench:end -->")
 
 
@@ -77,8 +69,9 @@ def with_block(text: str, new: str) -> str:
 
 
 def update(tables: str) -> list[Path]:
-    """Replace (or append) the block in every README; the paths written."""
+    """Replace (or append) the block in every file of readmes(); the paths written."""
     sources = digest()
     for path in readmes():
-        path.write_text(with_block(path.read_text(), block(path, tables, sources)))
+        old = path.read_text() if path.is_file() else "# Measurements: `texgl bench`\n"
+        path.write_text(with_block(old, block(path, tables, sources)))
     return readmes()

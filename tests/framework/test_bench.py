@@ -53,14 +53,15 @@ def test_the_readme_block_is_replaced_or_appended():
     assert readmes.recorded(replaced) == "cd34" and "old" not in replaced and replaced.count("bench:begin") == 1
 
 
-def test_the_readme_blocks_are_current():
+def test_the_bench_block_is_current_and_only_in_docs():
     """Stale when a source of the figures changed (the bench, the render code, a solution, a scene): run
-    `texgl bench --update-readmes`, then `texgl handout --stubs`, and commit what they write."""
+    `texgl bench --update-readmes` and commit what it writes. The handouts (the students') carry no block."""
     current = readmes.digest()
-    paths = readmes.readmes() + sorted(ROOT.glob("assignments/*/README*.md"))
-    stale = [p.relative_to(ROOT).as_posix() for p in paths if readmes.recorded(p.read_text()) != current]
+    stale = [p.relative_to(ROOT).as_posix() for p in readmes.readmes() if readmes.recorded(p.read_text()) != current]
     assert not stale, f"bench block stale or missing in {stale}: run texgl bench --update-readmes"
     assert readmes.CHART.is_file() and readmes.JSON.is_file()
+    handouts = [ROOT / "README.md", *ROOT.glob("solutions/*/README*.md"), *ROOT.glob("assignments/*/README*.md")]
+    assert [p for p in handouts if "bench:begin" in p.read_text()] == []
 
 
 @pytest.mark.gl

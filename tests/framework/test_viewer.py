@@ -29,9 +29,12 @@ def test_window_shows_the_rendered_image(tmp_path):
     assert np.array_equal(_pixels(shot), _pixels(render))
 
 
-def test_no_display_is_a_clear_error(tmp_path):
+def test_no_display_is_one_clear_line(tmp_path):
+    """No DISPLAY, or one that cannot be opened: one line that says what to do (exit 2), no GLFWError first."""
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    result = subprocess.run([*TEXGL, "view", str(ROOT / "scenes" / "sphere.toml")], cwd=ROOT, env=env,
-                            capture_output=True, text=True, timeout=60)
-    assert result.returncode == 2
-    assert "no window system" in result.stderr and "Traceback" not in result.stderr
+    for extra, says in (({}, "there is no display here"), ({"DISPLAY": ":97"}, "cannot open the display")):
+        result = subprocess.run([*TEXGL, "view", str(ROOT / "scenes" / "sphere.toml")], cwd=ROOT, env={**env, **extra},
+                                capture_output=True, text=True, timeout=60)
+        assert result.returncode == 2, result.stderr
+        lines = result.stderr.splitlines()
+        assert len(lines) == 1 and says in lines[0] and "xvfb-run" in lines[0] and "texgl serve" in lines[0], lines
