@@ -7,7 +7,8 @@
 PYTHON ?= $(shell [ -x /usr/bin/python3 ] && echo /usr/bin/python3 || echo python3)
 VENV := .venv
 BIN := $(VENV)/bin
-DEBIAN_PACKAGES := python3-venv libegl1 libgl1-mesa-dri libosmesa6 xvfb xauth bubblewrap
+# chromium: the project's tests of `texgl serve`'s page (Playwright drives it); the student package has no tests/
+DEBIAN_PACKAGES := python3-venv libegl1 libgl1-mesa-dri libosmesa6 xvfb xauth bubblewrap $(if $(wildcard tests),chromium)
 ASSIGNMENTS := $(notdir $(wildcard autograder/tests/0*))
 
 .PHONY: demo test setup system clean

@@ -119,12 +119,27 @@ def require_display(command: str) -> None:
 
 
 def cmd_view(args: argparse.Namespace) -> int:
-    from framework.viewer import view
+    from framework.look import target
+    from framework.viewer import KEYS, view
 
+    if unknown := sorted(set(args.keys) - set(KEYS)):
+        raise TexglError(f"{''.join(unknown)!r}: the keys are 1, 2, 3, space, +, -, 0, r, s, q", where="--keys")
     require_display("view")
     hooks = _hooks(args)
     screenshot = Path(args.screenshot) if args.screenshot else None
-    return view(Path(args.scene), hooks, frames=args.frames, screenshot=screenshot)
+    return view(target(args.scene), hooks, frames=args.frames, screenshot=screenshot, keys=args.keys)
+
+
+def cmd_serve(args: argparse.Namespace) -> int:
+    from framework.look import target
+    from framework.serve.server import serve
+
+    if not 0 <= args.port <= 65535:
+        raise TexglError(f"{args.port}: a port number, 0 (any free one) to 65535", where="--port")
+    shown = target(args.scene)
+    if args.host not in ("127.0.0.1", "localhost", "::1"):
+        print(f"texgl serve: listening on {args.host}: anyone who reaches this machine sees your work")
+    return serve(shown, _renderer(args), host=args.host, port=args.port)
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
@@ -257,14 +272,28 @@ def build_parser() -> argparse.ArgumentParser:
     hook_options(p)
     p.set_defaults(run=cmd_render)
 
-    p = sub.add_parser("view", help="show a scene in a window; it re-renders when the scene or a hook changes")
-    p.add_argument("scene")
+    p = sub.add_parser("view", help="show a scene in a window; it re-renders when the scene or a hook changes; "
+                       "NAME (a public test's scene): with its reference and the difference (keys 1, 2, 3, space)")
+    p.add_argument("scene", metavar="SCENE|NAME")
     p.add_argument("--frames", type=int, help="close after this many frames (for scripts)")
+    p.add_argument("--keys", default="", help="keys to press first, one character each (for scripts): "
+                   "1 2 3 modes, space flip, + - 0 zoom")
     p.add_argument("--screenshot", metavar="PNG", help="save what the window shows when it closes")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--hooks", metavar="DIR", help="render with the hook files in DIR")
     g.add_argument("--solution", action="store_true", help="render with the reference solutions")
     p.set_defaults(run=cmd_view)
+
+    p = sub.add_parser("serve", help="what view shows, on a local web page (no display needed): your render, the "
+                       "reference, the difference, a slider, zoom, pixel values, the last grade's failing tests")
+    p.add_argument("scene", metavar="SCENE|NAME")
+    p.add_argument("--port", type=int, default=8765, help="default 8765; 0: any free port")
+    p.add_argument("--host", default="127.0.0.1", help="the address to listen on (default 127.0.0.1: this machine "
+                   "only; over SSH, forward the port: ssh -L 8765:127.0.0.1:8765 HOST)")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--hooks", metavar="DIR", help="render with the hook files in DIR")
+    g.add_argument("--solution", action="store_true", help="render with the reference solutions")
+    p.set_defaults(run=cmd_serve, size=None)
 
     p = sub.add_parser("handout", help="generate the student version in assignments/ from solutions/")
     p.add_argument("--stubs", action="store_true", required=True, help="replace solution blocks by their stubs")

@@ -201,7 +201,7 @@ def test_instructors_commands_say_so_in_one_line(package):
 
 
 def test_render_compare_puts_the_render_beside_the_reference_and_the_diff(package, tmp_path):
-    from autograder.side_by_side import GAP
+    from autograder.side_by_side import GAP, LABEL_HEIGHT
     from framework.textures.image_file import read_image
 
     out = tmp_path / "cmp.png"
@@ -211,7 +211,11 @@ def test_render_compare_puts_the_render_beside_the_reference_and_the_diff(packag
     image = read_image(out)
     reference = read_image(package / "autograder" / "references" / "01_mapping" / "sphere.exr")
     h, w = reference.shape[:2]
-    assert image.shape[:2] == (h, 3 * w + 2 * GAP)
+    assert image.shape[:2] == (LABEL_HEIGHT + h, 3 * w + 2 * GAP)
+    labels, image = image[:LABEL_HEIGHT, :, :3], image[LABEL_HEIGHT:]
+    for left in (0, w + GAP, 2 * (w + GAP)):  # each panel's label: white text on black
+        strip = labels[:, left:left + w]
+        assert (strip.min(axis=2) > 0.9).sum() > 20 and (strip.max(axis=2) < 0.05).mean() > 0.5
     stub = image[:, :w, :3]
     assert np.allclose(stub[h // 2, w // 2], [1, 0, 1], atol=1e-2)  # the middle of the sphere, magenta
     ref_panel = image[:, w + GAP:2 * w + GAP, :3]
