@@ -19,6 +19,8 @@ SOURCES = ("framework/bench", "framework/renderer.py", "framework/plan", "framew
            "scenes/teapot.toml", "scenes/textures/chelsea.png", "scenes/07_solid/plane_turbulence.toml",
            "scenes/07_solid/marble_teapot.toml", "scenes/06_antialiasing")
 CODE = {".py", ".glsl", ".toml", ".png"}
+# no figure comes from these: where the block goes (this file) and the window's shader (texgl view's)
+NOT_SOURCES = {"framework/bench/readmes.py", "framework/shaders/glsl/present.glsl"}
 BLOCK = re.compile(r"<!-- bench:begin sources=(?P<digest>[0-9a-f]*) -->\n.*?<!-- bench:end -->", re.S)
 HEADING = "## Run time against error (`texgl bench`)"
 INTRO = (
@@ -40,7 +42,8 @@ def _files(entry: str) -> list[Path]:
     if path.is_file():
         return [path]
     return sorted(p for p in path.rglob("*") if p.is_file() and p.suffix in CODE and "__pycache__" not in p.parts
-                  and not p.parent.name == "images")  # a README's own images are not a source of its figures
+                  and not p.parent.name == "images"  # a README's own images are not a source of its figures
+                  and p.relative_to(ROOT).as_posix() not in NOT_SOURCES)
 
 
 def digest() -> str:
