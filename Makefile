@@ -32,7 +32,7 @@ test: setup
 	@if [ -d tests ]; then $(BIN)/pytest -q; else \
 		mkdir -p out; status=0; done=0; for a in $(ASSIGNMENTS); do \
 			$(BIN)/texgl grade $$a > out/grade-$$a.txt; code=$$?; \
-			echo "$$a: $$(grep " / " out/grade-$$a.txt | tail -n 1)"; \
+			grep " / " out/grade-$$a.txt | tail -n 1; \
 			[ $$code -ne 0 ] || done=$$((done + 1)); [ $$code -le $$status ] || status=$$code; \
 		done; \
 		if [ $$status -eq 0 ]; then echo "make test: every public test of every assignment passes"; \

@@ -131,12 +131,15 @@ def test_size_garbage(size, write_scene, capsys):
     _assert_cli_error(capsys, path, "--size", argv=["render", path, "--size", size, "-o", path.with_suffix(".png")])
 
 
-def test_verbose_shows_the_traceback(write_scene, capsys):
+@pytest.mark.parametrize("where", ["before", "after"])  # `texgl --verbose render …` and `texgl render … --verbose`
+def test_verbose_shows_the_traceback(where, write_scene, capsys):
     path = write_scene(GOOD.replace("fov = 40", "fvo = 40"))
-    rc = main(["--verbose", "render", str(path), "-o", str(path.with_suffix(".png"))])
+    argv = ["render", str(path), "-o", str(path.with_suffix(".png"))]
+    rc = main(["--verbose", *argv] if where == "before" else [*argv, "--verbose"])
     err = capsys.readouterr().err
     assert rc == 2
     assert "Traceback" in err and "camera.fvo" in err
+    assert main(argv) == 2 and "Traceback" not in capsys.readouterr().err  # not on without it
 
 
 # --- errors that surface while rendering (the file is only read then) ------------------------------------
