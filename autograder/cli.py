@@ -46,15 +46,21 @@ def grade_command(args: argparse.Namespace) -> int:
     except WorkerError as error:
         raise TexglError(f"the grading worker failed: {error}") from None
     print(table(result))
-    # the HTML report and results.json by default (`texgl serve` shows the last grade's failing probes)
-    own = Path("out/grade") / args.assignment
-    report, results = args.report or own / "report.html", args.results or own / "results.json"
-    if not (args.report and args.results):
-        own.mkdir(parents=True, exist_ok=True)
-    for option, writer in ((results, write_results), (args.junit, write_junit), (report, write_html)):
+    for option, writer in ((args.results, write_results), (args.junit, write_junit), (args.report, write_html)):
         if option:
             writer(result, Path(option))
             print(f"wrote {option}")
+    # and by default the HTML report and results.json (`texgl serve` lists the last grade's failing tests), where
+    # the current folder allows: not writing them never changes the grade
+    own = Path("out/grade") / args.assignment
+    for given, default, writer in ((args.results, own / "results.json", write_results),
+                                   (args.report, own / "report.html", write_html)):
+        if not given:
+            try:
+                writer(result, default)
+                print(f"wrote {default}")
+            except OSError as error:
+                print(f"could not write {default} ({error.strerror or error}): give --report or --results elsewhere")
     return 0 if result.all_passed else 1
 
 

@@ -293,7 +293,7 @@ def build_parser() -> argparse.ArgumentParser:
     g = p.add_mutually_exclusive_group()
     g.add_argument("--hooks", metavar="DIR", help="render with the hook files in DIR")
     g.add_argument("--solution", action="store_true", help="render with the reference solutions")
-    p.set_defaults(run=cmd_serve, size=None)
+    p.set_defaults(run=cmd_serve)
 
     p = sub.add_parser("handout", help="generate the student version in assignments/ from solutions/")
     p.add_argument("--stubs", action="store_true", required=True, help="replace solution blocks by their stubs")
