@@ -70,7 +70,7 @@ def _solution_lines() -> set[str]:
 
 def test_package_leaves_out_solutions_and_hidden_material(package):
     rels = {p.relative_to(package).as_posix() for p in _files(package)}
-    assert not any(r.startswith(("solutions/", "tests/", "benchmarks/")) for r in rels)
+    assert not any(r.startswith(("solutions/", "tests/", "benchmarks/", "docs/")) for r in rels)  # docs/: measurements
     assert not any(Path(r).name.startswith("test_hidden") for r in rels)
     assert not any(Path(r).name in ("probes.npz", "manifest.json") for r in rels)  # recorded solution values
     # no oracle: of framework/oracles/ only the acceptance model, and no function of an oracle module's name or
