@@ -135,7 +135,10 @@ def test_the_page_compares_zooms_reads_pixels_and_follows_the_hooks(page, folder
     assert "magenta" not in state["measures"] and not state["error"]
 
 
-def test_bad_input_is_one_line_before_anything_listens(tmp_path):
+def test_bad_input_is_one_line_before_anything_listens(capsys):
+    from framework.cli import main
+
     for argv, says in ((["serve", "no_such_scene"], "neither a scene file"), (["serve", "sphere", "--port", "70000"], "--port")):
-        done = subprocess.run([*TEXGL, *argv], cwd=ROOT, capture_output=True, text=True, timeout=60)
-        assert done.returncode == 2 and len(done.stderr.splitlines()) == 1 and says in done.stderr, done.stderr
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert len(err.splitlines()) == 1 and says in err, err
