@@ -204,7 +204,7 @@ def require_instructor(what: str, kind: str = "command", instead: str = "") -> N
 def cmd_bench(args: argparse.Namespace) -> int:
     from framework.bench import command
 
-    require_instructor("texgl bench", instead="its tables and chart are in the READMEs")  # it runs the solutions
+    require_instructor("texgl bench", instead="its tables are in the instructors' docs/bench.md")  # it runs the solutions
     return command.main(args, args.backend)
 
 
