@@ -1,4 +1,4 @@
-"""The `texgl` command: info, render, demo (and, from later assignments, grade, handout, references, bench).
+"""The `texgl` command: info, render, view, serve, demo, grade (and the instructors': handout, references, bench, stress…).
 
 Bad input exits with code 2 and one message naming the file, the key and what is allowed; `--verbose` adds
 the traceback.
