@@ -5,8 +5,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from framework.errors import TexglError
+from framework.errors import TexglError, did_you_mean
 from framework.hooks import ASSIGNMENTS, SOLUTIONS
+from framework.output_paths import check_output_file, check_output_folder, write_failed
 
 
 def _check_assignment(name: str) -> None:
@@ -14,7 +15,8 @@ def _check_assignment(name: str) -> None:
 
     known = sorted(p.name for p in TESTS.iterdir() if p.is_dir() and not p.name.startswith(("_", ".")))
     if name not in known:
-        raise TexglError(f'no assignment "{name}"; there are: {", ".join(known)}', where="ASSIGNMENT")
+        raise TexglError(f'no assignment "{name}"{did_you_mean(name, known)}; there are: {", ".join(known)}',
+                         where="ASSIGNMENT")
 
 
 def _shown(folder: Path) -> str:
@@ -27,6 +29,7 @@ def grade_command(args: argparse.Namespace) -> int:
     from autograder.grade import grade, table
     from autograder.report import write_html, write_junit, write_results
     from autograder.sandbox import WorkerError
+    from autograder.submission import SubmissionError, read_submission
 
     from autograder.isolation import IsolationError, choose
 
@@ -36,20 +39,31 @@ def grade_command(args: argparse.Namespace) -> int:
     except IsolationError as error:
         raise TexglError(str(error), where="TEXGL_SANDBOX_LEVEL") from None
     submission = Path(args.submission) if args.submission else None
-    if submission is not None and not submission.is_dir():
-        raise TexglError(f"submission folder not found (resolved to {submission.resolve()})", where="--submission")
+    if submission is not None:
+        try:  # said now, in one line; the grading reads it again, by the same rules
+            read_submission(submission, args.assignment)
+        except SubmissionError as error:
+            raise TexglError(str(error), where="--submission") from None
+    outputs = [(flag, Path(path), writer) for flag, path, writer in (
+        ("--results", args.results, write_results), ("--junit", args.junit, write_junit),
+        ("--report", args.report, write_html)) if path]
+    for flag, path, _ in outputs:
+        check_output_file(path, flag)
+    artifacts = Path(args.artifacts) if args.artifacts else Path("out/grade")
+    check_output_folder(artifacts, "--artifacts")
     print(f"grading {_shown(submission)} (--submission)" if submission is not None
           else f"grading {_shown(ASSIGNMENTS / args.assignment)} (your hooks)")
     try:
-        result = grade(args.assignment, submission, hidden=args.hidden,
-                       artifacts=Path(args.artifacts) if args.artifacts else Path("out/grade"))
+        result = grade(args.assignment, submission, hidden=args.hidden, artifacts=artifacts)
     except WorkerError as error:
         raise TexglError(f"the grading worker failed: {error}") from None
     print(table(result))
-    for option, writer in ((args.results, write_results), (args.junit, write_junit), (args.report, write_html)):
-        if option:
-            writer(result, Path(option))
-            print(f"wrote {option}")
+    for flag, path, writer in outputs:
+        try:
+            writer(result, path)
+        except OSError as error:
+            raise write_failed(path, flag, error) from None
+        print(f"wrote {path}")
     return 0 if result.all_passed else 1
 
 
@@ -57,11 +71,12 @@ def references_command(args: argparse.Namespace) -> int:
     from autograder import recording, references
     from autograder.sandbox import Sandbox
 
-    names = args.assignments or references.assignments()
+    known = references.assignments()
+    names = args.assignments or known
     for name in names:
-        if name not in references.assignments() or not (SOLUTIONS / name).is_dir():
-            raise TexglError(f'no assignment "{name}" with scenes and solutions; there are: '
-                             f'{", ".join(references.assignments())}', where="ASSIGNMENT")
+        if name not in known or not (SOLUTIONS / name).is_dir():
+            raise TexglError(f'no assignment "{name}" with scenes and solutions{did_you_mean(name, known)}; '
+                             f'there are: {", ".join(known)}', where="ASSIGNMENT")
     problems = []
     with Sandbox() as sandbox:
         for name in names:
@@ -102,6 +117,7 @@ def grade_batch_command(args: argparse.Namespace) -> int:
     root, out = Path(args.submissions), Path(args.out)
     if not root.is_dir():
         raise TexglError(f"not a folder of submissions (resolved to {root.resolve()})", where="SUBMISSIONS")
+    check_output_folder(out, "--out")
     if not args.timeout > 0:
         raise TexglError(f"--timeout {args.timeout:g}: seconds, more than 0", where="--timeout")
     if args.jobs < 1:
@@ -111,7 +127,7 @@ def grade_batch_command(args: argparse.Namespace) -> int:
     kept = store.Store(out)
     kept.clean()
     try:
-        entries = discover.discover(root, out / "unpacked")
+        entries = discover.discover(root, args.assignment)
     except ValueError as error:
         raise TexglError(str(error), where="SUBMISSIONS") from None
     jobs = []

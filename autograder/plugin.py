@@ -95,7 +95,7 @@ class Grading:
             if self.files is not None:
                 self._sandbox.load(files=self.files)
             else:
-                self._sandbox.load(self.submission_for(assignment))
+                self._sandbox.load(self.submission_for(assignment), assignment=assignment)
             self._loaded_for = assignment
         if self._sandbox.proc is None:
             t = time.perf_counter()
@@ -115,7 +115,7 @@ IMAGES = pytest.StashKey[list]()
 
 def pytest_addoption(parser: pytest.Parser) -> None:
     g = parser.getgroup("texgl autograder")
-    g.addoption("--submission", metavar="DIR", help="the hook folder to grade (default assignments/ASSIGNMENT)")
+    g.addoption("--submission", metavar="DIR|ZIP", help="the hook folder or zip to grade (default assignments/ASSIGNMENT)")
     g.addoption("--artifacts", metavar="DIR", help="where diff images go (default out/grade)")
 
 

@@ -24,7 +24,7 @@ import numpy as np
 from autograder.channel import Channel, WorkerError
 from autograder.isolation import GRADER_ROOT, IsolationError, choose, make_box
 from autograder.protocol import ProtocolError, unflatten
-from autograder.submission import EXPECTED, Submission, from_files, read_folder
+from autograder.submission import EXPECTED, Submission, from_files, read_submission
 from framework.hookspec import HOOKS, PYTHON_HOOKS
 
 __all__ = ["GRADER_ROOT", "HookError", "Probed", "Sandbox", "WorkerError"]
@@ -178,10 +178,12 @@ class Sandbox:
         return {"ok": True, **meta}, out
 
     # requests
-    def load(self, folder: Path | None = None, files: dict[str, str] | None = None) -> None:
-        """Give the workers a submission: a folder's hook files (read by `submission.read_folder`), or the
-        files themselves. A new submission is a new run: its deadline starts now, and a fresh numpy runner."""
-        self.submission = from_files(files) if files is not None else read_folder(Path(folder))
+    def load(self, folder: Path | None = None, files: dict[str, str] | None = None,
+             assignment: str | None = None) -> None:
+        """Give the workers a submission: the hook files of a folder or zip (read by `submission.read_submission`,
+        for `assignment` when known), or the files themselves. A new submission is a new run: its deadline starts
+        now, and a fresh numpy runner."""
+        self.submission = from_files(files) if files is not None else read_submission(Path(folder), assignment)
         self._run_end = time.monotonic() + self.run_timeout
         if self._py is not None:
             self._py.close()

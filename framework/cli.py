@@ -13,8 +13,9 @@ import sys
 import traceback
 from pathlib import Path
 
-from framework.errors import TexglError
+from framework.errors import TexglError, did_you_mean
 from framework.hooks import ROOT
+from framework.output_paths import check_output_file
 
 DEMO_SCENES = ROOT / "scenes"
 
@@ -42,33 +43,52 @@ def cmd_info(args: argparse.Namespace) -> int:
     return 0
 
 
-def _load(args: argparse.Namespace, path: Path):
+def _scene(path: Path):
+    """A scene file the user named, with something in it: an empty file or one without objects (a misspelt
+    [[object]]) would render the background alone without a word (the framework's own tests render such scenes)."""
     from framework.scene import load_scene
-    from framework.scene.load import parse_size
 
     scene = load_scene(path)
+    if not scene.objects:
+        raise TexglError("none; a scene draws at least one object ([[objects]] with a shape, as in "
+                         "scenes/sphere.toml)", file=path, where="objects")
+    return scene
+
+
+def _load(args: argparse.Namespace, path: Path):
+    from framework.scene.load import parse_size
+
+    scene = _scene(path)
     if args.size is not None:  # an empty --size is an error, not "no override"
         scene = dataclasses.replace(scene, size=parse_size(args.size))
     return scene
 
 
-def _hooks(args: argparse.Namespace):
-    from framework.hooks import resolver
+def _hooks(args: argparse.Namespace, needed: tuple[str, ...] = ()):
+    """The hook resolver of --hooks DIR|ZIP (checked against the `needed` hook files), --solution or the stubs."""
+    from framework.hooks import hook_folder, resolver
 
     if args.solution:
         require_instructor("--solution", "option", "compare with the reference instead: texgl render NAME --compare")
-    return resolver(Path(args.hooks) if args.hooks else None, solution=args.solution)
+    if not args.hooks:
+        return resolver(solution=args.solution)
+    hooks = hook_folder(Path(args.hooks), needed)
+    for note in hooks.notes:
+        print(f"texgl: note: {note}", file=sys.stderr)
+    return resolver(hooks.folder, required=hooks.assignments)
 
 
-def _renderer(args: argparse.Namespace):
+def _renderer(args: argparse.Namespace, needed: tuple[str, ...] = ()):
     from framework.renderer import Renderer
 
-    return Renderer(_context(args), _hooks(args))
+    hooks = _hooks(args, needed)  # a hook folder that will not do is said before a GL context is made
+    return Renderer(_context(args), hooks)
 
 
 def _render_compare(args: argparse.Namespace) -> int:
     """SCENE (a public test's scene) rendered at its reference's size, beside the reference and their diff."""
     from autograder.side_by_side import find, side_by_side
+    from framework.plan import make_plan
     from framework.scene import load_scene
     from framework.textures.image_file import read_image, write_image
 
@@ -79,11 +99,12 @@ def _render_compare(args: argparse.Namespace) -> int:
     scene_file, reference_file = find(args.scene)
     reference = read_image(reference_file)
     scene = dataclasses.replace(load_scene(scene_file), size=(reference.shape[1], reference.shape[0]))
-    renderer = _renderer(args)
+    renderer = _renderer(args, make_plan(scene).hook_files())
     image, measures = side_by_side(renderer.render(scene).pixels, reference)
     out = Path(args.output) if args.output else Path("out") / f"{scene_file.stem}_compare.png"
     if out.suffix.lower() not in (".png", ".exr"):
         raise TexglError(f'"{out}": --compare writes .png or .exr', where="-o")
+    check_output_file(out, "-o")
     write_image(out, image)
     print(f"{out}: your render | the reference | the difference ×16  ({measures})")
     return 0
@@ -102,16 +123,19 @@ def cmd_render(args: argparse.Namespace) -> int:
     out = Path(args.output) if args.output else Path("out") / (Path(args.scene).stem + ".png")
     if out.suffix.lower() not in (".png", ".exr", ".jpg", ".jpeg", ".tif", ".tiff", ".hdr"):
         raise TexglError(f'"{out}": unknown image type; use .png, .exr, .jpg, .tif or .hdr', where="-o")
-    renderer = _renderer(args)
+    check_output_file(out, "-o")
+    renderer = _renderer(args, plan.hook_files())
     renderer.render(scene, plan).save(out)
     print(f"{out}  ({scene.size[0]}×{scene.size[1]}, {renderer.context.backend})")
     return 0
 
 
 def cmd_view(args: argparse.Namespace) -> int:
+    from framework.plan import make_plan
     from framework.viewer import view
 
-    hooks = _hooks(args)
+    scene = _scene(Path(args.scene))
+    hooks = _hooks(args, make_plan(scene).hook_files() if args.hooks else ())
     screenshot = Path(args.screenshot) if args.screenshot else None
     return view(Path(args.scene), hooks, frames=args.frames, screenshot=screenshot)
 
@@ -136,7 +160,8 @@ def cmd_handout(args: argparse.Namespace) -> int:
     for name in names:
         if not (SOLUTIONS / name).is_dir():
             allowed = ", ".join(sorted(p.name for p in SOLUTIONS.iterdir() if p.is_dir()))
-            raise TexglError(f'no assignment "{name}" in solutions/; there are: {allowed}', where="ASSIGNMENT")
+            raise TexglError(f'no assignment "{name}" in solutions/{did_you_mean(name, allowed.split(", "))}; '
+                             f'there are: {allowed}', where="ASSIGNMENT")
         written = handout.write(SOLUTIONS / name, ASSIGNMENTS / name, force=args.force)
         print(f"assignments/{name}: {len(written)} file(s) written" + (f" ({', '.join(written)})" if written else ""))
     return 0
@@ -232,7 +257,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     def hook_options(p: argparse.ArgumentParser) -> None:
         g = p.add_mutually_exclusive_group()
-        g.add_argument("--hooks", metavar="DIR", help="render with the hook files in DIR")
+        g.add_argument("--hooks", metavar="DIR", help="render with the hook files in DIR (a folder, or a zip of it)")
         g.add_argument("--solution", action="store_true", help="render with the reference solutions")
         p.add_argument("--size", metavar="WxH", help="override the scene's image size")
 
@@ -251,7 +276,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--frames", type=int, help="close after this many frames (for scripts)")
     p.add_argument("--screenshot", metavar="PNG", help="save what the window shows when it closes")
     g = p.add_mutually_exclusive_group()
-    g.add_argument("--hooks", metavar="DIR", help="render with the hook files in DIR")
+    g.add_argument("--hooks", metavar="DIR", help="render with the hook files in DIR (a folder, or a zip of it)")
     g.add_argument("--solution", action="store_true", help="render with the reference solutions")
     p.set_defaults(run=cmd_view)
 

@@ -1,11 +1,18 @@
-"""Where hook files come from: a student's folder, the solutions, or the assignment's stubs.
+"""Where hook files come from: a student's folder or zip, the solutions, or the assignment's stubs.
 
-A plan names hooks as "assignment/file" (`01_mapping/mapping.glsl`). `--hooks DIR` takes the files DIR has;
+A plan names hooks as "assignment/file" (`01_mapping/mapping.glsl`). `--hooks DIR` takes the hook files of
+DIR (a folder or a zip), read as the grader reads a submission (autograder.submission.read_submission: one
+wrapping folder, near misses named); a file of an assignment DIR has no file of comes from `assignments/`, said;
 `--solution` takes `solutions/`; otherwise the student version in `assignments/` is used.
 """
 
 from __future__ import annotations
 
+import atexit
+import shutil
+import tempfile
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
 from pathlib import Path
 
 from framework.errors import TexglError
@@ -15,8 +22,47 @@ ASSIGNMENTS = ROOT / "assignments"
 SOLUTIONS = ROOT / "solutions"
 
 
-def resolver(hooks_dir: Path | None = None, solution: bool = False):
-    """A function "assignment/file" → Path, for `Resources`."""
+@dataclass(frozen=True)
+class HookFolder:
+    folder: Path  # the real folder of the hook files (a zip's are written to a temporary one)
+    assignments: frozenset[str]  # the assignments it has files of: their hooks must come from it
+    notes: tuple[str, ...]  # where the files were found, what was left out, what comes from assignments/
+
+
+def hook_folder(path: Path, needed: Iterable[str] = ()) -> HookFolder:
+    """`--hooks PATH`, checked against the hook files a scene needs (`RenderPlan.hook_files`): each needed file
+    of an assignment PATH has files of must be there and usable, and PATH must have some needed file when it has
+    none of the others' assignments. TexglError (exit 2) names the file and why, with the near miss if any."""
+    from autograder.submission import EXPECTED, SubmissionError, read_submission
+
+    needed = list(dict.fromkeys(needed))
+    wanted = {h.split("/")[0] for h in needed}
+    try:
+        sub = read_submission(path, next(iter(wanted)) if len(wanted) == 1 else None)
+    except SubmissionError as error:
+        raise TexglError(str(error), where="--hooks") from None
+    has = frozenset(EXPECTED[name] for name in (*sub.files, *sub.problems))
+    for hook in needed:
+        assignment, name = hook.split("/")
+        if assignment in has or not has & wanted:
+            reason = sub.reason(name)
+            if reason:
+                raise TexglError(f"{reason} (this scene needs {hook})", file=path, where="--hooks")
+    notes = [*sub.notes] + [f"{hook} is taken from assignments/ ({path} has no file of {hook.split('/')[0]})"
+                            for hook in needed if hook.split("/")[0] not in has]
+    folder = sub.folder
+    if folder is None:  # a zip: its hook files, as read, in a folder of ours
+        folder = Path(tempfile.mkdtemp(prefix="texgl-hooks-"))
+        atexit.register(shutil.rmtree, folder, ignore_errors=True)
+        for name, text in sub.files.items():
+            (folder / name).write_text(text, encoding="utf-8")
+    return HookFolder(folder, has, tuple(notes))
+
+
+def resolver(hooks_dir: Path | None = None, solution: bool = False,
+             required: frozenset[str] = frozenset()) -> Callable[[str], Path]:
+    """A function "assignment/file" → Path, for `Resources`: the file in `hooks_dir` if it is there, else the
+    solutions' or the stubs' own, except for the `required` assignments, whose files must be in `hooks_dir`."""
     if hooks_dir is not None and not hooks_dir.is_dir():
         raise TexglError(f"hook folder not found (resolved to {hooks_dir.resolve()})", where="--hooks")
     base = SOLUTIONS if solution else ASSIGNMENTS
@@ -25,6 +71,9 @@ def resolver(hooks_dir: Path | None = None, solution: bool = False):
         assignment, name = hook.split("/")
         if hooks_dir is not None and (hooks_dir / name).is_file():
             return hooks_dir / name
+        if assignment in required:
+            raise TexglError(f"{name} is not in the hook folder (this scene needs {hook})", file=hooks_dir,
+                             where="--hooks")
         path = base / assignment / name
         if not path.is_file():
             raise TexglError(f"hook file {hook} not found (resolved to {path})")

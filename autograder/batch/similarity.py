@@ -14,6 +14,8 @@ from dataclasses import dataclass
 from itertools import combinations
 from pathlib import Path
 
+from autograder.submission import EXPECTED, read_submission
+
 THRESHOLD = 0.8
 SHINGLE = 5
 MIN_TOKENS = 30  # shorter files are alike by necessity
@@ -73,14 +75,15 @@ def shingles(toks: list[str]) -> frozenset[tuple[str, ...]]:
 
 def similar_pairs(folders: dict[str, Path], files: list[str], stubs: dict[str, str],
                   threshold: float = THRESHOLD) -> list[Pair]:
+    assignment = EXPECTED.get(files[0]) if files else None  # the files as graded: the same layout rules
+    submissions = {name: read_submission(folder, assignment) for name, folder in folders.items()}
     pairs = []
     for file in files:
         stub = tokens(stubs.get(file, ""))
         seqs: dict[str, frozenset] = {}
-        for name, folder in folders.items():
-            path = folder / file
-            if path.is_file() and not path.is_symlink() and path.stat().st_size <= 1 << 20:
-                t = tokens(path.read_text(errors="replace"))
+        for name, text in ((n, s.files.get(file)) for n, s in submissions.items()):
+            if text is not None:
+                t = tokens(text)
                 if len(t) >= MIN_TOKENS and t != stub:
                     seqs[name] = shingles(t)
         for a, b in combinations(sorted(seqs), 2):

@@ -14,7 +14,7 @@ import shutil
 from pathlib import Path
 
 from autograder.report import write_atomic
-from autograder.submission import read_folder
+from autograder.submission import read_submission
 
 from autograder.batch.discover import Entry
 
@@ -38,7 +38,7 @@ def digest(entry: Entry, assignment: str, hidden: bool) -> str:
     """The content digest that decides whether `entry` needs grading: the hook files as the grader reads
     them (other files in the folder do not count), or the source's bytes when it could not be read."""
     if entry.folder is not None:
-        sub = read_folder(entry.folder)
+        sub = read_submission(entry.folder, assignment)
         content = {"files": sub.files, "problems": sub.problems}
     else:
         data = entry.source.read_bytes() if entry.source.is_file() and not entry.source.is_symlink() else b""

@@ -93,5 +93,11 @@ class RenderPlan:
     def unit(self, name: str) -> object | None:
         return dict(self.units).get(name)
 
+    def hook_files(self) -> tuple[str, ...]:
+        """The hook files ("assignment/file") the plan names: its programs' and its textures' builders (a unit
+        may call another at render time: framework.hooks.resolver's `required` covers those)."""
+        named = [h for p in self.programs for h in p.hooks] + [t.builder for t in self.textures if t.builder]
+        return tuple(dict.fromkeys(named))
+
     def to_json(self) -> str:
         return json.dumps(asdict(self), indent=2, default=str)

@@ -56,6 +56,8 @@ class _Table:
 
     def _resolve(self, key: str, text: str) -> Path:
         path = (self.file.parent / text).resolve()
+        if path.is_dir():
+            raise self.error(key, f'"{text}" is a folder (resolved to {path}); expected a file')
         if not path.is_file():
             raise self.error(key, f'file "{text}" not found (resolved to {path})')
         return path

@@ -17,6 +17,11 @@ record that, so only they allow it. Values are clamped to [0, 1] in 8- and 16-bi
 
 from __future__ import annotations
 
+import os
+import sys
+import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -39,6 +44,28 @@ LINEAR_CAPABLE = (".png", ".exr")  # formats whose files keep a "linear" colour-
 SRGB_TAG, LINEAR_TAG = "srgb_rec709_scene", "lin_rec709_scene"
 
 
+@contextmanager
+def _native_stderr_kept() -> Iterator[None]:
+    """libpng and libjpeg print their complaints straight to file descriptor 2 ("libpng error: IDAT: ..."),
+    beside the one message texgl makes of the same error: keep what they print out of the terminal."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    try:
+        with tempfile.TemporaryFile() as sink:
+            os.dup2(sink.fileno(), 2)
+            try:
+                yield
+            finally:
+                os.dup2(saved, 2)
+    finally:
+        os.close(saved)
+
+
+def _first_line(error: str) -> str:
+    """OpenImageIO's message for a damaged file is the same failure in up to three lines: the first says it."""
+    return error.strip().split("\n")[0]
+
+
 def read_image(path: str | Path) -> np.ndarray:
     """Read an image file as linear RGBA float32 (H, W, 4); TexglError naming the file if it can't."""
     path = Path(path).resolve()
@@ -46,18 +73,22 @@ def read_image(path: str | Path) -> np.ndarray:
         raise TexglError("no such image file" if not path.exists() else "not a file", file=path)
     hints = oiio.ImageSpec()
     hints.attribute("oiio:UnassociatedAlpha", 1)
-    inp = oiio.ImageInput.open(str(path), hints)
-    if inp is None:
-        raise TexglError(f"cannot read as an image: {oiio.geterror() or 'unknown format'}", file=path)
-    try:
-        spec = inp.spec()
-        _check_size(spec, path)
-        pixels = inp.read_image(0, 0, 0, spec.nchannels, oiio.FLOAT)
-        error = inp.geterror()  # a truncated JPEG returns pixels *and* an error
-        if pixels is None or error:
-            raise TexglError(f"cannot read pixels: {error or 'unknown error'}", file=path)
-    finally:
-        inp.close()
+    with _native_stderr_kept():
+        inp = oiio.ImageInput.open(str(path), hints)
+        if inp is None:
+            raise TexglError(f"cannot read as an image: {_first_line(oiio.geterror()) or 'unknown format'}",
+                             file=path)
+        try:
+            spec = inp.spec()
+            _check_size(spec, path)
+            pixels = inp.read_image(0, 0, 0, spec.nchannels, oiio.FLOAT)
+            error = inp.geterror()  # a truncated JPEG returns pixels *and* an error
+            if pixels is None or error:
+                raise TexglError(f"cannot read pixels: {_first_line(error) or 'unknown error'} (a truncated or "
+                                 "damaged file)", file=path)
+        finally:
+            inp.close()
+            inp.geterror()  # nothing left pending for OpenImageIO to print when the ImageInput goes
 
     pixels = np.asarray(pixels, dtype=np.float32).reshape(spec.height, spec.width, spec.nchannels)
     colour = pixels[..., :3] if spec.nchannels >= 3 else np.repeat(pixels[..., :1], 3, axis=2)

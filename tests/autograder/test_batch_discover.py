@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 
+from autograder import submission
 from autograder.batch import discover, similarity, store
 from framework.hooks import ASSIGNMENTS, SOLUTIONS
 
@@ -24,30 +25,42 @@ def _zip(path: Path, entries: dict[str, bytes], link: str | None = None) -> Path
     return path
 
 
-@pytest.mark.parametrize("entries, link, words", [
-    ({"../mapping.glsl": b"x"}, None, "outside the archive"),
-    ({"/abs/mapping.glsl": b"x"}, None, "outside the archive"),
-    ({}, "mapping.glsl", "symbolic link"),
-    ({"a/mapping.glsl": b"x", "b/mapping.glsl": b"y"}, None, "two mapping.glsl"),
-    ({"mapping.glsl": b"x" * (2 << 20)}, None, "bytes (at most"),
-    ({f"f{k}.txt": b"" for k in range(discover.MAX_ENTRIES + 1)}, None, "entries (at most"),
+@pytest.mark.parametrize("entries, words", [
+    ({"../mapping.glsl": b"x"}, "outside the archive"),
+    ({"/abs/mapping.glsl": b"x"}, "outside the archive"),
+    ({"C:/mapping.glsl": b"x"}, "outside the archive"),
+    ({f"f{k}.txt": b"" for k in range(submission.MAX_ENTRIES + 1)}, "entries (at most"),
 ])
-def test_hostile_zips_are_error_rows(tmp_path, entries, link, words):
+def test_hostile_zips_are_error_rows(tmp_path, entries, words):
+    (tmp_path / "class").mkdir()
+    _zip(tmp_path / "class" / "mallory.zip", entries)
+    [entry] = discover.discover(tmp_path / "class", "01_mapping")
+    assert entry.folder is None and words in entry.error and entry.error.startswith("mallory.zip")
+    assert not (tmp_path / "mapping.glsl").exists() and not list(tmp_path.rglob("*.glsl"))  # nothing extracted
+
+
+@pytest.mark.parametrize("entries, link, words", [
+    ({}, "mapping.glsl", "mapping.glsl is a symbolic link: refused, not followed"),
+    ({"mapping.glsl": b"x" * (2 << 20)}, None, "over the 1024 KiB limit"),
+    ({"a/mapping.glsl": b"x", "b/mapping.glsl": b"y"}, None, "found a/mapping.glsl: move it to the top level"),
+])
+def test_a_zips_refused_entries_are_named_as_its_problems(tmp_path, entries, link, words):
     (tmp_path / "class").mkdir()
     _zip(tmp_path / "class" / "mallory.zip", entries, link)
-    [entry] = discover.discover(tmp_path / "class", tmp_path / "unpacked")
-    assert entry.folder is None and words in entry.error and entry.error.startswith("mallory.zip")
-    assert not any((tmp_path / "unpacked").rglob("*.glsl")) and not (tmp_path / "mapping.glsl").exists()
+    [entry] = discover.discover(tmp_path / "class", "01_mapping")
+    assert entry.error == "" and entry.folder == tmp_path / "class" / "mallory.zip"
+    sub = submission.read_submission(entry.folder, "01_mapping")
+    assert not sub.files and words in sub.reason("mapping.glsl")
 
 
 def test_zip_takes_only_hook_files_from_a_wrapping_folder(tmp_path):
     (tmp_path / "class").mkdir()
-    text = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_bytes()
-    _zip(tmp_path / "class" / "ann.zip", {"01_mapping/mapping.glsl": text, "01_mapping/run.sh": b"rm -rf /",
+    text = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
+    _zip(tmp_path / "class" / "ann.zip", {"01_mapping/mapping.glsl": text.encode(), "01_mapping/run.sh": b"rm -rf /",
                                            "__MACOSX/01_mapping/mapping.glsl": b"junk"})
-    [entry] = discover.discover(tmp_path / "class", tmp_path / "unpacked")
-    assert entry.error == "" and sorted(p.name for p in entry.folder.iterdir()) == ["mapping.glsl"]
-    assert (entry.folder / "mapping.glsl").read_bytes() == text
+    [entry] = discover.discover(tmp_path / "class", "01_mapping")
+    sub = submission.read_submission(entry.folder, "01_mapping")
+    assert entry.error == "" and sub.files == {"mapping.glsl": text} and not sub.problems
 
 
 def test_folders_gradescope_names_and_symlinks(tmp_path):
@@ -58,9 +71,9 @@ def test_folders_gradescope_names_and_symlinks(tmp_path):
     (root / "submission_metadata.yml").write_text(
         "submission_101:\n  :submitters:\n  - :name: Ada Lovelace\n    :email: ada@example.org\n"
         "submission_102:\n  :submitters:\n  - :email: bob@example.org\n")
-    entries = {e.name: e for e in discover.discover(root, tmp_path / "unpacked")}
+    entries = {e.name: e for e in discover.discover(root, "01_mapping")}
     assert sorted(entries) == ["Ada_Lovelace", "bob@example.org", "elsewhere"]
-    assert entries["Ada_Lovelace"].folder == root / "submission_101" / "inner"  # the lone wrapping folder
+    assert entries["Ada_Lovelace"].folder == root / "submission_101"  # read as `texgl grade` reads it
     assert entries["elsewhere"].folder is None and "symbolic link" in entries["elsewhere"].error
 
 

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from autograder.protocol import MAX_PAYLOAD, ProtocolError, decode_arrays, flatten, unflatten
-from autograder.submission import MAX_FILE, check_glsl, from_files, read_folder
+from autograder.submission import MAX_FILE, check_glsl, from_files, read_submission
 from framework.hooks import ASSIGNMENTS, SOLUTIONS
 from sandbox_support import forced_level, level_params
 
@@ -29,21 +29,21 @@ def test_folder_reader_takes_exact_names_only_and_names_the_rest(tmp_path):
     (tmp_path / "old\\prefilter.glsl").write_text("x")
     (tmp_path / "README.md").write_text("hi")
     (tmp_path / "helpers.py").write_text("x = 1")
-    sub = read_folder(tmp_path)
+    sub = read_submission(tmp_path)
     assert set(sub.files) == {"mapping.glsl"} and not sub.problems
     notes = "\n".join(sub.notes)
-    assert "Mapping.glsl: not a hook file name (expected mapping.glsl" in notes
-    assert "old\\prefilter.glsl: not a hook file name (expected prefilter.glsl" in notes
+    assert "Mapping.glsl: ignored (the mapping.glsl of the top level is the one graded)" in notes
+    assert "old\\prefilter.glsl: the file must be named prefilter.glsl" in notes
     assert "helpers.py: not a hook file of any assignment (ignored)" in notes
     assert "README.md" not in notes  # not code: ignored without a word
 
 
 def test_missing_file_is_missing_with_the_expected_names_never_the_stub(tmp_path):
     (tmp_path / "Mapping.glsl").write_text(MAPPING)
-    sub = read_folder(tmp_path)
+    sub = read_submission(tmp_path)
     reason = sub.reason("mapping.glsl")
     assert "mapping.glsl is missing from the submission (expected for 01_mapping: mapping.glsl)" in reason
-    assert "found Mapping.glsl" in reason
+    assert reason.endswith("; Mapping.glsl: the file must be named mapping.glsl")
     assert "prefilter.glsl, prefilter.py" in sub.reason("prefilter.py")
 
 
@@ -65,7 +65,7 @@ def test_folder_reader_refuses_what_is_not_a_small_regular_text_file(tmp_path, k
     else:
         target.write_bytes(b"\xff\xfe vec2 planar_uv")
         expected = "is not UTF-8 text"
-    sub = read_folder(tmp_path)
+    sub = read_submission(tmp_path)
     assert "mapping.glsl" not in sub.files and expected in sub.reason("mapping.glsl")
 
 

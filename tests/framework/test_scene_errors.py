@@ -212,6 +212,7 @@ def test_a_numpy_hook_that_raises_names_its_own_file_and_line(tmp_path, cli_in_p
     hooks = tmp_path / "hooks"
     hooks.mkdir()
     (hooks / "prefilter.py").write_text("def build_mip_pyramid(image):\n    return [image][5]\n")
+    (hooks / "prefilter.glsl").write_text((ROOT / "assignments" / "03_prefiltering" / "prefilter.glsl").read_text())
     scene = ROOT / "scenes" / "03_prefiltering" / "plane_trilinear.toml"
     code = cli_in_process(["render", str(scene), "--hooks", str(hooks), "--size", "32x32", "-o", str(tmp_path / "x.png")])
     err = capsys.readouterr().err

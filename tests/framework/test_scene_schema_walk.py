@@ -251,7 +251,7 @@ def test_a_few_through_the_real_command(tmp_path):
 def test_nine_lights_are_refused_eight_are_not(tmp_path, capsys):
     for count, rc in ((8, 0), (9, 2)):
         scene = tmp_path / "lights.toml"
-        scene.write_text("[[lights]]\n" * count)
+        scene.write_text('[[objects]]\nshape = "sphere"\n' + "[[lights]]\n" * count)
         assert main(["render", str(scene), "--plan"]) == rc
     assert "lights: 9 entries; at most 8 are allowed" in capsys.readouterr().err
 
