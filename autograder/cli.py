@@ -10,13 +10,13 @@ from framework.hooks import ASSIGNMENTS, SOLUTIONS
 from framework.output_paths import check_output_file, check_output_folder, write_failed
 
 
-def _check_assignment(name: str) -> None:
+def _check_assignment(name: str, where: str = "ASSIGNMENT") -> None:
     from autograder.plugin import TESTS
 
     known = sorted(p.name for p in TESTS.iterdir() if p.is_dir() and not p.name.startswith(("_", ".")))
     if name not in known:
         raise TexglError(f'no assignment "{name}"{did_you_mean(name, known)}; there are: {", ".join(known)}',
-                         where="ASSIGNMENT")
+                         where=where)
 
 
 def _shown(folder: Path) -> str:
@@ -27,6 +27,7 @@ def _shown(folder: Path) -> str:
 
 def grade_command(args: argparse.Namespace) -> int:
     from autograder.grade import grade, table
+    from autograder import classroom
     from autograder.report import write_html, write_junit, write_results
     from autograder.sandbox import WorkerError
     from autograder.submission import SubmissionError, read_submission
@@ -46,7 +47,8 @@ def grade_command(args: argparse.Namespace) -> int:
             raise TexglError(str(error), where="--submission") from None
     outputs = [(flag, Path(path), writer) for flag, path, writer in (
         ("--results", args.results, write_results), ("--junit", args.junit, write_junit),
-        ("--report", args.report, write_html)) if path]
+        ("--report", args.report, write_html), ("--classroom-output", args.classroom_output, classroom.append_output))
+        if path]
     for flag, path, _ in outputs:
         check_output_file(path, flag)
     artifacts = Path(args.artifacts) if args.artifacts else Path("out/grade")
@@ -102,6 +104,24 @@ def gradescope_command(args: argparse.Namespace) -> int:
     return 0
 
 
+def classroom_command(args: argparse.Namespace) -> int:
+    from autograder import classroom
+
+    _check_assignment(args.assignment)
+    out = Path(args.output)
+    if out.exists() and not args.force:
+        raise TexglError(f"{out} exists: give --force to replace it", where="-o")
+    check_output_file(out, "-o")
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(classroom.workflow_text(args.assignment), encoding="utf-8")
+    except OSError as error:
+        raise write_failed(out, "-o", error) from None
+    print(f"{out}: GitHub Classroom's workflow for {args.assignment} (commit it in the template repository; each "
+          "push is graded with the public tests and its points reach Classroom)")
+    return 0
+
+
 def grade_batch_command(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
@@ -109,7 +129,7 @@ def grade_batch_command(args: argparse.Namespace) -> int:
     from autograder.isolation import IsolationError, choose
     from autograder.submission import expected_files
 
-    _check_assignment(args.assignment)
+    _check_assignment(args.assignment, "--assignment")
     try:
         choose()
     except IsolationError as error:

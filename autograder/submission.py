@@ -362,8 +362,12 @@ def read_submission(path: Path, assignment: str | None = None) -> Submission:
     except OSError as error:
         raise SubmissionError(f"{path}: cannot be opened ({error.strerror})") from None
     if not stat.S_ISDIR(os.fstat(top).st_mode):
-        if not stat.S_ISREG(os.fstat(top).st_mode) or not _looks_zipped(top):
+        named_zip = path.suffix.lower() == ".zip"  # then a broken one is said to be a broken zip
+        if not stat.S_ISREG(os.fstat(top).st_mode) or not (named_zip or _looks_zipped(top)):
             os.close(top)
+            if path.name in EXPECTED:
+                raise SubmissionError(f"{path}: a hook file; a submission is the folder that holds it "
+                                      f"({path.parent}), or a zip of that folder")
             raise SubmissionError(f"{path}: neither a folder nor a zip (a submission is the folder of the hook "
                                   "files, or a zip of it)")
         with _open_zip(top, path.name) as archive:

@@ -221,6 +221,13 @@ def cmd_grade(args: argparse.Namespace) -> int:
     return grader.grade_command(args)
 
 
+def cmd_classroom(args: argparse.Namespace) -> int:
+    from autograder import cli as grader
+
+    require_repository("classroom")
+    return grader.classroom_command(args)
+
+
 def cmd_grade_batch(args: argparse.Namespace) -> int:
     from autograder import cli as grader
 
@@ -293,13 +300,23 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("grade", help="grade a submission: table, score, results.json, JUnit, HTML report")
     p.add_argument("assignment", metavar="ASSIGNMENT")
-    p.add_argument("--submission", metavar="DIR", help="the hook folder (default assignments/ASSIGNMENT)")
+    p.add_argument("--submission", metavar="DIR", help="the hook folder, or a zip of it (default "
+                   "assignments/ASSIGNMENT)")
     p.add_argument("--results", metavar="FILE", help="write Gradescope's results.json")
     p.add_argument("--report", metavar="FILE", help="write the HTML report")
     p.add_argument("--junit", metavar="FILE", help="write JUnit XML")
     p.add_argument("--hidden", action="store_true", help="run the hidden tests too")
     p.add_argument("--artifacts", metavar="DIR", help="where diff images go (default out/grade)")
+    p.add_argument("--classroom-output", metavar="FILE", help="append GitHub Classroom's runner result "
+                   "(result=BASE64) to FILE, as a workflow step does to $GITHUB_OUTPUT (texgl classroom)")
     p.set_defaults(run=cmd_grade)
+
+    p = sub.add_parser("classroom", help="write GitHub Classroom's autograding workflow for an assignment")
+    p.add_argument("assignment", metavar="ASSIGNMENT")
+    p.add_argument("-o", "--output", default=".github/workflows/classroom.yml", metavar="FILE",
+                   help="default .github/workflows/classroom.yml")
+    p.add_argument("--force", action="store_true", help="replace FILE if it exists")
+    p.set_defaults(run=cmd_classroom)
 
     p = sub.add_parser("grade-batch", help="grade a class: a folder of submission folders or zips (or "
                        "Gradescope's export), in parallel, resumable; class CSV, JSON and HTML")

@@ -47,7 +47,7 @@ def hook_folder(path: Path, needed: Iterable[str] = ()) -> HookFolder:
         if assignment in has or not has & wanted:
             reason = sub.reason(name)
             if reason:
-                raise TexglError(f"{reason} (this scene needs {hook})", file=path, where="--hooks")
+                raise TexglError(f"the scene needs {hook}, and {reason}", file=path, where="--hooks")
     notes = [*sub.notes] + [f"{hook} is taken from assignments/ ({path} has no file of {hook.split('/')[0]})"
                             for hook in needed if hook.split("/")[0] not in has]
     folder = sub.folder

@@ -4,6 +4,7 @@ said before a grading or a render rather than as a traceback after it."""
 from __future__ import annotations
 
 import os
+import tempfile
 from pathlib import Path
 
 from framework.errors import TexglError
@@ -20,8 +21,12 @@ def _writable_folder(folder: Path, target: Path, option: str) -> None:
     """`folder` (the nearest existing ancestor of what is to be written) must be a folder one may write in."""
     if not folder.is_dir():
         raise TexglError(f"cannot write {target}: {folder} is a file, not a folder", where=option)
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise TexglError(f"cannot write {target}: {folder} is not writable", where=option)
+    try:  # a file made and removed at once: access() says yes to root where /proc or a read-only mount says no
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as error:
+        raise TexglError(f"cannot write {target}: {folder} does not take new files ({error.strerror})",
+                         where=option) from None
 
 
 def check_output_file(path: Path, option: str) -> None:
