@@ -1,8 +1,8 @@
 """The Gradescope zip, end to end: built by `texgl gradescope`, unpacked into a simulated /autograder (source/,
 submission/, results/; the scripts' AUTOGRADER points there), its setup.sh run into a fresh venv (pip from PyPI,
-nothing borrowed from the project's venv; apt-get only for what is missing), then run_autograder on a solution, a
-stub, a hook that does not compile, a venv that lost pytest and a missing venv. Every run leaves a results.json
-that Gradescope's schema accepts, with the expected score. Once with the system's python3, and once more with a
+nothing borrowed from the project's venv; apt-get only for what is missing), then run_autograder on a solution
+(uploaded in its folder), a stub, a hook that does not compile, a venv that lost pytest and a missing venv. Every
+run leaves a results.json that Gradescope's schema accepts, with the expected score. Once with the system's python3, and once more with a
 Python 3.10 first on PATH where the machine has one (Gradescope's Ubuntu 22.04 image runs 3.10)."""
 
 from __future__ import annotations
@@ -53,6 +53,7 @@ class Autograder:
         shutil.rmtree(folder, ignore_errors=True)
         folder.mkdir()
         for name, text in submission.items():
+            (folder / name).parent.mkdir(parents=True, exist_ok=True)
             (folder / name).write_text(text)
         subprocess.run(["bash", str(self.root / "source" / "run_autograder")], env={**self.env, **env},
                        capture_output=True, text=True, timeout=300, check=True)
@@ -131,10 +132,14 @@ def test_setup_makes_a_fresh_venv_of_the_python_first_on_path(autograder):
     assert pytest_file.startswith(str(venv))  # a dependency of grading, in the fresh venv
 
 
-def test_a_solution_scores_full_marks(autograder, schema):
-    results = _valid(autograder.run({"mapping.glsl": (SOLUTIONS / ASSIGNMENT / "mapping.glsl").read_text()}), schema)
+def test_a_solution_scores_full_marks_uploaded_in_its_folder(autograder, schema):
+    """An upload of 01_mapping/mapping.glsl (a zip of the folder, which Gradescope unzips) is read as `texgl
+    grade` and grade-batch read it (autograder.submission); the other runs here upload the files flat."""
+    results = _valid(autograder.run({f"{ASSIGNMENT}/mapping.glsl": (SOLUTIONS / ASSIGNMENT / "mapping.glsl").read_text()}),
+                     schema)
     assert results["tests"] and all(t["status"] == "passed" for t in results["tests"])
     assert results["score"] == sum(t["max_score"] for t in results["tests"]) > 0
+    assert f"the hook files are taken from {ASSIGNMENT}/" in results["output"]
 
 
 def test_a_stub_scores_zero_not_implemented(autograder, schema):
