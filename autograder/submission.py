@@ -261,10 +261,26 @@ def _open_zip(fd: int, shown: str) -> zipfile.ZipFile:
         raise SubmissionError(f"{shown}: {st.st_size} bytes, over the {MAX_ZIP >> 20} MiB limit for a submission zip")
     handle = os.fdopen(fd, "rb")
     try:
+        count = _declared_entries(handle)
+        if count > MAX_ENTRIES:  # said before zipfile parses the central directory into one object per entry
+            raise SubmissionError(f"{shown}: {count} entries (at most {MAX_ENTRIES}): not a hook submission")
         return zipfile.ZipFile(handle)
     except (zipfile.BadZipFile, OSError, ValueError, EOFError) as error:
         handle.close()
+        if isinstance(error, SubmissionError):
+            raise
         raise SubmissionError(f"{shown}: not a readable zip ({error})") from None
+
+
+def _declared_entries(handle) -> int:
+    """The entry count the zip's end-of-central-directory record declares (APPNOTE 4.3.16: the record is the
+    last 22 bytes plus a comment of at most 65535), 0 where none is found (zipfile then says what is wrong)."""
+    size = handle.seek(0, os.SEEK_END)
+    handle.seek(max(0, size - 22 - 0xFFFF))
+    tail = handle.read()
+    handle.seek(0)
+    at = tail.rfind(b"PK\x05\x06")
+    return int.from_bytes(tail[at + 10:at + 12], "little") if at >= 0 and len(tail) >= at + 22 else 0
 
 
 def _looks_zipped(fd: int) -> bool:
