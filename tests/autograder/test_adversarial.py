@@ -371,7 +371,7 @@ def test_windows_names_are_named_and_the_rest_is_graded(sb, after, tmp_path):
     (tmp_path / "old\\prefilter.glsl").write_text((SOLUTIONS / "03_prefiltering" / "prefilter.glsl").read_text())
     (tmp_path / "prefilter.py").write_text((SOLUTIONS / "03_prefiltering" / "prefilter.py").read_text())
     sb.load(tmp_path)
-    with pytest.raises(HookError, match=r"prefilter.glsl is missing .* found old\\prefilter.glsl: not a hook file name"):
+    with pytest.raises(HookError, match=r"prefilter.glsl is missing .*; old\\prefilter.glsl: the file must be named prefilter.glsl"):
         sb.probe("mip_level", [np.zeros((2, 4)), np.zeros((2, 4))])
     assert len(sb.call("03_prefiltering", "prefilter.py", "build_mip_pyramid", [np.ones((4, 4, 4), np.float32)])) == 3
 
