@@ -72,10 +72,13 @@ def _hooks(args: argparse.Namespace, needed: tuple[str, ...] = ()):
         require_instructor("--solution", "option", "compare with the reference instead: texgl render NAME --compare")
     if not args.hooks:
         return resolver(solution=args.solution)
+    def say(note: str) -> None:
+        print(f"texgl: note: {note}", file=sys.stderr)
+
     hooks = hook_folder(Path(args.hooks), needed)
     for note in hooks.notes:
-        print(f"texgl: note: {note}", file=sys.stderr)
-    return resolver(hooks.folder, required=hooks.assignments)
+        say(note)
+    return resolver(hooks=hooks, say=say)
 
 
 def _renderer(args: argparse.Namespace, needed: tuple[str, ...] = ()):

@@ -26,7 +26,8 @@ SOLUTIONS = ROOT / "solutions"
 class HookFolder:
     folder: Path  # the real folder of the hook files (a zip's are written to a temporary one)
     assignments: frozenset[str]  # the assignments it has files of: their hooks must come from it
-    notes: tuple[str, ...]  # where the files were found, what was left out, what comes from assignments/
+    notes: tuple[str, ...]  # where the files were found, what was left out
+    shown: str  # the folder or zip as the user gave it, for messages
 
 
 def hook_folder(path: Path, needed: Iterable[str] = ()) -> HookFolder:
@@ -42,41 +43,49 @@ def hook_folder(path: Path, needed: Iterable[str] = ()) -> HookFolder:
     except SubmissionError as error:
         raise TexglError(str(error), where="--hooks") from None
     has = frozenset(EXPECTED[name] for name in (*sub.files, *sub.problems))
+    if not has and not needed:  # nothing to check it against (a scene whose hooks its units call at render time)
+        raise TexglError("holds no hook file (expected one of: "
+                         f"{', '.join(sorted(EXPECTED))})" + "".join(f"; {n}" for n in sub.near.values()),
+                         file=path, where="--hooks")
     for hook in needed:
         assignment, name = hook.split("/")
         if assignment in has or not has & wanted:
             reason = sub.reason(name)
             if reason:
                 raise TexglError(f"the scene needs {hook}, and {reason}", file=path, where="--hooks")
-    notes = [*sub.notes] + [f"{hook} is taken from assignments/ ({path} has no file of {hook.split('/')[0]})"
-                            for hook in needed if hook.split("/")[0] not in has]
     folder = sub.folder
     if folder is None:  # a zip: its hook files, as read, in a folder of ours
         folder = Path(tempfile.mkdtemp(prefix="texgl-hooks-"))
         atexit.register(shutil.rmtree, folder, ignore_errors=True)
         for name, text in sub.files.items():
             (folder / name).write_text(text, encoding="utf-8")
-    return HookFolder(folder, has, tuple(notes))
+    return HookFolder(folder, has, tuple(sub.notes), str(path))
 
 
 def resolver(hooks_dir: Path | None = None, solution: bool = False,
-             required: frozenset[str] = frozenset()) -> Callable[[str], Path]:
-    """A function "assignment/file" → Path, for `Resources`: the file in `hooks_dir` if it is there, else the
-    solutions' or the stubs' own, except for the `required` assignments, whose files must be in `hooks_dir`."""
+             hooks: HookFolder | None = None, say: Callable[[str], None] = print) -> Callable[[str], Path]:
+    """A function "assignment/file" → Path, for `Resources`: the file in `hooks_dir` (or `hooks.folder`) if it
+    is there, else the solutions' or the stubs' own; with `hooks` (--hooks), the files of its assignments must
+    be in it, and a file taken from assignments/ instead is said once, through `say`."""
+    if hooks is not None:
+        hooks_dir = hooks.folder
     if hooks_dir is not None and not hooks_dir.is_dir():
         raise TexglError(f"hook folder not found (resolved to {hooks_dir.resolve()})", where="--hooks")
     base = SOLUTIONS if solution else ASSIGNMENTS
+    said: set[str] = set()
 
     def resolve(hook: str) -> Path:
         assignment, name = hook.split("/")
         if hooks_dir is not None and (hooks_dir / name).is_file():
             return hooks_dir / name
-        if assignment in required:
-            raise TexglError(f"{name} is not in the hook folder (this scene needs {hook})", file=hooks_dir,
-                             where="--hooks")
+        if hooks is not None and assignment in hooks.assignments:
+            raise TexglError(f"the scene needs {hook}, and {name} is not there", file=hooks.shown, where="--hooks")
         path = base / assignment / name
         if not path.is_file():
             raise TexglError(f"hook file {hook} not found (resolved to {path})")
+        if hooks is not None and hook not in said:
+            said.add(hook)
+            say(f"{hook} is taken from assignments/ ({hooks.shown} has no file of {assignment})")
         return path
 
     return resolve

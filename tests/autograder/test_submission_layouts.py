@@ -161,3 +161,12 @@ def test_grade_submission_grades_a_zip_of_the_wrapping_folder(uploads, tmp_path,
     graded = json.loads(results.read_text())
     assert code == 0 and graded["score"] == sum(t["max_score"] for t in graded["tests"]) > 0, out
     assert "warning: submission: the hook files are taken from my work/" in out
+
+
+def test_render_hooks_with_no_hook_file_at_all_is_refused_whatever_the_scene(uploads, cli_in_process, tmp_path,
+                                                                             capsys):
+    """06's scenes name no hook file in their plan (their units call patterns.py at render time): a --hooks
+    folder without any hook file is still no hook folder."""
+    scene = ROOT / "scenes" / "06_antialiasing" / "star.toml"
+    assert cli_in_process(["render", str(scene), "--hooks", str(uploads["empty"]), "-o", str(tmp_path / "x.png")]) == 2
+    assert "--hooks: holds no hook file (expected one of: antialiasing.glsl" in capsys.readouterr().err
