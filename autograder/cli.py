@@ -26,8 +26,8 @@ def _shown(folder: Path) -> str:
 
 
 def grade_command(args: argparse.Namespace) -> int:
-    from autograder.grade import grade, table
     from autograder import classroom
+    from autograder.grade import grade, table
     from autograder.report import write_html, write_junit, write_results
     from autograder.sandbox import WorkerError
     from autograder.submission import SubmissionError, read_submission

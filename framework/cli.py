@@ -72,6 +72,7 @@ def _hooks(args: argparse.Namespace, needed: tuple[str, ...] = ()):
         require_instructor("--solution", "option", "compare with the reference instead: texgl render NAME --compare")
     if not args.hooks:
         return resolver(solution=args.solution)
+
     def say(note: str) -> None:
         print(f"texgl: note: {note}", file=sys.stderr)
 
@@ -102,12 +103,12 @@ def _render_compare(args: argparse.Namespace) -> int:
     scene_file, reference_file = find(args.scene)
     reference = read_image(reference_file)
     scene = dataclasses.replace(load_scene(scene_file), size=(reference.shape[1], reference.shape[0]))
-    renderer = _renderer(args, make_plan(scene).hook_files())
-    image, measures = side_by_side(renderer.render(scene).pixels, reference)
     out = Path(args.output) if args.output else Path("out") / f"{scene_file.stem}_compare.png"
     if out.suffix.lower() not in (".png", ".exr"):
         raise TexglError(f'"{out}": --compare writes .png or .exr', where="-o")
     check_output_file(out, "-o")
+    renderer = _renderer(args, make_plan(scene).hook_files())
+    image, measures = side_by_side(renderer.render(scene).pixels, reference)
     write_image(out, image)
     print(f"{out}: your render | the reference | the difference ×16  ({measures})")
     return 0
