@@ -1,5 +1,6 @@
-"""grade-batch's reading of a class (no GL): untrusted zips (zip-slip, links, counts, sizes, two copies of a
-hook), Gradescope's export names, symlinked submissions; the content digest; the similarity signal."""
+"""grade-batch's reading of a class (no GL): untrusted zips (zip-slip and drives refuse the zip, as too many
+entries do; links, sizes and misplaced copies are the hook file's problems), Gradescope's export names, symlinked
+submissions; the content digest; the similarity signal. Every layout, by every way in: test_submission_layouts.py."""
 
 from __future__ import annotations
 
