@@ -1,11 +1,18 @@
-"""Where hook files come from: a student's folder, the solutions, or the assignment's stubs.
+"""Where hook files come from: a student's folder or zip, the solutions, or the assignment's stubs.
 
-A plan names hooks as "assignment/file" (`01_mapping/mapping.glsl`). `--hooks DIR` takes the files DIR has;
+A plan names hooks as "assignment/file" (`01_mapping/mapping.glsl`). `--hooks DIR` takes the hook files of
+DIR (a folder or a zip), read as the grader reads a submission (autograder.submission.read_submission: one
+wrapping folder, near misses named); a file of an assignment DIR has no file of comes from `assignments/`, said;
 `--solution` takes `solutions/`; otherwise the student version in `assignments/` is used.
 """
 
 from __future__ import annotations
 
+import atexit
+import shutil
+import tempfile
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
 from pathlib import Path
 
 from framework.errors import TexglError
@@ -15,19 +22,70 @@ ASSIGNMENTS = ROOT / "assignments"
 SOLUTIONS = ROOT / "solutions"
 
 
-def resolver(hooks_dir: Path | None = None, solution: bool = False):
-    """A function "assignment/file" → Path, for `Resources`."""
+@dataclass(frozen=True)
+class HookFolder:
+    folder: Path  # the real folder of the hook files (a zip's are written to a temporary one)
+    assignments: frozenset[str]  # the assignments it has files of: their hooks must come from it
+    notes: tuple[str, ...]  # where the files were found, what was left out
+    shown: str  # the folder or zip as the user gave it, for messages
+
+
+def hook_folder(path: Path, needed: Iterable[str] = ()) -> HookFolder:
+    """`--hooks PATH`, checked against the hook files a scene needs (`RenderPlan.hook_files`): each needed file
+    of an assignment PATH has files of must be there and usable, and PATH must have some needed file when it has
+    none of the others' assignments. TexglError (exit 2) names the file and why, with the near miss if any."""
+    from autograder.submission import EXPECTED, SubmissionError, read_submission
+
+    needed = list(dict.fromkeys(needed))
+    wanted = {h.split("/")[0] for h in needed}
+    try:
+        sub = read_submission(path, next(iter(wanted)) if len(wanted) == 1 else None)
+    except SubmissionError as error:
+        raise TexglError(str(error), where="--hooks") from None
+    has = frozenset(EXPECTED[name] for name in (*sub.files, *sub.problems))
+    if not has and not needed:  # nothing to check it against (a scene whose hooks its units call at render time)
+        raise TexglError("holds no hook file (expected one of: "
+                         f"{', '.join(sorted(EXPECTED))})" + "".join(f"; {n}" for n in sub.near.values()),
+                         file=path, where="--hooks")
+    for hook in needed:
+        assignment, name = hook.split("/")
+        if assignment in has or not has & wanted:
+            reason = sub.reason(name)
+            if reason:
+                raise TexglError(f"the scene needs {hook}, and {reason}", file=path, where="--hooks")
+    folder = sub.folder
+    if folder is None:  # a zip: its hook files, as read, in a folder of ours
+        folder = Path(tempfile.mkdtemp(prefix="texgl-hooks-"))
+        atexit.register(shutil.rmtree, folder, ignore_errors=True)
+        for name, text in sub.files.items():
+            (folder / name).write_text(text, encoding="utf-8")
+    return HookFolder(folder, has, tuple(sub.notes), str(path))
+
+
+def resolver(hooks_dir: Path | None = None, solution: bool = False,
+             hooks: HookFolder | None = None, say: Callable[[str], None] = print) -> Callable[[str], Path]:
+    """A function "assignment/file" → Path, for `Resources`: the file in `hooks_dir` (or `hooks.folder`) if it
+    is there, else the solutions' or the stubs' own; with `hooks` (--hooks), the files of its assignments must
+    be in it, and a file taken from assignments/ instead is said once, through `say`."""
+    if hooks is not None:
+        hooks_dir = hooks.folder
     if hooks_dir is not None and not hooks_dir.is_dir():
         raise TexglError(f"hook folder not found (resolved to {hooks_dir.resolve()})", where="--hooks")
     base = SOLUTIONS if solution else ASSIGNMENTS
+    said: set[str] = set()
 
     def resolve(hook: str) -> Path:
         assignment, name = hook.split("/")
         if hooks_dir is not None and (hooks_dir / name).is_file():
             return hooks_dir / name
+        if hooks is not None and assignment in hooks.assignments:
+            raise TexglError(f"the scene needs {hook}, and {name} is not there", file=hooks.shown, where="--hooks")
         path = base / assignment / name
         if not path.is_file():
             raise TexglError(f"hook file {hook} not found (resolved to {path})")
+        if hooks is not None and hook not in said:
+            said.add(hook)
+            say(f"{hook} is taken from assignments/ ({hooks.shown} has no file of {assignment})")
         return path
 
     return resolve
