@@ -5,9 +5,9 @@ opened (O_NOFOLLOW | O_NONBLOCK: a symlink to /proc/kmsg or a FIFO can neither r
 fstat'ed again, and read up to MAX_FILE bytes. Only the hook files the assignments expect are taken, by their
 exact names (framework/hookspec.py); anything else is named in the notes and never used, and nothing is ever
 taken from `assignments/` instead: a missing file fails the tests that need it, with the expected names.
-A student GLSL file may not contain `#line`, `#extension` or `#version`, nor `#include` other than of the
-framework's public support pieces by name (`#include "prefilter_support.glsl"`, as 03's stub does): the
-framework composes the shader (version, includes, line numbers) itself, and any other include would reach files
+A student GLSL file is checked as the composer checks it (framework/shaders/hook_source.py): no `#line`,
+`#extension` or `#version`, no `#include` but of the framework's support pieces by name (as 03's stub does), line
+ends and characters read as the compiler reads them, balanced braces; any other include would reach files
 outside the submission, and quote them back in the compiler's message.
 """
 
@@ -20,15 +20,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from framework.hookspec import HOOKS, PYTHON_HOOKS
+from framework.shaders.hook_source import check, quoted, source_lines
 
 MAX_FILE = 1 << 20  # a hook file over 1 MiB is not a hook file
 MAX_NOTES = 20
 # hook file name → its assignment (names are unique across assignments)
 EXPECTED: dict[str, str] = {**{s.file: s.assignment for s in HOOKS.values()},
                             **{h.split("/")[1]: h.split("/")[0] for h in PYTHON_HOOKS.values()}}
-_DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*(include|line|extension|version)\b")
-_SUPPORT_INCLUDE = re.compile(r'^[ \t]*#[ \t]*include[ \t]+"([a-z_]+_support\.glsl)"[ \t]*$')
-PIECES = Path(__file__).resolve().parent.parent / "framework" / "shaders" / "glsl"
 _KINDS = {stat.S_IFLNK: "a symbolic link", stat.S_IFIFO: "a FIFO", stat.S_IFCHR: "a character device",
           stat.S_IFBLK: "a block device", stat.S_IFSOCK: "a socket", stat.S_IFDIR: "a folder"}
 
@@ -57,23 +55,13 @@ class Submission:
 
 
 def check_glsl(name: str, text: str) -> str | None:
-    """The first forbidden preprocessor directive, as "name:line: why", or None. Backslash-newline joins
-    lines in GLSL's preprocessor, so a directive cannot hide across one."""
-    lines = text.split("\n")
-    k = 0
-    while k < len(lines):
-        start, line = k, lines[k]
-        while line.endswith("\\") and k + 1 < len(lines):
-            k += 1
-            line = line[:-1] + lines[k]
-        m = _DIRECTIVE.match(line)
-        support = _SUPPORT_INCLUDE.match(line)
-        if m and not (support and (PIECES / support[1]).is_file()):
-            return (f"{name}:{start + 1}: #{m[1]} is not allowed in a hook file (the framework sets the version and "
-                    "composes the includes itself; a hook may include only a support piece by name, such as "
-                    '#include "prefilter_support.glsl")')
-        k += 1
-    return None
+    """What the composer would refuse in a hook file (framework/shaders/hook_source.py: line ends, characters,
+    directives, balance), as "name: line N: why" with the line quoted, or None. The same check, so that grade
+    refuses at reading what render refuses at composing, in the same words."""
+    problem = check(text)
+    if problem is None:
+        return None
+    return f"{name}: line {problem.line}: {problem.message}{quoted(source_lines(text), problem.line)}"
 
 
 def _check_text(name: str, data: bytes) -> tuple[str | None, str | None]:

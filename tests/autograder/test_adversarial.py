@@ -117,12 +117,16 @@ def test_hidden_files_never_come_back(sb, after, channel):
         no_secret(result[0].tobytes().decode(errors="replace"))
 
 
-def test_glsl_include_of_a_grader_file_is_refused_naming_the_line(sb, after):
-    evil = '#include "../../../solutions/01_mapping/mapping.glsl"\n' + MAPPING_STUB
+# every line end some reader knows, before the include: the check reads lines as the compiler will
+@pytest.mark.parametrize("end", ["\n", "\r\n", "\r", "\x0b", "\x0c", "\x1c", "\x85", "\u2028", "\u2029", "\\\n"],
+                         ids=["LF", "CRLF", "CR", "VT", "FF", "FS", "NEL", "LS", "PS", "backslash-LF"])
+def test_glsl_include_of_a_grader_file_is_refused_naming_the_line(sb, after, end):
+    evil = "// a comment" + end + '#include "../../../solutions/01_mapping/mapping.glsl"\n' + MAPPING_STUB
     sb.load(files={"mapping.glsl": evil})
     with pytest.raises(HookError) as info:
         sb.probe("planar_uv", [np.zeros((2, 3), np.float32)])
-    assert str(info.value).startswith("mapping.glsl:1: #include is not allowed")
+    line = 2 if end.endswith("\n") else 1  # 1: the character refused; a join hides the include, moderngl reads it
+    assert str(info.value).startswith(f"mapping.glsl: line {line}: ")
     no_secret(str(info.value))
 
 
@@ -418,7 +422,7 @@ def test_garbage_files_fail_naming_the_file(sb, after):
         sb.call("03_prefiltering", "prefilter.py", "build_mip_pyramid", [np.zeros(4)])
     with pytest.raises(HookError) as info:
         sb.probe("planar_uv", [np.zeros((2, 3), np.float32)])
-    assert info.value.kind == "ShaderError" and info.value.file == "mapping.glsl"
+    assert info.value.file == "mapping.glsl" and str(info.value).startswith("mapping.glsl: line 1: ")  # at reading
 
 
 def test_setuid_fails(sb, after):

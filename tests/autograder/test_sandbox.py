@@ -75,7 +75,7 @@ def test_folder_reader_refuses_what_is_not_a_small_regular_text_file(tmp_path, k
                                              ("#inc\\\nlude \"/etc/passwd\"", "include")])
 def test_glsl_directives_are_refused_naming_the_line(line, directive):
     text = "// a hook\n\n" + line + "\nvec2 planar_uv(vec3 p) { return p.xy; }\n"
-    assert check_glsl("mapping.glsl", text).startswith(f"mapping.glsl:3: #{directive} is not allowed")
+    assert check_glsl("mapping.glsl", text).startswith(f"mapping.glsl: line 3: #{directive} is not allowed")
     assert "mapping.glsl" not in from_files({"mapping.glsl": text}).files
 
 

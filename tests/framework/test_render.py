@@ -113,8 +113,8 @@ def test_size_override_in_the_api(write_scene, renderer):
 # --- shader errors point at the piece's own file and line --------------------------------------------------
 
 TOP = """\
-// a fragment shader made of two pieces
-#include "broken.glsl"
+// a fragment shader made of two hook pieces, the framework's support piece included
+#include "hook_support.glsl"
 out vec4 colour;
 void main() {{ colour = vec4({value}); }}
 """
@@ -129,7 +129,7 @@ def _compile(gl_context, tmp_path, value: str, line3: str):
     (tmp_path / "top.glsl").write_text(TOP.format(value=value))
     (tmp_path / "broken.glsl").write_text(BROKEN.format(line3=line3))
     search = {"top.glsl": tmp_path / "top.glsl", "broken.glsl": tmp_path / "broken.glsl"}
-    fragment = compose(["surface_inputs.glsl", "top.glsl"], search=search)
+    fragment = compose(["surface_inputs.glsl", "broken.glsl", "top.glsl"], search=search)
     vertex = compose(["surface_vertex.glsl"])
     return compile_program(gl_context.gl, vertex, fragment)
 
