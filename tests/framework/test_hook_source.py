@@ -169,3 +169,17 @@ def test_the_composer_checks_every_hook_file(tmp_path):
     with pytest.raises(ShaderError) as info:
         compose(["hook_support.glsl", "hooks/mapping.glsl"], search={"hooks/mapping.glsl": hook})
     assert info.value.file == str(hook.resolve()) and info.value.where == "line 1" and "carriage return" in str(info.value)
+
+
+def test_a_message_quotes_only_the_hook_files_lines(tmp_path):
+    """An error the log places in a framework piece, or in a source-string number the program does not have,
+    is put on the hook file without quoting any line that is not the student's."""
+    hook = tmp_path / "x.glsl"
+    hook.write_text("// the student's\nfloat f() { return 1.0; }\n")
+    source = compose(["hook_support.glsl", "hooks/x.glsl"], search={"hooks/x.glsl": hook})
+    support = (source.files[0].read_text().split("\n"))
+    for log in ["0:3(1): error: something", "0:7(1): preprocessor error: something", "9:3(1): error: something",
+                "error: unresolved reference to function `g'"]:
+        error = source.explain(log, "fragment")
+        assert error.file == str(hook.resolve()) and " | " not in str(error), str(error)
+        assert not any(line.strip() and line in str(error) for line in support if len(line) > 12), str(error)
