@@ -29,18 +29,20 @@ def _first_use(lines: list[str], name: str) -> int:
     return next((i for i, text in enumerate(lines, 1) if word.search(_COMMENT.sub(" ", text))), 0)
 
 
-def _last_code_line(lines: list[str]) -> int:
-    return next((i for i in range(len(lines), 0, -1) if _COMMENT.sub("", lines[i - 1]).strip()), len(lines))
+def _last_code_line(lines: list[str], end: int) -> int:
+    """The last line up to `end` with code on it (not only a comment), or `end`."""
+    return next((i for i in range(min(end, len(lines)), 0, -1) if _COMMENT.sub("", lines[i - 1]).strip()), end)
 
 
-def _hook_before(source: Source, number: int, line: int) -> int | None:
-    """The hook piece whose text comes last before line `line` of piece `number` in the composed text."""
+def _hook_before(source: Source, number: int, line: int) -> tuple[int, int] | None:
+    """(hook piece, its last line there) of the hook text that comes last before line `line` of piece `number`
+    in the composed text (a hook file's text before its include of a support piece, say)."""
     last = None
     for piece, first, end in source.order:
         if piece == number and first <= line <= max(first, end):
             return last
         if piece in source.hooks and end >= first:
-            last = piece
+            last = (piece, end)
     return last
 
 
@@ -63,9 +65,9 @@ def blame(source: Source, path: Path | None, line: int, message: str) -> tuple[P
                                                  "define, with the stub's name and signature")
     prior = _hook_before(source, number, line) if number is not None else None
     if prior is not None and ("syntax error" in message or "preprocessor error" in message):
-        lines = source.hooks[prior]
-        return source.files[prior], _last_code_line(lines), (
-            f"{message} (at the framework's code right after this file: its end is incomplete, a ; missing?)")
+        piece, end = prior
+        return source.files[piece], _last_code_line(source.hooks[piece], end), (
+            f"{message} (at the framework's code right after this line: is the declaration complete, a ; missing?)")
     return None
 
 
@@ -74,6 +76,6 @@ def fallback(source: Source, path: Path | None, line: int, message: str) -> tupl
     first), with no line."""
     number = source.files.index(path) if path in source.files else None
     prior = _hook_before(source, number, line) if number is not None else None
-    piece = prior if prior is not None else next(iter(source.hooks))
+    piece = prior[0] if prior is not None else next(iter(source.hooks))
     return source.files[piece], 0, (f"{message} (in the framework's code that uses this file: a #define of "
                                     "this file, or a global name the framework also declares?)")

@@ -185,3 +185,18 @@ def test_grade_gradescope_and_the_report_name_the_students_line(grade01, folders
                                 mistake)
     write_html(result, tmp_path / "report.html")
     assert_at_the_students_line(html.unescape((tmp_path / "report.html").read_text()), mistake)
+
+
+def test_a_missing_semicolon_before_an_include_is_put_on_its_line(prober, tmp_path):
+    """The syntax error is at the support piece's first token: the message names the hook file's line before it."""
+    from framework.hookspec import HOOKS
+    from framework.shaders.compose import ShaderError
+
+    stub = (ROOT / "assignments" / "03_prefiltering" / "prefilter.glsl").read_text()
+    at = stub.index('#include "prefilter_support.glsl"')
+    line = stub[:at].count("\n") + 1
+    (tmp_path / "prefilter.glsl").write_text(stub[:at] + "float scale = 1.0\n" + stub[at:])
+    with pytest.raises(ShaderError) as info:
+        prober.run(tmp_path / "prefilter.glsl", HOOKS["mip_level"].call, [np.zeros((2, 4), np.float32)] * 2)
+    assert info.value.where == f"line {line}" and f"{line:4d} | float scale = 1.0" in str(info.value)
+    assert "prefilter_support.glsl:" not in str(info.value)
