@@ -50,7 +50,6 @@ class Source:
     text: str
     files: list[Path] = field(default_factory=list)
     hooks: dict[int, list[str]] = field(default_factory=dict)
-    spans: dict[int, dict[int, int]] = field(default_factory=dict)  # hook_source.spans of each hook piece
     order: list[tuple[int, int, int]] = field(default_factory=list)
 
     def locate(self, log: str) -> list[tuple[Path | None, int, str]]:
@@ -87,8 +86,9 @@ class Source:
         lines = []
         for path, line, msg in errors[:5]:
             number = self.files.index(path) if path in self.files else -1
-            quote = (quoted(self.hooks[number], line, self.spans[number].get(line, line)) if number in self.hooks
-                     else "")
+            quote = ""
+            if number in self.hooks:  # from the line Mesa names to the last it spans (a join, a block comment)
+                quote = quoted(self.hooks[number], line, spans("\n".join(self.hooks[number])).get(line, line))
             lines.append(f"{path or '<generated>'}{f':{line}' if line else ''}: {msg}{quote}")
         first_path, first_line, _ = errors[0]
         return ShaderError(f"{stage} shader error\n" + "\n".join(lines), file=first_path,
@@ -146,7 +146,6 @@ def compose(pieces: list[str], *, defines: dict[str, str] | None = None,
         lines = read(path)
         if path in hook_files:
             source.hooks[number] = lines
-            source.spans[number] = spans("\n".join(lines))
         offset = number * LINE_STRIDE
         out.append(f"#line {offset + 1} {number}")
         first = 1

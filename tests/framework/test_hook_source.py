@@ -89,6 +89,8 @@ SEEN = {
     "joined #": "#\\\ndefine TEXGL_SEEN 1",
     "joined body": "#define TEXGL_SEEN \\\n 1",
     "CRLF": "// a\r\n#define TEXGL_SEEN 1\r\n",
+    "joined by a backslash and CRLF": "#def\\\r\nine TEXGL_SEEN 1\r\n",
+    "no trigraphs (??/ is not a backslash)": "// a ??/\n#define TEXGL_SEEN 1",
     "after a backslash and a space (no join)": "#define TEXGL_X 1 \\ \n#define TEXGL_SEEN 1",
     "in a block comment": "/* a\n#define TEXGL_SEEN 1\n*/",
     "in a line comment joined": "// a \\\n#define TEXGL_SEEN 1",
