@@ -17,9 +17,8 @@ from pathlib import Path
 
 from framework.errors import TexglError
 from framework.shaders.blame import blame, fallback
-from framework.shaders.hook_source import INCLUDE_LINE, check, quoted, source_lines, spans, support_piece
+from framework.shaders.hook_source import INCLUDE_LINE, PIECES, check, quoted, source_lines, spans, support_piece
 
-PIECES = Path(__file__).parent / "glsl"
 UNIT_PIECES = Path(__file__).parent.parent / "features"  # "bump/height.glsl": a feature unit's own piece
 LINE_STRIDE = 100_000  # a piece has fewer lines than this
 # a framework piece's name: within glsl/, or one folder down in features/ (never a path that leaves them)

@@ -31,7 +31,7 @@ import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 
-PIECES = Path(__file__).parent / "glsl"
+PIECES = Path(__file__).parent / "glsl"  # the framework's shader pieces (compose.py composes from here)
 # the composer's include line (compose.py), and moderngl's include step (`resolve_includes`), which it must
 # never reach with text of a hook file
 INCLUDE_LINE = re.compile(r'^[ \t]*#[ \t]*include[ \t]+"([^"]*)"[ \t]*$')
@@ -56,13 +56,15 @@ def support_piece(name: str) -> bool:
 
 
 def source_lines(text: str) -> list[str]:
-    """The lines as the compiler gets them from the composer ("\\r\\n" read as "\\n"; the check refuses the rest)."""
-    return text.replace("\r\n", "\n").split("\n")
+    """The lines as the compiler gets them from the composer ("\\r\\n" read as "\\n"; the check refuses the rest;
+    the line end of the last line ends it, it does not start another)."""
+    lines = text.replace("\r\n", "\n").split("\n")
+    return lines[:-1] if len(lines) > 1 and lines[-1] == "" else lines
 
 
 def _character(c: str) -> str:
-    name = unicodedata.name(c, "") or {"\t": "tab", "\r": "carriage return", "\x0b": "vertical tab",
-                                      "\x0c": "form feed", "\x85": "next line"}.get(c, "control character")
+    name = unicodedata.name(c, "") or {"\x0b": "vertical tab", "\x0c": "form feed",
+                                      "\x85": "next line"}.get(c, "control character")
     return f"U+{ord(c):04X} ({name.lower()})"
 
 
