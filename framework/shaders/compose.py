@@ -2,7 +2,9 @@
 
 Each piece gets its own GLSL source-string number; `#line 1 N` before it and `#line K M` after it keep the
 numbers true (GLSL 4.50 §3.4: after `#line L S`, the next line is line L of source string S). The table of
-numbers to files turns the driver's log back into "file:line: message", with the line quoted.
+numbers to files turns the driver's log back into "file:line: message", quoting the line when it is a hook
+file's (never a framework piece's); an error placed in the framework's code is traced back to the hook file
+behind it (blame.py). Every hook file is checked first as the compiler will read it (hook_source.py).
 
 Mesa keeps the source-string number only for syntax errors: semantic errors ("`x' undeclared") come back as
 string 0 with the right line. So the line numbers carry the piece too: piece N's line L is emitted as line
@@ -78,8 +80,8 @@ class Source:
         located = self.locate(log)
         # an error in the framework's code that no name of a hook file explains is shown only when it is the
         # first: after a first error, it is most often the compiler's follow-on ("texgl_out(error)")
-        errors = [blame(self, *e) or (e if not self.hooks else fallback(self, *e)) for e in located[:1]]
-        errors += [traced for e in located[1:] for traced in [blame(self, *e) or (None if self.hooks else e)] if traced]
+        errors = [blame(self, *e) or fallback(self, *e) for e in located[:1]]
+        errors += [traced for e in located[1:] if (traced := blame(self, *e))]
         if not errors:
             return ShaderError(f"{stage} shader failed to compile:\n{log.strip()}")
         lines = []

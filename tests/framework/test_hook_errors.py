@@ -172,7 +172,9 @@ def test_the_graders_worker_names_the_students_line(box, mistake):
 grade01 = module_grader("01_mapping", "grade01")
 
 
-@pytest.mark.parametrize("mistake", SAMPLE)  # the worker's messages, carried: the sample's kinds suffice
+# a grading carries the worker's message two ways: a file refused at reading (each test says why) and a file
+# that does not compile (once, at the top); the words are the worker's, tested above for every mistake
+@pytest.mark.parametrize("mistake", ["#version", "wrong signature"])
 def test_grade_gradescope_and_the_report_name_the_students_line(grade01, folders, tmp_path, mistake):
     from autograder.report import results_json, write_html
 
