@@ -15,18 +15,35 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from framework.hookspec import HOOKS
+from framework.shaders.hook_source import directives
 
 if TYPE_CHECKING:
     from framework.shaders.compose import Source
 
 _NAME = re.compile(r"[`'](\w+)")  # Mesa quotes names as `name' (and 'name' in "no function with name 'f'")
 _COMMENT = re.compile(r"//.*|/\*.*?\*/")
+_DEFINE = re.compile(r"#[ \t]*define[ \t]+(\w+)")
 
 
 def _first_use(lines: list[str], name: str) -> int:
     """The first line that uses `name` outside a one-line comment, or 0."""
     word = re.compile(rf"\b{re.escape(name)}\b")
     return next((i for i, text in enumerate(lines, 1) if word.search(_COMMENT.sub(" ", text))), 0)
+
+
+def _macro_used(source: Source, number: int, line: int) -> tuple[int, int, str] | None:
+    """(hook piece, line, name) of a hook file's `#define` whose name appears on line `line` of framework piece
+    `number`: the macro rewrote the framework's code there (read here, never quoted)."""
+    try:
+        framework_line = source.files[number].read_text().split("\n")[line - 1]
+    except (OSError, IndexError, UnicodeDecodeError):
+        return None
+    for piece, lines in source.hooks.items():
+        for at, text in directives("\n".join(lines)):
+            m = _DEFINE.match(text)
+            if m and re.search(rf"\b{m[1]}\b", framework_line):
+                return piece, at, m[1]
+    return None
 
 
 def _last_code_line(lines: list[str], end: int) -> int:
@@ -63,6 +80,11 @@ def blame(source: Source, path: Path | None, line: int, message: str) -> tuple[P
             if spec and spec.file == source.files[piece].name:
                 return source.files[piece], 0, (f"{message}: the framework calls {name}, which this file must "
                                                  "define, with the stub's name and signature")
+    macro = _macro_used(source, number, line) if number is not None and line else None
+    if macro:
+        piece, at, name = macro
+        return source.files[piece], at, (f"{message} (this file's #define {name} rewrites the framework's code that "
+                                         f"follows it, where {name} is a name too: give the macro a name of your own)")
     prior = _hook_before(source, number, line) if number is not None else None
     if prior is not None and ("syntax error" in message or "preprocessor error" in message):
         piece, end = prior

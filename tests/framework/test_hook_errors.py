@@ -30,6 +30,9 @@ def edit(line: int, new: str) -> str:
     return "\n".join(lines)
 
 
+END = len(STUB.rstrip("\n").split("\n")) + 1  # a line added at the end
+
+
 # mistake → (hook file text, the line the message names (0: the file, no line), words of the message)
 MISTAKES = {
     "extra {": (edit(HEAD, "vec2 cylinder_uv(vec3 p) {{"), HEAD, "this { is never closed"),
@@ -50,8 +53,8 @@ MISTAKES = {
     "renamed hook": (edit(HEAD, "vec2 cylinder_uv_arccos(vec3 p) {"), 0, "no function with name 'cylinder_uv'"),
     "undeclared identifier": (edit(BODY, "    return q.xy;"), BODY, "`q' undeclared"),
     "type mismatch": (edit(BODY, "    return p;"), BODY, "could not implicitly convert return value to vec2"),
-    "missing ; at the end": (STUB.rstrip("\n") + "\nfloat scale = 1.0\n", len(STUB.rstrip("\n").split("\n")) + 1,
-                             "syntax error"),
+    "missing ; at the end": (STUB.rstrip("\n") + "\nfloat scale = 1.0\n", END, "syntax error"),
+    "#define of the framework's name": (STUB.rstrip("\n") + "\n#define main texgl_main\n", END, "lacks `main'"),
 }
 FRAMEWORK = ("probe_main.glsl", "mapping_hooks.glsl", "hook_support.glsl", "surface_main.glsl", "framework/")
 SCENE = (ROOT / "scenes" / "01_mapping" / "cylinder.toml").read_text().replace("size = [384, 384]", "size = [16, 16]")
@@ -202,3 +205,14 @@ def test_a_missing_semicolon_before_an_include_is_put_on_its_line(prober, tmp_pa
         prober.run(tmp_path / "prefilter.glsl", HOOKS["mip_level"].call, [np.zeros((2, 4), np.float32)] * 2)
     assert info.value.where == f"line {line}" and f"{line:4d} | float scale = 1.0" in str(info.value)
     assert "prefilter_support.glsl:" not in str(info.value)
+
+
+def test_a_macro_that_rewrites_the_framework_code_is_named(prober, tmp_path):
+    """probe_main.glsl has an `ivec2 p`: the hook file's `#define p` breaks it there, and the message says so."""
+    from framework.hookspec import HOOKS
+    from framework.shaders.compose import ShaderError
+
+    (tmp_path / "mapping.glsl").write_text(STUB.rstrip("\n") + "\n#define p 0.0\n")
+    with pytest.raises(ShaderError) as info:
+        prober.run(tmp_path / "mapping.glsl", HOOKS["cylinder_uv"].call, [np.zeros((2, 3), np.float32)])
+    assert info.value.where == f"line {END}" and "#define p rewrites the framework's code" in str(info.value)
