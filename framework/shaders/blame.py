@@ -3,8 +3,8 @@
 The framework's pieces compile with the solutions (tests/solutions), so an error placed in them, in a program
 with hook files, comes from a hook file: a hook with another signature or name than the framework calls (the
 error is at the call), a name of the hook file that the framework's code declares too (at the framework's
-declaration), a macro of the hook file that breaks the framework's code, or a hook file whose last declaration
-is incomplete (the syntax error is at the framework's next token). Unbalanced braces and comments never get
+declaration), a macro of the hook file that rewrites the framework's code (its name is on the failing line), or a
+hook file whose last declaration is incomplete (the syntax error is at the framework's next token). Unbalanced braces and comments never get
 this far: hook_source.check refuses them at their own line.
 """
 
