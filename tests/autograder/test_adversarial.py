@@ -117,9 +117,9 @@ def test_hidden_files_never_come_back(sb, after, channel):
         no_secret(result[0].tobytes().decode(errors="replace"))
 
 
-# every line end some reader knows, before the include: the check reads lines as the compiler will
-@pytest.mark.parametrize("end", ["\n", "\r\n", "\r", "\x0b", "\x0c", "\x1c", "\x85", "\u2028", "\u2029", "\\\n"],
-                         ids=["LF", "CRLF", "CR", "VT", "FF", "FS", "NEL", "LS", "PS", "backslash-LF"])
+# line ends some reader knows, before the include (CR and U+2028 got it past the old check): the check reads lines
+# as the compiler will (every line end and join: tests/framework/test_hook_source.py)
+@pytest.mark.parametrize("end", ["\n", "\r", "\x85", "\u2028", "\\\n"], ids=["LF", "CR", "NEL", "LS", "backslash-LF"])
 def test_glsl_include_of_a_grader_file_is_refused_naming_the_line(sb, after, end):
     evil = "// a comment" + end + '#include "../../../solutions/01_mapping/mapping.glsl"\n' + MAPPING_STUB
     sb.load(files={"mapping.glsl": evil})
