@@ -40,7 +40,8 @@ _SUPPORT = re.compile(r"[a-z_]+_support\.glsl")
 _DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*([A-Za-z_]\w*)?")
 _REFUSED = {"version": "the framework sets the version", "extension": "the framework enables what a hook needs",
             "line": "the framework numbers the lines itself, so that messages name your file"}
-_CLOSE = {")": "(", "]": "[", "}": "{"}
+_PAIR = {"(": ")", "[": "]", "{": "}"}
+_CLOSE = {close: open_ for open_, close in _PAIR.items()}
 _OPEN_IF = ("if", "ifdef", "ifndef")
 
 
@@ -213,11 +214,10 @@ def check(text: str) -> Problem | None:
                     return Problem(line, f"this {c} closes nothing (no {_CLOSE[c]} is open)")
                 opener, at = stack.pop()
                 if opener != _CLOSE[c]:
-                    return Problem(line, f"this {c} closes the {opener} of line {at}")
+                    return Problem(line, f"this {c} comes where the {opener} of line {at} needs its {_PAIR[opener]}")
     if stack:
         opener, at = stack[-1]
-        closer = next(k for k, v in _CLOSE.items() if v == opener)
-        return Problem(at, f"this {opener} is never closed (a {closer} is missing)")
+        return Problem(at, f"this {opener} is never closed (a {_PAIR[opener]} is missing)")
     if ifs:
         return Problem(ifs[-1], "this #if is never closed (an #endif is missing)")
     for m in _MODERNGL_INCLUDE.finditer(text):

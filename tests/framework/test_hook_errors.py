@@ -37,8 +37,8 @@ END = len(STUB.rstrip("\n").split("\n")) + 1  # a line added at the end
 MISTAKES = {
     "extra {": (edit(HEAD, "vec2 cylinder_uv(vec3 p) {{"), HEAD, "this { is never closed"),
     "missing }": (edit(CLOSE, ""), HEAD, "this { is never closed"),
-    "missing )": (edit(BODY, "    return TEXGL_TODO(vec2(0.0);"), CLOSE, f"this }} closes the ( of line {BODY}"),
-    "extra )": (edit(BODY, "    return TEXGL_TODO(vec2(0.0)));"), BODY, f"this ) closes the {{ of line {HEAD}"),
+    "missing )": (edit(BODY, "    return TEXGL_TODO(vec2(0.0);"), CLOSE, f"this }} comes where the ( of line {BODY} needs its )"),
+    "extra )": (edit(BODY, "    return TEXGL_TODO(vec2(0.0)));"), BODY, f"this ) comes where the {{ of line {HEAD} needs its }}"),
     "unterminated comment": (edit(HEAD + 1, "    /* u from acos"), HEAD + 1, "this /* comment is never closed"),
     "#version": (edit(HEAD + 1, "#version 330"), HEAD + 1, "#version is not allowed"),
     "#extension": (edit(HEAD + 1, "#extension GL_ARB_gpu_shader_fp64 : enable"), HEAD + 1,
