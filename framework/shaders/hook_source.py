@@ -20,7 +20,8 @@ these lines joined by "\\n" and nothing else, so the compiler's lines are these 
   moderngl replaces `#include "..."` anywhere in a source (comments included), so that text is refused anywhere
   else too.
 - Braces, parentheses and brackets must balance, block comments and `#if`s must end, within the file: otherwise
-  the compiler reports the error in the framework's code after it, at a line the student does not have.
+  the compiler reports the error in the framework's code after it, at a line the student does not have. Nor may
+  the last line end in "\\": it would join the framework's next line (its `#line`, say).
 """
 
 from __future__ import annotations
@@ -187,6 +188,10 @@ def check(text: str) -> Problem | None:
     if problem:
         return problem
     raw = text.split("\n")
+    last = source_lines(text)
+    if last and last[-1].endswith("\\"):  # the composer's next line is the framework's: it would be joined to it
+        return Problem(len(last), "this \\ at the end of the file's last line would join it to the framework's "
+                                  "next line: remove it")
     consumed = set()  # the physical lines the composer replaces: the allowed includes
     stack: list[tuple[str, int]] = []
     ifs: list[int] = []

@@ -65,6 +65,9 @@ CASES = {
     "unterminated #if": ("#ifdef X\n" + OK, (1, "this #if is never closed")),
     "#endif alone": (OK + "#endif\n", (2, "#endif without an #if")),
     "#else alone": ("#else\n" + OK, (1, "#else without an #if")),
+    "a join at the end": (OK + "// a \\\n", (2, "would join it to the framework's next line")),
+    "a join at the end, no line end": (OK + "// a \\", (2, "would join it to the framework's next line")),
+    "a join then an empty line": (OK + "// a \\\n\n", None),
     "#if balanced": ("#if 1\n#ifdef X\n#else\n#endif\n#endif\n" + OK, None),
 }
 
