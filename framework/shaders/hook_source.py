@@ -237,4 +237,9 @@ def quoted(lines: list[str], line: int, last: int = 0) -> str:
     """Lines `line` to `last` of a hook file (at most 4), as messages quote them: the student's own text only,
     never the framework's."""
     shown = range(line, min(max(line, last), line + 3) + 1) if 1 <= line <= len(lines) else range(0)
-    return "".join(f"\n    {k:4d} | {lines[k - 1]}" for k in shown if k <= len(lines))
+    return "".join(f"\n    {k:4d} | {_printable(lines[k - 1])}" for k in shown if k <= len(lines))
+
+
+def _printable(text: str) -> str:
+    """A line as a message shows it: a refused character (a line separator, say) written as its escape."""
+    return "".join(f"\\u{ord(c):04x}" if _refused_character(c) else c for c in text)

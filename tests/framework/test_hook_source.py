@@ -188,3 +188,11 @@ def test_a_message_quotes_only_the_hook_files_lines(tmp_path):
         error = source.explain(log, "fragment")
         assert error.file == str(hook.resolve()) and " | " not in str(error), str(error)
         assert not any(line.strip() and line in str(error) for line in support if len(line) > 12), str(error)
+
+
+def test_a_quoted_line_shows_a_refused_character_escaped(tmp_path):
+    hook = tmp_path / "mapping.glsl"
+    hook.write_text("// a\u2028#include \"x\"\n" + OK)
+    with pytest.raises(ShaderError) as info:
+        compose(["hooks/mapping.glsl"], search={"hooks/mapping.glsl": hook})
+    assert "\n       1 | // a\\u2028#include" in str(info.value) and "\u2028" not in str(info.value)
