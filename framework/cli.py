@@ -151,9 +151,9 @@ def cmd_view(args: argparse.Namespace) -> int:
 
     if unknown := sorted(set(args.keys) - set(KEYS)):
         raise TexglError(f"{''.join(unknown)!r}: the keys are 1, 2, 3, space, +, -, 0, r, s, q", where="--keys")
-    require_display("view")
     shown = target(args.scene)
     hooks = _hooks(args, make_plan(_scene(shown.scene)).hook_files() if args.hooks else ())
+    require_display("view")  # after what the command line itself got wrong
     screenshot = Path(args.screenshot) if args.screenshot else None
     return view(shown, hooks, frames=args.frames, screenshot=screenshot, keys=args.keys)
 

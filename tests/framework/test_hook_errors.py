@@ -98,9 +98,10 @@ import json, sys
 from pathlib import Path
 import framework.viewer as viewer
 from framework.hooks import resolver
+from framework.look import Target
 viewer.POLL_SECONDS = 0.0  # every frame looks for a saved file
 scene, folders, good = Path(sys.argv[1]), json.loads(sys.argv[2]), Path(sys.argv[3]).read_text()
-watched = viewer._watched
+watched = viewer.watched
 for name, folder in folders.items():
     hook = Path(folder) / "mapping.glsl"
     broken = hook.read_text()
@@ -112,9 +113,9 @@ for name, folder in folders.items():
             hook.write_text(broken)
             return calls[0]
         return calls[-1]
-    viewer._watched = saving
+    viewer.watched = saving
     print(f"=== {name}", flush=True)
-    viewer.view(scene, resolver(Path(folder)), frames=6)
+    viewer.view(Target(scene), resolver(Path(folder)), frames=6)
     print(flush=True)
 """
 

@@ -48,7 +48,8 @@ def test_grade_writes_its_report_and_results_by_default(folder):
         assert f"wrote out/grade/01_mapping/{name}" in text
         assert (folder / "out" / "grade" / "01_mapping" / name).is_file()
     grade = last_grade("01_mapping", folder / "out" / "grade")
-    assert grade and grade["failing"] and all("compile" in t["output"] for t in grade["failing"])
+    # the hook file is refused at its own line (an unclosed brace), in every failing test's message
+    assert grade and grade["failing"] and all("mapping.glsl: line 51" in t["output"] for t in grade["failing"])
 
 
 @pytest.fixture(scope="module")
@@ -122,7 +123,7 @@ def test_the_page_compares_zooms_reads_pixels_and_follows_the_hooks(page, folder
     assert re.search(r"reference\s+linear [\d.]+ [\d.]+ [\d.]+\s+·\s+sRGB \d+ \d+ \d+", readout), readout
     # the last grade's failing tests, read from out/grade/01_mapping/results.json
     grade = page.locator("#grade").text_content()
-    assert "The last texgl grade 01_mapping" in grade and "does not compile" in grade, grade
+    assert "The last texgl grade 01_mapping" in grade and "is never closed" in grade, grade
     # saving a hook file renders again: the sphere is textured now
     version = page.locator("#render").get_attribute("data-version")
     shutil.copyfile(SOLUTIONS / "01_mapping" / "mapping.glsl", folder / "hooks" / "mapping.glsl")
