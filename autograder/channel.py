@@ -28,6 +28,10 @@ class WorkerError(Exception):
     """The worker crashed, timed out, or answered nonsense. The test that asked fails (not the run)."""
 
 
+class WorkerTimeout(WorkerError):
+    """A request or the whole run went past its deadline: the submission's status is "timed out"."""
+
+
 class Channel:
     def __init__(self, box: Box) -> None:
         self.box = box
@@ -98,7 +102,7 @@ class Channel:
             return decode_body(head, body)
         except TimeoutError:
             self.kill()
-            raise WorkerError(f"{what} took longer than {limit}: the worker was killed "
+            raise WorkerTimeout(f"{what} took longer than {limit}: the worker was killed "
                               "(an endless loop in a hook?)") from None
         except ProtocolError as error:
             self.kill()

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import signal
+import sys
 from pathlib import Path
 
 from framework.errors import TexglError
@@ -88,6 +90,14 @@ def gradescope_command(args: argparse.Namespace) -> int:
 
 
 def grade_batch_command(args: argparse.Namespace) -> int:
+    """SIGINT and SIGTERM stop the batch from its first line on (exit 130 or 143, the class files written)."""
+    from autograder.batch import run
+
+    with run.stop_on_signals():
+        return _grade_batch(args)
+
+
+def _grade_batch(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from autograder.batch import discover, report, run, similarity, store
@@ -119,18 +129,34 @@ def grade_batch_command(args: argparse.Namespace) -> int:
         d = store.digest(e, args.assignment, args.hidden)
         if args.force or not kept.done(e.name, d):
             jobs.append(run.Job(e.name, str(e.folder) if e.folder else None, e.error, d, args.assignment,
-                                args.hidden, str(out), args.timeout))
-    print(f"{len(entries)} submissions in {_shown(root)}: {len(entries) - len(jobs)} already graded, "
-          f"{len(jobs)} to grade with {args.jobs} worker(s) ({args.executor})")
-    run.execute(jobs, args.jobs, args.executor, args.scheduler,
-                progress=lambda it: tqdm(it, total=len(jobs), unit="sub", disable=not jobs))
+                                args.hidden, str(out), args.timeout, e.status, e.display))
+    head = f"{len(entries)} submissions in {_shown(root)}: {len(entries) - len(jobs)} already graded, {len(jobs)} to grade"
+    engine = {"executor": args.executor, "workers": 0}
+
+    def announce(workers: int) -> None:  # the pool's or the cluster's own count, once it is up
+        engine["workers"] = workers
+        print(f"{head} with {workers} worker(s) ({args.executor})", flush=True)
+
+    if not jobs:
+        print(f"{head} ({args.executor})")
+    stopped = 0
+    try:
+        run.execute(jobs, args.jobs, args.executor, args.scheduler, announce=announce,
+                    progress=lambda it: tqdm(it, total=len(jobs), unit="sub", disable=not jobs))
+    except run.Stopped as stop:
+        stopped = stop.signum
     records = [r for r in (kept.record(e.name) for e in entries) if r is not None]
     folders = {e.name: e.folder for e in entries if e.folder is not None}
-    stubs = {f: (ASSIGNMENTS / args.assignment / f).read_text() for f in expected_files(args.assignment)
-             if (ASSIGNMENTS / args.assignment / f).is_file()}
-    pairs = similarity.similar_pairs(folders, expected_files(args.assignment), stubs)
-    report.write_class(out, args.assignment, records, pairs)
-    errors = sum(r["status"] == "error" for r in records)
-    print(f"{len(records)} rows ({errors} error rows), {len(pairs)} similar pair(s): "
+    bases = {f: [(top / args.assignment / f).read_text() for top in (SOLUTIONS, ASSIGNMENTS)
+                 if (top / args.assignment / f).is_file()] for f in expected_files(args.assignment)}
+    signal_ = similarity.compare(folders, expected_files(args.assignment), bases)
+    report.write_class(out, args.assignment, records, signal_, engine)
+    not_graded = sum(r["status"] != "graded" for r in records)
+    print(f"{len(records)} rows ({not_graded} not graded), {len(signal_.pairs)} similar pair(s): "
           f"{_shown(out)}/class.csv, class.json, class.html")
+    if stopped:
+        left = sum(not kept.done(j.name, j.digest) for j in jobs)
+        print(f"stopped by {signal.Signals(stopped).name}: {left} submission(s) not graded; "
+              "run the same command again to grade them", file=sys.stderr)
+        return 128 + stopped
     return 0

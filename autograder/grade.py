@@ -12,7 +12,10 @@ from pathlib import Path
 import pytest
 
 from autograder.plugin import GRADING, TESTS, Grading, Outcome
+from autograder.names import shown
 from autograder.sandbox import Sandbox
+from autograder.status import Status, of_grading
+from autograder.submission import expected_files
 
 STATUS_ORDER = {"error": 0, "failed": 1, "not_implemented": 2, "passed": 3}
 
@@ -28,6 +31,8 @@ class GradeResult:
     pytest_exit: int = 0
     isolation: str = ""  # the sandbox level the student's code ran under (autograder.isolation)
     broken: dict[str, str] = field(default_factory=dict)  # "mapping.glsl does not compile" → message (once, at the top)
+    status: str = "graded"  # autograder.status: graded, does not compile, empty, not a submission, timed out...
+    status_reason: str = ""
 
     @property
     def score(self) -> float:
@@ -54,10 +59,27 @@ class _Attach:
 
     def __init__(self, grading: Grading) -> None:
         self.grading = grading
+        self.collected = 0
 
     @pytest.hookimpl(tryfirst=True)
     def pytest_configure(self, config):
         config.stash[GRADING] = self.grading
+
+    def pytest_collection_finish(self, session):
+        self.collected = len(session.items)  # a result with fewer outcomes is not final (interrupted, crashed)
+
+
+def _status(assignment: str, folder: Path | None, sb: Sandbox | None, attach: _Attach, outcomes: list[Outcome],
+            code: int, broken: dict[str, str]) -> Status:
+    expected = expected_files(assignment)
+    sub = sb.submission if sb is not None else None
+    present = [f for f in expected if sub is not None and (f in sub.files or f in sub.problems)]
+    try:
+        entries = sum(not p.name.startswith(".") for p in folder.iterdir()) if folder is not None else 1
+    except OSError:
+        entries = 0
+    return of_grading(expected, present if sub is not None else expected, entries, attach.collected, len(outcomes),
+                      code, [o.message for o in outcomes if o.timed_out], broken)
 
 
 def grade(assignment: str, submission: Path | None = None, hidden: bool = False, sandbox: Sandbox | None = None,
@@ -70,11 +92,12 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
     args = [*paths, "-p", "autograder.plugin", "-p", "autograder.recording", "-p", "no:cacheprovider", "--import-mode=importlib",
             "-c", str(TESTS / "pytest.ini"), "--rootdir", str(TESTS), "-q", "--no-header", "-p", "no:randomly"]
     buf = io.StringIO()
+    attach = _Attach(grading)
     if quiet:
         with redirect_stdout(buf):
-            code = pytest.main(args, plugins=[_Attach(grading)])
+            code = pytest.main(args, plugins=[attach])
     else:
-        code = pytest.main(args, plugins=[_Attach(grading)])
+        code = pytest.main(args, plugins=[attach])
     grading.close()
     sb = grading._sandbox
     if sb is not None and sb.ready:
@@ -92,8 +115,11 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
     if hidden and not hidden_file.is_file():  # the student package ships the public tests only
         warnings.append(f"no hidden tests for {assignment} here ({hidden_file.name} is not shipped to students): "
                         "the public tests only")
-    return GradeResult(assignment, str(grading.submission_for(assignment)), outcomes, time.perf_counter() - t0,
-                       dict(grading.timings), warnings, int(code), sb.level if sb else "", dict(grading.broken))
+    folder = None if files is not None else grading.submission_for(assignment)
+    status = _status(assignment, folder, sb, attach, outcomes, int(code), grading.broken)
+    return GradeResult(assignment, shown(str(grading.submission_for(assignment))), outcomes,
+                       time.perf_counter() - t0, dict(grading.timings), warnings, int(code), sb.level if sb else "",
+                       dict(grading.broken), status.status, status.reason)
 
 
 def table(result: GradeResult) -> str:
@@ -105,6 +131,7 @@ def table(result: GradeResult) -> str:
         rows.append(f"{name[:62]:62} {label[o.status]:16} {o.score:4.3g}/{o.points:<4g}")
     rows.append(f"{result.assignment}: {result.score:.4g} / {result.max_score:g} ({result.percent:.1f} %) "
                 f"for {result.submission} in {result.seconds:.2f} s (isolation: {result.isolation or 'not started'})")
+    rows.append(f"status: {result.status}" + (f" ({result.status_reason})" if result.status_reason else ""))
     for w in result.warnings:
         rows.append(f"warning: {w}")
     failed = [o for o in result.outcomes if o.status in ("failed", "error")]

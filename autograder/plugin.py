@@ -33,7 +33,7 @@ import pytest
 from autograder.compare import Comparison, Rule, compare
 from autograder.credit import partial_credit
 from autograder.expect import HookNotImplemented, ImageFailure, ProbeFailure, judge
-from autograder.sandbox import HookError, Sandbox, WorkerError
+from autograder.sandbox import HookError, Sandbox, WorkerError, WorkerTimeout
 from autograder.scene_hooks import uses_text
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -67,6 +67,7 @@ class Outcome:
     score: float = 0.0
     message: str = ""
     seconds: float = 0.0
+    timed_out: bool = False  # a request or the run went past its deadline (the submission is "timed out")
     images: list[ImageRecord] = field(default_factory=list)
 
 
@@ -191,6 +192,7 @@ def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo):
         out.status, out.score, out.message = "passed", out.points, ""
         return
     out.status = "error" if isinstance(exc, WorkerError) else "failed"
+    out.timed_out = isinstance(exc, WorkerTimeout)
     if isinstance(exc, (ProbeFailure, ImageFailure, WorkerError, HookError)):
         out.message = str(exc)
     elif exc is not None:

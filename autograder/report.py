@@ -32,12 +32,14 @@ def results_json(result: GradeResult) -> dict:
         })
     output = "".join(f"{title}:\n{message}\n\n" for title, message in result.broken.items())
     output += (f"{result.assignment}: {result.score:.4g} / {result.max_score:g} "
-               f"(isolation: {result.isolation or 'not started'})")
+               f"(isolation: {result.isolation or 'not started'})\nstatus: {result.status}"
+               + (f" ({result.status_reason})" if result.status_reason else ""))
     if result.warnings:
         output += "\n" + "\n".join(f"warning: {w}" for w in result.warnings)
     return {"score": round(result.score, 4), "execution_time": round(result.seconds, 3), "output": output,
             "output_format": "text", "visibility": "visible", "stdout_visibility": "hidden", "tests": tests,
-            "leaderboard": [], "extra_data": {"isolation": result.isolation}}
+            "leaderboard": [], "extra_data": {"isolation": result.isolation, "status": result.status,
+                                              "status_reason": result.status_reason}}
 
 
 def write_atomic(path: Path, data: bytes) -> None:
@@ -125,7 +127,9 @@ def write_html(result: GradeResult, path: Path) -> None:
              f" ({result.percent:.1f} %)</div><p>{sum(o.status == 'passed' for o in result.outcomes)} of "
              f"{len(result.outcomes)} tests passed in {result.seconds:.2f} s. Failures first. Hover the student "
              "image to see the reference in its place.</p>"]
-    parts.append(f"<p>Isolation: {html.escape(result.isolation or 'not started')}.</p>")
+    parts.append(f"<p>Status: <b>{html.escape(result.status)}</b>"
+                 + (f" ({html.escape(result.status_reason)})" if result.status_reason else "")
+                 + f". Isolation: {html.escape(result.isolation or 'not started')}.</p>")
     for title, message in result.broken.items():
         parts.append(f"<div class='test failed'><b>{html.escape(title)}</b>"
                      f"<pre>{html.escape(message)}</pre></div>")
@@ -155,4 +159,4 @@ def write_html(result: GradeResult, path: Path) -> None:
                          f"<figure><table class='m'>{rows}</table>{html.escape(img.name)}</figure></div>")
         parts.append("</div>")
     parts.append("</body></html>")
-    write_atomic(path, "".join(parts).encode())
+    write_atomic(path, "".join(parts).encode("utf-8", "backslashreplace"))  # a stray undecodable name shows escaped

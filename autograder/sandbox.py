@@ -21,13 +21,13 @@ from pathlib import Path
 
 import numpy as np
 
-from autograder.channel import Channel, WorkerError
+from autograder.channel import Channel, WorkerError, WorkerTimeout
 from autograder.isolation import GRADER_ROOT, IsolationError, choose, make_box
 from autograder.protocol import ProtocolError, unflatten
 from autograder.submission import EXPECTED, Submission, from_files, read_folder
 from framework.hookspec import HOOKS, PYTHON_HOOKS
 
-__all__ = ["GRADER_ROOT", "HookError", "Probed", "Sandbox", "WorkerError"]
+__all__ = ["GRADER_ROOT", "HookError", "Probed", "Sandbox", "WorkerError", "WorkerTimeout"]
 
 START_TIMEOUT = 30.0
 REQUEST_TIMEOUT = 20.0  # one probe or one 128² render takes well under a second on llvmpipe
@@ -139,7 +139,7 @@ class Sandbox:
     def _deadline(self, what: str) -> tuple[float, str]:
         now = time.monotonic()
         if now >= self._run_end:
-            raise WorkerError(f"{what}: not run: the run's deadline of {self.run_timeout:g} s has passed "
+            raise WorkerTimeout(f"{what}: not run: the run's deadline of {self.run_timeout:g} s has passed "
                               "(hooks that hang?)")
         if now + self.request_timeout <= self._run_end:
             return now + self.request_timeout, f"{self.request_timeout:g} s"

@@ -19,6 +19,7 @@ import stat
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from autograder.names import shown
 from framework.hookspec import HOOKS, PYTHON_HOOKS
 
 MAX_FILE = 1 << 20  # a hook file over 1 MiB is not a hook file
@@ -134,7 +135,7 @@ def read_folder(folder: Path) -> Submission:
     try:
         for name in sorted(os.listdir(dir_fd)):
             if name not in EXPECTED:
-                notes += filter(None, [_unexpected(name)])
+                notes += filter(None, [_unexpected(shown(name))])  # a name that is not UTF-8, escaped
                 continue
             try:
                 text, problem = _read_entry(dir_fd, name)

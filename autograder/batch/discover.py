@@ -6,30 +6,27 @@ reader. A submission that cannot be read becomes an entry with an `error`, grade
 
 from __future__ import annotations
 
-import re
 import stat
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
+from autograder.names import normalised, shown
+from autograder.status import NAME_COLLISION, NOT_A_SUBMISSION
 from autograder.submission import EXPECTED, MAX_FILE
 
 MAX_ENTRIES = 500  # a zip of more entries than this is not a student's hook folder
 MAX_TOTAL = 16 << 20  # bytes, uncompressed, summed over the entries we take
-_SAFE = re.compile(r"[^A-Za-z0-9._@-]+")
 
 
 @dataclass(frozen=True)
 class Entry:
-    name: str  # the student, safe as a file name: the key of every record and row
+    name: str  # the key of its record and row: the export's submission id, or the folder's (zip's) own name
     source: Path  # the folder or zip it came from
     folder: Path | None  # the hook folder to grade (None when `error`)
     error: str = ""  # why it cannot be graded
-
-
-def safe_name(text: str) -> str:
-    name = _SAFE.sub("_", text).strip("._-@") or "unnamed"  # no hidden file, option or formula
-    return name[:100]
+    status: str = NOT_A_SUBMISSION  # its status when it cannot be graded
+    display: str = ""  # the name shown beside the key: the submitters' names in an export, else the key
 
 
 def _hook_folder(folder: Path) -> Path:
@@ -96,24 +93,43 @@ def _gradescope_names(root: Path) -> dict[str, str]:
     return names
 
 
+def _collisions(entries: list[Entry]) -> list[Entry]:
+    """Two submissions with one key (alice/ and alice.zip), or whose shown names are one after normalising
+    ("Alice  Martin", "Alice_Martin"): neither row is graded, each names the other, none takes the other's row."""
+    by_name: dict[str, list[Entry]] = {}
+    for e in entries:
+        by_name.setdefault(normalised(e.display), []).append(e)
+    out = []
+    for group in by_name.values():
+        if len(group) == 1:
+            out += group
+            continue
+        who = ", ".join(f"{e.display!r} ({shown(e.source.name)})" for e in group)
+        keys = [e.name for e in group]
+        for e in group:  # a shared key becomes the source's own name, so each keeps a row of its own
+            name = shown(e.source.name) if keys.count(e.name) > 1 else e.name
+            out.append(Entry(name, e.source, None, f"name collision: {who} are one name after normalising "
+                             "spaces, case and punctuation: rename one and grade again", NAME_COLLISION, e.display))
+    return out
+
+
 def discover(root: Path, unpacked: Path) -> list[Entry]:
-    """The submissions under `root`, in name order; zips are unpacked under `unpacked`."""
+    """The submissions under `root`, in key order; zips are unpacked under `unpacked`."""
     names = _gradescope_names(root) if (root / "submission_metadata.yml").is_file() else {}
-    entries: dict[str, Entry] = {}
+    entries: list[Entry] = []
     for path in sorted(root.iterdir()):
         if path.name.startswith(".") or path.name == "submission_metadata.yml":
             continue
-        base = path.name[:-4] if path.suffix.lower() == ".zip" else path.name
-        name = safe_name(names.get(path.name, base))
-        while name in entries:  # two students of the same name keep both rows
-            name += "_"
+        is_zip = path.suffix.lower() == ".zip" and not path.is_dir()
+        name = shown(path.name[:-4] if is_zip else path.name)
+        display = shown(names.get(path.name, name))
         if path.is_symlink():
-            entries[name] = Entry(name, path, None, f"{path.name} is a symbolic link (refused)")
+            entries.append(Entry(name, path, None, f"{shown(path.name)} is a symbolic link (refused)", display=display))
         elif path.is_dir():
-            entries[name] = Entry(name, path, _hook_folder(path))
-        elif path.suffix.lower() == ".zip":
+            entries.append(Entry(name, path, _hook_folder(path), display=display))
+        elif is_zip:
             try:
-                entries[name] = Entry(name, path, unpack_zip(path, unpacked / name))
+                entries.append(Entry(name, path, unpack_zip(path, unpacked / name), display=display))
             except ValueError as error:
-                entries[name] = Entry(name, path, None, str(error))
-    return sorted(entries.values(), key=lambda e: e.name)
+                entries.append(Entry(name, path, None, shown(str(error)), display=display))
+    return sorted(_collisions(entries), key=lambda e: e.name)

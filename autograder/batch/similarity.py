@@ -1,22 +1,36 @@
-"""The plagiarism signal: each hook file compared across the class after normalising away comments,
-whitespace and names (every identifier that is not a GLSL/Python keyword or a builtin becomes `ID`), so
-renaming variables and reformatting do not hide a copy. Two files' similarity is the Jaccard index of their
-sets of SHINGLE-token runs (as MOSS's fingerprints, without the winnowing a class of 200 does not need): set
-operations, so all pairs of a class take well under a second where an edit distance would take minutes. Pairs over the threshold are listed in the class
-report for a person to look at; they never change a score. Files equal to the handout's stub are skipped:
-every student who did nothing would pair with every other."""
+"""The plagiarism signal, as MOSS and JPlag give it: each hook file compared across the class after
+normalising away comments, whitespace and names (every identifier that is not a GLSL/Python keyword or a
+builtin becomes `ID`), so renaming variables and reformatting do not hide a copy. A file is its set of
+SHINGLE-token runs (k-grams, as MOSS's fingerprints, without the winnowing a class of 200 does not need), and:
+
+- the runs of the base files (the instructor's solution and the handout's stub) are left out first (MOSS's
+  `-b`, JPlag's base code): a class's honest copies of the solution share only base code, so they share
+  nothing here; the submissions equal to a base file are counted apart (`base_copies`), never paired;
+- each remaining run weighs by its rarity in the class, log(N / df) over the N submissions of the file, and a
+  run that more than COMMON of them hold weighs nothing (MOSS's `-m`): code most of the class shares is no
+  evidence of copying;
+- two files' similarity is the weighted Jaccard index of their runs, and a pair is listed only when it is at
+  THRESHOLD or more over at least MIN_SHARED shared runs (JPlag's minimum match: two tiny leftovers of the
+  solution, equal by chance, are no evidence either).
+
+Set operations: all pairs of a class take well under a second. Pairs are a signal for a person to look at,
+never a score."""
 
 from __future__ import annotations
 
 import keyword
+import math
 import re
-from dataclasses import dataclass
+from collections import Counter
+from dataclasses import dataclass, field
 from itertools import combinations
 from pathlib import Path
 
 THRESHOLD = 0.8
 SHINGLE = 5
 MIN_TOKENS = 30  # shorter files are alike by necessity
+MIN_SHARED = 20  # shared weighted runs of 5 tokens: about 24 tokens outside the base files, three lines of code
+COMMON = 0.5  # a run in more than this share of the class's files weighs nothing
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/|#[^\n]*", re.S)
 _TOKEN = re.compile(r"[A-Za-z_]\w*|\d+\.?\d*(?:[eE][-+]?\d+)?|\S")
 _KEEP = set(keyword.kwlist) | {
@@ -40,6 +54,12 @@ class Group:
     file: str
     students: list[str]
     lowest: float  # the lowest similarity among the pairs that link them
+
+
+@dataclass(frozen=True)
+class Signal:
+    pairs: list[Pair]
+    base_copies: dict[str, list[str]] = field(default_factory=dict)  # file → students whose file equals a base file
 
 
 def groups(pairs: list[Pair]) -> list[Group]:
@@ -71,22 +91,47 @@ def shingles(toks: list[str]) -> frozenset[tuple[str, ...]]:
     return frozenset(tuple(toks[k:k + SHINGLE]) for k in range(len(toks) - SHINGLE + 1))
 
 
-def similar_pairs(folders: dict[str, Path], files: list[str], stubs: dict[str, str],
-                  threshold: float = THRESHOLD) -> list[Pair]:
-    pairs = []
+def _read(folder: Path, file: str) -> str | None:
+    path = folder / file
+    if path.is_file() and not path.is_symlink() and path.stat().st_size <= 1 << 20:
+        return path.read_text(errors="replace")
+    return None
+
+
+def compare(folders: dict[str, Path], files: list[str], bases: dict[str, list[str]],
+            threshold: float = THRESHOLD) -> Signal:
+    """The class's similar pairs per hook file, the base files' runs left out (`bases`: file → the texts of
+    its solution and stub), and who handed in a base file itself."""
+    pairs, copies = [], {}
     for file in files:
-        stub = tokens(stubs.get(file, ""))
-        seqs: dict[str, frozenset] = {}
+        base_tokens = [tokens(b) for b in bases.get(file, [])]
+        base = frozenset().union(*(shingles(t) for t in base_tokens))
+        own: dict[str, frozenset] = {}
+        n = 0
         for name, folder in folders.items():
-            path = folder / file
-            if path.is_file() and not path.is_symlink() and path.stat().st_size <= 1 << 20:
-                t = tokens(path.read_text(errors="replace"))
-                if len(t) >= MIN_TOKENS and t != stub:
-                    seqs[name] = shingles(t)
-        for a, b in combinations(sorted(seqs), 2):
-            x, y = seqs[a], seqs[b]
-            if min(len(x), len(y)) >= threshold * max(len(x), len(y)):  # else the index cannot reach it
-                ratio = len(x & y) / len(x | y)
-                if ratio >= threshold:
-                    pairs.append(Pair(file, a, b, round(ratio, 3)))
-    return sorted(pairs, key=lambda p: (-p.similarity, p.file, p.a, p.b))
+            text = _read(folder, file)
+            if text is None:
+                continue
+            t = tokens(text)
+            n += 1
+            if t in base_tokens:
+                copies.setdefault(file, []).append(name)
+            elif len(t) >= MIN_TOKENS:
+                own[name] = shingles(t) - base
+        df = Counter(g for runs in own.values() for g in runs)
+        weight = {g: math.log(n / k) for g, k in df.items() if k <= COMMON * n}
+        runs = {name: {g: weight[g] for g in grams if g in weight} for name, grams in own.items()}
+        mass = {name: sum(w.values()) for name, w in runs.items()}
+        for a, b in combinations(sorted(runs), 2):
+            x, y = runs[a], runs[b]
+            if not mass[a] or not mass[b] or min(mass[a], mass[b]) < threshold * max(mass[a], mass[b]):
+                continue  # the weighted index cannot reach the threshold
+            shared = x.keys() & y.keys()
+            if len(shared) < MIN_SHARED:
+                continue
+            common = sum(x[g] for g in shared)
+            ratio = common / (mass[a] + mass[b] - common)
+            if ratio >= threshold:
+                pairs.append(Pair(file, a, b, round(ratio, 3)))
+    return Signal(sorted(pairs, key=lambda p: (-p.similarity, p.file, p.a, p.b)),
+                  {f: sorted(v) for f, v in sorted(copies.items())})

@@ -17,6 +17,7 @@ from autograder.report import write_atomic
 from autograder.submission import read_folder
 
 from autograder.batch.discover import Entry
+from autograder.status import GRADER_ERROR
 
 RECORD = "record.json"
 FORMAT = 2  # of record.json: a record of another format is graded again (its fields may be missing or mean else)
@@ -65,8 +66,9 @@ class Store:
             return None
 
     def done(self, name: str, digest_: str) -> bool:
+        """Graded for this digest; a grader error is not final (the grader's own failure: tried again)."""
         record = self.record(name)
-        return record is not None and record.get("digest") == digest_
+        return record is not None and record.get("digest") == digest_ and record.get("status") != GRADER_ERROR
 
     def scratch(self, name: str) -> Path:
         """An empty folder to build `name`'s results in (then `commit`)."""
