@@ -147,8 +147,8 @@ def _grade_batch(args: argparse.Namespace) -> int:
         stopped = stop.signum
     records = [r for r in (kept.record(e.name) for e in entries) if r is not None]
     folders = {e.name: e.folder for e in entries if e.folder is not None}
-    bases = {f: [(top / args.assignment / f).read_text() for top in (SOLUTIONS, ASSIGNMENTS)
-                 if (top / args.assignment / f).is_file()] for f in expected_files(args.assignment)}
+    bases = {f: {kind: (top / args.assignment / f).read_text() for kind, top in (("solution", SOLUTIONS),
+                 ("stub", ASSIGNMENTS)) if (top / args.assignment / f).is_file()} for f in expected_files(args.assignment)}
     signal_ = similarity.compare(folders, expected_files(args.assignment), bases)
     report.write_class(out, args.assignment, records, signal_, engine)
     not_graded = sum(r["status"] != "graded" for r in records)

@@ -99,12 +99,13 @@ def _bar(fraction: float, label: str = "") -> str:
 
 
 def similar_text(s: dict) -> str:
-    copies = "; ".join(f"{len(v)} hand in {html.escape(f)} equal to the solution or the stub" for f, v in s["base_copies"].items())
+    copies = "; ".join(f"{html.escape(f)}: " + ", ".join(f"{len(v)} equal to the {k}" for k, v in c.items())
+                       for f, c in s["base_copies"].items())
     return ("<p>A signal for a person to look at, never a score. Comments, whitespace and names are normalised "
             "away; code that matches the solution or the handout's stub is left out, and a 5-token run weighs by "
             "how rare it is in the class (one most of the class shares weighs nothing). Listed: students linked "
             f"by pairs at {THRESHOLD:g} or more (weighted Jaccard, over at least {MIN_SHARED} shared runs), with "
-            f"the lowest linking similarity; the pairs are in class.json.{' ' + copies + '.' if copies else ''}</p>")
+            f"the lowest linking similarity; the pairs are in class.json.{' Handed in as given: ' + copies + '.' if copies else ''}</p>")
 
 
 def class_html(assignment: str, records: list[dict], s: dict, engine: dict | None = None) -> str:

@@ -59,7 +59,7 @@ class Group:
 @dataclass(frozen=True)
 class Signal:
     pairs: list[Pair]
-    base_copies: dict[str, list[str]] = field(default_factory=dict)  # file → students whose file equals a base file
+    base_copies: dict[str, dict[str, list[str]]] = field(default_factory=dict)  # file → base → who handed it in
 
 
 def groups(pairs: list[Pair]) -> list[Group]:
@@ -98,14 +98,14 @@ def _read(folder: Path, file: str) -> str | None:
     return None
 
 
-def compare(folders: dict[str, Path], files: list[str], bases: dict[str, list[str]],
+def compare(folders: dict[str, Path], files: list[str], bases: dict[str, dict[str, str]],
             threshold: float = THRESHOLD) -> Signal:
-    """The class's similar pairs per hook file, the base files' runs left out (`bases`: file → the texts of
-    its solution and stub), and who handed in a base file itself."""
+    """The class's similar pairs per hook file, the base files' runs left out (`bases`: file → {"solution":
+    text, "stub": text}), and who handed in a base file itself (equal after normalising)."""
     pairs, copies = [], {}
     for file in files:
-        base_tokens = [tokens(b) for b in bases.get(file, [])]
-        base = frozenset().union(*(shingles(t) for t in base_tokens))
+        base_tokens = {kind: tokens(text) for kind, text in bases.get(file, {}).items()}
+        base = frozenset().union(*(shingles(t) for t in base_tokens.values()))
         own: dict[str, frozenset] = {}
         n = 0
         for name, folder in folders.items():
@@ -114,8 +114,9 @@ def compare(folders: dict[str, Path], files: list[str], bases: dict[str, list[st
                 continue
             t = tokens(text)
             n += 1
-            if t in base_tokens:
-                copies.setdefault(file, []).append(name)
+            kind = next((k for k, b in base_tokens.items() if t == b), None)
+            if kind is not None:
+                copies.setdefault(file, {}).setdefault(kind, []).append(name)
             elif len(t) >= MIN_TOKENS:
                 own[name] = shingles(t) - base
         df = Counter(g for runs in own.values() for g in runs)
@@ -134,4 +135,4 @@ def compare(folders: dict[str, Path], files: list[str], bases: dict[str, list[st
             if ratio >= threshold:
                 pairs.append(Pair(file, a, b, round(ratio, 3)))
     return Signal(sorted(pairs, key=lambda p: (-p.similarity, p.file, p.a, p.b)),
-                  {f: sorted(v) for f, v in sorted(copies.items())})
+                  {f: {k: sorted(v) for k, v in sorted(c.items())} for f, c in sorted(copies.items())})

@@ -1,7 +1,9 @@
 """`texgl grade-batch` end to end, as an instructor runs it (a subprocess): a small class of folders and zips
-(a solution, the stub, a hook that does not compile, a zipped solution, a zip-slip zip) graded with -j 2;
-per-student files, class CSV/JSON/HTML; a rerun grades nothing, a changed submission only, --force all; a batch
-SIGKILLed midway and rerun regrades nothing done and ends with the CSV of an uninterrupted run."""
+(a solution, the stub, a hook that does not compile, a zipped solution, a zip-slip zip, an empty folder, a
+folder without hook files) graded with -j 2; each one's status; per-student files, class CSV/JSON/HTML; a
+rerun grades nothing, a changed submission only, --force all; a batch stopped by SIGINT to its process group,
+by SIGTERM to it alone and by SIGKILL, and rerun, regrades nothing done and ends with the CSV of an
+uninterrupted run."""
 
 from __future__ import annotations
 
@@ -22,8 +24,8 @@ from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
 ASSIGNMENT = "01_mapping"
-EXTRA = 6  # copies of the solution beyond the six students: enough to kill a batch midway
-NAMES = ["alice", "bob", "carol", "dave", "eve", "gina", *(f"s{k:02d}" for k in range(EXTRA))]
+EXTRA = 4  # copies of the solution beyond the eight students: enough to kill a batch midway
+NAMES = ["alice", "bob", "carol", "dave", "eve", "fay", "gina", "hal", *(f"s{k:02d}" for k in range(EXTRA))]
 TEXGL = [sys.executable, "-m", "framework.cli"]
 
 
@@ -37,6 +39,9 @@ def _class(root: Path, extra_solutions: int = 0) -> Path:
         z.write(SOLUTIONS / ASSIGNMENT / "mapping.glsl", "dave/mapping.glsl")
     with zipfile.ZipFile(root / "eve.zip", "w") as z:
         z.writestr("../../mapping.glsl", "void main() {}")
+    (root / "fay").mkdir()  # empty
+    (root / "hal").mkdir()  # not a submission: no hook file
+    (root / "hal" / "report.pdf").write_bytes(b"%PDF-1.4")
     (root / "gina").mkdir()  # a mutant of test_autograder_mutants: "y<0 branch ignored"
     solution = (SOLUTIONS / ASSIGNMENT / "mapping.glsl").read_text()
     assert "p.y >= 0.0 ? a : 1.0 - a" in solution
@@ -78,8 +83,13 @@ def test_class_rows_scores_and_error_rows(batch):
     assert sorted(rows) == NAMES
     assert rows["alice"]["total"] == rows["alice"]["max"] == rows["dave"]["total"] and float(rows["alice"]["max"]) > 0
     assert float(rows["bob"]["total"]) == 0 and float(rows["carol"]["total"]) == 0
-    assert rows["carol"]["status"] == "graded" and rows["eve"]["status"] == "error"
-    assert "outside the archive" in rows["eve"]["error"]
+    statuses = {n: r["status"] for n, r in rows.items()}
+    assert statuses == {**{n: "graded" for n in NAMES}, "carol": "does not compile", "eve": "not a submission",
+                        "fay": "empty", "hal": "not a submission"}
+    assert "outside the archive" in rows["eve"]["error"] and "mapping.glsl does not compile" in rows["carol"]["error"]
+    assert "none of the expected files (mapping.glsl)" in rows["hal"]["error"] and rows["alice"]["error"] == ""
+    assert rows["alice"]["failing"] == "" and "test_planar_uv" in rows["bob"]["failing"].split()
+    assert rows["gina"]["failing"] and "test_planar_uv" not in rows["gina"]["failing"].split()
     assert not (out.parent / "mapping.glsl").exists() and not (out / "mapping.glsl").exists()
     assert 0 < float(rows["gina"]["total"]) < float(rows["gina"]["max"])
     assert "12 to grade" in done.stdout and "12/12 [" in done.stderr  # tqdm's bar (count, elapsed, rate)
@@ -92,14 +102,21 @@ def test_per_student_files_and_class_report(batch):
         assert results["tests"] and (out / "students" / name / "report.html").is_file()
     assert any((out / "students" / "bob" / "images").rglob("*.png")), "the diff images"
     summary = json.loads((out / "class.json").read_text())["summary"]
-    assert summary["students"] == 12 and summary["errors"] == 1 and sum(summary["histogram"]) == 12
-    assert summary["pass_rate_per_hook"]["planar_uv"] == pytest.approx(9 / 11)  # all graded but bob and carol
+    assert summary["students"] == 12 and summary["errors"] == 4 and sum(summary["histogram"]) == 12
+    assert summary["statuses"] == {"does not compile": 1, "empty": 1, "graded": 8, "not a submission": 2}
+    assert summary["pass_rate_per_hook"]["planar_uv"] == pytest.approx(7 / 8)  # the graded ones but bob
     assert [n for m, n in summary["mistakes"] if "the y < 0 branch is missing" in m] == [1]  # gina's, diagnosed
-    assert [g["students"] for g in summary["similar_groups"]] == [["alice", "dave", "gina", *NAMES[6:]]]
+    # the solution's copies (a zip's too) are no pair: code that matches the solution is left out
+    assert summary["similar_groups"] == [] and summary["base_copies"] == {
+        "mapping.glsl": {"solution": ["alice", "dave", *NAMES[8:]], "stub": ["bob"]}}
     page = (out / "class.html").read_text()
     for name in ("alice", "bob", "carol", "dave"):
         assert f"href='students/{name}/report.html'" in page
-    assert "<script" not in page and "http" not in page.replace("http-equiv", "")  # self-contained
+    assert "<script src" not in page and "http" not in page.replace("http-equiv", "")  # self-contained
+    assert "Graded by 2 worker(s) (local)" in page and "does not compile" in page
+    student = json.loads((out / "students" / "carol" / "results.json").read_text())
+    assert student["extra_data"]["status"] == "does not compile" and "status: does not compile" in student["output"]
+    assert "Status: <b>empty</b>" in (out / "students" / "fay" / "report.html").read_text()
 
 
 def test_rerun_grades_only_what_changed_and_force_regrades_all(batch, tmp_path):
@@ -126,23 +143,50 @@ def test_rerun_grades_only_what_changed_and_force_regrades_all(batch, tmp_path):
     assert sorted(_rows(work)) == ["alice", "bob", "carol", "eve"]
 
 
-def test_sigkill_midway_then_rerun_loses_and_repeats_nothing(batch, tmp_path):
-    classroom, whole, _ = batch
-    out = tmp_path / "killed"
-    proc = _batch(classroom, out, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+def _wait_for(out: Path, records: int, proc: subprocess.Popen) -> None:
     deadline = time.monotonic() + 120
-    while len(_stamps(out) if (out / "students").is_dir() else {}) < 3 and proc.poll() is None:
-        assert time.monotonic() < deadline, "the batch graded nothing in 120 s"
+    while len(_stamps(out) if (out / "students").is_dir() else {}) < records and proc.poll() is None:
+        assert time.monotonic() < deadline, f"the batch graded fewer than {records} in 120 s"
         time.sleep(0.05)
-    os.killpg(proc.pid, signal.SIGKILL)  # the batch and its workers at once, as a reboot would
-    proc.wait()
-    done_before = _stamps(out)
-    assert 3 <= len(done_before) < len(NAMES), "killed midway"
+
+
+def _group_gone(pgid: int) -> bool:
+    deadline = time.monotonic() + 10
+    while str(pgid) in subprocess.run(["ps", "-eo", "pgid="], capture_output=True, text=True).stdout.split():
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.1)
+    return True
+
+
+def _stop(classroom: Path, out: Path, after: int, sig: int, group: bool) -> tuple[int, str, dict[str, int]]:
+    """Start a batch, send `sig` once `after` students are done (to its process group or to it alone)."""
+    proc = _batch(classroom, out, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    _wait_for(out, after, proc)
+    (os.killpg if group else os.kill)(proc.pid, sig)
+    _, err = proc.communicate(timeout=30)
+    assert _group_gone(proc.pid), "the workers (in the batch's process group) were left running"
+    return proc.returncode, err, _stamps(out)
+
+
+def test_stopped_batches_resume_to_the_csv_of_an_uninterrupted_one(batch, tmp_path):
+    """Ctrl-C at the terminal (SIGINT to the group: the batch and its workers), then SIGTERM to the main
+    process alone (a cancelled CI job, Slurm's limit), then SIGKILL to the group (a reboot): each leaves only
+    finished records, and the rerun grades the rest and ends with the CSV of an uninterrupted run."""
+    classroom, whole, _ = batch
+    out = tmp_path / "stopped"
+    code, err, first = _stop(classroom, out, 3, signal.SIGINT, group=True)
+    assert code == 130 and "stopped by SIGINT" in err and 3 <= len(first) < len(NAMES), err
+    assert sorted(_rows(out)) == sorted(first), "the class files hold the finished records"
+    code, err, second = _stop(classroom, out, len(first) + 2, signal.SIGTERM, group=False)
+    assert code == 143 and "stopped by SIGTERM" in err and len(second) < len(NAMES), err
+    code, _, third = _stop(classroom, out, len(second) + 2, signal.SIGKILL, group=True)
+    assert code == -signal.SIGKILL and len(third) < len(NAMES)
+    for before, after in ((first, second), (second, third)):
+        assert {n: after[n] for n in before} == before, "a finished record is never graded again"
     rerun = _batch(classroom, out)
     assert rerun.returncode == 0, rerun.stderr
-    assert f"{len(done_before)} already graded, {len(NAMES) - len(done_before)} to grade" in rerun.stdout
-    after = _stamps(out)
-    assert {n: after[n] for n in done_before} == done_before and sorted(after) == NAMES
+    assert f"{len(third)} already graded, {len(NAMES) - len(third)} to grade" in rerun.stdout
     assert not list((out / "students").glob(".tmp.*"))
     assert (out / "class.csv").read_text() == (whole / "class.csv").read_text()
 

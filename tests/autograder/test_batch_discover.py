@@ -1,8 +1,10 @@
 """grade-batch's reading of a class (no GL): untrusted zips (zip-slip, links, counts, sizes, two copies of a
-hook), Gradescope's export names, symlinked submissions; the content digest; the similarity signal."""
+hook), Gradescope's export (rows keyed by submission id, names only shown, collisions), names that are not
+UTF-8, symlinked submissions; the content digest; the similarity signal's normalising."""
 
 from __future__ import annotations
 
+import os
 import stat
 import zipfile
 from pathlib import Path
@@ -10,6 +12,7 @@ from pathlib import Path
 import pytest
 
 from autograder.batch import discover, similarity, store
+from autograder.submission import read_folder
 from framework.hooks import ASSIGNMENTS, SOLUTIONS
 
 
@@ -59,9 +62,43 @@ def test_folders_gradescope_names_and_symlinks(tmp_path):
         "submission_101:\n  :submitters:\n  - :name: Ada Lovelace\n    :email: ada@example.org\n"
         "submission_102:\n  :submitters:\n  - :email: bob@example.org\n")
     entries = {e.name: e for e in discover.discover(root, tmp_path / "unpacked")}
-    assert sorted(entries) == ["Ada_Lovelace", "bob@example.org", "elsewhere"]
-    assert entries["Ada_Lovelace"].folder == root / "submission_101" / "inner"  # the lone wrapping folder
+    assert sorted(entries) == ["elsewhere", "submission_101", "submission_102"]  # keyed by the export's ids
+    assert [entries[k].display for k in sorted(entries)] == ["elsewhere", "Ada Lovelace", "bob@example.org"]
+    assert entries["submission_101"].folder == root / "submission_101" / "inner"  # the lone wrapping folder
     assert entries["elsewhere"].folder is None and "symbolic link" in entries["elsewhere"].error
+
+
+def test_a_name_that_collides_after_normalising_is_an_error_for_both_rows(tmp_path):
+    root = tmp_path / "export"
+    for k in (101, 102, 103):
+        (root / f"submission_{k}").mkdir(parents=True)
+    (root / "submission_metadata.yml").write_text(
+        "submission_101:\n  :submitters:\n  - :name: Alice_Martin\n"
+        "submission_102:\n  :submitters:\n  - :name: Alice  Martin\n"  # two spaces: the attacker
+        "submission_103:\n  :submitters:\n  - :name: Bob Stone\n")
+    (root / "carl").mkdir()  # a folder and a zip of one name: which is the submission?
+    _zip(root / "carl.zip", {"mapping.glsl": b"x"})
+    entries = {e.name: e for e in discover.discover(root, tmp_path / "unpacked")}
+    assert sorted(entries) == ["carl", "carl.zip", "submission_101", "submission_102", "submission_103"]
+    for key in ("carl", "carl.zip", "submission_101", "submission_102"):
+        e = entries[key]
+        assert e.folder is None and e.status == "name collision" and "name collision" in e.error
+    assert "'Alice_Martin' (submission_101)" in entries["submission_102"].error
+    assert "'Alice  Martin' (submission_102)" in entries["submission_101"].error
+    assert entries["submission_103"].folder == root / "submission_103" and entries["submission_103"].error == ""
+
+
+def test_names_that_are_not_utf8_are_escaped_never_decoded_strictly(tmp_path):
+    root = tmp_path / "class"
+    odd = os.fsdecode(b"caf\xe9")  # Latin-1 "café": not UTF-8
+    (root / odd).mkdir(parents=True)
+    (root / odd / "mapping.glsl").write_text((SOLUTIONS / "01_mapping" / "mapping.glsl").read_text())
+    (root / odd / os.fsdecode(b"notes\xff.glsl")).write_text("x")
+    [entry] = discover.discover(root, tmp_path / "unpacked")
+    assert entry.name == "caf\\xe9" and entry.name.encode("utf-8")
+    sub = read_folder(entry.folder)
+    assert list(sub.files) == ["mapping.glsl"] and any("notes\\xff.glsl" in n for n in sub.notes)
+    assert all(n.encode("utf-8") for n in sub.notes)
 
 
 def test_digest_follows_the_hook_files_only(tmp_path):
@@ -85,9 +122,9 @@ def test_similarity_sees_through_renames_and_comments_not_stubs(tmp_path):
     for name, t in {"a": text, "b": renamed, "c": other, "d": stub, "e": stub}.items():
         (tmp_path / name).mkdir()
         (tmp_path / name / "mapping.glsl").write_text(t)
-    pairs = similarity.similar_pairs({n: tmp_path / n for n in "abcde"}, ["mapping.glsl"],
-                                     {"mapping.glsl": stub})
-    assert [(p.a, p.b) for p in pairs] == [("a", "b")] and pairs[0].similarity >= similarity.THRESHOLD
+    signal = similarity.compare({n: tmp_path / n for n in "abcde"}, ["mapping.glsl"], {"mapping.glsl": {"stub": stub}})
+    assert [(p.a, p.b) for p in signal.pairs] == [("a", "b")] and signal.pairs[0].similarity >= similarity.THRESHOLD
+    assert signal.base_copies == {"mapping.glsl": {"stub": ["d", "e"]}}
 
 
 @pytest.mark.parametrize("extra, where", [
@@ -111,14 +148,13 @@ def test_missing_folder_and_unknown_assignment_exit_2(tmp_path, capsys):
     assert "no assignment" in capsys.readouterr().err
 
 
-def test_names_and_csv_cells_cannot_become_paths_options_or_formulas():
+def test_csv_cells_cannot_become_formulas():
     from autograder.batch import report
 
-    assert discover.safe_name("../../etc/passwd") == "etc_passwd"
-    assert discover.safe_name("-rf") == "rf" and discover.safe_name("@SUM(A1)") == "SUM_A1"
-    row = {"name": "x", "tests": {}, "score": 0.0, "max_score": 0.0, "status": "error",
+    row = {"name": "@SUM(A1)", "tests": {}, "score": 0.0, "max_score": 0.0, "status": "grader error",
            "error": "=HYPERLINK(\"http://evil\")"}
-    assert report.class_csv([row]).splitlines()[1].endswith(",error,\"'=HYPERLINK(\"\"http://evil\"\")\"")
+    line = report.class_csv([row]).splitlines()[1]
+    assert line.startswith("'@SUM(A1),'@SUM(A1),") and line.endswith(",grader error,,\"'=HYPERLINK(\"\"http://evil\"\")\"")
 
 
 def test_similar_pairs_group_into_linked_students():
