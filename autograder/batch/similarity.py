@@ -6,9 +6,11 @@ SHINGLE-token runs (k-grams, as MOSS's fingerprints, without the winnowing a cla
 - the runs of the base files (the instructor's solution and the handout's stub) are left out first (MOSS's
   `-b`, JPlag's base code): a class's honest copies of the solution share only base code, so they share
   nothing here; the submissions equal to a base file are counted apart (`base_copies`), never paired;
-- each remaining run weighs by its rarity in the class, log(N / df) over the N submissions of the file, and a
-  run that more than COMMON of them hold weighs nothing (MOSS's `-m`): code most of the class shares is no
-  evidence of copying;
+- each remaining run weighs by its rarity in the class: 1 − (df − 1) / (COMMON · N) for a run in df of the N
+  submissions of the file, so a run of one file weighs 1 and one that COMMON of the class holds nothing
+  (MOSS's `-m` as a slope, not a cliff): code most of the class shares is no evidence of copying. (An IDF
+  weight, log(N / df), would weigh each copy's own small edit about twice its shared code and break a ring
+  of near-copies: measured, 2 of its 15 pairs below the threshold on the class of the tests.)
 - two files' similarity is the weighted Jaccard index of their runs, and a pair is listed only when it is at
   THRESHOLD or more over at least MIN_SHARED shared runs (JPlag's minimum match: two tiny leftovers of the
   solution, equal by chance, are no evidence either).
@@ -19,7 +21,6 @@ never a score."""
 from __future__ import annotations
 
 import keyword
-import math
 import re
 from collections import Counter
 from dataclasses import dataclass, field
@@ -33,12 +34,16 @@ MIN_SHARED = 20  # shared weighted runs of 5 tokens: about 24 tokens outside the
 COMMON = 0.5  # a run in more than this share of the class's files weighs nothing
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/|#[^\n]*", re.S)
 _TOKEN = re.compile(r"[A-Za-z_]\w*|\d+\.?\d*(?:[eE][-+]?\d+)?|\S")
-_KEEP = set(keyword.kwlist) | {
+# names that stay themselves, per language: a GLSL variable named `len` is a name, a Python `len` a builtin
+_GLSL_KEEP = {
     "float", "int", "uint", "bool", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4", "uvec4", "mat2", "mat3",
-    "mat4", "sampler2D", "in", "out", "inout", "uniform", "const", "return", "if", "else", "for", "while",
+    "mat4", "sampler2D", "in", "out", "inout", "uniform", "const", "return", "if", "else", "for", "while", "do",
+    "break", "continue", "true", "false", "void", "struct", "discard",
     "floor", "fract", "mod", "clamp", "mix", "abs", "min", "max", "sqrt", "atan", "acos", "asin", "sin", "cos",
     "pow", "log2", "exp2", "texture", "texelFetch", "textureSize", "textureLod", "dot", "length", "normalize",
-    "np", "sum", "range", "len", "cumsum", "zeros", "reshape"}
+    "inversesqrt", "step", "smoothstep", "sign", "ceil", "round", "cross", "reflect"}
+_PY_KEEP = set(keyword.kwlist) | {"np", "sum", "range", "len", "cumsum", "zeros", "reshape", "float", "int", "abs",
+                                  "min", "max", "round"}
 
 
 @dataclass(frozen=True)
@@ -82,9 +87,10 @@ def groups(pairs: list[Pair]) -> list[Group]:
     return sorted(out, key=lambda g: (-len(g.students), g.file, g.students))
 
 
-def tokens(text: str) -> list[str]:
+def tokens(text: str, python: bool = False) -> list[str]:
     text = _COMMENT.sub(" ", re.sub(r'"""[\s\S]*?"""', " ", text))
-    return [t if (t in _KEEP or not (t[0].isalpha() or t[0] == "_")) else "ID" for t in _TOKEN.findall(text)]
+    keep = _PY_KEEP if python else _GLSL_KEEP
+    return [t if (t in keep or not (t[0].isalpha() or t[0] == "_")) else "ID" for t in _TOKEN.findall(text)]
 
 
 def shingles(toks: list[str]) -> frozenset[tuple[str, ...]]:
@@ -104,7 +110,8 @@ def compare(folders: dict[str, Path], files: list[str], bases: dict[str, dict[st
     text, "stub": text}), and who handed in a base file itself (equal after normalising)."""
     pairs, copies = [], {}
     for file in files:
-        base_tokens = {kind: tokens(text) for kind, text in bases.get(file, {}).items()}
+        python = file.endswith(".py")
+        base_tokens = {kind: tokens(text, python) for kind, text in bases.get(file, {}).items()}
         base = frozenset().union(*(shingles(t) for t in base_tokens.values()))
         own: dict[str, frozenset] = {}
         n = 0
@@ -112,7 +119,7 @@ def compare(folders: dict[str, Path], files: list[str], bases: dict[str, dict[st
             text = _read(folder, file)
             if text is None:
                 continue
-            t = tokens(text)
+            t = tokens(text, python)
             n += 1
             kind = next((k for k, b in base_tokens.items() if t == b), None)
             if kind is not None:
@@ -120,7 +127,7 @@ def compare(folders: dict[str, Path], files: list[str], bases: dict[str, dict[st
             elif len(t) >= MIN_TOKENS:
                 own[name] = shingles(t) - base
         df = Counter(g for runs in own.values() for g in runs)
-        weight = {g: math.log(n / k) for g, k in df.items() if k <= COMMON * n}
+        weight = {g: 1.0 - (k - 1) / (COMMON * n) for g, k in df.items() if k - 1 < COMMON * n}
         runs = {name: {g: weight[g] for g in grams if g in weight} for name, grams in own.items()}
         mass = {name: sum(w.values()) for name, w in runs.items()}
         for a, b in combinations(sorted(runs), 2):
