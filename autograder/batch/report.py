@@ -81,7 +81,7 @@ def summary(records: list[dict], signal: Signal) -> dict:
 CSS = ("body{font-family:sans-serif;margin:2em;max-width:70em}table{border-collapse:collapse}"
        "td,th{border:1px solid #ccc;padding:2px 8px;text-align:left}.bar{background:#4a7;height:1em;display:inline-block}"
        ".error{color:#b00}th[data-sort]{cursor:pointer;user-select:none}th[data-sort]:after{content:' \\2195';color:#999}"
-       "td.n{text-align:right}")
+       "td.n{text-align:right;white-space:nowrap}")
 # Click a header of the students' table: sort by it (numbers by value), again: the other way.
 SORT_JS = ("document.querySelectorAll('table.sortable').forEach(function(t){t.querySelectorAll('th').forEach("
            "function(th,i){th.dataset.sort='';th.onclick=function(){var b=t.tBodies[0],rows=[].slice.call(b.rows),"
@@ -124,7 +124,7 @@ def class_html(assignment: str, records: list[dict], s: dict, engine: dict | Non
         f"<td class='n' data-v='{r['score']:.4f}'>{_score(r['score'])} / {r['max_score']:g}</td>"
         f"<td class='n' data-v='{_percent(r):.2f}'>{_percent(r):.0f} %</td>"
         f"<td class='{'' if r['status'] == 'graded' else 'error'}'>{e(r['status'])}</td>"
-        f"<td>{e(', '.join(r.get('failing', [])))}</td><td>{e(r['error'].splitlines()[0][:200] if r['error'] else '')}</td></tr>"
+        f"<td>{_failing(r)}</td><td>{e(r['error'].splitlines()[0][:200] if r['error'] else '')}</td></tr>"
         for r in records)
     statuses = ", ".join(f"{n} {e(k)}" for k, n in s["statuses"].items())
     who = (f" Graded by {engine['workers']} worker(s) ({e(engine['executor'])}) in this run."
@@ -142,6 +142,13 @@ def class_html(assignment: str, records: list[dict], s: dict, engine: dict | Non
             "<th>student</th><th>name</th><th>score</th><th>%</th><th>status</th><th>failing tests</th>"
             f"<th>reason</th></tr></thead><tbody>{rows}</tbody></table><script>{SORT_JS}</script>"
             "</body></html>")
+
+
+def _failing(r: dict) -> str:
+    failing = r.get("failing", [])
+    if failing and len(failing) == len(r["tests"]):
+        return f"all {len(failing)}"
+    return html.escape(", ".join(failing))
 
 
 def _percent(r: dict) -> float:

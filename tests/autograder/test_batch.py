@@ -196,5 +196,6 @@ def test_dask_local_cluster_gives_the_csv_of_the_local_pool(batch, tmp_path):
     classroom, out, _ = batch
     done = _batch(classroom, tmp_path / "dask", "--executor", "dask")
     assert done.returncode == 0, done.stdout + done.stderr
-    assert "(dask)" in done.stdout
+    assert "with 2 worker(s) (dask)" in done.stdout  # the cluster's own count
+    assert "Graded by 2 worker(s) (dask)" in (tmp_path / "dask" / "class.html").read_text()
     assert (tmp_path / "dask" / "class.csv").read_text() == (out / "class.csv").read_text()
