@@ -238,6 +238,8 @@ def _worker_call(grading, name: str, where: str, timing: str = "probe"):
     except HookError as error:
         if error.kind == "NotImplementedError":
             raise HookNotImplemented(f"{name}: not implemented ({error})") from None
+        if error.kind == "LoopBudgetExceeded":  # llvmpipe would have ended the loop silently: a hang on a GPU
+            raise WorkerTimeout(f"{where}: timed out: {error}") from None
         if error.kind in BROKEN and error.file:
             grading.broken.setdefault(f"{error.file} {BROKEN[error.kind]}", str(error))
             raise HookError(f"{where}: {error.file} {BROKEN[error.kind]} (the message is at the top of the report)",

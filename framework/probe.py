@@ -22,6 +22,10 @@ _FILTERS = {"nearest": (moderngl.NEAREST, moderngl.NEAREST), "linear": (moderngl
             "trilinear": (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)}  # (min, mag)
 
 
+class LoopBudgetExceeded(Exception):
+    """A probed hook ran its loops past their budget (hook_support.glsl): it would hang a GPU."""
+
+
 @dataclass(frozen=True)
 class ProbeResult:
     values: np.ndarray  # (N, 4) float32: the hook's result widened to vec4 (probe_main.glsl's texgl_out)
@@ -151,4 +155,8 @@ class Prober:
         finally:
             for obj in (vao, fbo, *targets, *resources):
                 obj.release()
+        over = out[1][:, 1] > 0.5
+        if over.any():
+            raise LoopBudgetExceeded(f"{int(over.sum())} of {n} calls ran their loops past TEXGL_LOOP_BUDGET "
+                                     "iterations (hook_support.glsl): an endless loop?")
         return ProbeResult(values=out[0], not_implemented=out[1][:, 0] > 0.5)

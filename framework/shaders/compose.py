@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from framework.errors import TexglError
+from framework.shaders.loop_guard import guard_loops
 
 PIECES = Path(__file__).parent / "glsl"
 UNIT_PIECES = Path(__file__).parent.parent / "features"  # "bump/height.glsl": a feature unit's own piece
@@ -77,12 +78,14 @@ def compose(pieces: list[str], *, defines: dict[str, str] | None = None,
     """`#version`, the `#define`s, then each piece (a name under glsl/, a feature unit's "unit/piece.glsl" under
     framework/features/, or a name in `search`) with its includes.
 
-    `search` maps names to files outside glsl/: a hook folder's files, `hooks/mapping.glsl` say.
+    `search` maps names to files outside glsl/: a hook folder's files, `hooks/mapping.glsl` say; their loops
+    are guarded (framework/shaders/loop_guard.py).
     A piece included twice is emitted once, as with include guards.
     """
     source = Source(text="")
     out = [f"#version {version}"] + [f"#define {k} {v}" for k, v in sorted((defines or {}).items())]
     seen: set[Path] = set()
+    guarded = {p.resolve() for p in (search or {}).values()}  # the hook files: their loops are guarded
 
     def resolve(name: str, parent: Path | None, line: int) -> Path:
         path = (search or {}).get(name) or (UNIT_PIECES / name if "/" in name else PIECES / name)
@@ -96,7 +99,8 @@ def compose(pieces: list[str], *, defines: dict[str, str] | None = None,
         number = len(source.files)
         source.files.append(path)
         try:
-            lines = path.read_text().splitlines()
+            text = path.read_text()
+            lines = (guard_loops(text) if path in guarded else text).splitlines()
         except (OSError, UnicodeDecodeError) as error:
             raise ShaderError(f"cannot read shader piece: {error}", file=path) from None
         if len(lines) >= LINE_STRIDE:

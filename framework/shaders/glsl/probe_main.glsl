@@ -28,5 +28,5 @@ vec4 texgl_out(ivec2 r) { return vec4(vec2(r), 0.0, 0.0); }
 
 void main() {
     probe_value = texgl_out(TEXGL_PROBE_CALL);
-    probe_flags = vec4(texgl_not_implemented ? 1.0 : 0.0, 0.0, 0.0, 0.0);
+    probe_flags = vec4(texgl_not_implemented ? 1.0 : 0.0, texgl_over_budget ? 1.0 : 0.0, 0.0, 0.0);
 }
