@@ -2,7 +2,8 @@
 (`submission_metadata.yml` beside a folder per submission). Everything here is untrusted: a zip's entries are
 checked (no absolute paths, no `..`, no links, sizes and counts bounded) and only the expected hook files are
 taken out of it, by name, into a folder the grader owns; folders are read by autograder.submission's strict
-reader. A submission that cannot be read becomes an entry with an `error`, graded as an error row."""
+reader. A submission that cannot be read becomes an entry with an `error` and its status (not a submission,
+name collision), a row without a grading."""
 
 from __future__ import annotations
 

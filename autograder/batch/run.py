@@ -93,7 +93,7 @@ def _row(job: Job, **fields) -> dict:
 
 def grade_one(job: Job) -> dict:
     """Grade one submission into OUT/students/NAME/ (atomically) and return its record. Never raises for a
-    bad submission: an unreadable one, or one that breaks the grader, is an error row."""
+    bad submission: an unreadable one is a row with its status, one that breaks the grader a grader error row."""
     from autograder.batch.store import Store
     from autograder.grade import grade
     from autograder.report import write_html, write_results
@@ -207,7 +207,7 @@ def stop_on_signals():
 
 def run_local(jobs: list[Job], workers: int, announce: Callable[[int], None]) -> Iterator[dict]:
     """Records as they finish. A worker process that dies (killed, out of memory) breaks the pool: the jobs it
-    took down are run again once in a fresh pool, then reported as error rows. On a stop, the workers are
+    took down are run again once in a fresh pool, then reported as grader error rows. On a stop, the workers are
     terminated at once (a grading in flight leaves no record)."""
     pending, tries = list(jobs), {j.name: 0 for j in jobs}
     announce(workers)

@@ -20,7 +20,7 @@ from autograder.batch.discover import Entry
 from autograder.status import GRADER_ERROR
 
 RECORD = "record.json"
-FORMAT = 2  # of record.json: a record of another format is graded again (its fields may be missing or mean else)
+FORMAT = 3  # of record.json: a record of another format is graded again (its fields may be missing or mean else)
 _TMP = ".tmp."
 
 

@@ -34,8 +34,9 @@ def failure(code: int, log: str) -> dict:
     else:
         reason = (f"Grading could not run (texgl grade exited with {code}, without results): this is not your "
                   "score; please tell your instructor. The grader's output:")
-    return {"score": 0, "tests": [], "output": f"{reason}\n\n{log[-LOG_TAIL:].strip()}\n", "output_format": "text",
-            "visibility": "visible"}
+    status = "not a submission" if code == 2 else "grader error"  # autograder/status.py's words (no import here)
+    return {"score": 0, "tests": [], "output": f"{reason} (status: {status})\n\n{log[-LOG_TAIL:].strip()}\n",
+            "output_format": "text", "visibility": "visible", "extra_data": {"status": status}}
 
 
 def main(argv: list[str]) -> int:

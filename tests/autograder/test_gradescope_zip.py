@@ -193,3 +193,4 @@ def test_fallback_keeps_only_a_graded_results_json(tmp_path, schema, code, text,
     first = "Your submission could not be graded" if code == 2 else f"Grading could not run (texgl grade exited with {code}"
     assert data["score"] == 0 and data["tests"] == [] and data["output"].startswith(first)
     assert data["output"].endswith("error: submission: no mapping.glsl\n")
+    assert data["extra_data"]["status"] == ("not a submission" if code == 2 else "grader error")
