@@ -192,10 +192,12 @@ def test_worker_limits(boxed):
 def test_endless_loop_is_killed_on_the_wall_clock_and_the_next_request_is_served(boxed):
     from autograder.sandbox import WorkerError
 
-    spin = MAPPING.replace("return (p.xy + 1.0) * 0.5;",
-                           "vec2 q = p.xy; for (int k = 0; k < 2000000000; k++) { q = sin(q * 1.0001); } return q;")
+    # within the loop budget (30000 iterations, hook_support.glsl: a longer loop is refused at once, as an endless
+    # one would be) but slow: ten sines each, on 2^16 inputs
+    spin = MAPPING.replace("return (p.xy + 1.0) * 0.5;", "vec2 q = p.xy; for (int k = 0; k < 30000; k++) { "
+                           + "q = sin(q * 1.0001); " * 10 + "} return q;")
     boxed.load(files={"mapping.glsl": spin})
-    boxed.probe("planar_uv", [np.zeros((1, 3), np.float32)])  # compiles: the endless loop runs per input
+    boxed.probe("planar_uv", [np.zeros((1, 3), np.float32)])  # compiles: the long loop runs per input
     started, private = boxed.started, boxed._gl.box.private
     with pytest.raises(WorkerError, match="longer than 5 s"):
         boxed.probe("planar_uv", [np.zeros((1 << 16, 3), np.float32)])
