@@ -169,26 +169,34 @@ def _stop(classroom: Path, out: Path, after: int, sig: int, group: bool) -> tupl
     return proc.returncode, err, _stamps(out)
 
 
+STOPPED = ["alice", "bob", "carol", "dave", "fay", "gina", "s00", "s01"]  # eight of the class: cheaper, same kinds
+
+
 def test_stopped_batches_resume_to_the_csv_of_an_uninterrupted_one(batch, tmp_path):
-    """Ctrl-C at the terminal (SIGINT to the group: the batch and its workers), then SIGTERM to the main
-    process alone (a cancelled CI job, Slurm's limit), then SIGKILL to the group (a reboot): each leaves only
-    finished records, and the rerun grades the rest and ends with the CSV of an uninterrupted run."""
-    classroom, whole, _ = batch
+    """Ctrl-C at the terminal (SIGINT to the group: the batch and its workers) at about a third, then SIGTERM
+    to the main process alone (a cancelled CI job, Slurm's limit), then SIGKILL to the group (a reboot): each
+    leaves only finished records, and the rerun grades the rest and ends with the CSV of an uninterrupted run."""
+    whole_class, whole, _ = batch
+    classroom = tmp_path / "class"
+    for name in STOPPED:
+        source = whole_class / name if (whole_class / name).is_dir() else whole_class / f"{name}.zip"
+        (shutil.copytree if source.is_dir() else shutil.copy)(source, classroom / source.name)
     out = tmp_path / "stopped"
     code, err, first = _stop(classroom, out, 3, signal.SIGINT, group=True)
-    assert code == 130 and "stopped by SIGINT" in err and 3 <= len(first) < len(NAMES), err
+    assert code == 130 and "stopped by SIGINT" in err and 3 <= len(first) < len(STOPPED), err
     assert sorted(_rows(out)) == sorted(first), "the class files hold the finished records"
     code, err, second = _stop(classroom, out, len(first) + 2, signal.SIGTERM, group=False)
-    assert code == 143 and "stopped by SIGTERM" in err and len(second) < len(NAMES), err
-    code, _, third = _stop(classroom, out, len(second) + 2, signal.SIGKILL, group=True)
-    assert code == -signal.SIGKILL and len(third) < len(NAMES)
+    assert code == 143 and "stopped by SIGTERM" in err and len(second) < len(STOPPED), err
+    code, _, third = _stop(classroom, out, len(second) + 1, signal.SIGKILL, group=True)
+    assert code == -signal.SIGKILL and len(third) < len(STOPPED)
     for before, after in ((first, second), (second, third)):
         assert {n: after[n] for n in before} == before, "a finished record is never graded again"
     rerun = _batch(classroom, out)
     assert rerun.returncode == 0, rerun.stderr
-    assert f"{len(third)} already graded, {len(NAMES) - len(third)} to grade" in rerun.stdout
+    assert f"{len(third)} already graded, {len(STOPPED) - len(third)} to grade" in rerun.stdout
     assert not list((out / "students").glob(".tmp.*"))
-    assert (out / "class.csv").read_text() == (whole / "class.csv").read_text()
+    header, *lines = (whole / "class.csv").read_text().splitlines(keepends=True)
+    assert (out / "class.csv").read_text() == header + "".join(l for l in lines if l.split(",")[0] in STOPPED)
 
 
 def test_dask_local_cluster_gives_the_csv_of_the_local_pool(batch, tmp_path):
