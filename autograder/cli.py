@@ -149,10 +149,10 @@ def _grade_batch(args: argparse.Namespace) -> int:
     folders = {e.name: e.folder for e in entries if e.folder is not None}
     bases = {f: {kind: (top / args.assignment / f).read_text() for kind, top in (("solution", SOLUTIONS),
                  ("stub", ASSIGNMENTS)) if (top / args.assignment / f).is_file()} for f in expected_files(args.assignment)}
-    signal_ = similarity.compare(folders, expected_files(args.assignment), bases)
-    report.write_class(out, args.assignment, records, signal_, engine)
+    similar = similarity.compare(folders, expected_files(args.assignment), bases)
+    report.write_class(out, args.assignment, records, similar, engine)
     not_graded = sum(r["status"] != "graded" for r in records)
-    print(f"{len(records)} rows ({not_graded} not graded), {len(signal_.pairs)} similar pair(s): "
+    print(f"{len(records)} rows ({not_graded} not graded), {len(similar.pairs)} similar pair(s): "
           f"{_shown(out)}/class.csv, class.json, class.html")
     if stopped:
         left = sum(not kept.done(j.name, j.digest) for j in jobs)
