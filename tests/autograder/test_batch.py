@@ -2,7 +2,7 @@
 (a solution, the stub, a hook that does not compile, a zipped solution, a zip-slip zip, an empty folder, a
 folder without hook files) graded with -j 2; each one's status; per-student files, class CSV/JSON/HTML; a
 rerun grades nothing, a changed submission only, --force all; a batch stopped by SIGINT to its process group,
-by SIGTERM to it alone and by SIGKILL, and rerun, regrades nothing done and ends with the CSV of an
+by SIGTERM to it alone and by a double Ctrl-C, and rerun, regrades nothing done and ends with the CSV of an
 uninterrupted run."""
 
 from __future__ import annotations
@@ -159,11 +159,15 @@ def _group_gone(pgid: int) -> bool:
     return True
 
 
-def _stop(classroom: Path, out: Path, after: int, sig: int, group: bool) -> tuple[int, str, dict[str, int]]:
-    """Start a batch, send `sig` once `after` students are done (to its process group or to it alone)."""
+def _stop(classroom: Path, out: Path, after: int, sig: int, group: bool,
+          twice: bool = False) -> tuple[int, str, dict[str, int]]:
+    """Start a batch, send `sig` once `after` students are done (to its process group or to it alone; `twice`:
+    again at once, as an impatient Ctrl-C)."""
     proc = _batch(classroom, out, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     _wait_for(out, after, proc)
-    (os.killpg if group else os.kill)(proc.pid, sig)
+    for _ in range(1 + twice):
+        (os.killpg if group else os.kill)(proc.pid, sig)
+        time.sleep(0.05)
     _, err = proc.communicate(timeout=30)
     assert _group_gone(proc.pid), "the workers (in the batch's process group) were left running"
     return proc.returncode, err, _stamps(out)
@@ -174,8 +178,9 @@ STOPPED = ["alice", "bob", "carol", "dave", "fay", "gina", "s00", "s01"]  # eigh
 
 def test_stopped_batches_resume_to_the_csv_of_an_uninterrupted_one(batch, tmp_path):
     """Ctrl-C at the terminal (SIGINT to the group: the batch and its workers) at about a third, then SIGTERM
-    to the main process alone (a cancelled CI job, Slurm's limit), then SIGKILL to the group (a reboot): each
-    leaves only finished records, and the rerun grades the rest and ends with the CSV of an uninterrupted run."""
+    to the main process alone (a cancelled CI job, Slurm's limit), then Ctrl-C twice (the second exits at once,
+    its workers killed as by a reboot): each leaves only finished records, and the rerun grades the rest and
+    ends with the CSV of an uninterrupted run."""
     whole_class, whole, _ = batch
     classroom = tmp_path / "class"
     for name in STOPPED:
@@ -187,8 +192,8 @@ def test_stopped_batches_resume_to_the_csv_of_an_uninterrupted_one(batch, tmp_pa
     assert sorted(_rows(out)) == sorted(first), "the class files hold the finished records"
     code, err, second = _stop(classroom, out, len(first) + 2, signal.SIGTERM, group=False)
     assert code == 143 and "stopped by SIGTERM" in err and len(second) < len(STOPPED), err
-    code, _, third = _stop(classroom, out, len(second) + 1, signal.SIGKILL, group=True)
-    assert code == -signal.SIGKILL and len(third) < len(STOPPED)
+    code, err, third = _stop(classroom, out, len(second) + 1, signal.SIGINT, group=True, twice=True)
+    assert code == 130 and "stopped by" not in err and len(third) < len(STOPPED), err  # at once: workers killed
     for before, after in ((first, second), (second, third)):
         assert {n: after[n] for n in before} == before, "a finished record is never graded again"
     rerun = _batch(classroom, out)
