@@ -32,6 +32,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
 
+from autograder.names import shown as escaped
 from framework.hookspec import HOOKS, PYTHON_HOOKS
 from framework.shaders.hook_source import check, quoted, source_lines
 
@@ -351,7 +352,9 @@ def _collect(tree: _Tree, assignment: str | None, origin: str, notes: list[str],
                 f"found {path}: move it to {where}" + ("" if base == target else f" and name it {target}"))
         near.setdefault(target, said)
         notes.append(said)
-    return Submission(files, problems, tuple(notes[:MAX_NOTES]), origin, near,
+    # names come from the submission: a name that is not UTF-8 is shown escaped, never decoded strictly
+    return Submission(files, {k: escaped(v) for k, v in problems.items()}, tuple(escaped(n) for n in notes[:MAX_NOTES]),
+                      escaped(origin), {k: escaped(v) for k, v in near.items()},
                       folder / root if folder is not None else None)
 
 

@@ -20,6 +20,7 @@ from pathlib import Path
 from framework.errors import TexglError
 from framework.shaders.blame import blame, fallback
 from framework.shaders.hook_source import INCLUDE_LINE, PIECES, check, quoted, source_lines, spans, support_piece
+from framework.shaders.loop_guard import guard_loops
 
 UNIT_PIECES = Path(__file__).parent.parent / "features"  # "bump/height.glsl": a feature unit's own piece
 LINE_STRIDE = 100_000  # a piece has fewer lines than this
@@ -103,7 +104,8 @@ def compose(pieces: list[str], *, defines: dict[str, str] | None = None,
 
     `search` maps names to hook files, outside glsl/: a hook folder's files, `hooks/mapping.glsl` say. Each is
     checked as framework/shaders/hook_source.py says (read as the compiler reads it) and may include only a
-    framework support piece. A piece included twice is emitted once, as with include guards.
+    framework support piece; their loops are guarded
+    (framework/shaders/loop_guard.py). A piece included twice is emitted once, as with include guards.
     """
     source = Source(text="")
     out = [f"#version {version}"] + [f"#define {k} {v}" for k, v in sorted((defines or {}).items())]
@@ -125,28 +127,28 @@ def compose(pieces: list[str], *, defines: dict[str, str] | None = None,
                               where=f"line {line}" if parent else None)
         return path.resolve()
 
-    def read(path: Path) -> list[str]:
+    def read(path: Path) -> tuple[list[str], list[str]]:
         try:
             text = path.read_bytes().decode("utf-8")
         except (OSError, UnicodeDecodeError) as error:
             raise ShaderError(f"cannot read shader piece: {error}", file=path) from None
         lines = source_lines(text)
-        if path in hook_files:
-            problem = check(text)
-            if problem:
-                raise ShaderError(problem.message + quoted(lines, problem.line), file=path,
-                                  where=f"line {problem.line}")
         if len(lines) >= LINE_STRIDE:
             raise ShaderError(f"{len(lines)} lines; a shader piece has at most {LINE_STRIDE - 1}", file=path)
-        return lines
+        if path not in hook_files:
+            return lines, lines
+        problem = check(text)
+        if problem:
+            raise ShaderError(problem.message + quoted(lines, problem.line), file=path, where=f"line {problem.line}")
+        return source_lines(guard_loops(text)), lines  # the guard keeps every line where it was
 
     def emit(path: Path, stack: tuple[Path, ...]) -> None:
         seen.add(path)
         number = len(source.files)
         source.files.append(path)
-        lines = read(path)
+        lines, own = read(path)
         if path in hook_files:
-            source.hooks[number] = lines
+            source.hooks[number] = own  # the student's lines as written, for quoting
         offset = number * LINE_STRIDE
         out.append(f"#line {offset + 1} {number}")
         first = 1

@@ -111,8 +111,8 @@ def test_grade_batch_reads_each_layout_as_grade_does(uploads):
         assert (store.digest(entry, "01_mapping", False) == store.digest(entries["flat"], "01_mapping", False)) \
             == (graded == {"mapping.glsl": MAPPING})
     good = {n: entries[n].folder for n in (*GOOD, "zip_in_folder")}
-    pairs = similarity.similar_pairs(good, ["mapping.glsl"], {"mapping.glsl": ""})
-    assert len(pairs) == len(good) * (len(good) - 1) // 2  # the same file, found in every layout
+    signal = similarity.compare(good, ["mapping.glsl"], {"mapping.glsl": {"solution": MAPPING}})
+    assert signal.base_copies == {"mapping.glsl": {"solution": sorted(good)}}  # the same file, found in every layout
 
 
 @pytest.mark.parametrize("layout", ["wrapped", "zip_wrapped", "repository", "zip_in_folder"])
