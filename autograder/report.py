@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import base64
 import html
-import json
 import os
 import tempfile
 import xml.etree.ElementTree as ET
@@ -13,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from autograder.grade import STATUS_ORDER, GradeResult
+from framework import strict_json
 
 GS_STATUS = {"passed": "passed", "failed": "failed", "not_implemented": "failed", "error": "failed"}
 
@@ -59,7 +59,7 @@ def write_atomic(path: Path, data: bytes) -> None:
 
 
 def write_results(result: GradeResult, path: Path) -> None:
-    write_atomic(path, (json.dumps(results_json(result), indent=2, default=float) + "\n").encode())
+    write_atomic(path, (strict_json.dumps(results_json(result), indent=2) + "\n").encode())
 
 
 def write_junit(result: GradeResult, path: Path) -> None:

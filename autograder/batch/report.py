@@ -8,12 +8,12 @@ from __future__ import annotations
 import csv
 import html
 import io
-import json
 from collections import Counter
 from pathlib import Path
 
 from autograder.report import write_atomic
 from framework.hookspec import HOOKS, PYTHON_HOOKS
+from framework import strict_json
 
 from autograder.batch.similarity import Pair, groups
 
@@ -115,6 +115,6 @@ def write_class(out: Path, assignment: str, records: list[dict], pairs: list[Pai
     s = summary(records, pairs)
     write_atomic(out / "class.csv", class_csv(records).encode())
     slim = [{k: v for k, v in r.items() if k not in ("traceback",)} for r in records]
-    write_atomic(out / "class.json", (json.dumps({"assignment": assignment, "summary": s, "students": slim},
+    write_atomic(out / "class.json", (strict_json.dumps({"assignment": assignment, "summary": s, "students": slim},
                                                  indent=1, sort_keys=True) + "\n").encode())
     write_atomic(out / "class.html", class_html(assignment, records, s).encode())

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from autograder.report import write_atomic
 from autograder.submission import read_folder
+from framework import strict_json
 
 from autograder.batch.discover import Entry
 
@@ -77,7 +78,7 @@ class Store:
 
     def commit(self, name: str, scratch: Path, record: dict) -> None:
         """Write the record last, then put the folder in place whole (the old one, if any, out of the way first)."""
-        write_atomic(scratch / RECORD, (json.dumps(record, indent=1, sort_keys=True) + "\n").encode())
+        write_atomic(scratch / RECORD, (strict_json.dumps(record, indent=1, sort_keys=True) + "\n").encode())
         final = self.students / name
         old = self.students / f"{_TMP}old.{name}.{os.getpid()}"
         if final.exists():

@@ -43,7 +43,7 @@ def main(argv: list[str]) -> int:
     if not graded(results, code):
         text = log.read_text(errors="replace") if log.is_file() else ""
         results.parent.mkdir(parents=True, exist_ok=True)
-        results.write_text(json.dumps(failure(code, text), indent=2) + "\n")
+        results.write_text(json.dumps(failure(code, text), indent=2, allow_nan=False) + "\n")
     return 0
 
 

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from framework import strict_json
 from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
@@ -67,7 +68,7 @@ def test_results_json_matches_gradescope_schema(graded, tmp_path):
     schema = json.loads((ROOT / "autograder" / "schemas" / "gradescope_results.schema.json").read_text())
     for sub in (SOLUTIONS / "01_mapping", ASSIGNMENTS / "01_mapping"):
         write_results(graded("01_mapping", sub), tmp_path / "results.json")
-        data = json.loads((tmp_path / "results.json").read_text())
+        data = strict_json.loads((tmp_path / "results.json").read_text())
         jsonschema.validate(data, schema)
     assert data["score"] == 0 and all(t["status"] == "failed" for t in data["tests"])
     assert all(t["output"].startswith("not implemented") for t in data["tests"])

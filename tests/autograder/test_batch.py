@@ -6,7 +6,6 @@ SIGKILLed midway and rerun regrades nothing done and ends with the CSV of an uni
 from __future__ import annotations
 
 import csv
-import json
 import os
 import shutil
 import signal
@@ -18,6 +17,7 @@ from pathlib import Path
 
 import pytest
 
+from framework import strict_json
 from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
@@ -88,10 +88,10 @@ def test_class_rows_scores_and_error_rows(batch):
 def test_per_student_files_and_class_report(batch):
     _, out, _ = batch
     for name in ("alice", "bob", "carol", "dave"):
-        results = json.loads((out / "students" / name / "results.json").read_text())
+        results = strict_json.loads((out / "students" / name / "results.json").read_text())
         assert results["tests"] and (out / "students" / name / "report.html").is_file()
     assert any((out / "students" / "bob" / "images").rglob("*.png")), "the diff images"
-    summary = json.loads((out / "class.json").read_text())["summary"]
+    summary = strict_json.loads((out / "class.json").read_text())["summary"]
     assert summary["students"] == 12 and summary["errors"] == 1 and sum(summary["histogram"]) == 12
     assert summary["pass_rate_per_hook"]["planar_uv"] == pytest.approx(9 / 11)  # all graded but bob and carol
     assert [n for m, n in summary["mistakes"] if "the y < 0 branch is missing" in m] == [1]  # gina's, diagnosed

@@ -5,7 +5,6 @@ suite's machine has already run: the test checks the target exists instead of re
 
 from __future__ import annotations
 
-import json
 import os
 import subprocess
 import sys
@@ -15,6 +14,7 @@ import jsonschema
 import pytest
 import yaml
 
+from framework import strict_json
 from framework.hooks import ROOT
 
 pytestmark = pytest.mark.gl
@@ -59,7 +59,7 @@ def test_workflow_steps_run_here(tmp_path):
     grade = next(s["run"] for s in steps if s.get("name", "").startswith("Grade"))
     done = subprocess.run(["bash", "-ec", grade], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=180)
     assert done.returncode in (0, 1), done.stdout + done.stderr  # 1: the stub's tests fail, as they should
-    results = json.loads((tmp_path / "results.json").read_text())
+    results = strict_json.loads((tmp_path / "results.json").read_text())
     assert results["tests"] and (tmp_path / "report.html").is_file()
     uploaded = next(s for s in steps if s.get("uses", "").startswith("actions/upload-artifact"))
     assert set(uploaded["with"]["path"].split()) == {"results.json", "report.html"}

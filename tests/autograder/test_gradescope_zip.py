@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pytest
 
+from framework import strict_json
 from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
@@ -56,7 +57,7 @@ class Autograder:
             (folder / name).write_text(text)
         subprocess.run(["bash", str(self.root / "source" / "run_autograder")], env={**self.env, **env},
                        capture_output=True, text=True, timeout=300, check=True)
-        return json.loads((self.root / "results" / "results.json").read_text())
+        return strict_json.loads((self.root / "results" / "results.json").read_text())
 
 
 @pytest.fixture(scope="module", params=["python3"] + (["python3.10"] if PYTHON310 else []))

@@ -9,6 +9,7 @@ import pytest
 from autograder import recording
 from autograder.codec import ARG_ULPS, decode, encode, mismatch
 from autograder.recording import Recorder, Recordings, ReplayError
+from framework import strict_json
 from framework.oracles.expect import Expectation
 
 
@@ -130,7 +131,7 @@ def test_grading_here_with_replay_forced_answers_the_public_tests_only(tmp_path)
                         str(SOLUTIONS / "01_mapping"), "--results", str(tmp_path / "r.json"), "--artifacts",
                         str(tmp_path)], cwd=ROOT, env=env, capture_output=True, text=True, timeout=120)
     assert r.returncode == 1, r.stdout + r.stderr
-    tests = json.loads((tmp_path / "r.json").read_text())["tests"]
+    tests = strict_json.loads((tmp_path / "r.json").read_text())["tests"]
     hidden = [t for t in tests if t["visibility"] != "visible"]
     public = [t for t in tests if t["visibility"] == "visible"]
     assert public and all(t["score"] == t["max_score"] for t in public)

@@ -16,8 +16,9 @@ from pathlib import Path
 
 import pytest
 
-from framework.hooks import SOLUTIONS
 from autograder.isolation.fallback import UID_BASE, UID_SPAN
+from framework import strict_json
+from framework.hooks import SOLUTIONS
 from sandbox_support import processes_of
 
 pytestmark = [pytest.mark.gl, pytest.mark.skipif(os.geteuid() != 0, reason="Gradescope's grader runs as root; "
@@ -68,7 +69,7 @@ def test_run_autograder_under_uid_fallback_keeps_hidden_files_unreadable(autogra
     out = subprocess.run(["bash", str(ag / "source" / "run_autograder")], env=env, capture_output=True, text=True,
                          timeout=300)
     assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
-    results = json.loads((ag / "results" / "results.json").read_text())
+    results = strict_json.loads((ag / "results" / "results.json").read_text())
     assert results["extra_data"]["isolation"] == "uid-fallback" and "isolation: uid-fallback" in results["output"]
     secret = (ag / "source" / "autograder" / "tests" / "03_prefiltering" / "test_hidden.py").read_text()
     manifest = (ag / "source" / "autograder" / "references" / "03_prefiltering" / "manifest.json").read_text()

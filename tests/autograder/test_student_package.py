@@ -3,7 +3,6 @@ solutions away (solutions/, hidden tests, hidden references, recorded probe valu
 
 from __future__ import annotations
 
-import json
 import os
 import re
 import subprocess
@@ -13,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from framework import strict_json
 from framework import student_package
 from framework.hooks import ROOT, SOLUTIONS
 
@@ -41,7 +41,7 @@ def _texgl(package: Path, *args: str, timeout: float = 120) -> subprocess.Comple
 def _grade(package: Path, assignment: str, tmp_path: Path, *options: str) -> tuple[subprocess.CompletedProcess, dict]:
     results = tmp_path / f"{assignment}.json"
     r = _texgl(package, "grade", assignment, "--results", str(results), "--artifacts", str(tmp_path / "art"), *options)
-    return r, json.loads(results.read_text()) if results.is_file() else {}
+    return r, strict_json.loads(results.read_text()) if results.is_file() else {}
 
 
 def _files(folder: Path) -> list[Path]:
@@ -278,5 +278,5 @@ def test_replay_holds_on_another_simd_path(solved, tmp_path):
                        env={**{k: v for k, v in os.environ.items() if k != "PYTHONPATH"}, **env,
                             "PYTHONPATH": str(solved)})
     assert r.returncode == 0, r.stdout + r.stderr
-    data = json.loads(results.read_text())
+    data = strict_json.loads(results.read_text())
     assert data["score"] == sum(t["max_score"] for t in data["tests"]) > 0

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from framework import strict_json
 from framework.bench import feature_cost, pareto, readmes
 from framework.bench.cases import CASES, SCENES, Case, load
 from framework.bench.methods import METHODS, QUICK_METHODS
@@ -61,6 +62,7 @@ def test_the_readme_blocks_are_current():
     stale = [p.relative_to(ROOT).as_posix() for p in paths if readmes.recorded(p.read_text()) != current]
     assert not stale, f"bench block stale or missing in {stale}: run texgl bench --update-readmes"
     assert readmes.CHART.is_file() and readmes.JSON.is_file()
+    strict_json.loads(readmes.JSON.read_text())  # RFC 8259: no NaN, no Infinity
 
 
 @pytest.mark.gl
@@ -68,7 +70,7 @@ def test_quick_bench_writes_its_tables_json_and_chart(tmp_path):
     argv = [sys.executable, "-m", "framework.cli", "bench", "--quick", "--size", "64x64", "--out", str(tmp_path)]
     done = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, timeout=240)
     assert done.returncode == 0, done.stderr
-    result = json.loads((tmp_path / "bench.json").read_text())
+    result = strict_json.loads((tmp_path / "bench.json").read_text())
     assert [c["name"] for c in result["cases"]] == [c.name for c in CASES]
     for case in result["cases"]:
         assert [r["method"] for r in case["methods"]] == list(QUICK_METHODS)
