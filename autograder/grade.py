@@ -5,12 +5,13 @@ from __future__ import annotations
 
 import io
 import time
-from contextlib import redirect_stdout
+from contextlib import nullcontext, redirect_stdout
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
 
+from autograder.isolation import grader
 from autograder.plugin import GRADING, TESTS, Grading, Outcome
 from autograder.sandbox import Sandbox
 
@@ -70,10 +71,7 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
     args = [*paths, "-p", "autograder.plugin", "-p", "autograder.recording", "-p", "no:cacheprovider", "--import-mode=importlib",
             "-c", str(TESTS / "pytest.ini"), "--rootdir", str(TESTS), "-q", "--no-header", "-p", "no:randomly"]
     buf = io.StringIO()
-    if quiet:
-        with redirect_stdout(buf):
-            code = pytest.main(args, plugins=[_Attach(grading)])
-    else:
+    with grader.bounded(), (redirect_stdout(buf) if quiet else nullcontext()):
         code = pytest.main(args, plugins=[_Attach(grading)])
     grading.close()
     sb = grading._sandbox

@@ -4,7 +4,10 @@ Only data crosses: JSON (parsed, never evaluated) and arrays. A hostile worker c
 so the grader checks each array's dtype, shape and size from its npy header *before* it decodes anything: the
 payload is a zip whose members must be stored (never deflated: a 1 MB deflated member can claim 3 GB), whose
 sizes add up to at most MAX_PAYLOAD, and whose headers promise exactly the bytes they carry. No pickles
-(allow_pickle=False), no object or structured dtypes.
+(allow_pickle=False), no object or structured dtypes, at most 8 bytes an element and MAX_ELEMENTS elements in
+all (so that whatever the grader computes from an answer in float64 stays within 8 bytes an element of it). The
+zip's central directory is measured from its end record before zipfile reads it: zipfile builds an object per
+entry it lists, and 256 MiB of entries would be millions of them.
 """
 
 from __future__ import annotations
@@ -22,7 +25,11 @@ from numpy.lib import format as npy
 MAX_HEADER = 1 << 20  # 1 MiB of JSON
 MAX_PAYLOAD = 256 << 20  # 256 MiB of arrays, decompressed or not
 MAX_ARRAYS = 4096
+MAX_ELEMENTS = 1 << 25  # 32 Mi elements in one answer: 03's rip map of a 1024² RGBA texture holds 5.1 × 4 Mi
+MAX_ITEMSIZE = 8  # float64, int64: a longdouble (16 bytes) is no hook's result
 ALLOWED_KINDS = "biuf"  # bool, int, uint, float: what hooks and renders return
+END_RECORD = struct.Struct("<4s4H2LH")  # the zip's end of central directory record, without a comment
+CENTRAL_ENTRY = 46 + 64 + 64  # bytes a central directory entry may take: fixed part, a name, extra fields
 
 
 class ProtocolError(Exception):
@@ -46,8 +53,23 @@ def decode_lengths(prefix: bytes) -> tuple[int, int]:
     return n_head, n_body
 
 
-def _check_member(z: zipfile.ZipFile, info: zipfile.ZipInfo) -> None:
-    """The member's npy header promises a plain numeric array of exactly the bytes the member holds."""
+def _check_directory(body: bytes) -> None:
+    """The zip ends with a plain end record (no comment, no zip64: MAX_PAYLOAD needs neither) that lists at
+    most MAX_ARRAYS entries in a central directory of their size, just before it."""
+    if len(body) < END_RECORD.size:
+        raise ProtocolError("bad payload: shorter than a zip's end record")
+    magic, _, _, _, entries, size, offset, comment = END_RECORD.unpack(body[-END_RECORD.size:])
+    if magic != b"PK\x05\x06" or comment:
+        raise ProtocolError("bad payload: no zip end record at its end")
+    if entries > MAX_ARRAYS:
+        raise ProtocolError(f"payload too large ({entries} arrays; at most {MAX_ARRAYS})")
+    if size > entries * CENTRAL_ENTRY or offset + size != len(body) - END_RECORD.size:
+        raise ProtocolError(f"bad payload: its directory claims {entries} entries in {size} bytes at {offset}")
+
+
+def _check_member(z: zipfile.ZipFile, info: zipfile.ZipInfo) -> int:
+    """The member's npy header promises a plain numeric array of exactly the bytes the member holds; its
+    element count."""
     if info.compress_type != zipfile.ZIP_STORED or info.compress_size != info.file_size:
         raise ProtocolError(f"{info.filename}: compressed members are refused")
     with z.open(info) as f:
@@ -57,8 +79,10 @@ def _check_member(z: zipfile.ZipFile, info: zipfile.ZipInfo) -> None:
             raise ProtocolError(f"{info.filename}: npy version {version}")
         shape, _, dtype = readers[version](f)
         header_end = f.tell()
-    if dtype.hasobject or dtype.fields is not None or dtype.kind not in ALLOWED_KINDS:
+    if dtype.hasobject or dtype.fields is not None or dtype.kind not in ALLOWED_KINDS or dtype.itemsize > MAX_ITEMSIZE:
         raise ProtocolError(f"{info.filename}: dtype {dtype} is not a plain numeric type")
+    if len(shape) > 32:  # numpy's own limit on dimensions
+        raise ProtocolError(f"{info.filename}: {len(shape)} dimensions")
     count = 1
     for n in shape:
         if not isinstance(n, int) or n < 0:
@@ -67,9 +91,11 @@ def _check_member(z: zipfile.ZipFile, info: zipfile.ZipInfo) -> None:
     if count * dtype.itemsize != info.file_size - header_end:
         raise ProtocolError(f"{info.filename}: its header says {shape} {dtype}, its data is "
                             f"{info.file_size - header_end} bytes")
+    return count
 
 
 def decode_arrays(body: bytes) -> dict[str, np.ndarray]:
+    _check_directory(body)
     try:
         z = zipfile.ZipFile(io.BytesIO(body))
         infos = z.infolist()
@@ -78,10 +104,13 @@ def decode_arrays(body: bytes) -> dict[str, np.ndarray]:
     if len(infos) > MAX_ARRAYS or sum(i.file_size for i in infos) > MAX_PAYLOAD:
         raise ProtocolError(f"payload too large ({len(infos)} arrays, {sum(i.file_size for i in infos)} bytes)")
     try:
+        elements = 0
         for info in infos:
             if not info.filename.endswith(".npy"):
                 raise ProtocolError(f"bad payload member {info.filename!r}")
-            _check_member(z, info)
+            elements += _check_member(z, info)
+        if elements > MAX_ELEMENTS:
+            raise ProtocolError(f"payload too large ({elements} elements; at most {MAX_ELEMENTS})")
         with np.load(io.BytesIO(body), allow_pickle=False) as npz:
             return {k: npz[k] for k in npz.files}
     except ProtocolError:
@@ -141,7 +170,7 @@ def flatten(result) -> tuple[dict, dict[str, np.ndarray]]:
 def unflatten(meta: dict, arrays: dict[str, np.ndarray]):
     """flatten's inverse, checking that the header and the arrays agree (ProtocolError otherwise)."""
     count, shape = meta.get("count"), meta.get("shape")
-    if not isinstance(count, int) or sorted(arrays) != sorted(f"out{k}" for k in range(count)):
+    if not isinstance(count, int) or count != len(arrays) or sorted(arrays) != sorted(f"out{k}" for k in range(count)):
         raise ProtocolError("the arrays do not match the announced count")
     flat = [arrays[f"out{k}"] for k in range(count)]
     if shape == "array" and count == 1:
@@ -149,8 +178,8 @@ def unflatten(meta: dict, arrays: dict[str, np.ndarray]):
     if shape in ("list", "tuple"):
         return flat if shape == "list" else tuple(flat)
     rows = meta.get("rows")
-    if shape == "rows" and isinstance(rows, list) and all(isinstance(r, int) and r >= 0 for r in rows) \
-            and sum(rows) == count:
+    if shape == "rows" and isinstance(rows, list) and len(rows) <= MAX_ARRAYS \
+            and all(isinstance(r, int) and 0 <= r <= count for r in rows) and sum(rows) == count:
         starts = np.concatenate([[0], np.cumsum(rows)]).astype(int)
         return [flat[a:b] for a, b in zip(starts[:-1], starts[1:])]
     raise ProtocolError(f"bad result shape {shape!r}")

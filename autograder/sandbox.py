@@ -37,6 +37,15 @@ BUILDERS = {f: {name for name, hook in PYTHON_HOOKS.items() if hook.endswith("/"
             for f in {hook.split("/")[1] for hook in PYTHON_HOOKS.values()}}
 
 
+MAX_RSS_KB = 1 << 30  # 1 TiB, in KiB: no box's peak is more
+REQUEST_LIMIT = 3600.0  # seconds: no request's own account of its time is more (the deadlines are far shorter)
+
+
+def _count(value, most: int) -> bool:
+    """A plain int (not a bool) in [0, most]."""
+    return type(value) is int and 0 <= value <= most
+
+
 class HookError(Exception):
     """The worker ran the request and reports an error in the student's code (a compile error...), or a hook
     file could not be taken from the submission. `file` names the hook file when known."""
@@ -154,20 +163,26 @@ class Sandbox:
                 channel.send(*self._forward(answer, out), deadline, what)
                 continue
             break
-        if isinstance(answer.get("maxrss_kb"), int):
-            kind = channel.box.kind
-            self.peak_kb[kind] = max(self.peak_kb.get(kind, 0), answer["maxrss_kb"])
-        if isinstance(answer.get("compiled"), int) and answer["compiled"] > 0 and isinstance(answer.get("seconds"), float):
-            self.compile_s += answer["seconds"]  # requests that compiled a program: compile + first draw
+        self._account(channel.box.kind, answer)
         if answer.get("ok") is not True:
-            file = answer.get("file") if isinstance(answer.get("file"), str) else None
+            file = answer.get("file")
+            file = file if isinstance(file, str) and 0 < len(file) <= 100 and "/" not in file else None  # a name
             raise HookError(str(answer.get("error", "unknown error"))[:4000], str(answer.get("kind", ""))[:100], file)
         return answer, out
+
+    def _account(self, kind: str, answer: dict) -> None:
+        """The worker's own figures (benchmarks only), taken only where they are plausible: a box controls
+        every byte of its answer, and a forged 10**400 would crash the arithmetic made with it."""
+        kb, compiled, seconds = answer.get("maxrss_kb"), answer.get("compiled"), answer.get("seconds")
+        if _count(kb, MAX_RSS_KB):
+            self.peak_kb[kind] = max(self.peak_kb.get(kind, 0), kb)
+        if _count(compiled, 1 << 20) and compiled > 0 and isinstance(seconds, float) and 0 <= seconds <= REQUEST_LIMIT:
+            self.compile_s += seconds  # requests that compiled a program: compile + first draw
 
     def _forward(self, need: dict, arrays: dict) -> tuple[dict, dict]:
         """The GL worker's request for a numpy hook, run by the numpy runner; the answer it gets back."""
         file, function, nargs = need.get("file"), need.get("function"), need.get("nargs")
-        if function not in BUILDERS.get(file, ()) or not isinstance(nargs, int) or not 0 <= nargs <= 4:
+        if not isinstance(file, str) or function not in BUILDERS.get(file, ()) or not _count(nargs, 4):
             return {"ok": False, "error": "the grader runs only the assignment's numpy hooks"}, {}
         try:
             meta, out = self._call_raw(file, function, [arrays.get(f"arg{k}") for k in range(nargs)], {})

@@ -355,6 +355,51 @@ def test_decompression_bomb_in_a_forged_answer_is_refused_unread(sb, after):
     assert resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - rss < 200 << 10  # KiB: nothing was inflated
 
 
+FORGE = """
+    import io, json, struct
+    def forge(header, arrays):
+        buf = io.BytesIO()
+        np.savez(buf, **arrays)
+        head, body = json.dumps(header).encode(), buf.getvalue()
+        for fd in range(3, 64):
+            try:
+                if os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:"):
+                    os.write(fd, struct.pack(">II", len(head), len(body)) + head + body)
+            except OSError:
+                pass
+    """
+
+
+def test_forged_figures_about_the_runner_itself_are_ignored(sb, after):
+    """Issue 20.2: a maxrss_kb of 10**400 crashed the grader (OverflowError in kb / 1024: no results.json)."""
+    result = attack(sb, FORGE + """
+    forge({"ok": True, "shape": "array", "count": 1, "maxrss_kb": 10 ** 400, "seconds": 1e308, "compiled": 10 ** 30},
+          {"out0": np.zeros(1)})
+    return [np.zeros(1)]
+    """)
+    assert not isinstance(result, Exception) and np.array_equal(result[0], [0.0])
+    assert sb.peak_kb.get("py", 0) <= 1 << 30 and np.isfinite(sb.compile_s) and sb.compile_s < 1e6
+
+
+@pytest.mark.parametrize("answer, refusal", [
+    # 32 MiB of bools, one element over the bound (issue 20.2: from 256 MiB of them, which the payload's bound let
+    # through, the grader made 3.34 GiB of float64 and its temporaries; now at most 8 bytes an element of 32 Mi)
+    ("np.ones((1 << 25) + 1, bool)", "elements; at most 33554432"),
+    ("[np.zeros(0)] * 5000", "payload too large (5000 arrays"),
+], ids=["elements", "arrays"])
+def test_answers_over_the_bounds_are_refused_before_decoding(sb, after, answer, refusal):
+    result = attack(sb, f"return {answer}")
+    assert isinstance(result, WorkerError) and refusal in str(result), result
+
+
+def test_a_forged_count_is_checked_before_any_loop(sb, after):
+    result = attack(sb, FORGE + """
+    forge({"ok": True, "shape": "rows", "count": 10 ** 15, "rows": [10 ** 15]}, {"out0": np.zeros(1)})
+    return [np.zeros(1)]
+    """)
+    assert isinstance(result, WorkerError) and "do not match the announced count" in str(result)
+
+
 def test_swapped_stdin_cannot_deadlock_the_grader(level):
     with forced_level(level), Sandbox(request_timeout=1.5) as box:
         # keeps the grader's pipe open (a copy of fd 0) but reads a pipe of its own instead

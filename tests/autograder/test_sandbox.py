@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import io
 import os
+import resource
 import stat
 import struct
 import zipfile
@@ -126,6 +127,42 @@ def test_decoder_bounds_the_total_size_before_reading():
     data[cd + 24:cd + 28] = struct.pack("<I", MAX_PAYLOAD + 1)
     with pytest.raises(ProtocolError):
         decode_arrays(bytes(data))
+
+
+def test_decoder_measures_the_zip_directory_before_zipfile_reads_it():
+    good = _zip({"a.npy": _npy(np.arange(3.0))})
+    end = len(good) - 22  # the end record: entries at +10, directory size at +12, its offset at +16
+    for field, value, refusal in ((10, struct.pack("<H", 5000), "5000 arrays"),
+                                  (12, struct.pack("<L", 1 << 27), "its directory claims"),
+                                  (16, struct.pack("<L", 0), "its directory claims")):
+        forged = bytearray(good)
+        forged[end + field:end + field + len(value)] = value
+        with pytest.raises(ProtocolError, match=refusal):
+            decode_arrays(bytes(forged))
+    with pytest.raises(ProtocolError, match="no zip end record"):
+        decode_arrays(good + b"trailing")
+    with pytest.raises(ProtocolError, match="not a plain numeric type"):  # 16 bytes an element: over the bound
+        decode_arrays(_zip({"a.npy": _npy(np.zeros(2, np.longdouble))}))
+
+
+def test_counts_are_checked_before_they_drive_a_loop():
+    a = np.arange(4.0)
+    for meta in ({"shape": "list", "count": 10 ** 15}, {"shape": "rows", "count": 1, "rows": [10 ** 15, -10 ** 15 + 1]},
+                 {"shape": "rows", "count": 1, "rows": [0] * 5000 + [1]}):
+        with pytest.raises(ProtocolError):
+            unflatten(meta, {"out0": a})
+
+
+def test_the_grader_own_address_space_is_bounded_while_it_grades():
+    from autograder.isolation import grader
+
+    before = resource.getrlimit(resource.RLIMIT_AS)
+    with grader.bounded() as limit:
+        assert limit <= grader.address_space() + grader.HEADROOM
+        with pytest.raises(MemoryError):
+            bytearray(grader.HEADROOM + (256 << 20))
+    assert resource.getrlimit(resource.RLIMIT_AS) == before
+    assert len(bytearray(64 << 20)) == 64 << 20
 
 
 def test_results_flatten_and_unflatten():
