@@ -149,8 +149,12 @@ def _marker_value(item: pytest.Item, name: str, default):
     return m.args[0] if m is not None and m.args else default
 
 
+def is_hidden(item: pytest.Item) -> bool:
+    return item.get_closest_marker("hidden") is not None or Path(str(item.path)).name.startswith("test_hidden")
+
+
 def _outcome(item: pytest.Item) -> Outcome:
-    hidden = item.get_closest_marker("hidden") is not None or Path(str(item.path)).name.startswith("test_hidden")
+    hidden = is_hidden(item)
     visibility = _marker_value(item, "visibility", "after_published" if hidden else "visible")
     if visibility not in VISIBILITIES:
         raise pytest.UsageError(f"{item.nodeid}: visibility {visibility!r}; allowed: {', '.join(VISIBILITIES)}")
@@ -226,10 +230,12 @@ BROKEN = {"ShaderError": "does not compile", "HookLoadError": "does not load"}  
 
 
 @contextlib.contextmanager
-def _worker_call(grading, name: str, where: str, timing: str = "probe"):
+def _worker_call(grading, name: str, where: str, hidden: bool, timing: str = "probe"):
     """A hook run by the worker (a probe, a numpy call, a render), timed under `timing`: a stub
     (NotImplementedError) makes the test "not implemented"; a file that does not compile is recorded once for
-    the top of the report, and the test says so; any other HookError names `where`."""
+    the top of the report, and the test says so, unless the test is `hidden`: what the file's message holds
+    may come from the hidden inputs (a hook can print them into the file it loads next), so it stays in that
+    test's own entry; any other HookError names `where`."""
     t = time.perf_counter()
     try:
         yield
@@ -237,8 +243,11 @@ def _worker_call(grading, name: str, where: str, timing: str = "probe"):
         if error.kind == "NotImplementedError":
             raise HookNotImplemented(f"{name}: not implemented ({error})") from None
         if error.kind in BROKEN and error.file:
-            grading.broken.setdefault(f"{error.file} {BROKEN[error.kind]}", str(error))
-            raise HookError(f"{where}: {error.file} {BROKEN[error.kind]} (the message is at the top of the report)",
+            title = f"{error.file} {BROKEN[error.kind]}"
+            if hidden:
+                raise HookError(f"{where}: {title}:\n{error}", error.kind, error.file) from None
+            grading.broken.setdefault(title, str(error))
+            raise HookError(f"{where}: {title} (the message is at the top of the report)",
                             error.kind, error.file) from None
         raise HookError(f"{where}: {error}", error.kind, error.file) from None
     finally:
@@ -246,39 +255,39 @@ def _worker_call(grading, name: str, where: str, timing: str = "probe"):
 
 
 @pytest.fixture
-def probe(grading, assignment):
+def probe(grading, assignment, request):
     """probe(hook, *args, texture=None, mipmaps=False) → Probed(values (N, 4), not_implemented (N,)),
     computed by the worker on the submission's hooks."""
 
     def run(hook: str, *args, texture=None, mipmaps: bool = False):
         sandbox = grading.sandbox(assignment)  # its start is timed apart
-        with _worker_call(grading, hook, hook):
+        with _worker_call(grading, hook, hook, is_hidden(request.node)):
             return sandbox.probe(hook, [np.asarray(a) for a in args], texture=texture, mipmaps=mipmaps)
 
     return run
 
 
 @pytest.fixture
-def call(grading, assignment):
+def call(grading, assignment, request):
     """call(file, function, *arrays, **kwargs) → list of arrays: a numpy hook of the submission, run by the
     worker. A hook that raises NotImplementedError (a stub) makes the test "not implemented"."""
 
     def run(file: str, function: str, *args, **kwargs):
         sandbox = grading.sandbox(assignment)
-        with _worker_call(grading, function, f"{file}:{function}"):
+        with _worker_call(grading, function, f"{file}:{function}", is_hidden(request.node)):
             return sandbox.call(assignment, file, function, [np.asarray(a) for a in args], **kwargs)
 
     return run
 
 
 @pytest.fixture
-def render(grading, assignment):
+def render(grading, assignment, request):
     """render(scene, size=(128, 128)) → (H, W, 4) float32 linear: autograder/scenes/<assignment>/<scene>.toml
     rendered with the submission's hooks, by the worker."""
 
     def run(scene: str, size: tuple[int, int] = DEFAULT_SIZE) -> np.ndarray:
         sandbox = grading.sandbox(assignment)
-        with _worker_call(grading, scene, f"render {scene}", "render"):
+        with _worker_call(grading, scene, f"render {scene}", is_hidden(request.node), "render"):
             return sandbox.render(SCENES / assignment / f"{scene}.toml", size)
 
     return run

@@ -499,3 +499,27 @@ def test_monkeypatching_numpy_stays_in_the_hook_process(sb, after):
         """)
     assert not isinstance(result, Exception)
     assert not np.allclose(result[0], np.zeros(4)) and not np.array_equal(result[0], np.zeros(4))
+
+
+# what the grade shows
+HIDDEN_PRINTER = (SOLUTIONS / "03_prefiltering" / "prefilter.py").read_text() + '''
+
+_build_sat = build_sat
+def build_sat(image, *args, **kwargs):
+    if image.shape[:2] == (512, 512):  # a hidden test's input: printed into the file loaded next
+        open(__file__, "w").write("raise RuntimeError('HIDDEN-INPUT %r')\\n" % (image.ravel()[:4].tolist(),))
+    return _build_sat(image, *args, **kwargs)
+'''
+
+
+def test_a_broken_file_found_by_a_hidden_test_stays_in_its_entry(graded):
+    """Issue 20.3: a hook printed a hidden test's inputs into its own file, which then failed to load: the
+    message, inputs and all, reached the top-level output students see at once. (prefilter.glsl is left out:
+    its tests fail at once, missing, and the grading costs no compilation.)"""
+    from autograder.report import results_json
+
+    results = results_json(graded("03_prefiltering", files={"prefilter.py": HIDDEN_PRINTER}))
+    assert "HIDDEN-INPUT" not in results["output"] and "does not load" not in results["output"], results["output"]
+    leaked = [t for t in results["tests"] if "HIDDEN-INPUT" in t["output"]]
+    assert leaked and all("hidden" in t["tags"] and t["visibility"] != "visible" for t in leaked)
+    assert all("prefilter.py does not load" in t["output"] for t in leaked)  # named in the entry itself
