@@ -233,7 +233,7 @@ BROKEN = {"ShaderError": "does not compile", "HookLoadError": "does not load"}  
 def _worker_call(grading, name: str, where: str, hidden: bool, timing: str = "probe"):
     """A hook run by the worker (a probe, a numpy call, a render), timed under `timing`: a stub
     (NotImplementedError) makes the test "not implemented"; a file that does not compile is recorded once for
-    the top of the report, and the test says so, unless the test is `hidden`: what the file's message holds
+    the top of the report, and the test says so, unless a `hidden` test finds it first: what the message holds
     may come from the hidden inputs (a hook can print them into the file it loads next), so it stays in that
     test's own entry; any other HookError names `where`."""
     t = time.perf_counter()
@@ -244,7 +244,7 @@ def _worker_call(grading, name: str, where: str, hidden: bool, timing: str = "pr
             raise HookNotImplemented(f"{name}: not implemented ({error})") from None
         if error.kind in BROKEN and error.file:
             title = f"{error.file} {BROKEN[error.kind]}"
-            if hidden:
+            if hidden and title not in grading.broken:  # not found by a public test: this entry only
                 raise HookError(f"{where}: {title}:\n{error}", error.kind, error.file) from None
             grading.broken.setdefault(title, str(error))
             raise HookError(f"{where}: {title} (the message is at the top of the report)",
