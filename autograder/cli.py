@@ -34,7 +34,7 @@ def grade_command(args: argparse.Namespace) -> int:
     try:
         choose()  # a level asked for that cannot run here is bad input, said before any test runs
     except IsolationError as error:
-        raise TexglError(str(error), where="TEXGL_SANDBOX_LEVEL") from None
+        raise TexglError(str(error), where=error.where) from None
     submission = Path(args.submission) if args.submission else None
     if submission is not None and not submission.is_dir():
         raise TexglError(f"submission folder not found (resolved to {submission.resolve()})", where="--submission")
@@ -82,7 +82,7 @@ def gradescope_command(args: argparse.Namespace) -> int:
     from autograder import gradescope
 
     _check_assignment(args.assignment)
-    names = gradescope.build(args.assignment, Path(args.output))
+    names = gradescope.build(args.assignment, Path(args.output), args.isolation)
     print(f"{args.output}: {len(names)} files (setup.sh, run_autograder at the root)")
     return 0
 
@@ -98,7 +98,7 @@ def grade_batch_command(args: argparse.Namespace) -> int:
     try:
         choose()
     except IsolationError as error:
-        raise TexglError(str(error), where="TEXGL_SANDBOX_LEVEL") from None
+        raise TexglError(str(error), where=error.where) from None
     root, out = Path(args.submissions), Path(args.out)
     if not root.is_dir():
         raise TexglError(f"not a folder of submissions (resolved to {root.resolve()})", where="SUBMISSIONS")

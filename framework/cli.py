@@ -33,13 +33,29 @@ def cmd_info(args: argparse.Namespace) -> int:
         "vendor": gl.info["GL_VENDOR"], "max_texture_size": gl.info["GL_MAX_TEXTURE_SIZE"],
         "max_anisotropy": gl.max_anisotropy, "compute_shaders": gl.version_code >= 430,
     }
+    ctx.release()
+    info.update(_isolation())
     if args.json:
         print(json.dumps(info, indent=2))
     else:
         for k, v in info.items():
-            print(f"{k:17} {v}")
-    ctx.release()
+            for line in (v if isinstance(v, list) else [v]):
+                print(f"{k:17} {line}")
     return 0
+
+
+def _isolation() -> dict:
+    """The isolation level a grading would run at here, and its warnings (autograder/isolation/): a level
+    below TEXGL_SANDBOX_MIN or TEXGL_SANDBOX_STRICT is bad input, so that a set-up script stops on it."""
+    from autograder.isolation import IsolationError, choose, fresh_uids
+    from autograder.isolation.cgroups import available
+
+    try:
+        level, warnings = choose()
+    except IsolationError as error:
+        raise TexglError(str(error), where=error.where) from None
+    return {"isolation": level, "fresh_uids": fresh_uids(), "cgroups": available() or "none",
+            "isolation_warnings": warnings}
 
 
 def _load(args: argparse.Namespace, path: Path):
@@ -298,6 +314,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("gradescope", help="package an assignment's autograder as Gradescope's zip")
     p.add_argument("assignment", metavar="ASSIGNMENT")
     p.add_argument("-o", "--output", default="autograder.zip")
+    p.add_argument("--isolation", choices=("bwrap", "uid-fallback"), default="uid-fallback",
+                   help="the weakest isolation level Gradescope's machine may grade at: setup.sh fails the build "
+                        "below it (default uid-fallback; Docker's default profile allows no namespaces)")
     p.set_defaults(run=cmd_gradescope)
 
     p = sub.add_parser("package-student", help="write the student repository into DIR: no solutions, no hidden "

@@ -15,7 +15,8 @@ INCLUDE = ["pyproject.toml", "README.md", "framework", "autograder", "assignment
 SKIP_PARTS = {"__pycache__", ".pytest_cache", "gradescope"}
 
 
-def build(assignment: str, output: Path) -> list[str]:
+def build(assignment: str, output: Path, isolation: str = "uid-fallback") -> list[str]:
+    """The zip; `isolation` (in its ISOLATION file) is the weakest level setup.sh and run_autograder accept."""
     names = []
     output.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(output, "w", zipfile.ZIP_DEFLATED) as z:
@@ -25,6 +26,7 @@ def build(assignment: str, output: Path) -> list[str]:
             z.writestr(info, (HERE / script).read_bytes())
             names.append(script)
         z.writestr("ASSIGNMENT", assignment + "\n")
+        z.writestr("ISOLATION", isolation + "\n")
         for top in INCLUDE:
             path = ROOT / top
             files = [path] if path.is_file() else sorted(p for p in path.rglob("*") if p.is_file())

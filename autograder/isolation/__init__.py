@@ -5,7 +5,10 @@ Levels, strongest first (the results and the report say which one ran):
   "uid-fallback"  no namespaces but the grader is root: a fresh UID, mode bits, kill by UID (`fallback.py`);
   "none"          neither: the worker runs as the grader's own user, with rlimits only, and a warning.
 `TEXGL_SANDBOX_LEVEL` = auto (default), bwrap, uid-fallback or none forces one (a level that cannot run here is
-an error, not a silent downgrade); `TEXGL_SANDBOX_STRICT=1` refuses "none".
+an error, not a silent downgrade). `TEXGL_SANDBOX_MIN` = none (default), uid-fallback or bwrap is the weakest
+level the grader accepts, and `TEXGL_SANDBOX_STRICT=1` means bwrap: below it, grading stops with the reason
+(a grading host that silently drops to a weaker level is what it prevents). Whatever runs short of its level's
+full strength (bwrap without a fresh UID, no cgroup) is said in the warnings, which the grade shows.
 
 Two kinds of box: "gl", the prober and renderer (runs no student Python), and "py", the numpy-hook runner
 (numpy and the student's file only).
@@ -45,7 +48,21 @@ ENV_KEEP = ("LANG", "LC_ALL", "TEXGL_BACKEND", "LP_NUM_THREADS", "LP_NATIVE_VECT
 
 
 class IsolationError(Exception):
-    """The requested isolation level cannot run here."""
+    """The requested isolation level cannot run here; `where` names the setting that asked for it."""
+
+    def __init__(self, message: str, where: str = "TEXGL_SANDBOX_LEVEL") -> None:
+        super().__init__(message)
+        self.where = where
+
+
+def minimum() -> tuple[str, str]:
+    """(the weakest level accepted, the setting that says so)."""
+    if os.environ.get("TEXGL_SANDBOX_STRICT") == "1":
+        return "bwrap", "TEXGL_SANDBOX_STRICT=1"
+    wanted = os.environ.get("TEXGL_SANDBOX_MIN", "none") or "none"
+    if wanted not in LEVELS:
+        raise IsolationError(f"{wanted!r} is not an isolation level; allowed: {', '.join(LEVELS)}", "TEXGL_SANDBOX_MIN")
+    return wanted, f"TEXGL_SANDBOX_MIN={wanted}"
 
 
 def _reachable(path: Path) -> bool:
@@ -87,17 +104,28 @@ def choose() -> tuple[str, list[str]]:
         level = wanted
     else:
         level = "bwrap" if not why_not else "uid-fallback" if uids else "none"
+    least, setting = minimum()
+    if LEVELS.index(level) > LEVELS.index(least):
+        reason = (f"TEXGL_SANDBOX_LEVEL={wanted} forces it" if wanted != "auto" else why_not
+                  or (f"{unreachable()} cannot be reached by other users" if root else "the grader is not root"))
+        raise IsolationError(f"isolation level {level} is below the {least} that {setting} asks for: {reason}",
+                             setting.split("=")[0])
     warnings = []
     if root and not uids and level != "none":
         warnings.append(f"isolation level {level} without a UID of its own: {unreachable()} cannot be reached by "
                         "other users (install Python and texgl where they can)")
+    if not root and level == "bwrap":  # contained, but said: the boxes share the grader's user outside them
+        warnings.append(f"isolation level bwrap without a UID of its own: the grader is not root, so the boxes run "
+                        f"as its own user (UID {os.geteuid()}) inside their namespaces")
+    if level != "none" and cgroups.available() is None:
+        warnings.append(f"isolation level {level} without a cgroup (the grader is not root, or the cgroup hierarchy "
+                        "is read-only): each process of a box has its memory bounded, not all of them together")
     if level != "bwrap" and why_not:
         warnings.append(f"isolation level {level}: {why_not}")
     if level == "uid-fallback":  # no network namespace without namespaces: said where the grade is read
-        warnings.append("isolation level uid-fallback: the network is not contained (no network namespace)")
+        warnings.append("isolation level uid-fallback: the network and abstract Unix sockets are not contained "
+                        "(no network namespace)")
     if level == "none":
-        if os.environ.get("TEXGL_SANDBOX_STRICT") == "1":
-            raise IsolationError("no isolation is possible here (no bwrap, not root) and TEXGL_SANDBOX_STRICT=1")
         warnings.append("isolation level none: the student's code runs as the grader's own user, with limits only")
     return level, warnings
 

@@ -4,8 +4,11 @@ New user, mount, PID, network, IPC, UTS and cgroup namespaces (`--unshare-all`),
 session (no TIOCSTI into the grader's terminal), killed with the grader (`--die-with-parent`), and a root file
 system that holds only what the worker needs, read-only: /usr (the interpreter, its stdlib, Mesa, EGL's vendor
 files), the Python packages it imports, the part of texgl it runs, and a private tmpfs for /tmp and /dev/shm,
-bounded in size. The PID namespace ends with its first process: every process of the box, setsid daemons
-included, is gone when the request's box is killed.
+bounded in size. Nothing else is writable: bwrap builds the root (`/`, and with it /opt/texgl and /etc), /dev
+and the folders that hide what a bound folder holds as tmpfs of no size, all remounted read-only once built
+(2,048 MiB of RAM-backed files went there otherwise, where no cgroup bounds the box). The PID namespace ends
+with its first process: every process of the box, setsid daemons included, is gone when the request's box is
+killed.
 """
 
 from __future__ import annotations
@@ -17,6 +20,7 @@ from pathlib import Path
 
 TMPFS_BYTES = 64 << 20  # the box's /tmp (the hook files, a few KiB) and /dev/shm; tmpfs pages are memory
 BOX_ROOT = "/opt/texgl"  # where the worker's code is, inside the box
+READ_ONLY = ("--remount-ro", "/dev", "--remount-ro", "/")  # last: bwrap makes mount points in them until then
 
 
 def executable() -> str | None:
@@ -55,8 +59,8 @@ def command(python: str, module: str, binds: list[tuple[Path, str]], hidden: lis
     for src, dst in binds:
         args += ["--ro-bind", str(src), dst]
     for dst in hidden:
-        args += ["--tmpfs", dst]
-    args += ["--chdir", "/tmp", "--", python, "-S", "-B", "-m", module, BOX_ROOT]
+        args += ["--tmpfs", dst, "--remount-ro", dst]
+    args += [*READ_ONLY, "--chdir", "/tmp", "--", python, "-S", "-B", "-m", module, BOX_ROOT]
     return args
 
 
@@ -77,7 +81,7 @@ def works(uid: int | None) -> str | None:
     try:
         out = subprocess.run([bw, "--unshare-all", "--die-with-parent", "--cap-drop", "ALL", *_runtime(),
                               "--proc", "/proc", "--dev", "/dev", "--size", str(TMPFS_BYTES), "--tmpfs", "/tmp",
-                              "--", "/bin/true"],  # the options real boxes use (--size: bubblewrap ≥ 0.5)
+                              *READ_ONLY, "--", "/bin/true"],  # the options real boxes use (--size: bubblewrap ≥ 0.5)
                              capture_output=True, timeout=10, preexec_fn=drop, cwd="/")
     except (OSError, subprocess.TimeoutExpired) as error:
         return f"bwrap did not run: {error}"

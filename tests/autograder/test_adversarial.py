@@ -305,7 +305,7 @@ def test_filling_tmp_is_bounded(sb, after):
 def test_network_is_unreachable(sb, after, level):
     """bwrap: no network at all. uid-fallback has no network namespace: the grade says so instead."""
     if level == "uid-fallback":
-        assert any("network is not contained" in w for w in sb.warnings), sb.warnings
+        assert any("the network and abstract Unix sockets are not contained" in w for w in sb.warnings), sb.warnings
         return
     listener = socket.socket()
     listener.bind(("127.0.0.1", 0))

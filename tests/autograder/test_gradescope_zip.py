@@ -3,7 +3,8 @@ submission/, results/; the scripts' AUTOGRADER points there), its setup.sh run i
 nothing borrowed from the project's venv; apt-get only for what is missing), then run_autograder on a solution, a
 stub, a hook that does not compile, a venv that lost pytest and a missing venv. Every run leaves a results.json
 that Gradescope's schema accepts, with the expected score. Once with the system's python3, and once more with a
-Python 3.10 first on PATH where the machine has one (Gradescope's Ubuntu 22.04 image runs 3.10)."""
+Python 3.10 first on PATH where the machine has one (Gradescope's Ubuntu 22.04 image runs 3.10; passed over
+where no box's user can run it)."""
 
 from __future__ import annotations
 
@@ -80,13 +81,15 @@ def autograder(request, tmp_path_factory):
         first = tmp_path_factory.mktemp("python310")
         (first / "python3").symlink_to(PYTHON310)
         env["PATH"] = f"{first}:{SYSTEM_PATH}"
-        if not _others_can_run(PYTHON310):
-            # pyenv's 3.10 lives under /root (mode 700), where the worker's user cannot run it (Ubuntu's
-            # /usr/bin/python3.10 is out of that trouble): that pass grades without dropping privileges
-            env["TEXGL_SANDBOX_USER"] = "root"
+        # pyenv's 3.10 lives under /root (mode 700), where no box's user can run it (issue 20.9: boxes without
+        # a UID of their own, and a fork that succeeded): setup.sh passes over it (Ubuntu's /usr/bin/python3.10
+        # is out of that trouble)
     setup = subprocess.run(["bash", str(root / "source" / "setup.sh")], env=env, capture_output=True, text=True,
                            timeout=600)
     assert setup.returncode == 0, setup.stdout[-3000:] + setup.stderr[-3000:]
+    assert "isolation " in setup.stdout  # texgl info: the level grading will run at
+    if request.param == "python3.10" and not _others_can_run(PYTHON310):
+        assert f"passed over {first / 'python3'}" in setup.stderr
     return Autograder(root, env)
 
 
@@ -115,11 +118,13 @@ def test_the_zip_holds_the_scripts_and_the_grader_not_the_solutions(tmp_path):
         assert not any(n.startswith("solutions/") for n in names)
 
 
-def test_setup_makes_a_fresh_venv_of_the_python_first_on_path(autograder):
+def test_setup_makes_a_fresh_venv_of_the_first_python_on_path_the_boxes_can_run(autograder):
     venv = autograder.root / "venv"
     config = (venv / "pyvenv.cfg").read_text()
     assert "include-system-site-packages = false" in config
-    python = shutil.which("python3", path=autograder.env["PATH"])
+    python = next(p for p in [*autograder.env["PATH"].split(":"), "/usr/bin"]
+                  if Path(p, "python3").exists() and _others_can_run(Path(p, "python3"))) + "/python3"
+    assert _others_can_run(venv / "bin" / "python")
     version = subprocess.run([python, "-c", "import sys; print('%d.%d' % sys.version_info[:2])"],
                              capture_output=True, text=True, check=True).stdout.strip()
     where = subprocess.run([str(venv / "bin" / "python"), "-c",

@@ -275,17 +275,32 @@ def test_reports_are_written_atomically(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["results.json"]
 
 
-def test_levels_are_checked_and_none_is_refused_when_strict(monkeypatch):
+def test_levels_are_checked_and_strict_refuses_anything_below_bwrap(monkeypatch, capsys):
+    """Issue 20.6: with TEXGL_SANDBOX_STRICT=1 and no usable bwrap, grading went on at uid-fallback."""
     from autograder.isolation import IsolationError, choose
+    from framework.cli import main
 
     monkeypatch.setenv("TEXGL_SANDBOX_LEVEL", "bogus")
     with pytest.raises(IsolationError, match="allowed: auto, bwrap, uid-fallback, none"):
         choose()
     monkeypatch.setenv("TEXGL_SANDBOX_LEVEL", "none")
-    assert choose()[0] == "none" and "runs as the grader's own user" in choose()[1][0]
-    monkeypatch.setenv("TEXGL_SANDBOX_STRICT", "1")
-    with pytest.raises(IsolationError, match="TEXGL_SANDBOX_STRICT"):
+    assert choose()[0] == "none" and "runs as the grader's own user" in choose()[1][-1]
+    monkeypatch.setenv("TEXGL_SANDBOX_MIN", "uid-fallback")
+    with pytest.raises(IsolationError, match="below the uid-fallback that TEXGL_SANDBOX_MIN=uid-fallback asks for"):
         choose()
+    levels = ["none"] + (["uid-fallback"] if os.geteuid() == 0 else [])  # what a forced level can be here
+    monkeypatch.setenv("TEXGL_SANDBOX_STRICT", "1")  # means bwrap, whatever TEXGL_SANDBOX_MIN says
+    for level in levels:
+        monkeypatch.setenv("TEXGL_SANDBOX_LEVEL", level)
+        with pytest.raises(IsolationError, match=f"isolation level {level} is below the bwrap that TEXGL_SANDBOX_STRICT=1"):
+            choose()
+        assert main(["info"]) == 2  # texgl info, which setup.sh runs last, stops the build
+        assert "TEXGL_SANDBOX_STRICT: isolation level" in capsys.readouterr().err
+    monkeypatch.delenv("TEXGL_SANDBOX_STRICT")
+    monkeypatch.setenv("TEXGL_SANDBOX_LEVEL", levels[-1])
+    assert main(["info"]) == (0 if levels[-1] == "uid-fallback" else 2)
+    out = capsys.readouterr().out
+    assert levels[-1] == "none" or "isolation         uid-fallback" in out and "abstract Unix sockets" in out
 
 
 # what the report says

@@ -40,6 +40,14 @@ def build_rip_map(a):
 '''
 
 
+def _runs_from(pid: int, folder: Path) -> bool:
+    """Whether a process runs texgl from `folder` (a box of this run, not of another grader on the host)."""
+    try:
+        return str(folder) in Path(f"/proc/{pid}/cmdline").read_bytes().decode(errors="replace")
+    except OSError:
+        return False
+
+
 @pytest.fixture
 def autograder_dir():
     """A simulated /autograder: root-owned, reachable by other users (as Gradescope's is), not under pytest's
@@ -65,7 +73,6 @@ def test_run_autograder_under_uid_fallback_keeps_hidden_files_unreadable(autogra
     env.update(AUTOGRADER=str(ag), VENV=str(Path(sys.executable).parent.parent), PYTHONPATH=str(ag / "source"),
                TEXGL_SANDBOX_LEVEL="uid-fallback")
     box_uids = set(range(UID_BASE, UID_BASE + UID_SPAN))
-    before = set(processes_of(box_uids))  # this session's own boxes (the shared grading sandbox)
     out = subprocess.run(["bash", str(ag / "source" / "run_autograder")], env=env, capture_output=True, text=True,
                          timeout=300)
     assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
@@ -83,4 +90,30 @@ def test_run_autograder_under_uid_fallback_keeps_hidden_files_unreadable(autogra
     assert glsl and all(t["status"] == "passed" for t in glsl)  # the rest is graded normally
     for rel in ("autograder/tests", "autograder/references", "framework/oracles"):
         assert not (ag / "source" / rel).stat().st_mode & 0o077
-    assert not set(processes_of(box_uids)) - before  # none of the run's boxes outlived it
+    assert not [p for p in processes_of(box_uids) if _runs_from(p, ag)]  # none of the run's boxes outlived it
+
+    # the instructor asked for bwrap (`texgl gradescope --isolation bwrap`): below it, no grading, and why
+    (ag / "source" / "ISOLATION").write_text("bwrap\n")
+    out = subprocess.run(["bash", str(ag / "source" / "run_autograder")], env=env, capture_output=True, text=True,
+                         timeout=120)
+    refused = strict_json.loads((ag / "results" / "results.json").read_text())
+    assert out.returncode == 0 and refused["score"] == 0 and refused["tests"] == []
+    assert "isolation level uid-fallback is below the bwrap that TEXGL_SANDBOX_MIN=bwrap asks for" in refused["output"]
+
+
+def test_setup_stops_where_no_python_the_boxes_can_run(autograder_dir):
+    """Issue 20.9: setup.sh took the first python3 on PATH, pyenv's under /root: the boxes ran without a UID of
+    their own. An interpreter no box's user can run (here, behind a mode-700 folder) stops the build."""
+    from autograder import gradescope
+
+    hidden = autograder_dir / "private"
+    hidden.mkdir(mode=0o700)
+    (hidden / "python3").symlink_to("/usr/bin/python3")
+    (autograder_dir / "source").mkdir()
+    env = {"PATH": "/usr/sbin:/usr/bin:/sbin:/bin", "AUTOGRADER": str(autograder_dir),
+           "TEXGL_PYTHON": str(hidden / "python3")}
+    out = subprocess.run(["bash", str(gradescope.HERE / "setup.sh")], env=env, capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 1, out.stdout + out.stderr
+    assert f"passed over {hidden / 'python3'}" in out.stderr and "no python3 (3.10 or later)" in out.stderr
+    assert not (autograder_dir / "venv").exists()
