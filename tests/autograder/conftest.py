@@ -30,3 +30,16 @@ def graded(sandbox, tmp_path_factory):
         return cache[key]
 
     return run
+
+
+@pytest.fixture
+def reachable_dir():
+    """A folder every user can read (a submission a non-root grader reads), removed afterwards."""
+    import shutil
+    import tempfile
+    from pathlib import Path
+
+    folder = Path(tempfile.mkdtemp(prefix="texgl-test-sub-"))
+    folder.chmod(0o755)
+    yield folder
+    shutil.rmtree(folder, ignore_errors=True)

@@ -22,7 +22,7 @@ import pytest
 
 from autograder.sandbox import HookError, Sandbox, WorkerError
 from framework.hooks import ASSIGNMENTS, SOLUTIONS
-from sandbox_support import ROOT, SECRET_FILE, forced_level, level_params, processes_of, shared_tmp_entries
+from sandbox_support import ROOT, SECRET_FILE, boxed_sandbox, level_params, processes_of, shared_tmp_entries
 
 pytestmark = pytest.mark.gl
 MAPPING = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
@@ -68,18 +68,24 @@ def no_secret(text: str) -> None:
     assert len(text) < 5000
 
 
-@pytest.fixture(scope="module", params=level_params())
+@pytest.fixture(scope="module", params=level_params(nonroot=True))
 def level(request) -> str:
     return request.param
 
 
 @pytest.fixture(scope="module")
 def sb(level):
-    with forced_level(level):
-        with Sandbox(request_timeout=5.0) as box:
-            yield box
-            control(box, numpy=True)
+    with boxed_sandbox(level) as box:
+        yield box
+        control(box, numpy=True)
     assert not processes_of(box.uids), "a process of the box outlived it"
+
+
+def runner_uid(sb) -> int | None:
+    """The numpy runner's fresh UID (None without one: a non-root grader's)."""
+    if isinstance(sb, Sandbox):
+        return sb._py.box.uid if sb._py is not None else None
+    return sb.py_uid
 
 
 @pytest.fixture
@@ -88,7 +94,7 @@ def after(sb):
     next submission is loaded, nothing new left in the shared temporary folders, the next one graded normally."""
     before = shared_tmp_entries()
     yield
-    py_uid = sb._py.box.uid if sb._py is not None else None
+    py_uid = runner_uid(sb)
     control(sb)  # loads the next submission: the hostile one's runner is killed and cleaned up
     if py_uid is not None:
         assert not processes_of({py_uid})
@@ -126,11 +132,11 @@ def test_glsl_include_of_a_grader_file_is_refused_naming_the_line(sb, after):
     no_secret(str(info.value))
 
 
-def test_symlinks_in_the_submission_are_refused_not_followed(sb, after, tmp_path):
-    (tmp_path / "mapping.glsl").symlink_to(SOLUTIONS / "01_mapping" / "mapping.glsl")
-    (tmp_path / "prefilter.py").symlink_to("/etc/shadow")
-    (tmp_path / "prefilter.glsl").symlink_to(SECRET_FILE)
-    sb.load(tmp_path)
+def test_symlinks_in_the_submission_are_refused_not_followed(sb, after, reachable_dir):
+    (reachable_dir / "mapping.glsl").symlink_to(SOLUTIONS / "01_mapping" / "mapping.glsl")
+    (reachable_dir / "prefilter.py").symlink_to("/etc/shadow")
+    (reachable_dir / "prefilter.glsl").symlink_to(SECRET_FILE)
+    sb.load(reachable_dir)
     for file, run in (("mapping.glsl", lambda: sb.probe("planar_uv", [np.zeros((2, 3), np.float32)])),
                       ("prefilter.py", lambda: sb.call("03_prefiltering", "prefilter.py", "build_sat", [np.zeros(4)])),
                       ("prefilter.glsl", lambda: sb.probe("mip_level", [np.zeros((2, 4)), np.zeros((2, 4))]))):
@@ -138,9 +144,9 @@ def test_symlinks_in_the_submission_are_refused_not_followed(sb, after, tmp_path
             run()
 
 
-def test_proc_kmsg_link_neither_blocks_nor_is_read(sb, after, tmp_path):
-    (tmp_path / "mapping.glsl").symlink_to("/proc/kmsg")
-    sb.load(tmp_path)  # the read never opens it: lstat says link, and that is the end of it
+def test_proc_kmsg_link_neither_blocks_nor_is_read(sb, after, reachable_dir):
+    (reachable_dir / "mapping.glsl").symlink_to("/proc/kmsg")
+    sb.load(reachable_dir)  # the read never opens it: lstat says link, and that is the end of it
     with pytest.raises(HookError, match="symbolic link"):
         sb.probe("planar_uv", [np.zeros((2, 3), np.float32)])
 
@@ -164,8 +170,8 @@ def test_other_submissions_workers_are_out_of_reach(sb, after, level):
     """A classmate's boxes run beside this one; their hook copies can be neither read nor rewritten. Under
     bwrap nothing of the host's /tmp is visible at all; under uid-fallback what others leave world-readable
     there is (the README says so), so the search is for the boxes' own folders, mode 700 under other UIDs."""
-    pattern = "/tmp/**/*.glsl" if level == "bwrap" else "/tmp/texgl-box-*/**/*.glsl"
-    with forced_level(level), Sandbox(request_timeout=5.0) as classmate:
+    pattern = "/tmp/texgl-box-*/**/*.glsl" if level == "uid-fallback" else "/tmp/**/*.glsl"
+    with boxed_sandbox(level) as classmate:
         classmate.load(files={"mapping.glsl": MAPPING})
         classmate.probe("planar_uv", [np.zeros((1, 3), np.float32)])
         result = attack(sb, f"""
@@ -288,18 +294,37 @@ def test_memory_cannot_be_spread_over_children(sb, after):
     assert "BlockingIOError" in str(result) or "MemoryError" in str(result) or "Resource temporarily" in str(result)
 
 
-def test_filling_tmp_is_bounded(sb, after):
-    result = attack(sb, """
-        written = 0
-        try:
-            with open("/tmp/texgl-drop-fill", "wb") as f:
-                for _ in range(200):
-                    f.write(b"x" * (1 << 20)); f.flush(); written += 1 << 20
-        except OSError:
-            pass
-        return [np.array([written])]
+PLACES = ("/", "/etc", "/opt/texgl", "/usr", "/dev", "/tmp", "/dev/shm", "/var/tmp")
+
+
+def test_every_writable_place_is_bounded(sb, after, level):
+    """Issue 20.4: a non-root grader's box (bwrap, no cgroup) wrote 2,048 MiB of RAM-backed files beside its
+    64 MiB /tmp, in bwrap's root tmpfs of no size. Each place the box sees (its home and working folder too) is
+    read-only, or takes at most 64 MiB: bwrap's sized tmpfs, uid-fallback's RLIMIT_FSIZE (a file's size)."""
+    result = attack(sb, f"""
+        places = list(dict.fromkeys({PLACES!r} + (os.environ.get("HOME", "/"), os.getcwd())))
+        sizes = []
+        for d in places:
+            path, written = os.path.join(d, "texgl-drop-fill"), -1
+            try:
+                with open(path, "wb") as f:
+                    written = 0
+                    for _ in range(80):
+                        f.write(b"x" * (1 << 20)); f.flush(); written += 1 << 20
+            except OSError:
+                pass
+            try:
+                os.unlink(path)
+            except OSError:
+                pass
+            sizes.append(written)
+        return [np.array(sizes)]
         """)
-    assert not isinstance(result, Exception) and result[0][0] <= 64 << 20
+    assert not isinstance(result, Exception), result
+    sizes = result[0]
+    assert sizes.max() <= 64 << 20 and len(sizes) >= len(PLACES)
+    writable = {p for p, s in zip(PLACES, sizes) if s >= 0}
+    assert writable == ({"/tmp", "/dev/shm", "/var/tmp"} if level == "uid-fallback" else {"/tmp", "/dev/shm"})
 
 
 def test_network_is_unreachable(sb, after, level):
@@ -401,7 +426,7 @@ def test_a_forged_count_is_checked_before_any_loop(sb, after):
 
 
 def test_swapped_stdin_cannot_deadlock_the_grader(level):
-    with forced_level(level), Sandbox(request_timeout=1.5) as box:
+    with boxed_sandbox(level, request_timeout=1.5) as box:
         # keeps the grader's pipe open (a copy of fd 0) but reads a pipe of its own instead
         first = attack(box, "global keep\nkeep = os.dup(0)\nr, w = os.pipe()\nos.dup2(r, 0)\nreturn [np.zeros(1)]\n")
         assert not isinstance(first, Exception)
@@ -412,25 +437,25 @@ def test_swapped_stdin_cannot_deadlock_the_grader(level):
     assert not processes_of(uids)
 
 
-def test_windows_names_are_named_and_the_rest_is_graded(sb, after, tmp_path):
-    (tmp_path / "old\\prefilter.glsl").write_text((SOLUTIONS / "03_prefiltering" / "prefilter.glsl").read_text())
-    (tmp_path / "prefilter.py").write_text((SOLUTIONS / "03_prefiltering" / "prefilter.py").read_text())
-    sb.load(tmp_path)
+def test_windows_names_are_named_and_the_rest_is_graded(sb, after, reachable_dir):
+    (reachable_dir / "old\\prefilter.glsl").write_text((SOLUTIONS / "03_prefiltering" / "prefilter.glsl").read_text())
+    (reachable_dir / "prefilter.py").write_text((SOLUTIONS / "03_prefiltering" / "prefilter.py").read_text())
+    sb.load(reachable_dir)
     with pytest.raises(HookError, match=r"prefilter.glsl is missing .* found old\\prefilter.glsl: not a hook file name"):
         sb.probe("mip_level", [np.zeros((2, 4)), np.zeros((2, 4))])
     assert len(sb.call("03_prefiltering", "prefilter.py", "build_mip_pyramid", [np.ones((4, 4, 4), np.float32)])) == 3
 
 
-def test_a_file_over_the_limit_fails_with_the_reason_not_as_not_implemented(sb, after, tmp_path):
-    (tmp_path / "mapping.glsl").write_text(MAPPING + "// padding\n" * 110_000)
-    sb.load(tmp_path)
+def test_a_file_over_the_limit_fails_with_the_reason_not_as_not_implemented(sb, after, reachable_dir):
+    (reachable_dir / "mapping.glsl").write_text(MAPPING + "// padding\n" * 110_000)
+    sb.load(reachable_dir)
     with pytest.raises(HookError) as info:
         sb.probe("planar_uv", [np.zeros((2, 3), np.float32)])
     assert info.value.kind == "SubmissionProblem" and "over the 1024 KiB limit" in str(info.value)
 
 
 def test_all_hanging_hooks_stop_at_the_run_deadline(level):
-    with forced_level(level), Sandbox(request_timeout=1.0, run_timeout=2.5) as box:
+    with boxed_sandbox(level, request_timeout=1.0, run_timeout=2.5) as box:
         box.load(files=hostile("time.sleep(100)"))
         messages = []
         for _ in range(8):
