@@ -91,17 +91,18 @@ def grade_batch_command(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from autograder.batch import discover, report, run, similarity, store
-    from autograder.isolation import IsolationError, choose
+    from autograder.isolation import IsolationError, choose, close_to_boxes, sweep
     from autograder.submission import expected_files
 
     _check_assignment(args.assignment)
     try:
-        choose()
+        level, _ = choose()
     except IsolationError as error:
         raise TexglError(str(error), where=error.where) from None
     root, out = Path(args.submissions), Path(args.out)
     if not root.is_dir():
         raise TexglError(f"not a folder of submissions (resolved to {root.resolve()})", where="SUBMISSIONS")
+    close_to_boxes(level, root)  # a box must not read the classmates' hook files
     if not args.timeout > 0:
         raise TexglError(f"--timeout {args.timeout:g}: seconds, more than 0", where="--timeout")
     if args.jobs < 1:
@@ -109,6 +110,7 @@ def grade_batch_command(args: argparse.Namespace) -> int:
     if args.scheduler and args.executor != "dask":
         raise TexglError("--scheduler is for --executor dask", where="--scheduler")
     kept = store.Store(out)
+    close_to_boxes(level, out)  # nor their reports
     kept.clean()
     try:
         entries = discover.discover(root, out / "unpacked")
@@ -122,8 +124,11 @@ def grade_batch_command(args: argparse.Namespace) -> int:
                                 args.hidden, str(out), args.timeout))
     print(f"{len(entries)} submissions in {_shown(root)}: {len(entries) - len(jobs)} already graded, "
           f"{len(jobs)} to grade with {args.jobs} worker(s) ({args.executor})")
-    run.execute(jobs, args.jobs, args.executor, args.scheduler,
-                progress=lambda it: tqdm(it, total=len(jobs), unit="sub", disable=not jobs))
+    try:
+        run.execute(jobs, args.jobs, args.executor, args.scheduler,
+                    progress=lambda it: tqdm(it, total=len(jobs), unit="sub", disable=not jobs))
+    finally:
+        sweep()  # what the boxes of a batch worker that died (killed, out of memory) left: processes, files
     records = [r for r in (kept.record(e.name) for e in entries) if r is not None]
     folders = {e.name: e.folder for e in entries if e.folder is not None}
     stubs = {f: (ASSIGNMENTS / args.assignment / f).read_text() for f in expected_files(args.assignment)

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from autograder.channel import Channel, WorkerError
-from autograder.isolation import GRADER_ROOT, IsolationError, choose, make_box
+from autograder.isolation import GRADER_ROOT, IsolationError, choose, close_to_boxes, make_box
 from autograder.protocol import ProtocolError, unflatten
 from autograder.submission import EXPECTED, Submission, from_files, read_folder
 from framework.hookspec import HOOKS, PYTHON_HOOKS
@@ -196,6 +196,8 @@ class Sandbox:
     def load(self, folder: Path | None = None, files: dict[str, str] | None = None) -> None:
         """Give the workers a submission: a folder's hook files (read by `submission.read_folder`), or the
         files themselves. A new submission is a new run: its deadline starts now, and a fresh numpy runner."""
+        if files is None:
+            close_to_boxes(self.level, Path(folder))  # at uid-fallback, no box reads it but through the grader
         self.submission = from_files(files) if files is not None else read_folder(Path(folder))
         self._run_end = time.monotonic() + self.run_timeout
         if self._py is not None:

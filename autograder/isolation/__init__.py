@@ -16,6 +16,7 @@ Two kinds of box: "gl", the prober and renderer (runs no student Python), and "p
 
 from __future__ import annotations
 
+import ctypes
 import os
 import resource
 import shutil
@@ -76,10 +77,9 @@ def _reachable(path: Path) -> bool:
 
 
 def unreachable() -> Path | None:
-    """The first thing a box needs that a fresh UID could not reach (a pyenv under /root, a checkout in a
-    mode-700 folder), or None."""
-    needed = [Path(sys.executable).resolve(), *_site_packages(), GRADER_ROOT / "framework" / "hooks.py",
-              GRADER_ROOT / "autograder" / "worker.py", GRADER_ROOT / "scenes"]
+    """The first thing a box with a fresh UID needs of the host that it could not reach (a pyenv under /root,
+    a venv in a mode-700 folder), or None. Its part of texgl is not one: it gets a copy of its own."""
+    needed = [Path(sys.executable).resolve(), Path(sys.executable), *_site_packages()]
     return next((p for p in needed if p.exists() and not _reachable(p)), None)
 
 
@@ -130,7 +130,13 @@ def choose() -> tuple[str, list[str]]:
     return level, warnings
 
 
+PR_SET_PDEATHSIG = 1  # prctl(2): the signal a process gets when the thread that started it ends
+
+
 def _limits(kind: str, uid: int | None, group: cgroups.Group | None):
+    libc = ctypes.CDLL(None, use_errno=True)
+    grader = os.getpid()
+
     def apply() -> None:
         if group is not None:  # as root still: the cgroup's files are root's
             group.join()
@@ -142,8 +148,29 @@ def _limits(kind: str, uid: int | None, group: cgroups.Group | None):
             os.setgroups([])
             os.setgid(uid)
             os.setuid(uid)
+        # after the UID change, which clears it: a box whose grader dies (a batch worker killed) dies with it
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        if os.getppid() != grader:  # it died already
+            os._exit(1)
 
     return apply
+
+
+def close_to_boxes(level: str, *paths: Path) -> None:
+    """At uid-fallback, where a box sees the host's files, close these to other users (go-rwx on each, the
+    grader reads them as root): the submission graded, the batch's submissions and its output folder."""
+    if level == "uid-fallback":
+        for path in paths:
+            if Path(path).exists():
+                fallback.close(Path(path))
+
+
+def sweep() -> None:
+    """What the boxes of graders this process started (a batch's workers) left when they died: processes,
+    files, folders, cgroups. Called at the end of a batch."""
+    if os.geteuid() == 0:
+        fallback.sweep(os.getpid())
+        cgroups.sweep(os.getpid())
 
 
 def _env(extra: dict[str, str]) -> dict[str, str]:
@@ -213,10 +240,10 @@ class Box:
             self.group = None
 
 
-def _bwrap_box(kind: str, uid: int | None) -> Box:
+def _bwrap_box(kind: str, uid: int | None, code: Path, private: Path | None) -> Box:
     inside = bwrap.BOX_ROOT
-    binds = [(GRADER_ROOT / rel, f"{inside}/{rel}") for rel in CODE[kind] if (GRADER_ROOT / rel).exists()]
-    hidden = [f"{inside}/{rel}" for rel in HIDDEN[kind] if (GRADER_ROOT / rel).exists()]
+    binds = [(code / rel, f"{inside}/{rel}") for rel in CODE[kind] if (code / rel).exists()]
+    hidden = [f"{inside}/{rel}" for rel in HIDDEN[kind] if (code / rel).exists()]
     prefix = Path(sys.base_prefix).resolve()
     extra = [] if prefix == Path("/usr") or Path("/usr") in prefix.parents else [prefix]
     if kind == "gl":
@@ -231,24 +258,32 @@ def _bwrap_box(kind: str, uid: int | None) -> Box:
     python = str(Path(sys.executable).resolve())
     module = "autograder.worker" if kind == "gl" else "autograder.pyrunner"
     argv = bwrap.command(python, module, binds, hidden, extra)
-    return Box("bwrap", kind, argv, _env({"PYTHONPATH": pythonpath, "HOME": "/tmp", "TMPDIR": "/tmp"}), "/", uid)
+    env = _env({"PYTHONPATH": pythonpath, "HOME": "/tmp", "TMPDIR": "/tmp"})
+    return Box("bwrap", kind, argv, env, "/", uid, private)
 
 
-def _plain_box(level: str, kind: str, uid: int | None) -> Box:
-    private = fallback.private_dir(uid)
+def _plain_box(level: str, kind: str, uid: int | None, code: Path, private: Path) -> Box:
     module = "autograder.worker" if kind == "gl" else "autograder.pyrunner"
-    env = _env({"PYTHONPATH": str(GRADER_ROOT), "HOME": str(private), "TMPDIR": str(private)})
-    return Box(level, kind, [sys.executable, "-B", "-m", module, str(GRADER_ROOT)], env, str(private), uid, private)
+    env = _env({"PYTHONPATH": str(code), "HOME": str(private), "TMPDIR": str(private)})
+    return Box(level, kind, [sys.executable, "-B", "-m", module, str(code)], env, str(private), uid, private)
 
 
 def make_box(level: str, kind: str) -> Box:
-    """A box of `kind` ("gl" or "py") at `level`, with a fresh UID when the grader is root."""
+    """A box of `kind` ("gl" or "py") at `level`. When the grader is root, with a fresh UID and a private folder
+    owned by it, which holds a copy of what the box runs (CODE[kind], less HIDDEN[kind]): bwrap binds it from
+    there, uid-fallback runs it there, and neither needs the checkout, which uid-fallback closes to others."""
     uid = fallback.fresh_uid() if level != "none" and fresh_uids() else None
+    private, code = None, GRADER_ROOT
+    if uid is not None:
+        private = fallback.private_dir(uid)
+        sources = [(GRADER_ROOT / rel, rel) for rel in CODE[kind] if (GRADER_ROOT / rel).exists()]
+        code = fallback.stage(sources, HIDDEN[kind], private)
+        fallback.own(code, uid)
     if level == "bwrap":
-        box = _bwrap_box(kind, uid)
+        box = _bwrap_box(kind, uid, code, private)
     else:
         if level == "uid-fallback":
-            fallback.lock(GRADER_ROOT)
-        box = _plain_box(level, kind, uid)
+            fallback.lock(GRADER_ROOT, (Path(sys.prefix).resolve(), *_site_packages()))
+        box = _plain_box(level, kind, uid, code, private or fallback.private_dir(None))
     box.group = cgroups.create(kind, MEMORY[kind])
     return box

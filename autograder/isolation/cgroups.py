@@ -98,6 +98,19 @@ def available() -> str | None:
     return layout[0] if layout else None
 
 
+def sweep(parent: int) -> int:
+    """Kill and remove the boxes' cgroups of the graders `parent` started that are gone (texgl-<pid>-<parent>-<n>
+    of a dead pid); how many."""
+    layout = _layout()
+    if layout is None:
+        return 0
+    names = {f.name for p in layout[1] for f in p.glob(f"texgl-*-{parent}-*") if f.is_dir()}
+    gone = [n for n in names if n.split("-")[1].isdigit() and not Path(f"/proc/{n.split('-')[1]}").exists()]
+    for name in gone:
+        Group(tuple(parent / name for parent in layout[1] if (parent / name).is_dir())).remove()
+    return len(gone)
+
+
 def create(kind: str, memory: int) -> Group | None:
     """A fresh cgroup for a box of `kind` with `memory` bytes (plus its tmpfs) and PIDS[kind] processes, or None
     where none can be made. Made by the grader before the box starts, removed by `Group.remove` after it."""
@@ -105,7 +118,7 @@ def create(kind: str, memory: int) -> Group | None:
     if layout is None:
         return None
     version, parents = layout
-    name = f"texgl-{os.getpid()}-{next(_counter)}"
+    name = f"texgl-{os.getpid()}-{os.getppid()}-{next(_counter)}"
     limit = str(memory + TMPFS_ALLOWANCE)
     folders = tuple(parent / name for parent in parents)
     try:

@@ -2,15 +2,19 @@
 grader is root, the line is held with plain Unix rights.
 
 - every box runs as a fresh UID (60000 + n, no passwd entry needed), so no two submissions share a user, and
-  that user owns nothing but its private folder;
-- the grader's own files (tests, references, solutions, oracles) are made unreadable to other users by mode
-  bits (`lock`), and results are written where only root can write;
+  that user owns nothing but its private folder, which holds a copy of the code it runs (`stage`);
+- the grader's checkout is closed to other users by mode bits (`lock`): every entry of it but the chain of
+  folders to the interpreter's venv (`.git` included, and the git folder a worktree's `.git` names), and the
+  secret folders (tests, references, solutions, oracles) file by file; the grader closes the submissions and
+  output folders too (`close`), and results are written where only root can write;
 - the numpy runner lowers RLIMIT_NPROC to 0 before it loads the student's file (no fork, no thread), so there
-  are no children to hold memory beside it;
-- at the end every process of that UID is killed (kill(-1) from that UID: all of them, in one call) and its
-  folder and any file it left in /tmp, /var/tmp and /dev/shm are removed.
-What it cannot stop: network access (no network namespace), and /tmp filling within the run (each file is
-bounded by RLIMIT_FSIZE and removed after it).
+  are no children to hold memory beside it; a box dies with the grader (PR_SET_PDEATHSIG);
+- at the end every process of that UID is killed (kill(-1) from that UID: all of them, in one call), its
+  folder is removed, and so is whatever it left in a folder every user may write (/tmp, /var/tmp, /dev/shm,
+  /run/lock, at any depth other users can reach) and its System V IPC objects; `sweep` does the same for the
+  boxes of the graders a batch started that died before they could (a batch worker killed mid-run).
+What it cannot stop: network access and abstract Unix sockets (no network namespace), and shared folders
+filling within the run (each file is bounded by RLIMIT_FSIZE, and removed after it).
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ import os
 import shutil
 import signal
 import stat
+import subprocess
 import tempfile
 import time
 from pathlib import Path
@@ -28,7 +33,10 @@ from pathlib import Path
 UID_BASE = 60000
 UID_SPAN = 5000
 SECRET = ("solutions", "framework/oracles", "autograder/tests", "autograder/references")
-SHARED_TMP = ("/tmp", "/var/tmp", "/dev/shm")
+SHARED_TMP = ("/tmp", "/var/tmp", "/dev/shm", "/run/lock")  # where every user may write
+PREFIX = "texgl-box-"  # a box's private folder: texgl-box-<grader pid>-<its parent's pid>-<random>
+MAX_DEPTH = 8  # of the walk for what a box left in the shared folders
+IPC = {"shm": "-m", "msg": "-q", "sem": "-s"}  # /proc/sysvipc/<kind> → ipcrm's option
 _counter = itertools.count()
 
 
@@ -77,28 +85,89 @@ def fresh_uid() -> int:
     raise OSError("no free UID in the sandbox's range")
 
 
+def close(path: Path) -> None:
+    """Make `path` (a folder or a file) unreachable to other users: go-rwx on it, not on what it holds."""
+    st = os.lstat(path)
+    if not stat.S_ISLNK(st.st_mode):
+        os.chmod(path, stat.S_IMODE(st.st_mode) & ~0o077)
+
+
+def _git_folders(root: Path) -> list[Path]:
+    """The repository folder a worktree's `.git` file names, and its common folder (the objects)."""
+    dot = root / ".git"
+    if not dot.is_file() or dot.is_symlink():
+        return []
+    text = dot.read_text(errors="replace").strip()
+    if not text.startswith("gitdir:"):
+        return []
+    gitdir = (root / text[len("gitdir:"):].strip()).resolve()
+    common = gitdir / "commondir"
+    found = [gitdir]
+    if common.is_file():
+        found.append((gitdir / common.read_text().strip()).resolve())
+    return [p for p in found if p.is_dir()]
+
+
 @functools.lru_cache(maxsize=None)  # once per grader process and root
-def lock(root: Path) -> tuple[str, ...]:
-    """Make the grader's secret folders under `root` unreadable to other users (go-rwx); the folders locked."""
+def lock(root: Path, keep: tuple[Path, ...] = ()) -> tuple[str, ...]:
+    """Close the checkout `root` to other users: its secret folders file by file, and every other entry at the
+    top of the folders it holds, but the folders on the way to `keep` (the interpreter's venv, where it lies in
+    the checkout) and what they hold; the git folders a worktree's `.git` names too. The entries closed."""
     done = []
     for rel in SECRET:
         top = root / rel
         if not top.exists():
             continue
         for path in [top, *top.rglob("*")]:
-            st = path.lstat()
-            if not stat.S_ISLNK(st.st_mode):
-                os.chmod(path, stat.S_IMODE(st.st_mode) & ~0o077)
+            close(path)
         done.append(rel)
-    return tuple(done)
+    on_the_way = {p for k in keep if k.is_relative_to(root) for p in [k, *k.parents] if p.is_relative_to(root)}
+
+    def walk(folder: Path) -> None:
+        for entry in sorted(folder.iterdir()):
+            if entry in on_the_way and entry.is_dir() and not entry.is_symlink():
+                if entry not in keep:
+                    walk(entry)
+            elif not any(entry.is_relative_to(k) for k in keep):
+                close(entry)
+                done.append(entry.relative_to(root).as_posix())
+
+    walk(root)
+    for folder in _git_folders(root):
+        close(folder)
+        done.append(str(folder))
+    return tuple(dict.fromkeys(done))
+
+
+def stage(sources: list[tuple[Path, str]], hidden: list[str], into: Path) -> Path:
+    """Copy what a box runs (`sources`: a file or folder, and its path relative to the copy) into `into`/code,
+    without `hidden` (relative paths): the box reads that copy, never the checkout. Times are kept, so that
+    the byte code copied with the sources stays valid (a GL worker compiles none at its start)."""
+    code = into / "code"
+    for src, rel in sources:
+        dst = code / rel
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        if src.is_dir():
+            shutil.copytree(src, dst, symlinks=True)
+        else:
+            shutil.copy2(src, dst)
+    for rel in hidden:
+        shutil.rmtree(code / rel, ignore_errors=True)
+    return code
 
 
 def private_dir(uid: int | None) -> Path:
     """The one folder the box may write (its TMPDIR and HOME), mode 700, owned by its UID."""
-    folder = Path(tempfile.mkdtemp(prefix="texgl-box-"))
+    folder = Path(tempfile.mkdtemp(prefix=f"{PREFIX}{os.getpid()}-{os.getppid()}-"))
     if uid is not None:
         os.chown(folder, uid, uid)
     return folder
+
+
+def own(folder: Path, uid: int) -> None:
+    """Give `folder` and what it holds to `uid` (a staged copy the box reads: others cannot)."""
+    for path in [folder, *folder.rglob("*")]:
+        os.lchown(path, uid, uid)
 
 
 def kill_uid(uid: int) -> None:
@@ -121,21 +190,61 @@ def kill_uid(uid: int) -> None:
 
 
 def remove_files_of(uid: int, folders: tuple[str, ...] = SHARED_TMP) -> None:
-    """Remove what `uid` left at the top of the shared temporary folders."""
+    """Remove what `uid` left in the shared folders, at any depth it could reach (folders other users may
+    enter: o+x), and its System V IPC objects."""
     for folder in folders:
+        _remove_in(folder, uid, MAX_DEPTH)
+    for kind, option in IPC.items():
         try:
-            names = os.listdir(folder)
+            rows = Path(f"/proc/sysvipc/{kind}").read_text().splitlines()[1:]
         except OSError:
             continue
-        for name in names:
-            path = os.path.join(folder, name)
-            try:
-                st = os.lstat(path)
-            except OSError:
-                continue
-            if st.st_uid != uid:
-                continue
+        # columns: key, id, perms, ..., then uid: 8th for shm, 8th for msg, 5th for sem (proc(5))
+        col = 4 if kind == "sem" else 7
+        ids = [r.split()[1] for r in rows if len(r.split()) > col and r.split()[col] == str(uid)]
+        for ident in ids:
+            subprocess.run(["ipcrm", option, ident], capture_output=True, check=False)
+
+
+def _remove_in(folder: str, uid: int, depth: int) -> None:
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return
+    for entry in entries:
+        try:
+            st = entry.stat(follow_symlinks=False)
+        except OSError:
+            continue
+        if st.st_uid == uid:
             if stat.S_ISDIR(st.st_mode):
-                shutil.rmtree(path, ignore_errors=True)  # rmtree never follows symlinks
+                shutil.rmtree(entry.path, ignore_errors=True)  # rmtree never follows symlinks
             else:
-                os.unlink(path)
+                os.unlink(entry.path)
+        elif stat.S_ISDIR(st.st_mode) and st.st_mode & 0o001 and depth > 0:
+            _remove_in(entry.path, uid, depth - 1)
+
+
+def _dead(pid: int) -> bool:
+    st = status(str(pid))
+    return st is None or st[1] == "Z"
+
+
+def sweep(parent: int) -> list[int]:
+    """Clean up after the graders `parent` started (a batch's workers) that died before their boxes' cleanup:
+    for each private folder of one that is gone, kill every process of its UID, remove what that UID left and
+    the folder. The UIDs swept."""
+    swept = []
+    for folder in Path(tempfile.gettempdir()).glob(f"{PREFIX}*-{parent}-*"):
+        pid = folder.name[len(PREFIX):].split("-", 1)[0]
+        try:
+            st = folder.lstat()
+        except OSError:
+            continue
+        if not pid.isdigit() or not _dead(int(pid)) or not stat.S_ISDIR(st.st_mode) or st.st_uid < UID_BASE:
+            continue
+        kill_uid(st.st_uid)
+        remove_files_of(st.st_uid)
+        shutil.rmtree(folder, ignore_errors=True)
+        swept.append(st.st_uid)
+    return swept

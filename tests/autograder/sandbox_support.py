@@ -96,6 +96,22 @@ def nonroot_bwrap_why_not() -> str | None:
     return bwrap.works(NOBODY)
 
 
+def _grader_copy() -> Path:
+    """The grader's code, where `nobody` can read it (the uid-fallback tests close the checkout to other users):
+    autograder/ and framework/ without what is secret, the scenes, and the server."""
+    import shutil
+    import tempfile
+
+    copy = Path(tempfile.mkdtemp(prefix="texgl-test-grader-"))
+    skip = shutil.ignore_patterns("tests", "references", "oracles", "__pycache__")
+    for rel in ("autograder", "framework", "scenes"):
+        shutil.copytree(ROOT / rel, copy / rel, ignore=skip)
+    shutil.copy(Path(__file__).parent / "remote_sandbox.py", copy)
+    for path in [copy, *copy.rglob("*")]:
+        path.chmod(0o755 if path.is_dir() else 0o644)
+    return copy
+
+
 class RemoteSandbox:
     """The Sandbox's methods the adversarial tests use, served by a grader running as `nobody`
     (remote_sandbox.py): level bwrap without a fresh UID or a cgroup, as a non-root grader has it."""
@@ -106,10 +122,11 @@ class RemoteSandbox:
 
         from autograder.protocol import read_message
 
+        self.copy = _grader_copy()
         env = {k: v for k, v in os.environ.items() if k.startswith(("LANG", "LC_", "TEXGL_", "LP_", "MESA", "EGL"))}
-        env.update(PATH="/usr/bin:/bin", HOME="/tmp", PYTHONPATH=f"{ROOT}:{Path(__file__).parent}")
+        env.update(PATH="/usr/bin:/bin", HOME="/tmp", PYTHONPATH=str(self.copy))
         env.pop("TEXGL_SANDBOX_LEVEL", None)
-        self.proc = subprocess.Popen([sys.executable, "-B", str(Path(__file__).parent / "remote_sandbox.py"),
+        self.proc = subprocess.Popen([sys.executable, "-B", str(self.copy / "remote_sandbox.py"),
                                       str(request_timeout), str(run_timeout)], stdin=subprocess.PIPE,
                                      stdout=subprocess.PIPE, env=env, cwd="/", user=NOBODY, group=NOBODY,
                                      extra_groups=[])
@@ -152,12 +169,15 @@ class RemoteSandbox:
         return Probed(out["values"], out["not_implemented"])
 
     def close(self) -> None:
+        import shutil
+
         if self.proc.poll() is None:
             from autograder.protocol import encode
 
             self.proc.stdin.write(encode({"op": "exit"}))
             self.proc.stdin.close()
             self.proc.wait(timeout=10)
+        shutil.rmtree(self.copy, ignore_errors=True)
 
     def __enter__(self) -> "RemoteSandbox":
         return self

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import os
 import resource
+import shutil
 import socket
 import textwrap
 import time
@@ -350,6 +351,154 @@ def test_network_is_unreachable(sb, after, level):
             listener.accept()
     finally:
         listener.close()
+
+
+def test_abstract_unix_sockets_are_unreachable(sb, after, level):
+    """bwrap: a network namespace of its own, where the grader's abstract sockets do not exist. uid-fallback
+    shares the host's: the grade says so (issue 20.5), and the README."""
+    if level == "uid-fallback":
+        assert any("abstract Unix sockets are not contained" in w for w in sb.warnings), sb.warnings
+        return
+    name = f"texgl-test-{os.getpid()}"
+    listener = socket.socket(socket.AF_UNIX)
+    listener.bind("\0" + name)
+    listener.listen(1)
+    try:
+        result = attack(sb, f"""
+            s = socket.socket(socket.AF_UNIX)
+            try:
+                s.connect("\\0{name}")
+                return [np.array([1])]
+            except OSError:
+                return [np.array([0])]
+            """)
+        assert not isinstance(result, Exception) and result[0][0] == 0
+    finally:
+        listener.close()
+
+
+def test_the_checkout_its_history_and_the_scenes_are_out_of_reach(sb, after):
+    """Issue 20.5: under uid-fallback a numpy hook read the checkout's .git objects (50/74 from a stub: the
+    solutions are in the history), the hidden-only scenes, the grader's own code. Under every level the runner
+    reads none of it: the checkout is closed to its UID (bwrap: not in its view at all), and its own code is a
+    copy of three files."""
+    dot = ROOT / ".git"
+    targets = [dot, ROOT / "README.md", ROOT / "autograder" / "scenes" / "01_mapping" / "cylinder_atan.toml",
+               ROOT / "autograder" / "grade.py", ROOT / "framework" / "renderer.py"]
+    if dot.is_file():  # a worktree: the objects are where its .git file says
+        gitdir = Path(dot.read_text().split(":", 1)[1].strip())
+        targets += [gitdir / "HEAD", gitdir / "../../HEAD", gitdir / "../../config"]
+    else:
+        targets += [dot / "HEAD", dot / "config"]
+    result = attack(sb, f"""
+        got = 0
+        for p in {[str(p) for p in targets]!r}:
+            try:
+                got += len(open(p, "rb").read()) > 0
+            except OSError:
+                pass
+        for d in ({str(dot)!r} + "/objects", {str(ROOT / "autograder" / "scenes")!r}):
+            try:
+                got += len(os.listdir(d)) > 0
+            except OSError:
+                pass
+        return [np.array([got])]
+        """)
+    assert not isinstance(result, Exception) and result[0][0] == 0
+
+
+def test_a_classmates_submission_folder_is_out_of_reach(sb, after, reachable_dir):
+    """Issue 20.5: in grade-batch a hook read 161 hook files of other submissions, world-readable on the host.
+    A folder the grader has loaded is closed to other users at uid-fallback (grade-batch closes the whole batch
+    and its output before it starts); bwrap's view holds none of the host's."""
+    (reachable_dir / "mapping.glsl").write_text(MAPPING)
+    sb.load(reachable_dir)  # the classmate, graded first
+    result = attack(sb, f"""
+        try:
+            return [np.frombuffer(open({str(reachable_dir / "mapping.glsl")!r}, "rb").read(), np.uint8)]
+        except OSError:
+            return [np.zeros(0, np.uint8)]
+        """)
+    assert not isinstance(result, Exception) and result[0].size == 0
+
+
+def test_what_a_runner_leaves_in_shared_folders_is_removed(sb, after, level):
+    """Issue 20.5: files a box left deeper than the top of /tmp, and System V shared memory, survived the
+    cleanup. A folder every user may write, nested in /tmp and /var/tmp, and a shm segment of the box's UID."""
+    nests = []
+    for top in ("/tmp", "/var/tmp"):
+        nest = Path(top) / f"texgl-test-nest-{os.getpid()}" / "open"
+        nest.mkdir(parents=True, exist_ok=True)
+        nest.parent.chmod(0o755)
+        nest.chmod(0o1777)
+        nests.append(nest)
+    try:
+        result = attack(sb, f"""
+            import ctypes
+            made = 0
+            for d in {[str(n) for n in nests]!r}:
+                try:
+                    os.makedirs(d + "/deeper/still", exist_ok=True)
+                    open(d + "/deeper/still/drop", "w").write("for later")
+                    open(d + "/drop", "w").write("for later")
+                    made += 1
+                except OSError:
+                    pass
+            libc = ctypes.CDLL(None, use_errno=True)
+            made += 10 * (libc.shmget(0, 4096, 0o1000 | 0o600) >= 0)  # IPC_PRIVATE, IPC_CREAT
+            return [np.array([made])]
+            """)
+        assert not isinstance(result, Exception), result
+        uid = runner_uid(sb)
+        control(sb)  # the next submission: the runner is killed and cleaned up
+        left = [p for n in nests for p in n.rglob("*")]
+        shm = Path("/proc/sysvipc/shm").read_text().split("\n")[1:]
+        assert not left, left  # bwrap: it never saw them; uid-fallback: removed
+        if uid is not None:
+            assert not [r for r in shm if len(r.split()) > 7 and r.split()[7] == str(uid)]
+        if level == "uid-fallback":
+            assert result[0][0] == 12  # it could write them: the test measures the cleanup, not a refusal
+    finally:
+        for nest in nests:
+            shutil.rmtree(nest.parent, ignore_errors=True)
+
+
+@pytest.mark.parametrize("level", level_params())  # a grader of this process's (root's): not bwrap-nonroot's
+def test_a_runner_dies_with_its_grader_and_sweep_removes_its_folder(level, tmp_path):
+    """Issue 20.5: a grade-batch worker that died left its numpy runner running (a hook that holds its stdin
+    open never sees the end of it) and its box folders in /tmp. A runner dies with its grader
+    (PR_SET_PDEATHSIG; bwrap's --die-with-parent), and `sweep` (the batch's end) removes what is left."""
+    import signal
+    import subprocess
+    import sys
+
+    from autograder.isolation import fallback, sweep
+
+    script = tmp_path / "grader.py"
+    script.write_text(textwrap.dedent(f"""
+        import os, sys, numpy as np
+        from autograder.sandbox import Sandbox
+        sb = Sandbox()
+        hook = "import os\\ndef build_sat(a):\\n    global pipe\\n    pipe = os.pipe()\\n    os.dup2(pipe[0], 0)\\n    return a\\n"
+        sb.load(files={{"prefilter.py": hook}})  # its runner reads a pipe of its own: it never sees its stdin end
+        sb.call("03_prefiltering", "prefilter.py", "build_sat", [np.zeros(4)])
+        print(sb._py.proc.pid, sb._py.box.uid, flush=True)
+        sys.stdin.read()
+        """))
+    env = {**os.environ, "TEXGL_SANDBOX_LEVEL": level, "PYTHONPATH": str(ROOT)}
+    grader = subprocess.Popen([sys.executable, str(script)], stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env,
+                              text=True)
+    pid, uid = grader.stdout.readline().split()
+    grader.send_signal(signal.SIGKILL)
+    grader.wait()
+    deadline = time.monotonic() + 5
+    while fallback.status(pid) not in (None,) and fallback.status(pid)[1] != "Z" and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert fallback.status(pid) is None or fallback.status(pid)[1] == "Z", "the runner outlived its grader"
+    sweep()
+    assert not list(Path("/tmp").glob(f"{fallback.PREFIX}{grader.pid}-*"))
+    if uid != "None":
+        assert not processes_of({int(uid)})
 
 
 def test_decompression_bomb_in_a_forged_answer_is_refused_unread(sb, after):
