@@ -1,11 +1,13 @@
-"""Hostile submissions, one kind a test (issue 9's list, and the kinds that were contained already), each under
+"""Hostile submissions, one kind a test (issues 9 and 20, and the kinds that were contained already), each under
 every isolation level this machine has (the test id names it; a level that cannot exist here is skipped, with
-the reason). Each asserts: the hook it touches scores nothing (or what the control scores), the message is
-clear, nothing outside the submission changed, no process of the box outlives it, and the next request is
-served normally.
+the reason): bwrap and uid-fallback forced in this process (root), and bwrap-nonroot, a grader that is not root
+(bwrap without a fresh UID or a cgroup), run as `nobody` (sandbox_support.RemoteSandbox). Each asserts: the hook
+it touches scores nothing (or what the control scores), the message is clear, nothing outside the submission
+changed, no process of the box outlives it, and the next request is served normally. The README's sandbox
+table is what these measure.
 
 The attacks are numpy hooks (`build_mip_pyramid` of prefilter.py: student Python) and GLSL hook files, given to a
-`Sandbox` directly: one box start per level for the module, a few ms a case.
+`Sandbox` directly: one box start per level for the module, a few ms a case; the last ones grade.
 """
 
 from __future__ import annotations
