@@ -4,8 +4,8 @@ grader is root, the line is held with plain Unix rights.
 - every box runs as a fresh UID (60000 + n, no passwd entry needed), so no two submissions share a user, and
   that user owns nothing but its private folder, which holds a copy of the code it runs (`stage`);
 - the grader's checkout is closed to other users by mode bits (`lock`): every entry of it but the chain of
-  folders to the interpreter's venv (`.git` included, and the git folder a worktree's `.git` names), and the
-  secret folders (tests, references, solutions, oracles) file by file; the grader closes the submissions and
+  folders to the interpreter's venv (`.git` included), and the secret folders (tests, references, solutions,
+  oracles) file by file; the grader closes the submissions and
   output folders too (`close`), and results are written where only root can write;
 - the numpy runner lowers RLIMIT_NPROC to 0 before it loads the student's file (no fork, no thread), so there
   are no children to hold memory beside it; a box dies with the grader (PR_SET_PDEATHSIG);
@@ -13,8 +13,9 @@ grader is root, the line is held with plain Unix rights.
   folder is removed, and so is whatever it left in a folder every user may write (/tmp, /var/tmp, /dev/shm,
   /run/lock, at any depth other users can reach) and its System V IPC objects; `sweep` does the same for the
   boxes of the graders a batch started that died before they could (a batch worker killed mid-run).
-What it cannot stop: network access and abstract Unix sockets (no network namespace), and shared folders
-filling within the run (each file is bounded by RLIMIT_FSIZE, and removed after it).
+What it cannot stop: network access and abstract Unix sockets (no network namespace), shared folders
+filling within the run (each file is bounded by RLIMIT_FSIZE, and removed after it), and whatever else on the
+host other users may read (a git worktree's history lies where its `.git` file says: grade from a clone).
 """
 
 from __future__ import annotations
@@ -92,27 +93,12 @@ def close(path: Path) -> None:
         os.chmod(path, stat.S_IMODE(st.st_mode) & ~0o077)
 
 
-def _git_folders(root: Path) -> list[Path]:
-    """The repository folder a worktree's `.git` file names, and its common folder (the objects)."""
-    dot = root / ".git"
-    if not dot.is_file() or dot.is_symlink():
-        return []
-    text = dot.read_text(errors="replace").strip()
-    if not text.startswith("gitdir:"):
-        return []
-    gitdir = (root / text[len("gitdir:"):].strip()).resolve()
-    common = gitdir / "commondir"
-    found = [gitdir]
-    if common.is_file():
-        found.append((gitdir / common.read_text().strip()).resolve())
-    return [p for p in found if p.is_dir()]
-
-
 @functools.lru_cache(maxsize=None)  # once per grader process and root
 def lock(root: Path, keep: tuple[Path, ...] = ()) -> tuple[str, ...]:
     """Close the checkout `root` to other users: its secret folders file by file, and every other entry at the
-    top of the folders it holds, but the folders on the way to `keep` (the interpreter's venv, where it lies in
-    the checkout) and what they hold; the git folders a worktree's `.git` names too. The entries closed."""
+    top of the folders it holds (`.git` with them), but the folders on the way to `keep` (the interpreter's
+    venv, where it lies in the checkout) and what they hold. The entries closed. (A git worktree's history is
+    in the folder its `.git` file names, outside the checkout: not the grader's to change.)"""
     done = []
     for rel in SECRET:
         top = root / rel
@@ -133,9 +119,6 @@ def lock(root: Path, keep: tuple[Path, ...] = ()) -> tuple[str, ...]:
                 done.append(entry.relative_to(root).as_posix())
 
     walk(root)
-    for folder in _git_folders(root):
-        close(folder)
-        done.append(str(folder))
     return tuple(dict.fromkeys(done))
 
 

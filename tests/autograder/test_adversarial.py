@@ -384,14 +384,9 @@ def test_the_checkout_its_history_and_the_scenes_are_out_of_reach(sb, after):
     solutions are in the history), the hidden-only scenes, the grader's own code. Under every level the runner
     reads none of it: the checkout is closed to its UID (bwrap: not in its view at all), and its own code is a
     copy of three files."""
-    dot = ROOT / ".git"
-    targets = [dot, ROOT / "README.md", ROOT / "autograder" / "scenes" / "01_mapping" / "cylinder_atan.toml",
-               ROOT / "autograder" / "grade.py", ROOT / "framework" / "renderer.py"]
-    if dot.is_file():  # a worktree: the objects are where its .git file says
-        gitdir = Path(dot.read_text().split(":", 1)[1].strip())
-        targets += [gitdir / "HEAD", gitdir / "../../HEAD", gitdir / "../../config"]
-    else:
-        targets += [dot / "HEAD", dot / "config"]
+    dot = ROOT / ".git"  # a clone's history; a worktree's .git file (where the history is outside the checkout)
+    targets = [dot, dot / "HEAD", dot / "config", ROOT / "README.md", ROOT / "autograder" / "grade.py",
+               ROOT / "autograder" / "scenes" / "01_mapping" / "cylinder_atan.toml", ROOT / "framework" / "renderer.py"]
     result = attack(sb, f"""
         got = 0
         for p in {[str(p) for p in targets]!r}:

@@ -253,26 +253,22 @@ def test_render_asks_the_numpy_runner_for_the_builders(boxed):
 
 def test_uid_fallback_closes_the_checkout_but_the_venv(tmp_path):
     """Issue 20.5: a box read the checkout's .git objects (the solutions are in the history). Every entry of the
-    checkout is closed to other users but the folders on the way to the venv; the git folders a worktree's
-    .git file names too; the secret folders file by file."""
+    checkout is closed to other users but the folders on the way to the venv; the secret folders file by file."""
     from autograder.isolation import fallback
 
-    root, repo = tmp_path / "checkout", tmp_path / "repo.git"
+    root = tmp_path / "checkout"
     for rel in ("solutions/01/mapping.glsl", "framework/camera.py", "README.md", ".venv/lib/site/numpy.py",
-                ".venv/bin/python"):
+                ".venv/bin/python", ".git/objects/ab/cdef"):
         (root / rel).parent.mkdir(parents=True, exist_ok=True)
         (root / rel).write_text("x")
-    (repo / "worktrees" / "w").mkdir(parents=True)
-    (repo / "worktrees" / "w" / "commondir").write_text("../..\n")
-    (root / ".git").write_text(f"gitdir: {repo / 'worktrees' / 'w'}\n")
-    for path in [root, *root.rglob("*"), repo, *repo.rglob("*")]:
+    for path in [root, *root.rglob("*")]:
         path.chmod(0o755 if path.is_dir() else 0o644)
     closed = fallback.lock(root, (root / ".venv" / "lib" / "site", root / ".venv"))
-    assert {"solutions", ".git", "README.md", "framework", str(repo)} <= set(closed)
+    assert {"solutions", ".git", "README.md", "framework"} <= set(closed)
     others = lambda rel: (root / rel).stat().st_mode & 0o077  # noqa: E731
     assert not others("solutions/01/mapping.glsl") and not others(".git") and not others("framework")
-    assert not repo.stat().st_mode & 0o077 and others(".venv") and others(".venv/bin/python")
-    assert root.stat().st_mode & 0o005  # the way to the venv stays open
+    assert others(".venv") and others(".venv/bin/python") and root.stat().st_mode & 0o005  # the way to the venv
+
 
 def test_reports_are_written_atomically(tmp_path):
     from autograder.grade import GradeResult
