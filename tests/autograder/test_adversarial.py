@@ -328,6 +328,9 @@ def test_every_writable_place_is_bounded(sb, after, level):
     assert sizes.max() <= 64 << 20 and len(sizes) >= len(PLACES)
     writable = {p for p, s in zip(PLACES, sizes) if s >= 0}
     assert writable == ({"/tmp", "/dev/shm", "/var/tmp"} if level == "uid-fallback" else {"/tmp", "/dev/shm"})
+    if level == "bwrap-nonroot":  # issue 20.4: a non-root grader's weaker bwrap went without a word
+        assert any("bwrap without a UID of its own" in w for w in sb.warnings), sb.warnings
+        assert any("without a cgroup" in w for w in sb.warnings), sb.warnings
 
 
 def test_network_is_unreachable(sb, after, level):
