@@ -14,7 +14,9 @@ import contextlib
 import resource
 from typing import Iterator
 
-HEADROOM = 2 << 30  # the largest answer (256 MiB) read, joined, decoded and converted: ~1.3 GiB, measured 1.0
+# the largest answer (32 Mi float64, 256 MiB) read from the pipe, joined, decoded, then a float64 difference with
+# a float64 reference made from it: 1,009 MiB measured (2026-12-23; 625 MiB for 32 Mi float32); twice that
+HEADROOM = 2 << 30
 
 
 def address_space() -> int:
