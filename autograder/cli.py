@@ -40,7 +40,7 @@ def grade_command(args: argparse.Namespace) -> int:
     try:
         choose()  # a level asked for that cannot run here is bad input, said before any test runs
     except IsolationError as error:
-        raise TexglError(str(error), where="TEXGL_SANDBOX_LEVEL") from None
+        raise TexglError(str(error), where=error.where) from None
     submission = Path(args.submission) if args.submission else None
     if submission is not None:
         try:  # said now, in one line; the grading reads it again, by the same rules
@@ -112,7 +112,7 @@ def gradescope_command(args: argparse.Namespace) -> int:
     from autograder import gradescope
 
     _check_assignment(args.assignment)
-    names = gradescope.build(args.assignment, Path(args.output))
+    names = gradescope.build(args.assignment, Path(args.output), args.isolation)
     print(f"{args.output}: {len(names)} files (setup.sh, run_autograder at the root)")
     return 0
 
@@ -147,18 +147,19 @@ def _grade_batch(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from autograder.batch import discover, report, run, similarity, store
-    from autograder.isolation import IsolationError, choose
+    from autograder.isolation import IsolationError, choose, close_to_boxes, sweep
     from autograder.submission import expected_files
 
     _check_assignment(args.assignment, "--assignment")
     try:
-        choose()
+        level, _ = choose()
     except IsolationError as error:
-        raise TexglError(str(error), where="TEXGL_SANDBOX_LEVEL") from None
+        raise TexglError(str(error), where=error.where) from None
     root, out = Path(args.submissions), Path(args.out)
     if not root.is_dir():
         raise TexglError(f"not a folder of submissions (resolved to {root.resolve()})", where="SUBMISSIONS")
     check_output_folder(out, "--out")
+    close_to_boxes(level, root)  # a box must not read the classmates' hook files
     if not args.timeout > 0:
         raise TexglError(f"--timeout {args.timeout:g}: seconds, more than 0", where="--timeout")
     if args.jobs < 1:
@@ -166,6 +167,7 @@ def _grade_batch(args: argparse.Namespace) -> int:
     if args.scheduler and args.executor != "dask":
         raise TexglError("--scheduler is for --executor dask", where="--scheduler")
     kept = store.Store(out)
+    close_to_boxes(level, out)  # nor their reports
     kept.clean()
     try:
         entries = discover.discover(root, args.assignment)
@@ -192,6 +194,8 @@ def _grade_batch(args: argparse.Namespace) -> int:
                     progress=lambda it: tqdm(it, total=len(jobs), unit="sub", disable=not jobs))
     except run.Stopped as stop:
         stopped = stop.signum
+    finally:
+        sweep()  # what the boxes of a batch worker that died (killed, out of memory) left: processes, files
     records = [r for r in (kept.record(e.name) for e in entries) if r is not None]
     folders = {e.name: e.folder for e in entries if e.folder is not None}
     bases = {f: {kind: (top / args.assignment / f).read_text() for kind, top in (("solution", SOLUTIONS),

@@ -5,12 +5,13 @@ from __future__ import annotations
 
 import io
 import time
-from contextlib import redirect_stdout
+from contextlib import nullcontext, redirect_stdout
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
 
+from autograder.isolation import grader
 from autograder.plugin import GRADING, TESTS, Grading, Outcome
 from autograder.names import shown
 from autograder.sandbox import Sandbox
@@ -93,10 +94,7 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
             "-c", str(TESTS / "pytest.ini"), "--rootdir", str(TESTS), "-q", "--no-header", "-p", "no:randomly"]
     buf = io.StringIO()
     attach = _Attach(grading)
-    if quiet:
-        with redirect_stdout(buf):
-            code = pytest.main(args, plugins=[attach])
-    else:
+    with grader.bounded(), (redirect_stdout(buf) if quiet else nullcontext()):
         code = pytest.main(args, plugins=[attach])
     grading.close()
     sb = grading._sandbox

@@ -5,7 +5,10 @@ Levels, strongest first (the results and the report say which one ran):
   "uid-fallback"  no namespaces but the grader is root: a fresh UID, mode bits, kill by UID (`fallback.py`);
   "none"          neither: the worker runs as the grader's own user, with rlimits only, and a warning.
 `TEXGL_SANDBOX_LEVEL` = auto (default), bwrap, uid-fallback or none forces one (a level that cannot run here is
-an error, not a silent downgrade); `TEXGL_SANDBOX_STRICT=1` refuses "none".
+an error, not a silent downgrade). `TEXGL_SANDBOX_MIN` = none (default), uid-fallback or bwrap is the weakest
+level the grader accepts, and `TEXGL_SANDBOX_STRICT=1` means bwrap: below it, grading stops with the reason
+(a grading host that silently drops to a weaker level is what it prevents). Whatever runs short of its level's
+full strength (bwrap without a fresh UID, no cgroup) is said in the warnings, which the grade shows.
 
 Two kinds of box: "gl", the prober and renderer (runs no student Python), and "py", the numpy-hook runner
 (numpy and the student's file only).
@@ -13,6 +16,7 @@ Two kinds of box: "gl", the prober and renderer (runs no student Python), and "p
 
 from __future__ import annotations
 
+import ctypes
 import os
 import resource
 import shutil
@@ -45,7 +49,21 @@ ENV_KEEP = ("LANG", "LC_ALL", "TEXGL_BACKEND", "LP_NUM_THREADS", "LP_NATIVE_VECT
 
 
 class IsolationError(Exception):
-    """The requested isolation level cannot run here."""
+    """The requested isolation level cannot run here; `where` names the setting that asked for it."""
+
+    def __init__(self, message: str, where: str = "TEXGL_SANDBOX_LEVEL") -> None:
+        super().__init__(message)
+        self.where = where
+
+
+def minimum() -> tuple[str, str]:
+    """(the weakest level accepted, the setting that says so)."""
+    if os.environ.get("TEXGL_SANDBOX_STRICT") == "1":
+        return "bwrap", "TEXGL_SANDBOX_STRICT=1"
+    wanted = os.environ.get("TEXGL_SANDBOX_MIN", "none") or "none"
+    if wanted not in LEVELS:
+        raise IsolationError(f"{wanted!r} is not an isolation level; allowed: {', '.join(LEVELS)}", "TEXGL_SANDBOX_MIN")
+    return wanted, f"TEXGL_SANDBOX_MIN={wanted}"
 
 
 def _reachable(path: Path) -> bool:
@@ -59,10 +77,9 @@ def _reachable(path: Path) -> bool:
 
 
 def unreachable() -> Path | None:
-    """The first thing a box needs that a fresh UID could not reach (a pyenv under /root, a checkout in a
-    mode-700 folder), or None."""
-    needed = [Path(sys.executable).resolve(), *_site_packages(), GRADER_ROOT / "framework" / "hooks.py",
-              GRADER_ROOT / "autograder" / "worker.py", GRADER_ROOT / "scenes"]
+    """The first thing a box with a fresh UID needs of the host that it could not reach (a pyenv under /root,
+    a venv in a mode-700 folder), or None. Its part of texgl is not one: it gets a copy of its own."""
+    needed = [Path(sys.executable).resolve(), Path(sys.executable), *_site_packages()]
     return next((p for p in needed if p.exists() and not _reachable(p)), None)
 
 
@@ -87,22 +104,39 @@ def choose() -> tuple[str, list[str]]:
         level = wanted
     else:
         level = "bwrap" if not why_not else "uid-fallback" if uids else "none"
+    least, setting = minimum()
+    if LEVELS.index(level) > LEVELS.index(least):
+        reason = (f"TEXGL_SANDBOX_LEVEL={wanted} forces it" if wanted != "auto" else why_not
+                  or (f"{unreachable()} cannot be reached by other users" if root else "the grader is not root"))
+        raise IsolationError(f"isolation level {level} is below the {least} that {setting} asks for: {reason}",
+                             setting.split("=")[0])
     warnings = []
     if root and not uids and level != "none":
         warnings.append(f"isolation level {level} without a UID of its own: {unreachable()} cannot be reached by "
                         "other users (install Python and texgl where they can)")
+    if not root and level == "bwrap":  # contained, but said: the boxes share the grader's user outside them
+        warnings.append(f"isolation level bwrap without a UID of its own: the grader is not root, so the boxes run "
+                        f"as its own user (UID {os.geteuid()}) inside their namespaces")
+    if level != "none" and cgroups.available() is None:
+        warnings.append(f"isolation level {level} without a cgroup (the grader is not root, or the cgroup hierarchy "
+                        "is read-only): each process of a box has its memory bounded, not all of them together")
     if level != "bwrap" and why_not:
         warnings.append(f"isolation level {level}: {why_not}")
     if level == "uid-fallback":  # no network namespace without namespaces: said where the grade is read
-        warnings.append("isolation level uid-fallback: the network is not contained (no network namespace)")
+        warnings.append("isolation level uid-fallback: the network and abstract Unix sockets are not contained "
+                        "(no network namespace)")
     if level == "none":
-        if os.environ.get("TEXGL_SANDBOX_STRICT") == "1":
-            raise IsolationError("no isolation is possible here (no bwrap, not root) and TEXGL_SANDBOX_STRICT=1")
         warnings.append("isolation level none: the student's code runs as the grader's own user, with limits only")
     return level, warnings
 
 
+PR_SET_PDEATHSIG = 1  # prctl(2): the signal a process gets when the thread that started it ends
+
+
 def _limits(kind: str, uid: int | None, group: cgroups.Group | None):
+    libc = ctypes.CDLL(None, use_errno=True)
+    grader = os.getpid()
+
     def apply() -> None:
         if group is not None:  # as root still: the cgroup's files are root's
             group.join()
@@ -114,8 +148,29 @@ def _limits(kind: str, uid: int | None, group: cgroups.Group | None):
             os.setgroups([])
             os.setgid(uid)
             os.setuid(uid)
+        # after the UID change, which clears it: a box whose grader dies (a batch worker killed) dies with it
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        if os.getppid() != grader:  # it died already
+            os._exit(1)
 
     return apply
+
+
+def close_to_boxes(level: str, *paths: Path) -> None:
+    """At uid-fallback, where a box sees the host's files, close these to other users (go-rwx on each, the
+    grader reads them as root): the submission graded, the batch's submissions and its output folder."""
+    if level == "uid-fallback":
+        for path in paths:
+            if Path(path).exists():
+                fallback.close(Path(path))
+
+
+def sweep() -> None:
+    """What the boxes of graders this process started (a batch's workers) left when they died: processes,
+    files, folders, cgroups. Called at the end of a batch."""
+    if os.geteuid() == 0:
+        fallback.sweep(os.getpid())
+        cgroups.sweep(os.getpid())
 
 
 def _env(extra: dict[str, str]) -> dict[str, str]:
@@ -185,10 +240,10 @@ class Box:
             self.group = None
 
 
-def _bwrap_box(kind: str, uid: int | None) -> Box:
+def _bwrap_box(kind: str, uid: int | None, code: Path, private: Path | None) -> Box:
     inside = bwrap.BOX_ROOT
-    binds = [(GRADER_ROOT / rel, f"{inside}/{rel}") for rel in CODE[kind] if (GRADER_ROOT / rel).exists()]
-    hidden = [f"{inside}/{rel}" for rel in HIDDEN[kind] if (GRADER_ROOT / rel).exists()]
+    binds = [(code / rel, f"{inside}/{rel}") for rel in CODE[kind] if (code / rel).exists()]
+    hidden = [f"{inside}/{rel}" for rel in HIDDEN[kind] if (code / rel).exists()]
     prefix = Path(sys.base_prefix).resolve()
     extra = [] if prefix == Path("/usr") or Path("/usr") in prefix.parents else [prefix]
     if kind == "gl":
@@ -203,24 +258,32 @@ def _bwrap_box(kind: str, uid: int | None) -> Box:
     python = str(Path(sys.executable).resolve())
     module = "autograder.worker" if kind == "gl" else "autograder.pyrunner"
     argv = bwrap.command(python, module, binds, hidden, extra)
-    return Box("bwrap", kind, argv, _env({"PYTHONPATH": pythonpath, "HOME": "/tmp", "TMPDIR": "/tmp"}), "/", uid)
+    env = _env({"PYTHONPATH": pythonpath, "HOME": "/tmp", "TMPDIR": "/tmp"})
+    return Box("bwrap", kind, argv, env, "/", uid, private)
 
 
-def _plain_box(level: str, kind: str, uid: int | None) -> Box:
-    private = fallback.private_dir(uid)
+def _plain_box(level: str, kind: str, uid: int | None, code: Path, private: Path) -> Box:
     module = "autograder.worker" if kind == "gl" else "autograder.pyrunner"
-    env = _env({"PYTHONPATH": str(GRADER_ROOT), "HOME": str(private), "TMPDIR": str(private)})
-    return Box(level, kind, [sys.executable, "-B", "-m", module, str(GRADER_ROOT)], env, str(private), uid, private)
+    env = _env({"PYTHONPATH": str(code), "HOME": str(private), "TMPDIR": str(private)})
+    return Box(level, kind, [sys.executable, "-B", "-m", module, str(code)], env, str(private), uid, private)
 
 
 def make_box(level: str, kind: str) -> Box:
-    """A box of `kind` ("gl" or "py") at `level`, with a fresh UID when the grader is root."""
+    """A box of `kind` ("gl" or "py") at `level`. When the grader is root, with a fresh UID and a private folder
+    owned by it, which holds a copy of what the box runs (CODE[kind], less HIDDEN[kind]): bwrap binds it from
+    there, uid-fallback runs it there, and neither needs the checkout, which uid-fallback closes to others."""
     uid = fallback.fresh_uid() if level != "none" and fresh_uids() else None
+    private, code = None, GRADER_ROOT
+    if uid is not None:
+        private = fallback.private_dir(uid)
+        sources = [(GRADER_ROOT / rel, rel) for rel in CODE[kind] if (GRADER_ROOT / rel).exists()]
+        code = fallback.stage(sources, HIDDEN[kind], private)
+        fallback.own(code, uid)
     if level == "bwrap":
-        box = _bwrap_box(kind, uid)
+        box = _bwrap_box(kind, uid, code, private)
     else:
         if level == "uid-fallback":
-            fallback.lock(GRADER_ROOT)
-        box = _plain_box(level, kind, uid)
+            fallback.lock(GRADER_ROOT, (Path(sys.prefix).resolve(), *_site_packages()))
+        box = _plain_box(level, kind, uid, code, private or fallback.private_dir(None))
     box.group = cgroups.create(kind, MEMORY[kind])
     return box

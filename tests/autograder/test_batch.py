@@ -8,7 +8,6 @@ uninterrupted run."""
 from __future__ import annotations
 
 import csv
-import json
 import os
 import shutil
 import signal
@@ -20,6 +19,7 @@ from pathlib import Path
 
 import pytest
 
+from framework import strict_json
 from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
@@ -98,10 +98,10 @@ def test_class_rows_scores_and_error_rows(batch):
 def test_per_student_files_and_class_report(batch):
     _, out, _ = batch
     for name in ("alice", "bob", "carol", "dave"):
-        results = json.loads((out / "students" / name / "results.json").read_text())
+        results = strict_json.loads((out / "students" / name / "results.json").read_text())
         assert results["tests"] and (out / "students" / name / "report.html").is_file()
     assert any((out / "students" / "bob" / "images").rglob("*.png")), "the diff images"
-    summary = json.loads((out / "class.json").read_text())["summary"]
+    summary = strict_json.loads((out / "class.json").read_text())["summary"]
     assert summary["students"] == 12 and summary["errors"] == 4 and sum(summary["histogram"]) == 12
     assert summary["statuses"] == {"does not compile": 1, "empty": 1, "graded": 8, "not a submission": 2}
     assert summary["pass_rate_per_hook"]["planar_uv"] == pytest.approx(7 / 8)  # the graded ones but bob

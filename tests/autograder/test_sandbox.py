@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import io
 import os
+import resource
 import stat
 import struct
 import zipfile
@@ -128,6 +129,42 @@ def test_decoder_bounds_the_total_size_before_reading():
         decode_arrays(bytes(data))
 
 
+def test_decoder_measures_the_zip_directory_before_zipfile_reads_it():
+    good = _zip({"a.npy": _npy(np.arange(3.0))})
+    end = len(good) - 22  # the end record: entries at +10, directory size at +12, its offset at +16
+    for field, value, refusal in ((10, struct.pack("<H", 5000), "5000 arrays"),
+                                  (12, struct.pack("<L", 1 << 27), "its directory claims"),
+                                  (16, struct.pack("<L", 0), "its directory claims")):
+        forged = bytearray(good)
+        forged[end + field:end + field + len(value)] = value
+        with pytest.raises(ProtocolError, match=refusal):
+            decode_arrays(bytes(forged))
+    with pytest.raises(ProtocolError, match="no zip end record"):
+        decode_arrays(good + b"trailing")
+    with pytest.raises(ProtocolError, match="not a plain numeric type"):  # 16 bytes an element: over the bound
+        decode_arrays(_zip({"a.npy": _npy(np.zeros(2, np.longdouble))}))
+
+
+def test_counts_are_checked_before_they_drive_a_loop():
+    a = np.arange(4.0)
+    for meta in ({"shape": "list", "count": 10 ** 15}, {"shape": "rows", "count": 1, "rows": [10 ** 15, -10 ** 15 + 1]},
+                 {"shape": "rows", "count": 1, "rows": [0] * 5000 + [1]}):
+        with pytest.raises(ProtocolError):
+            unflatten(meta, {"out0": a})
+
+
+def test_the_grader_own_address_space_is_bounded_while_it_grades():
+    from autograder.isolation import grader
+
+    before = resource.getrlimit(resource.RLIMIT_AS)
+    with grader.bounded() as limit:
+        assert limit <= grader.address_space() + grader.HEADROOM
+        with pytest.raises(MemoryError):
+            bytearray(grader.HEADROOM + (256 << 20))
+    assert resource.getrlimit(resource.RLIMIT_AS) == before
+    assert len(bytearray(64 << 20)) == 64 << 20
+
+
 def test_results_flatten_and_unflatten():
     a = np.arange(4.0)
     for value in (a, [a, a[:2]], (a, np.ones(4)), [[a], [a, a]]):
@@ -216,16 +253,23 @@ def test_render_asks_the_numpy_runner_for_the_builders(boxed):
     assert pixels.shape == (32, 32, 4) and np.isfinite(pixels).all() and pixels[..., :3].max() > 0
 
 
-def test_uid_fallback_locks_the_grader_files(tmp_path):
+def test_uid_fallback_closes_the_checkout_but_the_venv(tmp_path):
+    """Issue 20.5: a box read the checkout's .git objects (the solutions are in the history). Every entry of the
+    checkout is closed to other users but the folders on the way to the venv; the secret folders file by file."""
     from autograder.isolation import fallback
 
-    (tmp_path / "solutions" / "01").mkdir(parents=True)
-    (tmp_path / "solutions" / "01" / "mapping.glsl").write_text("x")
-    (tmp_path / "framework").mkdir()
-    (tmp_path / "framework" / "camera.py").write_text("x")
-    assert fallback.lock(tmp_path) == ("solutions",)
-    assert not (tmp_path / "solutions" / "01" / "mapping.glsl").stat().st_mode & 0o077
-    assert (tmp_path / "framework" / "camera.py").stat().st_mode & stat.S_IROTH  # the code stays readable
+    root = tmp_path / "checkout"
+    for rel in ("solutions/01/mapping.glsl", "framework/camera.py", "README.md", ".venv/lib/site/numpy.py",
+                ".venv/bin/python", ".git/objects/ab/cdef"):
+        (root / rel).parent.mkdir(parents=True, exist_ok=True)
+        (root / rel).write_text("x")
+    for path in [root, *root.rglob("*")]:
+        path.chmod(0o755 if path.is_dir() else 0o644)
+    closed = fallback.lock(root, (root / ".venv" / "lib" / "site", root / ".venv"))
+    assert {"solutions", ".git", "README.md", "framework"} <= set(closed)
+    others = lambda rel: (root / rel).stat().st_mode & 0o077  # noqa: E731
+    assert not others("solutions/01/mapping.glsl") and not others(".git") and not others("framework")
+    assert others(".venv") and others(".venv/bin/python") and root.stat().st_mode & 0o005  # the way to the venv
 
 
 def test_reports_are_written_atomically(tmp_path):
@@ -240,17 +284,32 @@ def test_reports_are_written_atomically(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["results.json"]
 
 
-def test_levels_are_checked_and_none_is_refused_when_strict(monkeypatch):
+def test_levels_are_checked_and_strict_refuses_anything_below_bwrap(monkeypatch, capsys):
+    """Issue 20.6: with TEXGL_SANDBOX_STRICT=1 and no usable bwrap, grading went on at uid-fallback."""
     from autograder.isolation import IsolationError, choose
+    from framework.cli import main
 
     monkeypatch.setenv("TEXGL_SANDBOX_LEVEL", "bogus")
     with pytest.raises(IsolationError, match="allowed: auto, bwrap, uid-fallback, none"):
         choose()
     monkeypatch.setenv("TEXGL_SANDBOX_LEVEL", "none")
-    assert choose()[0] == "none" and "runs as the grader's own user" in choose()[1][0]
-    monkeypatch.setenv("TEXGL_SANDBOX_STRICT", "1")
-    with pytest.raises(IsolationError, match="TEXGL_SANDBOX_STRICT"):
+    assert choose()[0] == "none" and "runs as the grader's own user" in choose()[1][-1]
+    monkeypatch.setenv("TEXGL_SANDBOX_MIN", "uid-fallback")
+    with pytest.raises(IsolationError, match="below the uid-fallback that TEXGL_SANDBOX_MIN=uid-fallback asks for"):
         choose()
+    levels = ["none"] + (["uid-fallback"] if os.geteuid() == 0 else [])  # what a forced level can be here
+    monkeypatch.setenv("TEXGL_SANDBOX_STRICT", "1")  # means bwrap, whatever TEXGL_SANDBOX_MIN says
+    for level in levels:
+        monkeypatch.setenv("TEXGL_SANDBOX_LEVEL", level)
+        with pytest.raises(IsolationError, match=f"isolation level {level} is below the bwrap that TEXGL_SANDBOX_STRICT=1"):
+            choose()
+        assert main(["info"]) == 2  # texgl info, which setup.sh runs last, stops the build
+        assert "TEXGL_SANDBOX_STRICT: isolation level" in capsys.readouterr().err
+    monkeypatch.delenv("TEXGL_SANDBOX_STRICT")
+    monkeypatch.setenv("TEXGL_SANDBOX_LEVEL", levels[-1])
+    assert main(["info"]) == (0 if levels[-1] == "uid-fallback" else 2)
+    out = capsys.readouterr().out
+    assert levels[-1] == "none" or "isolation         uid-fallback" in out and "abstract Unix sockets" in out
 
 
 # what the report says

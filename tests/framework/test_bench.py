@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from framework import strict_json
 from framework.bench import feature_cost, pareto, readmes
 from framework.bench.cases import CASES, SCENES, Case, load
 from framework.bench.methods import METHODS, QUICK_METHODS
@@ -62,6 +63,7 @@ def test_the_bench_block_is_current_and_only_in_docs():
     assert readmes.CHART.is_file() and readmes.JSON.is_file()
     handouts = [ROOT / "README.md", *ROOT.glob("solutions/*/README*.md"), *ROOT.glob("assignments/*/README*.md")]
     assert [p for p in handouts if "bench:begin" in p.read_text()] == []
+    strict_json.loads(readmes.JSON.read_text())  # RFC 8259: no NaN, no Infinity
 
 
 @pytest.mark.gl
@@ -69,7 +71,7 @@ def test_quick_bench_writes_its_tables_json_and_chart(tmp_path):
     argv = [sys.executable, "-m", "framework.cli", "bench", "--quick", "--size", "64x64", "--out", str(tmp_path)]
     done = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, timeout=240)
     assert done.returncode == 0, done.stderr
-    result = json.loads((tmp_path / "bench.json").read_text())
+    result = strict_json.loads((tmp_path / "bench.json").read_text())
     assert [c["name"] for c in result["cases"]] == [c.name for c in CASES]
     for case in result["cases"]:
         assert [r["method"] for r in case["methods"]] == list(QUICK_METHODS)
