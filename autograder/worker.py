@@ -95,10 +95,9 @@ def main() -> int:
             if op == "load":
                 files = dict(req["files"])
                 if files != loaded:  # another submission: what the last one compiled and built is of no use now
-                    prober.release()
+                    prober.release()  # (the renderer keeps the framework's own programs: no hook file in them)
                     for renderer in renderers.values():
                         renderer.resources.release()
-                    renderers.clear()
                     loaded.clear()
                     loaded.update(files)
                 for p in folder.iterdir():

@@ -307,7 +307,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=cmd_package_student)
 
     p = sub.add_parser("bench", help="run time against error of every filtering method, and what each feature costs")
-    from framework.bench.command import add_arguments
+    from framework.bench.options import add_arguments
 
     add_arguments(p)
     p.set_defaults(run=cmd_bench)

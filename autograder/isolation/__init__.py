@@ -41,7 +41,7 @@ FILE_LIMIT = 64 << 20
 # llvmpipe's code-generation settings pass through: references are checked under other vector widths with them
 ENV_KEEP = ("LANG", "LC_ALL", "TEXGL_BACKEND", "LP_NUM_THREADS", "LP_NATIVE_VECTOR_WIDTH", "LP_FORCE_SSE2",
             "LIBGL_ALWAYS_SOFTWARE",
-            "MESA_LOADER_DRIVER_OVERRIDE", "EGL_PLATFORM", "GALLIUM_DRIVER", "MESA_SHADER_CACHE_DISABLE")
+            "MESA_LOADER_DRIVER_OVERRIDE", "EGL_PLATFORM", "GALLIUM_DRIVER")
 
 
 class IsolationError(Exception):
@@ -121,6 +121,11 @@ def _limits(kind: str, uid: int | None, group: cgroups.Group | None):
 def _env(extra: dict[str, str]) -> dict[str, str]:
     env = {k: v for k, v in os.environ.items() if k in ENV_KEEP}
     env.update(PATH="/usr/bin:/bin", PYTHONDONTWRITEBYTECODE="1", OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
+    # No Mesa shader disk cache in a box: its HOME (bwrap's /tmp, the fallback's folder) lives as long as the
+    # box, and a batch's GL worker serves 20 submissions: one could write entries the next one reads (a timing
+    # channel at least). A class's submissions are different GLSL and never hit it; the framework's own
+    # programs are kept in the worker instead (Resources' framework_owned).
+    env["MESA_SHADER_CACHE_DISABLE"] = "true"
     env.update(extra)
     return env
 

@@ -73,6 +73,9 @@ class Resources:
         self.python_hooks = python_hooks  # how numpy hooks run (prefiltered.build's `call`); None: in process
         self.built: Counter[str] = Counter()
         self._cache: dict[tuple, object] = {}
+        # What the framework alone makes (programs from its own pieces, no hook file): immutable, and the same for
+        # every submission, so a grader's worker keeps them across submissions (release() leaves them).
+        self._owned: dict[tuple, object] = {}
         self._composed: dict[tuple, tuple[Source, Source, tuple]] = {}
         # Per-frame shortcuts to the content keys, so a steady frame neither rebuilds a mesh nor re-hashes
         # a texture's pixels: plan (and file version) → mesh data and key; id of cached pixels → digest.
@@ -89,13 +92,15 @@ class Resources:
         self._meshes.clear()
         self._digests.clear()
 
-    def cached(self, key: tuple, make: Callable[[], object]) -> object:
+    def cached(self, key: tuple, make: Callable[[], object], framework_owned: bool = False) -> object:
         """`make()` once per content key for the life of the context; `built[key[0]]` counts the makes (a feature
-        unit's resources are cached here too: a capture, a shadow map, a volume…)."""
-        if key not in self._cache:
-            self._cache[key] = make()
+        unit's resources are cached here too: a capture, a shadow map, a volume…). `framework_owned`: a program
+        built from the framework's pieces only, which release() keeps."""
+        cache = self._owned if framework_owned else self._cache
+        if key not in cache:
+            cache[key] = make()
             self.built[key[0]] += 1
-        return self._cache[key]
+        return cache[key]
 
     # Meshes: vertex and index buffers, keyed by the mesh's content.
     def mesh(self, plan: MeshPlan) -> tuple[moderngl.Buffer, moderngl.Buffer, int]:
@@ -208,7 +213,7 @@ class Resources:
             search[f"hooks/{Path(hook).name}"] = self.hooks(hook)
         vertex, fragment = self._sources(plan, search)
         key = ("program", _digest(vertex.text, fragment.text))
-        return self.cached(key, lambda: compile_program(self.gl, vertex, fragment))
+        return self.cached(key, lambda: compile_program(self.gl, vertex, fragment), framework_owned=not plan.hooks)
 
     def _sources(self, plan: ProgramPlan, search: dict[str, Path]) -> tuple[Source, Source]:
         """The composed sources, again only when a piece's file changed (a student edits a hook between

@@ -187,6 +187,9 @@ def test_worker_limits(boxed):
         todo += children(box[-1])
     limits = {Path(f"/proc/{pid}/limits").read_text() for pid in box}
     assert len(box) >= 1 and all("1610612736" in text for text in limits)  # RLIMIT_AS, 1.5 GiB, for each
+    # no Mesa disk cache: one submission's entries could be read by the next one this worker serves
+    assert all(b"MESA_SHADER_CACHE_DISABLE=true" in Path(f"/proc/{pid}/environ").read_bytes().split(b"\0")
+               for pid in box)
 
 
 def test_endless_loop_is_killed_on_the_wall_clock_and_the_next_request_is_served(boxed):

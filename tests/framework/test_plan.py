@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
@@ -100,6 +101,28 @@ def test_a_second_render_builds_nothing_new(write_scene, fresh_renderer):
     second = fresh_renderer.render(load_scene(scene.path))  # a fresh load of the same file: same content
     assert dict(fresh_renderer.resources.built) == built
     assert (first.pixels == second.pixels).all()
+
+
+@pytest.mark.gl
+def test_release_keeps_only_the_frameworks_own_programs(gl_context, write_scene):
+    """A grader's worker releases what a submission built before the next one; a program of the framework's
+    pieces alone (no hook file) is the same for every submission and stays, one with a hook file goes."""
+    from framework.hooks import resolver
+    from framework.renderer import Renderer
+
+    renderer = Renderer(gl_context, resolver(solution=True))
+    framework_only = load_scene(write_scene(textured("gl_linear")))
+    hooked = load_scene(Path(__file__).resolve().parents[2] / "scenes/01_mapping/cylinder.toml")
+    assert not make_plan(framework_only).programs[0].hooks and make_plan(hooked).programs[0].hooks
+    for scene in (framework_only, hooked):
+        renderer.render(dataclasses.replace(scene, size=(16, 16)))
+    assert renderer.resources.built["program"] == 2 and renderer.resources.built["texture"] == 2
+    renderer.resources.release()
+    for scene in (framework_only, hooked):
+        renderer.render(dataclasses.replace(scene, size=(16, 16)))
+    assert renderer.resources.built["program"] == 3  # the hooked one again, the framework's kept
+    assert renderer.resources.built["texture"] == 4  # data is never kept
+    renderer.resources.release()
 
 
 def test_plan_prints_valid_json(write_scene, capsys):

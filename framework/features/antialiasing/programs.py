@@ -24,7 +24,7 @@ def _program(frame, main: str, with_hooks: bool = True):
     vertex = compose(["fullscreen_vertex.glsl"])
     fragment = compose([*pieces, main], search=search)
     key = ("aa_program", hashlib.blake2b((vertex.text + fragment.text).encode(), digest_size=16).hexdigest())
-    return resources.cached(key, lambda: compile_program(frame.gl, vertex, fragment))
+    return resources.cached(key, lambda: compile_program(frame.gl, vertex, fragment), framework_owned=not with_hooks)
 
 
 def resolve_program(frame):

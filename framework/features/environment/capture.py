@@ -107,7 +107,7 @@ def _sphere_map(frame: Frame, strip: moderngl.Texture) -> moderngl.Texture:
         cube.write(face, np.ascontiguousarray(faces[face]).tobytes())
     cube.filter = (moderngl.LINEAR, moderngl.LINEAR)
     program = frame.resources.cached(("environment_program",), lambda: compile_program(
-        gl, compose(["fullscreen_vertex.glsl"]), compose(["environment/sphere_from_cube.glsl"])))
+        gl, compose(["fullscreen_vertex.glsl"]), compose(["environment/sphere_from_cube.glsl"])), framework_owned=True)
     size = 2 * w
     sphere = gl.texture((size, size), 4, dtype="f4")
     fbo = gl.framebuffer(color_attachments=[sphere])
