@@ -13,10 +13,15 @@ ivec2 wrap_texel(ivec2 i, ivec2 n, int mode) {
     // TODO: both modes; integer % is undefined for negative operands in GLSL.
     // STUB: return TEXGL_TODO(ivec2(0));
     if (mode == WRAP_CLAMP) return clamp(i, ivec2(0), n - 1);
-    // In unsigned integers, exact for every int (a float mod is not, past 2²⁴): i ≥ 0 gives i mod n, and
-    // i = −1 − k (k ≥ 0, no overflow) gives n − 1 − (k mod n).
+    // i ≥ 0 gives i mod n, and i = −1 − k (k ≥ 0, no overflow) gives n − 1 − (k mod n). Exact for every int (a
+    // float mod is not, past 2²⁴) and without an integer division, which llvmpipe does one pixel at a time (the
+    // bilinear filter's largest cost): the quotient estimated in floats (off by a few units for huge k), the
+    // small remainder of that estimate estimated again, then one step either way. n: a texture size, 1 to 2²⁴.
     ivec2 k = max(i, -1 - i);
-    ivec2 r = ivec2(uvec2(k) % uvec2(n));
+    vec2 size = vec2(n);
+    ivec2 r = ivec2(uvec2(k) - uvec2(n) * uvec2(floor(vec2(k) / size)));  // k − n·q, exact (wraps) and small
+    r -= n * ivec2(floor(vec2(r) / size));                                // now in [−n, 2n)
+    r += n * (ivec2(lessThan(r, ivec2(0))) - ivec2(greaterThanEqual(r, n)));
     return ivec2(i.x < 0 ? n.x - 1 - r.x : r.x, i.y < 0 ? n.y - 1 - r.y : r.y);
     // END SOLUTION
 }
@@ -46,10 +51,17 @@ vec4 blend_texels(sampler2D tex, vec2 st, int wrap, bool hermite) {
     vec2 a = u - corner;
     if (hermite) a = a * a * (3.0 - 2.0 * a);  // u'' = 3u'² − 2u'³
     ivec2 i = ivec2(corner);
-    vec4 c00 = texelFetch(tex, wrap_texel(i, n, wrap), 0);
-    vec4 c10 = texelFetch(tex, wrap_texel(i + ivec2(1, 0), n, wrap), 0);
-    vec4 c01 = texelFetch(tex, wrap_texel(i + ivec2(0, 1), n, wrap), 0);
-    vec4 c11 = texelFetch(tex, wrap_texel(i + ivec2(1, 1), n, wrap), 0);
+    // Wrapped once per pixel, the two columns and two rows, not once per texel; st is wrapped already, so
+    // REPEAT's i is in [−1, n − 1]: one step wraps it, without wrap_texel's general modulo. The final clamp only
+    // keeps a NaN st's texels inside the texture.
+    ivec2 lo = wrap == WRAP_REPEAT ? mix(i, n - 1, lessThan(i, ivec2(0))) : i;
+    ivec2 hi = wrap == WRAP_REPEAT ? mix(i + 1, ivec2(0), greaterThanEqual(i + 1, n)) : i + 1;
+    lo = clamp(lo, ivec2(0), n - 1);
+    hi = clamp(hi, ivec2(0), n - 1);
+    vec4 c00 = texelFetch(tex, lo, 0);
+    vec4 c10 = texelFetch(tex, ivec2(hi.x, lo.y), 0);
+    vec4 c01 = texelFetch(tex, ivec2(lo.x, hi.y), 0);
+    vec4 c11 = texelFetch(tex, hi, 0);
     return mix(mix(c00, c10, a.x), mix(c01, c11, a.x), a.y);
     // END SOLUTION
 }
