@@ -4,10 +4,13 @@ compile, probe, render, compare, report: the means of the students' records).
 
 The class is generated: copies of the solution, correct variants (renamed, recommented), the stub, the mutants of
 tests/autograder/test_autograder_mutants.py, and hostile kinds (a hook that does not compile, a file over the
-size limit, a symlinked hook, a zip-slip zip, a zipped solution). Goal (issue 13): ≥ 60 submissions a minute for
-one assignment on a 2-core machine, each worker under 500 MB.
+size limit, a symlinked hook, a zip-slip zip, a zipped solution). Every submission is distinct: its hook file
+starts with a comment naming it, so that no two are the same GLSL (as in a real class: a shader cache would
+otherwise measure its own hits). Goal (issue 23): ≥ 90 submissions a minute for 01_mapping on a quiet 2-core
+machine, ≥ 60 under load 3, each worker under 500 MB. The load average is printed beside the figures (before
+and after): the machine may be shared.
 
-    python benchmarks/bench_batch.py [--count 200] [--jobs 2] [--assignment 01_mapping] [--json]
+    python benchmarks/bench_batch.py [--count 60] [--jobs 2] [--assignment 01_mapping] [--json]
 """
 
 from __future__ import annotations
@@ -40,13 +43,13 @@ def _kinds(assignment: str) -> list:
     stub = (ASSIGNMENTS / assignment / file).read_text()
 
     def text(t):
-        return lambda path: (path.mkdir(), (path / file).write_text(t))
+        return lambda path: (path.mkdir(), (path / file).write_text(f"// {path.name}\n{t}"))
 
     def zipped(entries):
         def write(path):
             with zipfile.ZipFile(path.with_suffix(".zip"), "w") as z:
                 for name, data in entries.items():
-                    z.writestr(name, data)
+                    z.writestr(name, f"// {path.name}\n{data}")
         return write
 
     def symlink(path):
@@ -73,7 +76,7 @@ def make_class(root: Path, assignment: str, count: int) -> dict[str, int]:
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--count", type=int, default=200)
+    ap.add_argument("--count", type=int, default=60)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--assignment", default="01_mapping", choices=sorted(FILE))
     ap.add_argument("--json", action="store_true")
@@ -82,6 +85,7 @@ def main() -> None:
         classroom, out = Path(tmp) / "class", Path(tmp) / "out"
         classroom.mkdir()
         made = make_class(classroom, a.assignment, a.count)
+        load_before = os.getloadavg()
         t = time.perf_counter()
         subprocess.run([sys.executable, "-m", "framework.cli", "grade-batch", str(classroom), "--assignment",
                         a.assignment, "--out", str(out), "-j", str(a.jobs)], check=True, cwd=ROOT,
@@ -98,12 +102,16 @@ def main() -> None:
                     "py_worker": round(max(r["timings"].get("py_worker_mb", 0) for r in graded), 1)},
         "mean_s": {p: round(statistics.fmean(r["timings"].get(p, 0.0) for r in graded), 4) for p in PARTS},
         "mean_submission_s": round(statistics.fmean(r["seconds"] for r in records), 4),
+        "load_average": {"before": [round(v, 2) for v in load_before], "after": [round(v, 2) for v in os.getloadavg()],
+                         "cores": os.cpu_count()},
     }
     if a.json:
         print(json.dumps(result, indent=1))
         return
     print(f"{result['submissions']} submissions ({result['error_rows']} error rows) of {a.assignment}, -j {a.jobs}: "
-          f"{result['wall_s']} s, {result['per_minute']} per minute (goal ≥ 60)")
+          f"{result['wall_s']} s, {result['per_minute']} per minute (goal ≥ 90 quiet, ≥ 60 under load 3); load "
+          f"average {' '.join(map(str, result['load_average']['before']))} before, "
+          f"{' '.join(map(str, result['load_average']['after']))} after, {result['load_average']['cores']} cores")
     print(f"peak MB: {result['peak_mb']} (goal: each worker < 500)")
     print("mean per graded submission (s): " + ", ".join(f"{k} {v}" for k, v in result["mean_s"].items())
           + f"; whole unit {result['mean_submission_s']}")

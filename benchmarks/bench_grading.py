@@ -8,13 +8,16 @@ children, the workers). Goal (issue 4): ≤ 5 s and < 500 MB on a 2-core machine
 
 Each assignment is graded under each isolation level of `--levels` (TEXGL_SANDBOX_LEVEL), interleaved run by
 run so that the machine's load drifts over all of them alike; the summary gives each level's median wall time as
-a ratio to level "none" (the worker unboxed, as before the sandbox; goal of issue 9: bwrap ≤ 1.3×). Mesa's
-on-disk shader cache is off for every level (MESA_SHADER_CACHE_DISABLE): a class's submissions are all different,
-so their shaders never hit it, and only level "none" (the grader's own user and home) could reach it at all,
-which would turn the comparison into one of caches.
+a ratio to level "none" (the worker unboxed, as before the sandbox; goal of issue 23: bwrap ≤ 1.1× with fresh
+code). Every run grades its own submission: the solution's (or the stub's) hook files, each starting with a
+comment naming the run, so no two runs compile the same GLSL, as no two students do. Mesa's on-disk shader cache:
+a box never has one (autograder/isolation: MESA_SHADER_CACHE_DISABLE in every box); unboxed (level "none") the
+worker is the grader's own user, with its home's cache unless `--mesa-cache off` (the default: `home`, as a
+grader runs). With distinct submissions, what that cache can hit is the framework's own programs (no hook file:
+none in 01–03). The load average is printed with the figures.
 
     python benchmarks/bench_grading.py [ASSIGNMENT ...] [--submission solutions|stubs] [--repeat 3]
-                                       [--levels none,bwrap,uid-fallback]
+                                       [--levels none,bwrap,uid-fallback] [--mesa-cache home|off]
 """
 
 from __future__ import annotations
@@ -34,14 +37,24 @@ ROOT = Path(__file__).resolve().parent.parent
 T_PROCESS = time.perf_counter()
 
 
-def child(assignment: str, submission: str) -> None:
+def distinct_copy(source: Path, into: Path, run: str) -> Path:
+    """The hook files of `source`, each starting with a comment naming `run`: a submission no run shares."""
+    into.mkdir()
+    for f in source.iterdir():
+        if f.suffix in (".glsl", ".py"):
+            (into / f.name).write_text(("// " if f.suffix == ".glsl" else "# ") + f"run {run}\n" + f.read_text())
+    return into
+
+
+def child(assignment: str, submission: str, run: str) -> None:
     t_imports = time.perf_counter()
     from autograder.grade import grade
     from autograder.report import write_html, write_junit, write_results
 
     t_ready = time.perf_counter()
-    sub = ROOT / ("solutions" if submission == "solutions" else "assignments") / assignment
+    source = ROOT / ("solutions" if submission == "solutions" else "assignments") / assignment
     with tempfile.TemporaryDirectory() as tmp:
+        sub = distinct_copy(source, Path(tmp) / "submission", run)
         result = grade(assignment, sub, hidden=True, artifacts=Path(tmp))
         t_report = time.perf_counter()
         write_results(result, Path(tmp) / "results.json")
@@ -69,23 +82,30 @@ def main() -> int:
     ap.add_argument("--submission", choices=("solutions", "stubs"), default="solutions")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--levels", default="none,bwrap", help="isolation levels to compare (the first is the base)")
-    ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--mesa-cache", choices=("home", "off"), default="home",
+                    help="unboxed runs: the grader's home cache (as a grader runs), or none (boxes never have one)")
+    ap.add_argument("--child", metavar="RUN", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.child:
-        child(args.assignments[0], args.submission)
+        child(args.assignments[0], args.submission, args.child)
         return 0
+    cache = {"MESA_SHADER_CACHE_DISABLE": "true"} if args.mesa_cache == "off" else {}
+    environ = {k: v for k, v in os.environ.items() if k != "MESA_SHADER_CACHE_DISABLE"}
+    print(f"load average {' '.join(f'{v:.2f}' for v in os.getloadavg())} on {os.cpu_count()} cores; Mesa shader "
+          f"cache: none in boxes, unboxed {'the grader home' if args.mesa_cache == 'home' else 'none'}; "
+          f"a distinct submission per run")
     levels = args.levels.split(",")
     print(f"{'assignment':18} {'level':12} {'wall':>6} {'start':>6} {'w.start':>7} {'ctx':>5} {'compile':>7} "
           f"{'probe':>6} {'render':>6} {'compare':>7} {'report':>6} {'self MB':>7} {'worker MB':>9}")
     walls: dict[tuple[str, str], list[float]] = {}
+    stamp = f"{os.getpid()}-{time.time_ns()}"
     for a in args.assignments:
-        for _ in range(args.repeat):
+        for k in range(args.repeat):
             for level in levels:
                 t0 = time.perf_counter()
-                out = subprocess.run([sys.executable, __file__, a, "--child", "--submission", args.submission],
-                                     capture_output=True, text=True, cwd=ROOT,
-                                     env={**os.environ, "PYTHONPATH": str(ROOT), "TEXGL_SANDBOX_LEVEL": level,
-                                          "MESA_SHADER_CACHE_DISABLE": "true"})
+                out = subprocess.run([sys.executable, __file__, a, "--child", f"{stamp}-{k}-{level}",
+                                      "--submission", args.submission], capture_output=True, text=True, cwd=ROOT,
+                                     env={**environ, **cache, "PYTHONPATH": str(ROOT), "TEXGL_SANDBOX_LEVEL": level})
                 wall = time.perf_counter() - t0
                 if out.returncode != 0:
                     print(out.stderr[-2000:])
@@ -103,6 +123,7 @@ def main() -> int:
             base = stat(walls[(a, levels[0])])
             print(f"{a:18} " + "  ".join(f"{lv} {stat(walls[(a, lv)]):.2f} s ({stat(walls[(a, lv)]) / base:.2f}x)"
                                           for lv in levels))
+    print(f"load average {' '.join(f'{v:.2f}' for v in os.getloadavg())} at the end")
     print("wall: cold process to reports written; start: interpreter, imports, pytest; w.start: worker process "
           "(its imports + ctx, its GL context); compile: worker requests that compiled a program (compile + first "
           "draw); probe: the other probe and render requests (steady); render: all 128² renders (with their "
