@@ -13,8 +13,17 @@ from framework.hooks import SOLUTIONS
 pytestmark = pytest.mark.gl
 
 # The solution's positive modulo of wrap_texel and its tiling expression, which mutants replace whole
-REPEAT = ("ivec2 k = max(i, -1 - i);\n    ivec2 r = ivec2(uvec2(k) % uvec2(n));\n"
+REPEAT = ("ivec2 k = max(i, -1 - i);\n"
+          "    vec2 size = vec2(n);\n"
+          "    ivec2 r = ivec2(uvec2(k) - uvec2(n) * uvec2(floor(vec2(k) / size)));  // k − n·q, exact (wraps) and small\n"
+          "    r -= n * ivec2(floor(vec2(r) / size));                                // now in [−n, 2n)\n"
+          "    r += n * (ivec2(lessThan(r, ivec2(0))) - ivec2(greaterThanEqual(r, n)));\n"
           "    return ivec2(i.x < 0 ? n.x - 1 - r.x : r.x, i.y < 0 ? n.y - 1 - r.y : r.y);")
+# blend_texels' wrap of its two columns and rows
+WRAPPED = ("ivec2 lo = wrap == WRAP_REPEAT ? mix(i, n - 1, lessThan(i, ivec2(0))) : i;\n"
+           "    ivec2 hi = wrap == WRAP_REPEAT ? mix(i + 1, ivec2(0), greaterThanEqual(i + 1, n)) : i + 1;\n"
+           "    lo = clamp(lo, ivec2(0), n - 1);\n"
+           "    hi = clamp(hi, ivec2(0), n - 1);")
 TILE = "clamp(ivec2(mod(floor(uv * s * size), size)), ivec2(0), n - 1)"
 
 # (assignment, mutant, old text, new text, what a failing message must say)
@@ -122,10 +131,9 @@ MUTANTS = [
      "vec2 a = fract(u + 0.5);", "from the texel's corner"),
     ("02_reconstruction", "blend truncates (int cast)", "vec2 corner = floor(u);", "vec2 corner = trunc(u);",
      "truncates towards 0"),
-    ("02_reconstruction", "blend not wrapped", "ivec2 i = ivec2(corner);",
-     "ivec2 i = ivec2(corner);\n#define wrap_texel(i, n, w) (i)", "without wrap_texel"),
-    ("02_reconstruction", "blend: the other wrap mode", "ivec2 i = ivec2(corner);",
-     "ivec2 i = ivec2(corner);\n    wrap = 1 - wrap;", "the wrap mode is the wrong one"),
+    ("02_reconstruction", "blend not wrapped", WRAPPED, "ivec2 lo = i, hi = i + 1;", "without wrap_texel"),
+    ("02_reconstruction", "blend: the other wrap mode", "st = wrap == WRAP_REPEAT ? fract(st)",
+     "wrap = 1 - wrap;\n    st = wrap == WRAP_REPEAT ? fract(st)", "the wrap mode is the wrong one"),
     ("02_reconstruction", "Hermite weights not eased", "if (hermite) a = a * a * (3.0 - 2.0 * a);", "",
      "Hermite eases the bilinear weights"),
     ("02_reconstruction", "Hermite eased the wrong way", "a * a * (3.0 - 2.0 * a)", "a * (2.0 - a)",
@@ -186,8 +194,8 @@ WHOLE_CLASS = [
      "if (mode == WRAP_CLAMP) return clamp(i, ivec2(0), n - 1);", "", ["test_wrap_texel"]),
     ("02_reconstruction", "blend: clamp repeats", "reconstruction.glsl", "ivec2 i = ivec2(corner);",
      "ivec2 i = ivec2(corner);\n    wrap = WRAP_REPEAT;", ["test_sample_blended[sample_bilinear]"]),
-    ("02_reconstruction", "blend not wrapped (the border)", "reconstruction.glsl", "ivec2 i = ivec2(corner);",
-     "ivec2 i = ivec2(corner);\n#define wrap_texel(i, n, w) (i)", ["test_sample_blended[sample_hermite]"]),
+    ("02_reconstruction", "blend not wrapped (the border)", "reconstruction.glsl", WRAPPED,
+     "ivec2 lo = i, hi = i + 1;", ["test_sample_blended[sample_hermite]"]),
 ]
 
 
