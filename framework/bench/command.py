@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 from pathlib import Path
 
 from framework.bench import antialiasing, bump_derivatives, environment, feature_cost, method_table, readmes, report, solid
@@ -27,7 +28,9 @@ def run(quick: bool, size: tuple[int, int], backend: str | None, runs: int | Non
     context = create_context(backend)
     try:
         info = context.gl.info
+        load = os.getloadavg()  # before: the figures are read beside the machine's load (it may be shared)
         return {"device": f"{context.backend}: {info['GL_RENDERER']}", "renderer": info["GL_RENDERER"],
+                "load_average": [round(v, 2) for v in load], "cores": os.cpu_count(),
                 "backend": context.backend, "size": list(size), "runs": runs, "quick": quick,
                 "cases": [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
                 "features": [feature_cost.measure_case(context, c, size, runs) for c in (CASES if quick else feature_cost.feature_cases())],

@@ -12,7 +12,9 @@ def _g(x: float | None) -> str:
 def method_tables(result: dict) -> str:
     w, h = result["size"]
     ss = result["cases"][0]["truth_ss"]
-    out = [f"{result['device']}, {w}×{h}, median of {result['runs']} interleaved frames; ground truth: where the "
+    load = (f", load average {' '.join(map(str, result['load_average']))} on {result['cores']} cores"
+            if "load_average" in result else "")
+    out = [f"{result['device']}, {w}×{h}{load}, median of {result['runs']} interleaved frames; ground truth: where the "
            f"scene has a closed form (the checker plane), the checker box-filtered exactly over {ss}² sub-cells a "
            "pixel, in float64 on the CPU without GL (framework/bench/analytic.py); elsewhere GL_LINEAR at "
            f"{ss}² samples a pixel, box-filtered in float64. "
