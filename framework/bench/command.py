@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 from pathlib import Path
 
 from framework.bench import antialiasing, bump_derivatives, environment, feature_cost, method_table, readmes, report, solid
@@ -27,7 +28,9 @@ def run(quick: bool, size: tuple[int, int], backend: str | None, runs: int | Non
     context = create_context(backend)
     try:
         info = context.gl.info
+        load = os.getloadavg()  # before: the figures are read beside the machine's load (it may be shared)
         return {"device": f"{context.backend}: {info['GL_RENDERER']}", "renderer": info["GL_RENDERER"],
+                "load_average": [round(v, 2) for v in load], "cores": os.cpu_count(),
                 "backend": context.backend, "size": list(size), "runs": runs, "quick": quick,
                 "cases": [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
                 "features": [feature_cost.measure_case(context, c, size, runs) for c in (CASES if quick else feature_cost.feature_cases())],
@@ -50,16 +53,6 @@ def write_chart(result: dict, path: Path) -> str | None:
     except ImportError:
         return "no chart: matplotlib is missing (pip install 'texgl[chart]')"
     return None
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--quick", action="store_true", help="fewer methods, runs and ground-truth samples (< 1 min)")
-    parser.add_argument("--runs", type=int, help="interleaved frames per method (at least 5; default 9, quick 5)")
-    parser.add_argument("--size", default="512x512", metavar="WxH", help="render size (default 512x512)")
-    parser.add_argument("--out", type=Path, metavar="DIR", help="write bench.json, bench.md and pareto.png here")
-    parser.add_argument("--json", action="store_true", help="print JSON instead of markdown")
-    parser.add_argument("--update-readmes", action="store_true",
-                        help="write the tables and chart into the READMEs' bench blocks and docs/bench/")
 
 
 def main(args: argparse.Namespace, backend: str | None = None) -> int:
