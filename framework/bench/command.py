@@ -6,10 +6,10 @@ Benchmarks measure; tests never assert timings."""
 from __future__ import annotations
 
 import argparse
-import json
 import os
 from pathlib import Path
 
+from framework import strict_json
 from framework.bench import antialiasing, bump_derivatives, environment, feature_cost, method_table, readmes, report, solid
 from framework.bench.cases import CASES
 from framework.bench.methods import METHODS, QUICK_METHODS
@@ -66,15 +66,15 @@ def main(args: argparse.Namespace, backend: str | None = None) -> int:
     text = report.markdown(result)
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
-        (args.out / "bench.json").write_text(json.dumps(result, indent=2) + "\n")
+        (args.out / "bench.json").write_text(strict_json.dumps(result, indent=2) + "\n")
         (args.out / "bench.md").write_text(text + "\n")
         if (why := write_chart(result, args.out / "pareto.png")) is not None:
             print(why)
     if args.update_readmes:
         if (why := write_chart(result, readmes.CHART)) is not None:
             raise TexglError(why, where="--update-readmes")
-        readmes.JSON.write_text(json.dumps(result, indent=2) + "\n")
+        readmes.JSON.write_text(strict_json.dumps(result, indent=2) + "\n")
         for path in readmes.update(text):
             print(f"updated {path}")
-    print(json.dumps(result, indent=2) if args.json else text)
+    print(strict_json.dumps(result, indent=2) if args.json else text)
     return 0
