@@ -14,6 +14,7 @@ import numpy as np
 
 from autograder.grade import STATUS_ORDER, GradeResult
 
+STUDENT_WARNING = "submission: "  # warnings about what the student sent (autograder/grade.py); the rest: the instructor's
 GS_STATUS = {"passed": "passed", "failed": "failed", "not_implemented": "failed", "error": "failed"}
 
 
@@ -21,23 +22,39 @@ def results_json(result: GradeResult) -> dict:
     tests = []
     for number, o in enumerate(result.outcomes, 1):
         status_text = {"not_implemented": "not implemented", "error": "error"}.get(o.status, o.status)
+        broken = "".join(f"\n\n{title}:\n{message}" for title, message in result.broken.items() if title in o.message)
         tests.append({
             "score": round(o.score, 4), "max_score": o.points, "status": GS_STATUS[o.status], "name": o.name,
-            "number": str(number), "output": f"{status_text}" + (f"\n{o.message}" if o.message else ""),
+            "number": str(number), "output": f"{status_text}" + (f"\n{o.message}" if o.message else "") + broken,
             "output_format": "text", "tags": [result.assignment] + (["hidden"] if o.hidden else []),
             "visibility": o.visibility,
             "extra_data": {"nodeid": o.nodeid, "texgl_status": o.status, "seconds": round(o.seconds, 4),
                            "isolation": result.isolation,
                            "images": [dict(name=i.name, **i.comparison.metrics()) for i in o.images]},
         })
+    # Gradescope's Autograder Specifications (gradescope-autograders.readthedocs.io/en/latest/specs/, "Controlling
+    # Test Case Visibility"): "If test cases are hidden, students will not be able to see their total score. Test
+    # cases with visibility set to `hidden` don't affect this, since they should only be used for tests which don't
+    # contribute points to the total"; a top-level "visibility" is the default a test's own overrides. So: the
+    # graded hidden tests stay after_published (the total waits for publication with them), the top-level default
+    # is after_published too (a test without its own setting shows nothing early; a compile error reaches the
+    # student in the output of each visible test it fails, above), the top-level `output` holds no score that
+    # counts hidden tests, and what is for the instructor (the sandbox's isolation level, its warnings) stays in
+    # run_autograder's stdout (`texgl grade` prints them; "stdout_visibility": "hidden") and in extra_data ("extra
+    # data to be stored", not shown).
+    public = [o for o in result.outcomes if o.visibility == "visible"]
     output = "".join(f"{title}:\n{message}\n\n" for title, message in result.broken.items())
-    output += (f"{result.assignment}: {result.score:.4g} / {result.max_score:g} "
-               f"(isolation: {result.isolation or 'not started'})")
-    if result.warnings:
-        output += "\n" + "\n".join(f"warning: {w}" for w in result.warnings)
+    if len(public) == len(result.outcomes):
+        output += f"{result.assignment}: {result.score:.4g} / {result.max_score:g}"
+    else:
+        output += (f"{result.assignment}: {sum(o.score for o in public):.4g} / {sum(o.points for o in public):g} "
+                   f"in the tests shown now; the other tests' results come with the published grades")
+    student = [w for w in result.warnings if w.startswith(STUDENT_WARNING)]
+    if student:
+        output += "\n" + "\n".join(f"warning: {w}" for w in student)
     return {"score": round(result.score, 4), "execution_time": round(result.seconds, 3), "output": output,
-            "output_format": "text", "visibility": "visible", "stdout_visibility": "hidden", "tests": tests,
-            "leaderboard": [], "extra_data": {"isolation": result.isolation}}
+            "output_format": "text", "visibility": "after_published", "stdout_visibility": "hidden",
+            "tests": tests, "leaderboard": [], "extra_data": {"isolation": result.isolation}}
 
 
 def write_atomic(path: Path, data: bytes) -> None:

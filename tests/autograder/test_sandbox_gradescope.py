@@ -69,7 +69,7 @@ def test_run_autograder_under_uid_fallback_keeps_hidden_files_unreadable(autogra
                          timeout=300)
     assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
     results = json.loads((ag / "results" / "results.json").read_text())
-    assert results["extra_data"]["isolation"] == "uid-fallback" and "isolation: uid-fallback" in results["output"]
+    assert results["extra_data"]["isolation"] == "uid-fallback" and "isolation: uid-fallback" in out.stdout  # the instructor's
     secret = (ag / "source" / "autograder" / "tests" / "03_prefiltering" / "test_hidden.py").read_text()
     manifest = (ag / "source" / "autograder" / "references" / "03_prefiltering" / "manifest.json").read_text()
     digests = list(json.loads(manifest)["sources"].values())[:2]  # what only the manifest holds (its keys are common words)
