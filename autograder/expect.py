@@ -9,12 +9,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from framework.oracles.expect import Expectation, accepts, describe, mistake_matches
+from framework.oracles.expect import (Expectation, accepts, component_name, component_ok, describe,
+                                     mistake_matches)
 
 MAX_EXAMPLES = 5  # failing inputs shown in a message, one per diagnosed mistake first
 MAX_CLASSES = 4  # failing input classes named in a message's first line
-MIN_SHARE = 0.25  # a mistake is named when it explains this share of the wrong inputs: fewer is coincidence
-# (a wrong formula agrees with another one here and there), and a neutral hint misleads less
+# When the judge names a mistake (diagnose): it must explain at least COVER of the wrong inputs it bears on, be
+# contradicted by at most CONTRADICT of the inputs where it predicts a wrong value (the submission was right there:
+# a float32 tie may round either way), and no other known mistake may explain as many of them.
+COVER = 0.9
+CONTRADICT = 0.02
 
 
 class HookNotImplemented(Exception):
@@ -22,7 +26,12 @@ class HookNotImplemented(Exception):
 
 
 class ProbeFailure(AssertionError):
-    pass
+    """A probe's failure; `mistakes`: the known mistakes its message names (the judge's, or a statistical test's),
+    none when its hint is neutral. The class report counts these, not words found in the message."""
+
+    def __init__(self, message: str, mistakes: tuple[str, ...] = ()) -> None:
+        super().__init__(message)
+        self.mistakes = tuple(mistakes)
 
 
 class ImageFailure(AssertionError):
@@ -60,29 +69,107 @@ def _fmt(v) -> str:
     return "(" + ", ".join(f"{x:.7g}" for x in v) + ")"
 
 
-def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, list[tuple[str, int]]]:
-    """(N,) index of the mistake each rejected row is put down to (−1: none, or accepted), and the named
-    mistakes' hints with how many rejected rows each explains, most first.
+@dataclass(frozen=True)
+class Diagnosis:
+    """Which known mistake, if any, the judge puts the rejected rows down to."""
+    which: np.ndarray  # (N,) index into exp.mistakes of the mistake each rejected row is put down to; −1: none
+    named: tuple[tuple[str, int], ...]  # the named mistakes' hints with how many wrong rows each explains, most first
+    wrong: np.ndarray  # (N, k) bool: the rejected components
+    unexplained: np.ndarray  # (N,) bool: rejected rows no named mistake explains
+    free_nonfinite: np.ndarray  # (N,) bool: rejected rows wrong only by NaN or ±inf where any finite value is right
 
-    A mistake claims only rows where it gives another value than the right formula (elsewhere matching it
-    says nothing). Mistakes are ranked by the rejected rows they explain less the accepted rows that
-    contradict them (the wrong formula gives another value there and the output was right after all), so the
-    formula the submission follows wins over one that agrees with it only on the rejected rows (a missing
-    y < 0 branch over a mirrored u); ties keep the oracle's order, most specific first. A hint that explains
-    less than MIN_SHARE of the rejected rows is not named."""
-    differs = [~mistake_matches(exp, m, exp.value) for m in exp.mistakes]  # where the formula shows
-    matches = [mistake_matches(exp, m, values) & d for m, d in zip(exp.mistakes, differs)]  # only there
-    score = [int((~ok & hit).sum()) - int((ok & d & ~hit).sum()) for hit, d in zip(matches, differs)]
-    which = np.full(len(ok), -1)
-    for k in sorted(range(len(exp.mistakes)), key=lambda k: -score[k]):
-        which[~ok & (which < 0) & matches[k]] = k
-    hints = np.array([m.hint for m in exp.mistakes] + [""])[which]  # which = −1 → ""
-    counts: dict[str, int] = {}  # by hint: one mistake may have several formulas (the integer % by GPU)
-    for text in hints[which >= 0]:
-        counts[text] = counts.get(text, 0) + 1
-    weak = [t for t, c in counts.items() if c < MIN_SHARE * max(int((~ok).sum()), 1)]
-    which[np.isin(hints, weak)] = -1
-    return which, sorted([c for c in counts.items() if c[0] not in weak], key=lambda c: -c[1])
+
+def _constrained(exp: Expectation) -> np.ndarray:
+    """(N, k) bool: the components whose expected answer says something (not free, not an unbounded interval)."""
+    c = ~(np.isneginf(exp.low) & np.isposinf(exp.high))
+    return c & ~exp.free if exp.free is not None else c
+
+
+def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> Diagnosis:
+    """Names a known mistake (exp.mistakes) only when it is the one the submission made, as far as these inputs
+    tell (a wrong name sends a student to fix code that is right: a neutral hint misleads less):
+
+    - a mistake bears on the components it compares, and says something only on rows where one of them is
+      constrained (not free) and it predicts a wrong value there (its value is not accepted): it *shows* there;
+    - it *explains* a wrong row where it shows and the output matches it;
+    - it is a candidate when it explains at least COVER of the wrong rows it bears on (those where a compared
+      component is wrong, leaving out the rows wrong only by a NaN or ±inf where any finite value is right: no
+      formula is told apart there, the message says so apart), and where it
+      shows the submission was right on at most CONTRADICT of the rows (the wrong formula predicts an error the
+      submission did not make);
+    - a candidate is named unless another candidate with another hint, bearing on a common component, explains
+      as many wrong rows (the inputs cannot tell them apart: neutral).
+
+    Several formulas may share one hint (the integer % as each GPU computes it): each is judged alone, and they
+    do not make each other ambiguous."""
+    values = np.asarray(values, dtype=np.float64)
+    n, k = exp.value.shape
+    wrong_c = ~component_ok(exp, values) & ~ok[:, None]
+    constrained = _constrained(exp)
+    free_nonfinite = ~ok & ~(wrong_c & constrained).any(axis=1)  # no formula is told apart there
+    candidates: list[tuple[int, int, np.ndarray, np.ndarray]] = []  # (mistake, explained count, rows, compared)
+    for j, m in enumerate(exp.mistakes):
+        compared = ~(np.isneginf(m.low) & np.isposinf(m.high))  # (N, k)
+        bears = compared & constrained
+        if not bears.any():
+            continue
+        predicted_ok = component_ok(exp, np.where(bears, m.value, exp.value))  # m's value, where it bears
+        shows = (bears & ~predicted_ok).any(axis=1)
+        matches = mistake_matches(exp, m, values)
+        concerned = ~ok & ~free_nonfinite & (wrong_c & compared).any(axis=1)  # wrong rows on m's components
+        explained = concerned & shows & matches
+        if not concerned.any() or explained.sum() < COVER * concerned.sum():
+            continue
+        right_here = (component_ok(exp, values) | ~bears).all(axis=1)
+        contradicted = shows & right_here & ~matches
+        if contradicted.sum() > CONTRADICT * max(int(shows.sum()), 1):
+            continue
+        candidates.append((j, int(explained.sum()), explained, compared.any(axis=0)))
+    hint_of = [m.hint for m in exp.mistakes]
+    named: list[tuple[int, int, np.ndarray]] = []
+    for j, count, rows, comps in candidates:
+        rivals = [c for i, c, _, cc in candidates if hint_of[i] != hint_of[j] and (cc & comps).any()]
+        if all(c < count for c in rivals):
+            named.append((j, count, rows))
+    which = np.full(n, -1)
+    for j, _, rows in sorted(named, key=lambda t: -t[1]):
+        which[rows & (which < 0)] = j
+    counts: dict[str, int] = {}
+    for j in which[which >= 0]:
+        counts[hint_of[j]] = counts.get(hint_of[j], 0) + 1
+    return Diagnosis(which, tuple(sorted(counts.items(), key=lambda c: -c[1])), wrong_c,
+                     ~ok & (which < 0) & ~free_nonfinite, free_nonfinite)
+
+
+FREE_NONFINITE = "any finite value is right here, not NaN or ±inf: guard the operation that gives it"
+
+
+def _free_line(exp: Expectation, d: Diagnosis) -> str:
+    rows = d.free_nonfinite
+    names = [component_name(exp, c) for c in range(exp.width) if d.wrong[rows, c].any()]
+    return f"{_words(names)} not finite on {int(rows.sum())} inputs where {FREE_NONFINITE}"
+
+
+def _words(names: list[str]) -> str:
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def _neutral(exp: Expectation, d: Diagnosis, labels) -> str:
+    """'no known mistake explains them (12 wrong inputs): wrong u on 12, v on 3; in y < 0 (12)' for the wrong rows
+    that no named mistake explains (neutral: which components, which input classes)."""
+    rows = d.unexplained
+    parts = [f"{component_name(exp, c)} on {int((d.wrong[rows, c]).sum())}" for c in range(exp.width)
+             if d.wrong[rows, c].any()]
+    text = (f"no known mistake explains {'these' if d.named else 'them'} ({int(rows.sum())} wrong inputs)"
+            + (": wrong " + ", ".join(parts) if exp.width > 1 and parts else ""))
+    if labels is not None:
+        where = {}
+        for c in np.asarray(labels).astype(str)[rows]:
+            where[c] = where.get(c, 0) + 1
+        text += "; in " + ", ".join(f"{c} ({w})" for c, w in list(where.items())[:MAX_CLASSES])
+        if len(where) > MAX_CLASSES:
+            text += f" and {len(where) - MAX_CLASSES} more classes"
+    return text
 
 
 def _classes(classes, ok: np.ndarray) -> tuple[ClassResult, ...]:
@@ -100,9 +187,11 @@ def judge(hook: str, exp: Expectation, values: np.ndarray, not_implemented: np.n
           default_hint: str = "", classes: np.ndarray | None = None) -> Verdict:
     """Raises HookNotImplemented when any input hit a stub; otherwise a verdict (never raises on failure).
 
-    A rejected row gets the hint of the first of `exp.mistakes` its output matches; failing that, the text of
-    the first `hints` mask that covers it (a location hint, for tests without mistakes), else `default_hint`
-    (neutral). `classes`: (N,) a class name per row, for partial credit by class."""
+    A rejected row gets the hint of the mistake `diagnose` names for it; failing that, the text of the first
+    `hints` mask that covers it (a location hint: what the contract says for that class of inputs), else
+    `default_hint` (neutral: the right formula). Rows no named mistake explains get a neutral line saying which
+    components are wrong and in which input classes. `classes`: (N,) a class name per row, for partial credit
+    by class."""
     if np.asarray(not_implemented).any():
         n = int(np.asarray(not_implemented).sum())
         raise HookNotImplemented(f"{hook}: not implemented (the stub's TEXGL_TODO ran for {n} of "
@@ -112,12 +201,15 @@ def judge(hook: str, exp: Expectation, values: np.ndarray, not_implemented: np.n
     result = _classes(classes, ok)
     if ok.all():
         return Verdict(ok, f"{hook}: all {len(ok)} inputs accepted", result)
-    which, matched = diagnose(exp, values, ok)
+    found = diagnose(exp, values, ok)
+    which, matched = found.which, found.named
     masks = [(np.asarray(m, dtype=bool), t) for m, t in hints]
 
     def hint(i: int) -> str:
         if which[i] >= 0:
             return exp.mistakes[which[i]].hint
+        if found.free_nonfinite[i]:
+            return FREE_NONFINITE
         return next((t for m, t in masks if m[i]), default_hint)
 
     bad = np.flatnonzero(~ok)
@@ -125,7 +217,9 @@ def judge(hook: str, exp: Expectation, values: np.ndarray, not_implemented: np.n
     hints_of = np.array([m.hint for m in exp.mistakes] + [""])[which]
     for text, _ in matched:  # one example per diagnosed mistake, then per location hint, then the rest
         order.append(int(np.flatnonzero(hints_of == text)[0]))
-    undiagnosed = ~ok & (which < 0)
+    undiagnosed = ~ok & (which < 0) & ~found.free_nonfinite
+    if found.free_nonfinite.any():
+        order.append(int(np.flatnonzero(found.free_nonfinite)[0]))
     for m, _ in masks:
         hit = np.flatnonzero(undiagnosed & m)
         if hit.size:
@@ -147,9 +241,12 @@ def judge(hook: str, exp: Expectation, values: np.ndarray, not_implemented: np.n
         shown = "; ".join(f"{c.name}: {c.wrong} of {c.rows}" for c in failing[:MAX_CLASSES])
         more = f" and {len(failing) - MAX_CLASSES} more" if len(failing) > MAX_CLASSES else ""
         lines[0] += f" ({len(failing)} of {len(result)} input classes: {shown}{more})"
-    if matched:
-        top, count = matched[0]
-        lines.append(f"  likely mistake ({count} of {len(bad)} wrong inputs match it): {top}")
+    for text, count in matched:
+        lines.append(f"  likely mistake ({count} of {len(bad)} wrong inputs match it): {text}")
+    if found.unexplained.any():
+        lines.append("  " + _neutral(exp, found, classes))
+    if found.free_nonfinite.any():
+        lines.append("  " + _free_line(exp, found))
     for i in examples:
         text = hint(i)
         lines.append(f"  {hook} at {where(i)}: {describe(exp, values, i)}" + (f": {text}" if text else ""))

@@ -68,6 +68,7 @@ class Outcome:
     message: str = ""
     seconds: float = 0.0
     images: list[ImageRecord] = field(default_factory=list)
+    mistakes: list[str] = field(default_factory=list)  # the known mistakes its hints name (neutral ones: none)
 
 
 class Grading:
@@ -191,6 +192,8 @@ def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo):
         out.status, out.score, out.message = "passed", out.points, ""
         return
     out.status = "error" if isinstance(exc, WorkerError) else "failed"
+    named = [h for v in failed_verdicts for h in v.diagnosis] + list(getattr(exc, "mistakes", ()))
+    out.mistakes = list(dict.fromkeys(named))
     if isinstance(exc, (ProbeFailure, ImageFailure, WorkerError, HookError)):
         out.message = str(exc)
     elif exc is not None:

@@ -100,7 +100,7 @@ def class_html(assignment: str, records: list[dict], s: dict) -> str:
             f"<p>{s['students']} submissions: {s['graded']} graded, {s['errors']} error rows.</p>"
             f"<h2>Scores</h2><table>{hist}</table><h2>Pass rate per test</h2><table>{tests}</table>"
             f"<h2>Pass rate per hook</h2><table>{hooks}</table>"
-            "<h2>Most common diagnosed mistakes</h2><p>Students whose failures the judge put down to each mistake."
+            "<h2>Most common diagnosed mistakes</h2><p>Students whose failures the judge put down to each mistake: the names its per-test hints gave (a neutral hint counts for none)."
             f"</p><table><tr><th>students</th><th>mistake</th></tr>{mistakes}</table>"
             "<h2>Similar hook files</h2><p>A signal for a person to look at (comments, whitespace and names "
             f"normalised away), never a score: students linked by pairs over the threshold, with the lowest "

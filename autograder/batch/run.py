@@ -8,7 +8,6 @@ ran out of memory before that (a MemoryError in 03's build_sat after many runs).
 from __future__ import annotations
 
 import os
-import re
 import resource
 import threading
 import time
@@ -91,7 +90,7 @@ def grade_one(job: Job) -> dict:
                           tests={o.nodeid.split("::", 1)[-1]: {"score": round(o.score, 4), "points": o.points,
                                                                "status": o.status} for o in result.outcomes},
                           mistakes=[[o.nodeid.split("::", 1)[-1], hint] for o in result.outcomes
-                                    if o.status == "failed" for hint in diagnosed(o.message)],
+                                    if o.status == "failed" for hint in o.mistakes],  # the judge's names
                           timings=timings)
         except Exception as error:  # the grader's own failure on this submission: its row says why, the rest go on
             _drop_sandbox()
@@ -101,14 +100,6 @@ def grade_one(job: Job) -> dict:
     record["worker"] = {"pid": os.getpid(), "nth": getattr(_local, "count", 0)}  # benchmarks: growth per worker
     store.commit(job.name, scratch, record)
     return record
-
-
-_LIKELY = re.compile(r"^\s*likely mistake[^:]*:\s*(.+)$", re.M)
-
-
-def diagnosed(message: str) -> list[str]:
-    """The judge's named mistakes in a failure message (its "likely mistake (…): HINT" lines), each once."""
-    return list(dict.fromkeys(m[:200] for m in _LIKELY.findall(message)))
 
 
 def _warm() -> None:

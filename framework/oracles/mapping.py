@@ -185,7 +185,6 @@ def expect_tile_index(uv, s, n, rel: float = 4 * EPS32) -> Expectation:
 Y_NEG = "the y < 0 branch is missing: there u = 1 − arccos(x/r)/2π"
 MIRRORED = "u runs the wrong way round (from +x towards −y): u = arccos(x/r)/2π is the y ≥ 0 branch"
 NORMALISE = "a forgotten normalisation: arccos(x/r) with r = √(x² + y²), not arccos(x)"
-U_NAN = "NaN on the axis (x = y = 0): any u is right there, but guard the division by r"
 RADIANS = "u is an angle in radians: divide by 2π, u is in turns (0 ≤ u < 1)"
 HALF_TURNS = "u = arccos(x/r)/π is half turns: divide by 2π"
 SWAPPED_UV = "u and v are swapped"
@@ -233,9 +232,7 @@ def _u_mistakes(exp: Expectation, x, y, arccos_form: bool) -> tuple:
     u, v = exp.value[:, 0], exp.value[:, 1]
     r = np.hypot(x, y)
     a = np.arccos(np.clip(_ratio(x, r), -1.0, 1.0)) / TWO_PI
-    axis = x * x + y * y < TINY32
     found = [mistake(exp, MIRRORED, _uv(1.0 - u, v), compared=(0,)),
-             mistake(exp, U_NAN, _uv(np.where(axis, np.nan, u), v), compared=(0,)),
              mistake(exp, RADIANS, _uv(u * TWO_PI, v), compared=(0,))]
     if arccos_form:
         xc = np.arccos(np.clip(x, -1.0, 1.0)) / TWO_PI

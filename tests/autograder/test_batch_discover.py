@@ -129,11 +129,23 @@ def test_similar_pairs_group_into_linked_students():
     assert got == [("m.glsl", ["a", "b", "c"], 0.85), ("m.glsl", ["x", "y"], 0.9), ("p.py", ["a", "b"], 0.95)]
 
 
-def test_diagnosed_mistakes_are_the_judges_named_ones():
-    from autograder.batch.run import diagnosed
+def test_the_class_mistakes_are_the_judges_names_recorded_per_test(monkeypatch, tmp_path):
+    """A record's mistakes are the hints the judge named for each failed test (Outcome.mistakes), never words
+    found in a message: a neutral hint counts for nothing, even where it quotes a mistake."""
+    from autograder.batch import run
+    from autograder.grade import GradeResult
+    from autograder.plugin import Outcome
 
-    message = ("partial credit: 0 of 5\ncylinder_uv_atan: 864 of 904 inputs wrong\n"
-               "  likely mistake (864 of 864 wrong inputs match it): atan(x, y): GLSL's atan takes y first\n"
-               "  likely mistake (3 of 864): a half turn\n  likely mistake (1 of 864): a half turn\n")
-    assert diagnosed(message) == ["atan(x, y): GLSL's atan takes y first", "a half turn"]
-    assert diagnosed("mapping.glsl is 2100704 bytes, over the limit") == []
+    def outcome(name, status, message, mistakes):
+        return Outcome(f"t.py::{name}", name, "01_mapping", 1.0, "visible", False, False, status, 0.0, message,
+                       mistakes=mistakes)
+
+    outcomes = [outcome("test_atan", "failed", "  likely mistake (9 of 9 wrong inputs match it): a half turn",
+                        ["atan(x, y): GLSL's atan takes y first"]),
+                outcome("test_planar", "failed", "  no known mistake explains them; likely mistake: quoted", []),
+                outcome("test_tile", "passed", "", [])]
+    monkeypatch.setattr("autograder.grade.grade", lambda *a, **k: GradeResult("01_mapping", "s", outcomes, 0.1))
+    monkeypatch.setattr(run, "_sandbox", lambda: type("S", (), {"compile_s": 0.0, "run_timeout": 0})())
+    job = run.Job(name="ann", folder=str(tmp_path), error="", digest="d", assignment="01_mapping", hidden=True,
+                  out=str(tmp_path / "out"), timeout=10.0)
+    assert run.grade_one(job)["mistakes"] == [["test_atan", "atan(x, y): GLSL's atan takes y first"]]
