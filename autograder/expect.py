@@ -18,7 +18,7 @@ MAX_CLASSES = 4  # failing input classes named in a message's first line
 # contradicted by at most CONTRADICT of the inputs where it predicts a wrong value (the submission was right there:
 # a float32 tie may round either way), and no other known mistake may explain as many of them.
 COVER = 0.9
-CONTRADICT = 0.02
+CONTRADICT = 0.1
 
 
 class HookNotImplemented(Exception):
@@ -96,9 +96,11 @@ def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> Diagnosis:
       component is wrong, leaving out the rows wrong only by a NaN or ±inf where any finite value is right: no
       formula is told apart there, the message says so apart), and where it
       shows the submission was right on at most CONTRADICT of the rows (the wrong formula predicts an error the
-      submission did not make);
-    - a candidate is named unless another candidate with another hint, bearing on a common component, explains
-      as many wrong rows (the inputs cannot tell them apart: neutral).
+      submission did not make), counting only rows where its own interval excludes the right value (where float32
+      may round either way, being right does not contradict it);
+    - a candidate is named unless another candidate with another hint, bearing on a common component, fits as
+      well (fit: the wrong rows explained less the right rows contradicted; equal fits: the inputs cannot tell
+      them apart, neutral).
 
     Several formulas may share one hint (the integer % as each GPU computes it): each is judged alone, and they
     do not make each other ambiguous."""
@@ -107,7 +109,7 @@ def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> Diagnosis:
     wrong_c = ~component_ok(exp, values) & ~ok[:, None]
     constrained = _constrained(exp)
     free_nonfinite = ~ok & ~(wrong_c & constrained).any(axis=1)  # no formula is told apart there
-    candidates: list[tuple[int, int, np.ndarray, np.ndarray]] = []  # (mistake, explained count, rows, compared)
+    candidates: list[tuple[int, int, np.ndarray, np.ndarray]] = []  # (mistake, fit, rows explained, compared)
     for j, m in enumerate(exp.mistakes):
         compared = ~(np.isneginf(m.low) & np.isposinf(m.high))  # (N, k)
         bears = compared & constrained
@@ -121,16 +123,18 @@ def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> Diagnosis:
         if not concerned.any() or explained.sum() < COVER * concerned.sum():
             continue
         right_here = (component_ok(exp, values) | ~bears).all(axis=1)
-        contradicted = shows & right_here & ~matches
-        if contradicted.sum() > CONTRADICT * max(int(shows.sum()), 1):
+        certain = shows & ~mistake_matches(exp, m, exp.value)  # where the mistake cannot give the right value
+        contradicted = certain & right_here & ~matches
+        if contradicted.sum() > CONTRADICT * max(int(certain.sum()), 1):
             continue
-        candidates.append((j, int(explained.sum()), explained, compared.any(axis=0)))
+        fit = int(explained.sum()) - int(contradicted.sum())
+        candidates.append((j, fit, explained, compared.any(axis=0)))
     hint_of = [m.hint for m in exp.mistakes]
     named: list[tuple[int, int, np.ndarray]] = []
-    for j, count, rows, comps in candidates:
-        rivals = [c for i, c, _, cc in candidates if hint_of[i] != hint_of[j] and (cc & comps).any()]
-        if all(c < count for c in rivals):
-            named.append((j, count, rows))
+    for j, fit, rows, comps in candidates:
+        rivals = [f for i, f, _, cc in candidates if hint_of[i] != hint_of[j] and (cc & comps).any()]
+        if all(f < fit for f in rivals):
+            named.append((j, fit, rows))
     which = np.full(n, -1)
     for j, _, rows in sorted(named, key=lambda t: -t[1]):
         which[rows & (which < 0)] = j

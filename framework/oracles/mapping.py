@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from framework.oracles.expect import (EPS32, Expectation, mistake, tolerance_from_float32, unsigned_rem,
+from framework.oracles.expect import (EPS32, Expectation, Mistake, mistake, tolerance_from_float32, unsigned_rem,
                                       with_mistakes)
 
 TWO_PI = 2.0 * np.pi
@@ -232,8 +232,10 @@ def _u_mistakes(exp: Expectation, x, y, arccos_form: bool) -> tuple:
     u, v = exp.value[:, 0], exp.value[:, 1]
     r = np.hypot(x, y)
     a = np.arccos(np.clip(_ratio(x, r), -1.0, 1.0)) / TWO_PI
+    # in radians: the form's own angle left undivided (arccos's two branches, or atan's angle, a turn added or not)
+    radians = np.where(y >= 0.0, a * TWO_PI, 1.0 - a * TWO_PI) if arccos_form else np.arctan2(y, x)
     found = [mistake(exp, MIRRORED, _uv(1.0 - u, v), compared=(0,)),
-             mistake(exp, RADIANS, _uv(u * TWO_PI, v), compared=(0,))]
+             mistake(exp, RADIANS, _uv(radians, v), compared=(0,))]
     if arccos_form:
         xc = np.arccos(np.clip(x, -1.0, 1.0)) / TWO_PI
         found = [mistake(exp, Y_NEG, _uv(a, v), compared=(0,)),
@@ -282,7 +284,8 @@ def _planar_mistakes(exp: Expectation, x, y, z) -> tuple:
 
 
 def _swapped(exp: Expectation) -> tuple:
-    return (mistake(exp, SWAPPED_UV, exp.value[:, ::-1]),)
+    """u where v goes and v where u goes, each with its own slack (u's arccos rounds more than v's (z + 1)/2)."""
+    return (Mistake(SWAPPED_UV, exp.value[:, ::-1], exp.low[:, ::-1], exp.high[:, ::-1], periodic=False),)
 
 
 def _tile_mistakes(exp: Expectation, uv, s, n) -> tuple:
@@ -294,7 +297,15 @@ def _tile_mistakes(exp: Expectation, uv, s, n) -> tuple:
     return (mistake(exp, TILE_FMOD, np.floor(np.fmod(x, n)), periodic=False),
             mistake(exp, TILE_INT_REM, np.fmod(np.floor(x), n), periodic=False),
             mistake(exp, TILE_INT_REM, unsigned_rem(np.floor(x), n), periodic=False),
-            mistake(exp, TILE_MOD_UP, rounded_up, periodic=False),
+            _either(mistake(exp, TILE_MOD_UP, rounded_up, periodic=False), exp.value),
             mistake(exp, TILE_NO_S, np.floor(np.mod(uv * n, n))),
             mistake(exp, TILE_ROUND, np.mod(np.round(x), n)),
-            mistake(exp, TILE_SWAP_N, np.floor(np.mod(uv * s * n[:, ::-1], n[:, ::-1]))))
+            mistake(exp, TILE_SWAP_N, np.floor(np.mod(uv * s * n[:, ::-1], n[:, ::-1]))),
+            mistake(exp, TILE_SWAP_N, np.clip(np.floor(np.mod(uv * s * n[:, ::-1], n[:, ::-1])), 0, n - 1)))
+
+
+def _either(m: Mistake, right: np.ndarray) -> Mistake:
+    """The mistake's interval widened to hold the right value too: where float32 rounds one way or the other (a
+    modulo that rounds up to n on one GPU and not on another), the output may be either, and being right there
+    does not contradict the mistake."""
+    return Mistake(m.hint, m.value, np.minimum(m.low, right), np.maximum(m.high, right), m.periodic)

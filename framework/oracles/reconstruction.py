@@ -209,7 +209,8 @@ S_UNWRAPPED = ("texels outside the texture are read without wrap_texel (texelFet
                "index with the scene's mode")
 S_REPEAT = ("repeat: wrap_texel's modulo is wrong for negative indices (the integer % or C's fmod): a positive "
             "modulo, −1 → n − 1 (test_wrap_texel says more)")
-S_WRAP_SWAPPED = "the wrap mode is the wrong one: 0 is WRAP_REPEAT, 1 is WRAP_CLAMP (pass wrap to wrap_texel)"
+S_WRAP_SWAPPED = ("the wrap mode is the wrong one: 0 is WRAP_REPEAT, 1 is WRAP_CLAMP (in wrap_texel, or in the mode "
+                  "passed to it)")
 HALF = "texel centres are at half integers: i0 = ⌊u − ½⌋, α = frac(u − ½) (GL's bilinear, not the slides' corner)"
 B_CORNER = ("α measured from the texel's corner (the slides' frac u) with i0 = ⌊u − ½⌋: GL measures it from the "
             "centre, α = frac(u − ½)")

@@ -1,13 +1,15 @@
-"""Mutant suite: typical mistakes applied to a copy of the solutions; each must fail a test with a message
-that names it (the oracle's `mistakes`: the judge's diagnosis). 01 and 02's mutants must be caught by a PUBLIC
-test, by the input class the mistake shows on (signed zeros, one ulp around an edge, negatives, one wrap mode,
-a quadrant); a mistake on a whole class costs at least half of the hook's points. The kill rate per
-assignment is printed (pytest -s) and asserted to be 100 %."""
+"""Mutant suite: typical mistakes applied to a copy of the solutions; each must fail a PUBLIC test, by the input
+class the mistake shows on (signed zeros, one ulp around an edge, negatives, one wrap mode, a quadrant), and a
+mistake on a whole class costs at least half of the hook's points. A mutant whose mistake the judge knows (the
+oracle's `mistakes`) must be named, and one it does not know (NEUTRAL_MUTANTS) must get a neutral hint: no mutant
+is ever told another mistake (benchmarks/hint_precision.py). The hints per assignment are printed (pytest -s)."""
 
 from __future__ import annotations
 
 import pytest
 
+from benchmarks.hint_precision import Mutant, wrong_names
+from benchmarks.hint_precision import kind as hint_kind
 from framework.hooks import SOLUTIONS
 
 pytestmark = pytest.mark.gl
@@ -26,7 +28,7 @@ MUTANTS = [
     ("01_mapping", "forgotten normalisation (x, not x/r)", "clamp(q.x / r, -1.0, 1.0)", "clamp(p.x, -1.0, 1.0)",
      "forgotten normalisation"),
     ("01_mapping", "axis not guarded (NaN)", "float c = r > 0.0 ? clamp(q.x / r, -1.0, 1.0) : 1.0;",
-     "float c = q.x / r;", "NaN on the axis"),
+     "float c = q.x / r;", "not NaN or ±inf"),
     ("01_mapping", "u in half turns (/π)", "float a = acos(c) / (2.0 * PI);", "float a = acos(c) / PI;",
      "half turns"),
     ("01_mapping", "cylinder v = z/2", "return vec2(p.y >= 0.0 ? a : 1.0 - a, (p.z + 1.0) * 0.5);",
@@ -39,10 +41,6 @@ MUTANTS = [
      "return vec2((p.z + 1.0) * 0.5, p.y >= 0.0 ? a : 1.0 - a);", "u and v are swapped"),
     # 01: cylinder_uv_atan
     ("01_mapping", "atan: negative half not moved", "u < 0.0 ? u + 1.0 : u", "u", "add one turn"),
-    ("01_mapping", "atan: a quarter turn not moved (x > 0, y < 0)", "u < 0.0 ? u + 1.0 : u",
-     "u < -0.25 ? u + 1.0 : u", "add one turn"),
-    ("01_mapping", "atan: moved by the sign of y (−0 on the left)", "u < 0.0 ? u + 1.0 : u",
-     "p.y < 0.0 ? u + 1.0 : u", "add one turn"),
     ("01_mapping", "atan(y/x), half the circle", "atan(p.y, p.x)", "atan(p.y / p.x)", "half the circle"),
     ("01_mapping", "atan(x, y): arguments swapped", "atan(p.y, p.x)", "atan(p.x, p.y)", "takes y first"),
     ("01_mapping", "atan: u in radians", "atan(p.y, p.x) / (2.0 * PI)", "atan(p.y, p.x)", "radians"),
@@ -89,11 +87,11 @@ MUTANTS = [
     ("02_reconstruction", "repeat by |i| % n", REPEAT, "return abs(i) % n;",
      "|i| mod n"),
     ("02_reconstruction", "wrap modes swapped", "if (mode == WRAP_CLAMP)", "if (mode == WRAP_REPEAT)",
-     "wrap modes are swapped"),
+     ("wrap modes are swapped", "the wrap mode is the wrong one")),  # the samplers see the other mode
     ("02_reconstruction", "clamp missing", "if (mode == WRAP_CLAMP) return clamp(i, ivec2(0), n - 1);", "",
-     "WRAP_CLAMP repeats here"),
+     ("WRAP_CLAMP repeats here", "the wrap mode is the wrong one")),
     ("02_reconstruction", "repeat clamps", REPEAT,
-     "return clamp(i, ivec2(0), n - 1);", "WRAP_REPEAT clamps here"),
+     "return clamp(i, ivec2(0), n - 1);", ("WRAP_REPEAT clamps here", "the wrap mode is the wrong one")),
     ("02_reconstruction", "clamp one past the edge", "clamp(i, ivec2(0), n - 1)", "clamp(i, ivec2(0), n)",
      "not [0, n]"),
     ("02_reconstruction", "clamp without its lower bound", "clamp(i, ivec2(0), n - 1)", "min(i, n - 1)",
@@ -120,12 +118,9 @@ MUTANTS = [
      "mix(mix(c11, c01, a.x), mix(c10, c00, a.x), a.y)", "weights are reversed"),
     ("02_reconstruction", "slides' corner weight (frac u, not u − ½) with floor(u − ½)", "vec2 a = u - corner;",
      "vec2 a = fract(u + 0.5);", "from the texel's corner"),
-    ("02_reconstruction", "blend truncates (int cast)", "vec2 corner = floor(u);", "vec2 corner = trunc(u);",
-     "truncates towards 0"),
     ("02_reconstruction", "blend not wrapped", "ivec2 i = ivec2(corner);",
-     "ivec2 i = ivec2(corner);\n#define wrap_texel(i, n, w) (i)", "without wrap_texel"),
-    ("02_reconstruction", "blend: the other wrap mode", "ivec2 i = ivec2(corner);",
-     "ivec2 i = ivec2(corner);\n    wrap = 1 - wrap;", "the wrap mode is the wrong one"),
+     "ivec2 i = ivec2(corner);\n#define wrap_texel(i, n, w) (i)", ("without wrap_texel", "the index is not wrapped")),
+    # (the macro stands for wrap_texel in every later call: the probe's too)
     ("02_reconstruction", "Hermite weights not eased", "if (hermite) a = a * a * (3.0 - 2.0 * a);", "",
      "Hermite eases the bilinear weights"),
     ("02_reconstruction", "Hermite eased the wrong way", "a * a * (3.0 - 2.0 * a)", "a * (2.0 - a)",
@@ -136,21 +131,36 @@ MUTANTS = [
      "if (hermite) a.x = a.x * a.x * (3.0 - 2.0 * a.x);", "only one is eased"),
 ]
 FILE = {"01_mapping": "mapping.glsl", "02_reconstruction": "reconstruction.glsl"}
+# Mistakes students make that are not in the judge's list (or only part of one): killed, with a neutral hint (which
+# component is wrong, on which inputs, and the right formula), never another mistake's name. (…, None)
+ATAN = "atan(p.y, p.x) / (2.0 * PI)"
+NEUTRAL_MUTANTS = [
+    ("01_mapping", "atan: a half turn added", ATAN, ATAN + " + 0.5", None),
+    ("01_mapping", "atan: a quarter turn not moved (x > 0, y < 0)", "u < 0.0 ? u + 1.0 : u",
+     "u < -0.25 ? u + 1.0 : u", None),
+    ("01_mapping", "atan: moved by the sign of y (−0 on the left)", "u < 0.0 ? u + 1.0 : u",
+     "p.y < 0.0 ? u + 1.0 : u", None),
+    ("01_mapping", "cylinder u in [0, ½] (acos/π over the circle mirrored)", "float a = acos(c) / (2.0 * PI);",
+     "float a = acos(c) / (4.0 * PI);", None),
+    ("01_mapping", "sphere v shifted by a quarter", "theta / PI", "theta / PI + 0.25", None),
+    ("01_mapping", "planar shifted, not scaled", "return (p.xy + 1.0) * 0.5;", "return p.xy + 0.5;", None),
+    ("01_mapping", "tiling: ceil, not floor", "floor(uv * s * size)", "ceil(uv * s * size)", None),
+    ("02_reconstruction", "clamp two inside the edge", "clamp(i, ivec2(0), n - 1)", "clamp(i, ivec2(1), n - 2)", None),
+    ("02_reconstruction", "nearest over n − 1 texels", "ivec2(floor(st * vec2(n)))", "ivec2(floor(st * vec2(n - 1)))",
+     None),
+    ("02_reconstruction", "bilinear weights halved", "vec2 a = u - corner;", "vec2 a = 0.5 * (u - corner);", None),
+    ("02_reconstruction", "Hermite quadratic (α²)", "a * a * (3.0 - 2.0 * a)", "a * a", None),
+    ("02_reconstruction", "blend truncates (int cast)", "vec2 corner = floor(u);", "vec2 corner = trunc(u);", None),
+    ("02_reconstruction", "blend: the other wrap mode", "ivec2 i = ivec2(corner);",
+     "ivec2 i = ivec2(corner);\n    wrap = 1 - wrap;", None),
+]
 
 # 03_prefiltering's mutants are in tests/prefiltering/test_mutants.py (public tests alone must kill them).
-KILLS: dict[str, list[bool]] = {}
-ALL = [(a, name, FILE[a], old, new, says) for a, name, old, new, says in MUTANTS]
+KILLS: dict[str, list[str]] = {}  # assignment → each mutant's kind of hint
+ALL = [(a, name, FILE[a], old, new, says) for a, name, old, new, says in MUTANTS + NEUTRAL_MUTANTS]
 
 
 PUBLIC_KILL = {"01_mapping", "02_reconstruction"}  # their mistakes must show in the shipped tests
-DIAGNOSED = {"01_mapping", "02_reconstruction"}  # the judge's diagnosis ("likely mistake") must name it
-
-
-def names_it(assignment: str, message: str, says: str) -> bool:
-    """The message names the mutant's mistake: as its likely mistake where the judge diagnosed one (so no
-    other mistake's hint is given first), else anywhere (a neutral hint, a render)."""
-    likely = [line for line in message.splitlines() if "likely mistake" in line]
-    return says in (likely[0] if likely and assignment in DIAGNOSED else message)
 
 
 def _mutant_files(assignment: str, file: str, old: str, new: str) -> dict[str, str]:
@@ -164,13 +174,19 @@ def test_mutant_is_killed(graded, assignment, name, file, old, new, says):
     assert (SOLUTIONS / assignment / file).read_text().count(old) >= 1, f"the mutation no longer applies: {old!r}"
     # where the public tests must kill it, only they run (hidden tests could not count)
     r = graded(assignment, files=_mutant_files(assignment, file, old, new), hidden=assignment not in PUBLIC_KILL)
-    failed = [o for o in r.outcomes if o.status in ("failed", "error")]
-    pointed = [o for o in failed if names_it(assignment, o.message, says)
-               and (assignment not in PUBLIC_KILL or not o.hidden)]
-    KILLS.setdefault(assignment, []).append(bool(pointed))
-    assert failed, f"mutant {name!r} survived: every test passed"
-    assert pointed, f"mutant {name!r} failed {[o.nodeid for o in failed]}, but no public test's message says " \
-        f"{says!r}:\n" + "\n".join(o.message for o in failed)
+    failed = [o for o in r.outcomes if o.status in ("failed", "error") and not o.hidden]
+    assert failed, f"mutant {name!r} survived: every public test passed"
+    # a hint names the mistake made or none (benchmarks/hint_precision.py: the table in the READMEs)
+    wrong = wrong_names(failed, says)
+    assert not wrong, f"mutant {name!r} was told another mistake: {wrong}"
+    kind = hint_kind(r.outcomes, Mutant(assignment, name, says, ()))
+    KILLS.setdefault(assignment, []).append(kind)
+    if says is None:
+        assert kind == "neutral" and any("no known mistake explains" in o.message for o in failed), \
+            "\n".join(o.message for o in failed)
+    else:  # the judge's name, or a render's message that says it
+        assert kind == "named", f"mutant {name!r}: no public test names {says!r}:\n" + \
+            "\n".join(o.message for o in failed)
 
 
 # A mistake on a whole class of valid inputs (issue 8: a quadrant, negative coordinates, one wrap mode, the
@@ -202,13 +218,14 @@ def test_whole_class_mistake_loses_half(graded, assignment, name, file, old, new
 
 
 def test_kill_rate_printed():
-    """Runs after the mutants (file order): the kill rate per assignment."""
-    for assignment, kills in sorted(KILLS.items()):
-        print(f"\nkill rate {assignment}: {sum(kills)}/{len(kills)} ({100 * sum(kills) / len(kills):.0f} %)")
+    """Runs after the mutants (file order): the hints per assignment (named right, neutral, named wrong)."""
+    for assignment, kinds in sorted(KILLS.items()):
+        print(f"\n{assignment}: {len(kinds)} mutants killed: {kinds.count('named')} named, "
+              f"{kinds.count('neutral')} neutral, {kinds.count('wrong')} named wrong")
 
 
 def _mutant(name: str) -> tuple[str, str, str, str]:
-    assignment, _, old, new, _ = next(m for m in MUTANTS if m[1] == name)
+    assignment, _, old, new, _ = next(m for m in MUTANTS + NEUTRAL_MUTANTS if m[1] == name)
     return assignment, FILE[assignment], old, new
 
 
