@@ -4,15 +4,15 @@ oracles (`oracles.load("antialiasing")`), on samples the tests build, with the u
 The sample patterns are random: the grader never compares them with the solution's stream. It checks what every
 correct pattern satisfies — the shape, [0, 1)², one sample per stratum (jittered), the regular grid's centres — and
 the distribution statistically, on fixed seeds, at significance ALPHA for each statistic: uniformity inside the
-strata (jittered) or over the pixel (random) by Kolmogorov–Smirnov on each axis and a χ² over cells, and
-independence from pixel to pixel by a χ² of the (sample index, cell) contingency table across pixels (the same
-jitter in every pixel fails it). A correct pattern fails one statistic with probability ALPHA; the seeds are
-fixed, so a submission's verdict does not change from run to run.
+strata (jittered) or over the pixel (random), independence between pixels, between the samples of one pixel and
+between x and y (judge_pattern lists them; each failure names the one it measured). A correct pattern fails one
+statistic with probability ALPHA; the seeds are fixed, so a submission's verdict does not change from run to run.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -46,15 +46,6 @@ def chi2_sf(x: float, dof: int) -> float:
     return 0.5 * math.erfc(z / math.sqrt(2.0))
 
 
-def chi2_cells(table: np.ndarray) -> tuple[float, int, float]:
-    """χ² of counts `table` (rows, cells) against the same expectation in every cell: (χ², dof, p)."""
-    table = np.asarray(table, np.float64)
-    expected = table.sum(axis=1, keepdims=True) / table.shape[1]
-    x = float(((table - expected) ** 2 / expected).sum())
-    dof = table.shape[0] * (table.shape[1] - 1)
-    return x, dof, chi2_sf(x, dof)
-
-
 def chi2_independence(table: np.ndarray) -> tuple[float, int, float]:
     """χ² of a contingency table (rows, cells) against independence of row and cell (each cell's expectation from
     its row's and its column's totals): (χ², dof, p). Non-uniform but independent rows pass it."""
@@ -81,29 +72,71 @@ def _per_index_table(u: np.ndarray) -> np.ndarray:
 # --- the patterns ---------------------------------------------------------------------------------------------
 
 
-def judge_pattern(name: str, got, n: int, pixels: int) -> str:
-    """'' when `got` is a correct `name` pattern (regular, jittered, random) of n (n² for the grids, n for random)
-    samples in each of `pixels` pixels, else one message naming the mistake."""
+# What each check of a pattern measured (the hint follows from which one failed; the class report counts these).
+SHAPE = "the pattern's shape"
+RANGE = "positions in [0, 1)²"
+CENTRES = "the regular grid's stratum centres"
+STRATIFIED = "stratification: one sample per stratum"
+SAME_PATTERN = "the same pattern in every pixel"
+BETWEEN_PIXELS = "independence between pixels"
+WITHIN_PIXEL = "independence between the samples of one pixel"
+UNIFORM = "uniformity"
+X_AND_Y = "independence between x and y"
+PAIR_BINS = 8  # bins per axis of the within-pixel test's (sample 2k, sample 2k + 1) table
+
+
+@dataclass(frozen=True)
+class PatternVerdict:
+    """What judge_pattern found: the check that failed (one of the names above; '' when every check passed) and
+    the message for the student."""
+    test: str = ""
+    message: str = ""
+
+    def __bool__(self) -> bool:
+        return bool(self.test)
+
+
+def _pair_table(u: np.ndarray, axis: int) -> np.ndarray:
+    """(PAIR_BINS, PAIR_BINS): over every pixel, how often sample 2k falls in bin a and sample 2k + 1 in bin b
+    along `axis` (disjoint pairs: independent under the hypothesis, so the χ² holds)."""
+    pairs = u.shape[1] // 2
+    bins = np.clip(np.floor(u[:, : 2 * pairs, axis] * PAIR_BINS).astype(int), 0, PAIR_BINS - 1)
+    first, second = bins[:, 0::2].ravel(), bins[:, 1::2].ravel()
+    return np.bincount(first * PAIR_BINS + second, minlength=PAIR_BINS ** 2).reshape(PAIR_BINS, PAIR_BINS)
+
+
+def judge_pattern(name: str, got, n: int, pixels: int) -> PatternVerdict:
+    """A PatternVerdict naming the first check `got` fails as a `name` pattern (regular, jittered, random) of n (n²
+    for the grids, n for random) samples in each of `pixels` pixels; an empty one when it passes them all.
+
+    The checks, in this order, each at significance ALPHA where it is statistical: the shape; the range; the
+    regular grid's centres; stratification (one sample per stratum, jittered); the same pattern in every pixel
+    (exactly); independence between pixels (χ² of the (sample index, cell) table across pixels: where sample k
+    lands must not depend on k); independence between the samples of one pixel (χ² of sample 2k's bin against
+    sample 2k + 1's, along x and along y: one offset shared by every stratum of a pixel fails it, though each
+    sample alone is uniform); uniformity (Kolmogorov–Smirnov along x and along y, inside the strata for
+    jittered); independence between x and y (χ² of the (x bin, y bin) table of all samples). A dependence is
+    tested before uniformity: a pattern whose samples repeat each other is not a sample of the uniform law, and
+    the uniformity tests would blame the distribution for it."""
     count = n if name == "random" else n * n
     what = f"{name}_pattern({n}, {pixels}, seed)"
     got = np.asarray(got, np.float64)
     if got.shape != (pixels, count, 2):
-        return f"{what} has shape {got.shape}, expected ({pixels}, {count}, 2): (pixels, samples, (x, y))"
+        return PatternVerdict(SHAPE, f"{what}: {SHAPE} is {got.shape}, expected ({pixels}, {count}, 2): (pixels, "
+                                     "samples, (x, y))")
     if not np.isfinite(got).all() or (got < 0).any() or (got >= 1).any():
         p, k, _ = np.argwhere(~np.isfinite(got) | (got < 0) | (got >= 1))[0]
-        return f"{what}: pixel {p} sample {k} is {tuple(got[p, k])}: positions are finite and in [0, 1)² (1 excluded)"
+        return PatternVerdict(RANGE, f"{what}: pixel {p} sample {k} is ({got[p, k, 0]:.17g}, {got[p, k, 1]:.17g}): "
+                                     f"{RANGE} only, finite (1 excluded)")
     if name == "regular":
         want = oracle.regular_grid(n)  # sorted by (x, y)
         for p in range(pixels):
             have = got[p][np.lexsort((got[p][:, 1], got[p][:, 0]))]
             if np.abs(have - want).max() > 1e-9:
-                return (f"{what}: pixel {p} has {tuple(np.round(have[0], 4))}…, expected the {n}×{n} stratum centres "
-                        f"((i + ½)/n, (j + ½)/n), e.g. {tuple(want[0])} (any order)")
-        return ""
-    if pixels > 1 and (got == got[:1]).all():
-        return (f"{what}: the same jitter in every pixel: every pixel's samples are at the same positions; draw "
-                f"them afresh for each pixel (the rng's stream, not a pattern repeated), or the error turns into a "
-                f"regular pattern again")
+                return PatternVerdict(CENTRES, f"{what}: pixel {p} has ({have[0, 0]:.4g}, {have[0, 1]:.4g})…, "
+                                               f"expected {CENTRES}, the {n}×{n} ((i + ½)/n, (j + ½)/n), e.g. "
+                                               f"({want[0, 0]:g}, {want[0, 1]:g}) (any order)")
+        return PatternVerdict()
     if name == "jittered":
         strata = np.clip(np.floor(got * n).astype(int), 0, n - 1)
         index = strata[..., 1] * n + strata[..., 0]
@@ -111,41 +144,59 @@ def judge_pattern(name: str, got, n: int, pixels: int) -> str:
             counts = np.bincount(index[p], minlength=n * n)
             if (counts != 1).any():
                 full, empty = int(np.argmax(counts)), int(np.argmin(counts))
-                return (f"{what}: a sample outside its stratum: pixel {p} has {counts[full]} samples in stratum "
-                        f"({full % n}, {full // n}) and none in ({empty % n}, {empty // n}): one sample per stratum, "
-                        f"stratum (i, j) = [i/n, (i+1)/n) × [j/n, (j+1)/n), jittered inside it only")
+                return PatternVerdict(STRATIFIED, f"{what}: {STRATIFIED} fails: a sample outside its stratum: pixel "
+                                      f"{p} has {counts[full]} samples in stratum ({full % n}, {full // n}) and none "
+                                      f"in ({empty % n}, {empty // n}): stratum (i, j) = [i/n, (i+1)/n) × [j/n, "
+                                      "(j+1)/n), jittered inside it only")
         u = got * n - strata  # the position inside the stratum, in [0, 1)²
         order = np.argsort(index, axis=1)
         u = np.take_along_axis(u, order[..., None], axis=1)  # sorted by stratum: column k is stratum k
-        where = "inside its stratum"
+        where, each = "inside its stratum", "stratum"
     else:
         u = got
-        where = "over the pixel"
-    if pixels >= 5 * CELLS * CELLS and u.shape[1] > 1:  # first: a dependent pattern may still be uniform overall
+        where, each = "over the pixel", "sample"
+    if pixels > 1 and (got == got[:1]).all():
+        return PatternVerdict(SAME_PATTERN, f"{what}: {SAME_PATTERN}: every pixel's samples are at the same "
+                                            "positions; draw them afresh for each pixel (the rng's stream, not a "
+                                            "pattern repeated), or the error turns into a regular pattern again")
+    if pixels >= 5 * CELLS * CELLS and u.shape[1] > 1:
         x, dof, p = chi2_independence(_per_index_table(u))
         if p < ALPHA:
             why = ("random samples are independent of their index: no strata, no order" if name == "random" else
                    "close to the same jitter in every pixel; draw each pixel's samples afresh")
-            return (f"{what}: the pixels' samples are not independent (χ² = {x:.1f}, {dof} degrees of freedom, "
-                    f"p = {p:.2g} < {ALPHA:g}: where sample k lands depends on k across pixels): {why}")
+            return PatternVerdict(BETWEEN_PIXELS, f"{what}: {BETWEEN_PIXELS} fails (χ² = {x:.1f}, {dof} degrees of "
+                                  f"freedom, p = {p:.2g} < {ALPHA:g}: where sample k lands depends on k across "
+                                  f"pixels): {why}")
+    if u.shape[1] > 1 and pixels * (u.shape[1] // 2) >= 5 * PAIR_BINS ** 2:
+        for axis, label in ((0, "x"), (1, "y")):
+            x, dof, p = chi2_independence(_pair_table(u, axis))
+            if p < ALPHA:
+                return PatternVerdict(WITHIN_PIXEL, f"{what}: {WITHIN_PIXEL} fails along {label} (χ² of {each} "
+                                      f"2k's position {where} against {each} 2k + 1's, {x:.1f}, {dof} degrees of "
+                                      f"freedom, p = {p:.2g} < {ALPHA:g}): each {each}'s position is drawn on its "
+                                      f"own, not shared with the pixel's other {each}s")
     for axis, label in ((0, "x"), (1, "y")):
         d, p = ks_uniform(u[..., axis])
         if p < ALPHA:
-            return (f"{what}: the positions are not uniform {where} along {label} (Kolmogorov–Smirnov D = {d:.3g}, "
-                    f"p = {p:.2g} < {ALPHA:g}): each sample is uniform {where}")
-    x, dof, p = chi2_cells(np.bincount(_cell(u).ravel(), minlength=CELLS * CELLS)[None])
+            return PatternVerdict(UNIFORM, f"{what}: {UNIFORM} fails: the positions are not uniform {where} along "
+                                  f"{label} (Kolmogorov–Smirnov D = {d:.3g}, p = {p:.2g} < {ALPHA:g}): each sample "
+                                  f"is uniform {where}")
+    cells = _cell(u).ravel()
+    x, dof, p = chi2_independence(np.bincount(cells, minlength=CELLS * CELLS).reshape(CELLS, CELLS))
     if p < ALPHA:
-        return (f"{what}: the positions are not uniform {where} (χ² = {x:.1f} over {CELLS}×{CELLS} cells, {dof} "
-                f"degrees of freedom, p = {p:.2g} < {ALPHA:g}): x and y uniform and independent")
-    return ""
+        return PatternVerdict(X_AND_Y, f"{what}: {X_AND_Y} fails (χ² of the {CELLS}×{CELLS} (y bin, x bin) table, "
+                              f"{x:.1f}, {dof} degrees of freedom, p = {p:.2g} < {ALPHA:g}): x and y are drawn "
+                              "independently")
+    return PatternVerdict()
 
 
 def check_pattern(call, name: str, n: int, pixels: int, seed: int) -> np.ndarray:
-    """The student's pattern hook on (n, pixels, seed) in the runner, judged; ProbeFailure naming the mistake."""
+    """The student's pattern hook on (n, pixels, seed) in the runner, judged; ProbeFailure naming the check that
+    failed (what it measured)."""
     got = call("patterns.py", f"{name}_pattern", n, pixels, seed)[0]
-    message = judge_pattern(name, got, n, pixels)
-    if message:
-        raise ProbeFailure(message)
+    verdict = judge_pattern(name, got, n, pixels)
+    if verdict:
+        raise ProbeFailure(verdict.message, mistakes=(verdict.test,))
     return np.asarray(got)
 
 

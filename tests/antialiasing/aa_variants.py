@@ -65,7 +65,9 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "jitter outside its stratum": (P, [(JITTER, "jitter = generator.random((pixels, n * n, 2)) * 2.0")],
                                    "outside its stratum"),
     "the same jitter in every pixel": (P, [(JITTER, "jitter = np.broadcast_to(generator.random((n * n, 2)), (pixels, n * n, 2))")],
-                                       "same jitter in every pixel"),
+                                       "same pattern in every pixel"),
+    "one offset shared by every stratum of a pixel": (P, [(JITTER, "jitter = generator.random((pixels, 1, 2))")],
+                                                      "independence between the samples of one pixel"),
     "regular grid at the strata's corners": (P, [("    c = (np.arange(n) + 0.5) / n", "    c = np.arange(n) / n")],
                                              "stratum centres"),
     "random samples stratified (jitter)": (P, [(

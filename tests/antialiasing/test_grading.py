@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import pytest
 
+from benchmarks.hint_precision import wrong_names
+
 import aa_variants as v  # beside this file
 
 pytestmark = pytest.mark.gl
@@ -43,6 +45,7 @@ def test_mutants_lose_public_points_with_their_hints(grade_06, tmp_path, names):
         failed = [o for o in tests if o.status in ("failed", "error")]
         phrase = v.MUTANTS[name][2]
         KILLS[name] = any(phrase in o.message for o in failed)
+        missed += [f"{name!r} was told another mistake: {h}" for h in wrong_names(failed, phrase)]
         if not KILLS[name]:
             missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
                                           if failed else "passed every public test of its hook"))

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from autograder import antialiasing as aa
 from autograder.antialiasing import ALPHA, chi2_sf, judge_pattern, ks_uniform
 from framework.hooks import SOLUTIONS, load_python
 
@@ -28,9 +29,9 @@ def test_p_values_agree_with_scipy():
 
 @pytest.mark.parametrize("name,n", [("jittered", 2), ("jittered", 4), ("random", 16), ("random", 1)])
 def test_the_solution_passes_on_many_seeds(name, n):
-    """At α = 1e-4 each of the 4 statistics rejects a correct pattern once in 10,000: about 0.04 % of seeds. Measured
-    on seeds 0 … 999: 1 rejected (seed 248) for jittered 4×4 and random 16, none for jittered 2×2; at α = 1e-3, 2
-    (105, 248). Seeds 0 … 199 here, and the grader's own (11, 12, 41 … 43) are among the accepted."""
+    """At α = 1e-4 each of the 6 statistics rejects a correct pattern once in 10,000: about 0.06 % of seeds. Measured
+    with 4 statistics on seeds 0 … 999: 1 rejected (seed 248) for jittered 4×4 and random 16, none for jittered 2×2;
+    at α = 1e-3, 2 (105, 248). Seeds 0 … 199 here, and the grader's own (11, 12, 41 … 43) are among the accepted."""
     make = getattr(patterns, f"{name}_pattern")
     bad = [seed for seed in range(200) if judge_pattern(name, make(n, 400, seed), n, 400)]
     assert not bad, f"{name} rejected on seeds {bad}"
@@ -41,38 +42,53 @@ def test_other_correct_generators_pass():
     halton_free = rng.permutation(16)  # strata in any order
     strata = np.stack(np.meshgrid(np.arange(4), np.arange(4)), -1).reshape(-1, 2)[halton_free]
     jittered = (strata[None] + rng.uniform(size=(400, 16, 2))) / 4
-    assert judge_pattern("jittered", jittered, 4, 400) == ""
-    assert judge_pattern("random", rng.uniform(size=(400, 9, 2)), 9, 400) == ""
+    assert not judge_pattern("jittered", jittered, 4, 400)
+    assert not judge_pattern("random", rng.uniform(size=(400, 9, 2)), 9, 400)
     c = (np.arange(3) + 0.5) / 3
     grid = np.stack(np.meshgrid(c, c, indexing="ij"), -1).reshape(-1, 2)[::-1]  # another order
-    assert judge_pattern("regular", np.broadcast_to(grid, (2, 9, 2)), 3, 2) == ""
+    assert not judge_pattern("regular", np.broadcast_to(grid, (2, 9, 2)), 3, 2)
 
 
-@pytest.mark.parametrize("case,phrase", [
-    ("x equals y", "not uniform"),
-    ("stratum centres passed as jitter", "not uniform inside its stratum"),
-    ("half the stratum", "not uniform inside its stratum"),
-    ("one pixel repeated", "same jitter in every pixel"),
-    ("a sample at 1.0", "in [0, 1)"),
-    ("pixels correlated", "not independent"),
+@pytest.mark.parametrize("case,test", [
+    ("x equals y", aa.X_AND_Y),
+    ("stratum centres passed as jitter", aa.UNIFORM),
+    ("half the stratum", aa.UNIFORM),
+    ("one pixel repeated", aa.SAME_PATTERN),
+    ("a sample at 1.0", aa.RANGE),
+    ("a stratum left empty", aa.STRATIFIED),
+    ("pixels correlated", aa.BETWEEN_PIXELS),
+    ("one offset shared by every stratum of a pixel", aa.WITHIN_PIXEL),
+    ("one offset shared by every random sample of a pixel", aa.WITHIN_PIXEL),
 ])
-def test_wrong_patterns_are_rejected_by_name(case, phrase):
+def test_wrong_patterns_are_rejected_by_what_they_fail(case, test):
+    """Each wrong pattern fails the check that measures its mistake, first: the hint follows from it (a shared
+    offset leaves every sample uniform: the uniformity tests must not be the ones to fail)."""
     rng = np.random.default_rng(9)
     strata = np.stack(np.meshgrid(np.arange(4), np.arange(4)), -1).reshape(-1, 2)
     u = rng.random((400, 16, 2))
+    name = "jittered"
     if case == "x equals y":
         name, pos = "random", np.repeat(u[..., :1], 2, axis=-1)
     elif case == "stratum centres passed as jitter":
-        name, pos = "jittered", np.broadcast_to((strata + 0.5) / 4, (400, 16, 2)) + rng.normal(0, 1e-3, (400, 16, 2))
+        pos = np.broadcast_to((strata + 0.5) / 4, (400, 16, 2)) + rng.normal(0, 1e-3, (400, 16, 2))
     elif case == "half the stratum":
-        name, pos = "jittered", (strata + 0.5 * u) / 4
+        pos = (strata + 0.5 * u) / 4
     elif case == "one pixel repeated":
-        name, pos = "jittered", np.broadcast_to((strata + u[:1]) / 4, (400, 16, 2))
+        pos = np.broadcast_to((strata + u[:1]) / 4, (400, 16, 2))
     elif case == "a sample at 1.0":
         name, pos = "random", u.copy()
         pos[3, 2, 0] = 1.0
-    else:  # 100 patterns shared by 4 pixels each: uniform overall, not independent between pixels
-        name, pos = "jittered", np.repeat((strata + u[:100]) / 4, 4, axis=0)
-    message = judge_pattern(name, np.clip(pos, 0, 0.999999), 4 if name == "jittered" else 16, 400) \
-        if case != "a sample at 1.0" else judge_pattern(name, pos, 16, 400)
-    assert phrase in message
+    elif case == "a stratum left empty":
+        pos = (strata + u) / 4
+        pos[7, 0] = pos[7, 1]
+    elif case == "pixels correlated":  # 100 patterns shared by 4 pixels each: uniform overall
+        pos = np.repeat((strata + u[:100]) / 4, 4, axis=0)
+    elif case == "one offset shared by every stratum of a pixel":
+        pos = (strata + u[:, :1]) / 4
+    else:
+        name, pos = "random", np.broadcast_to(u[:, :1], u.shape)
+    if case != "a sample at 1.0":
+        pos = np.clip(pos, 0, 0.999999)
+    verdict = judge_pattern(name, pos, 4 if name == "jittered" else 16, 400)
+    assert verdict.test == test, verdict.message
+    assert test in verdict.message

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import pytest
 
+from benchmarks.hint_precision import wrong_names
+
 import bump_variants as variants  # beside this file
 
 pytestmark = pytest.mark.gl
@@ -57,6 +59,7 @@ def test_mutants_lose_public_points_with_their_hints(grade_04, tmp_path, names):
         failed = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(tests)
                   and o.status in ("failed", "error")]
         KILLS[name] = any(phrase in o.message for o in failed)
+        missed += [f"{name!r} was told another mistake: {h}" for h in wrong_names(failed, phrase)]
         if not KILLS[name]:
             missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
                                           if failed else f"passed every public {tests}"))

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import pytest
 
+from benchmarks.hint_precision import wrong_names
+
 from tests.environment.env_support import write_hooks
 
 pytestmark = pytest.mark.gl
@@ -56,6 +58,7 @@ def test_mutants_lose_public_points_with_their_hints(grade_05, tmp_path, names):
         family, _, phrase = MUTANTS[name]
         failed = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(FAMILIES[family])
                   and o.status in ("failed", "error")]
+        missed += [f"{name!r} was told another mistake: {h}" for h in wrong_names(failed, phrase)]
         if not any(phrase in o.message for o in failed):
             missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600]
                                                                                                for o in failed)

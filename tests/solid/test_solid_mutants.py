@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import pytest
 
+from benchmarks.hint_precision import wrong_names
+
 from solid_files import edited  # beside this file
 
 pytestmark = pytest.mark.gl
@@ -46,6 +48,7 @@ def test_mutants_lose_public_points_with_their_hints(grade_07, tmp_path, names):
         _, tests, phrase = MUTANTS[name]
         judged = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(tests)]
         failed = [o for o in judged if o.status in ("failed", "error")]
+        missed += [f"{name!r} was told another mistake: {h}" for h in wrong_names(failed, phrase)]
         if not any(phrase in o.message for o in failed):
             missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
                                           if failed else "passed every public test of its hook"))
