@@ -92,3 +92,33 @@ def test_repeated_inputs_are_shown_once():
     p = np.array([[0.0, 0.0, 1.0]] * 5 + [[1.0, 0.0, 0.0]])  # the pole five times
     v = judge("sphere_uv", exp, np.ones((6, 2)), np.zeros(6, bool), {"p": p})
     assert v.message.count("at p=(0, 0, 1)") == 1 and v.message.count("at p=(1, 0, 0)") == 1
+
+
+def test_a_mistake_that_explains_part_of_the_wrong_rows_is_not_named():
+    """v upside down on the second row, v off by 0.2 on the others: the flip explains 1 of 3 wrong rows (under
+    COVER): neutral, with the wrong component counted."""
+    got = VALUE.copy()
+    got[:, 1] += 0.2
+    got[1, 1] = 1 - VALUE[1, 1]
+    v = verdict(got)
+    assert v.diagnosis == ()
+    assert "no known mistake explains them (3 wrong inputs): wrong v on 3" in v.message
+
+
+def test_two_mistakes_the_inputs_cannot_tell_apart_are_not_named():
+    exp = expectation()
+    same = np.stack([VALUE[:, 0], 1 - VALUE[:, 1]], 1)
+    twins = (mistake(exp, "v measured from the top", same), mistake(exp, "v mirrored by hand", same))
+    exp = Expectation(value=exp.value, low=exp.low, high=exp.high, period=exp.period, components=exp.components,
+                      mistakes=twins)
+    v = judge("sphere_uv", exp, same, np.zeros(3, bool), {"p": np.arange(3.0)})
+    assert not v.passed and v.diagnosis == (), v.message
+
+
+def test_a_mistake_contradicted_where_the_submission_is_right_is_not_named():
+    """u mirrored predicts a wrong u on every row; the output is wrong like it on one row only, right on the
+    two others: the formula it follows is another one."""
+    got = VALUE.copy()
+    got[0, 0] = 1 - VALUE[0, 0]
+    v = verdict(got)
+    assert v.diagnosis == (), v.message

@@ -1,6 +1,7 @@
 """A test per hint, without GL: for every known mistake of every 01/02 hook, an output that follows that wrong
 formula is rejected on the public tests' targeted inputs alone (their random rows left out: a mistake must not
-be caught by chance) and the judge names that mistake first, not another one."""
+be caught by chance) and the judge names that mistake first, not another one; made on part of its inputs, it is
+named or the hint is neutral, never another mistake; mistakes the judge does not know get a neutral hint."""
 
 from __future__ import annotations
 
@@ -60,3 +61,39 @@ def test_the_right_value_matches_no_mistake(hook):
     exp = CASES[hook]()
     v = judge(hook, exp, exp.value, np.zeros(len(exp.value), bool), {"row": np.arange(len(exp.value))})
     assert v.passed and v.diagnosis == ()
+
+
+@pytest.mark.parametrize("hook", sorted(CASES))
+def test_a_mistake_made_on_part_of_its_inputs_names_no_other(hook):
+    """Each mistake followed on every other row where it shows (right elsewhere): the judge names that mistake or
+    none (neutral), never another one."""
+    exp = CASES[hook]()
+    problems = []
+    for k, m in enumerate(exp.mistakes):
+        got = following(exp, k)
+        half = np.arange(len(got)) % 2 == 0
+        got = np.where(half[:, None], got, exp.value)
+        v = judge(hook, exp, got, np.zeros(len(got), bool), {"row": np.arange(len(got))})
+        if set(v.diagnosis) - {m.hint}:
+            problems.append(f"{m.hint!r} half made, named {v.diagnosis}")
+    assert not problems, "\n".join(problems)
+
+
+def _neutral(hook: str, exp: Expectation, got: np.ndarray, says: str = "no known mistake explains") -> None:
+    v = judge(hook, exp, got, np.zeros(len(got), bool), {"row": np.arange(len(got))})
+    assert not v.passed and v.diagnosis == () and says in v.message, v.message
+
+
+def test_mistakes_the_judge_does_not_know_get_a_neutral_hint():
+    """The issue's cases: a half-turn shift is not "atan(y/x) covers half the circle", a texel off by one is not
+    "int() truncates", a NaN where any u is right is not "the y < 0 branch is missing"."""
+    atan = CASES["cylinder_uv_atan"]()
+    _neutral("cylinder_uv_atan", atan, np.stack([np.mod(atan.value[:, 0] + 0.5, 1.0), atan.value[:, 1]], 1))
+    nearest = CASES["sample_nearest"]()
+    shifted = reconstruction.expect_sample_nearest(TEX, ST2 + 1.0 / np.array([5.0, 4.0]), MODE2).value
+    _neutral("sample_nearest", nearest, shifted)
+    cylinder = CASES["cylinder_uv"]()
+    axis = cylinder.free[:, 0]
+    assert axis.any()
+    _neutral("cylinder_uv", cylinder, np.where(axis[:, None] & [True, False], np.nan, cylinder.value),
+             says="not NaN or ±inf")
