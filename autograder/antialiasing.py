@@ -78,7 +78,7 @@ RANGE = "positions in [0, 1)²"
 CENTRES = "the regular grid's stratum centres"
 STRATIFIED = "stratification: one sample per stratum"
 SAME_PATTERN = "the same pattern in every pixel"
-BETWEEN_PIXELS = "independence between pixels"
+BETWEEN_PIXELS = "independence between pixels and of the sample's index"
 WITHIN_PIXEL = "independence between the samples of one pixel"
 UNIFORM = "uniformity"
 X_AND_Y = "independence between x and y"
@@ -111,8 +111,9 @@ def judge_pattern(name: str, got, n: int, pixels: int) -> PatternVerdict:
 
     The checks, in this order, each at significance ALPHA where it is statistical: the shape; the range; the
     regular grid's centres; stratification (one sample per stratum, jittered); the same pattern in every pixel
-    (exactly); independence between pixels (χ² of the (sample index, cell) table across pixels: where sample k
-    lands must not depend on k); independence between the samples of one pixel (χ² of sample 2k's bin against
+    (exactly); independence between pixels and of the sample's index (χ² of the (sample index, cell) table
+    across pixels: where sample k lands must not depend on k, and pixels that repeat each other's patterns
+    inflate it); independence between the samples of one pixel (χ² of sample 2k's bin against
     sample 2k + 1's, along x and along y: one offset shared by every stratum of a pixel fails it, though each
     sample alone is uniform); uniformity (Kolmogorov–Smirnov along x and along y, inside the strata for
     jittered); independence between x and y (χ² of the (x bin, y bin) table of all samples). A dependence is

@@ -85,6 +85,15 @@ def _constrained(exp: Expectation) -> np.ndarray:
     return c & ~exp.free if exp.free is not None else c
 
 
+@dataclass(frozen=True)
+class _Fit:
+    mistake: int  # index into exp.mistakes
+    fit: int  # wrong rows explained less right rows contradicted
+    explained: np.ndarray  # (N,) bool
+    concerned: np.ndarray  # (N,) bool: the wrong rows on the components it compares
+    compared: np.ndarray  # (k,) bool
+
+
 def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> Diagnosis:
     """Names a known mistake (exp.mistakes) only when it is the one the submission made, as far as these inputs
     tell (a wrong name sends a student to fix code that is right: a neutral hint misleads less):
@@ -100,7 +109,10 @@ def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> Diagnosis:
       may round either way, being right does not contradict it);
     - a candidate is named unless another candidate with another hint, bearing on a common component, fits as
       well (fit: the wrong rows explained less the right rows contradicted; equal fits: the inputs cannot tell
-      them apart, neutral).
+      them apart, neutral);
+    - failing a single one, mistakes that are each consistent as above and explain disjoint sets of wrong rows
+      are named together when they explain at least COVER of the wrong rows between them and no other mistake
+      explains any one's rows as well (s and t swapped on the +Y face and on the −Y face).
 
     Several formulas may share one hint (the integer % as each GPU computes it): each is judged alone, and they
     do not make each other ambiguous."""
@@ -109,7 +121,7 @@ def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> Diagnosis:
     wrong_c = ~component_ok(exp, values) & ~ok[:, None]
     constrained = _constrained(exp)
     free_nonfinite = ~ok & ~(wrong_c & constrained).any(axis=1)  # no formula is told apart there
-    candidates: list[tuple[int, int, np.ndarray, np.ndarray]] = []  # (mistake, fit, rows explained, compared)
+    fits: list[_Fit] = []  # the consistent mistakes
     for j, m in enumerate(exp.mistakes):
         compared = ~(np.isneginf(m.low) & np.isposinf(m.high))  # (N, k)
         bears = compared & constrained
@@ -120,21 +132,33 @@ def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> Diagnosis:
         matches = mistake_matches(exp, m, values)
         concerned = ~ok & ~free_nonfinite & (wrong_c & compared).any(axis=1)  # wrong rows on m's components
         explained = concerned & shows & matches
-        if not concerned.any() or explained.sum() < COVER * concerned.sum():
-            continue
         right_here = (component_ok(exp, values) | ~bears).all(axis=1)
         certain = shows & ~mistake_matches(exp, m, exp.value)  # where the mistake cannot give the right value
         contradicted = certain & right_here & ~matches
-        if contradicted.sum() > CONTRADICT * max(int(certain.sum()), 1):
+        if not explained.any() or contradicted.sum() > CONTRADICT * max(int(certain.sum()), 1):
             continue
-        fit = int(explained.sum()) - int(contradicted.sum())
-        candidates.append((j, fit, explained, compared.any(axis=0)))
+        fits.append(_Fit(j, int(explained.sum()) - int(contradicted.sum()), explained, concerned,
+                         compared.any(axis=0)))
     hint_of = [m.hint for m in exp.mistakes]
-    named: list[tuple[int, int, np.ndarray]] = []
-    for j, fit, rows, comps in candidates:
-        rivals = [f for i, f, _, cc in candidates if hint_of[i] != hint_of[j] and (cc & comps).any()]
-        if all(f < fit for f in rivals):
-            named.append((j, fit, rows))
+
+    def rivalled(f: _Fit, rows: np.ndarray) -> bool:  # another mistake explains these rows as well
+        return any(hint_of[g.mistake] != hint_of[f.mistake] and (g.compared & f.compared).any()
+                   and int((g.explained & rows).sum()) >= int(rows.sum()) and g.fit >= f.fit for g in fits if g is not f)
+
+    singles = [f for f in fits if f.explained.sum() >= COVER * f.concerned.sum()]
+    named = [(f.mistake, f.fit, f.explained) for f in singles
+             if all(g.fit < f.fit for g in singles if hint_of[g.mistake] != hint_of[f.mistake]
+                    and (g.compared & f.compared).any())]
+    if not named:  # several mistakes, each on its own rows (two faces swapped, one axis each): together
+        wrong_rows = ~ok & ~free_nonfinite
+        covered = np.zeros(n, bool)
+        for f in sorted(fits, key=lambda f: -int(f.explained.sum())):
+            if (f.explained & covered).any() or rivalled(f, f.explained):
+                continue
+            named.append((f.mistake, f.fit, f.explained))
+            covered |= f.explained
+        if len(named) < 2 or covered.sum() < COVER * wrong_rows.sum():
+            named = []
     which = np.full(n, -1)
     for j, _, rows in sorted(named, key=lambda t: -t[1]):
         which[rows & (which < 0)] = j

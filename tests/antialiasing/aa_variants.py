@@ -63,7 +63,7 @@ VARIANTS: dict[str, tuple[str, list[tuple[str, str]]]] = {
 # name: (file, [(old, new)], a phrase the failing message must contain)
 MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "jitter outside its stratum": (P, [(JITTER, "jitter = generator.random((pixels, n * n, 2)) * 2.0")],
-                                   "outside its stratum"),
+                                   "stratification"),
     "the same jitter in every pixel": (P, [(JITTER, "jitter = np.broadcast_to(generator.random((n * n, 2)), (pixels, n * n, 2))")],
                                        "same pattern in every pixel"),
     "one offset shared by every stratum of a pixel": (P, [(JITTER, "jitter = generator.random((pixels, 1, 2))")],
@@ -73,7 +73,7 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "random samples stratified (jitter)": (P, [(
         "return np.random.default_rng(seed).random((pixels, count, 2))",
         "u = np.random.default_rng(seed).random((pixels, count, 2))\n    return (np.arange(count)[None, :, None] "
-        "+ u) / count")], "independent of their index"),
+        "+ u) / count")], "of the sample's index"),
     "filter weights not normalised": (G, [(RESOLVE_RETURN, "return vec4(max(sum, vec3(0.0)), 1.0);")],
                                       "not normalised"),
     "resolve: the pixel's own samples only": (G, [("int reach = int(floor(radius + 0.5));", "int reach = 0;")],

@@ -122,3 +122,17 @@ def test_a_mistake_contradicted_where_the_submission_is_right_is_not_named():
     got[0, 0] = 1 - VALUE[0, 0]
     v = verdict(got)
     assert v.diagnosis == (), v.message
+
+
+def test_two_mistakes_on_their_own_rows_are_named_together():
+    """s and t swapped on the +Y face and on the −Y face (each a mistake of its own): neither explains 90 % of
+    the wrong rows alone, both together do, and each is right where the other shows."""
+    value = np.array([[0.1, 0.5], [0.2, 0.6], [0.3, 0.7], [0.4, 0.8]])
+    exp = Expectation(value=value, low=value - TOL, high=value + TOL, components=("s", "t"))
+    top, bottom = np.array([True, True, False, False]), np.array([False, False, True, True])
+    swapped = value[:, ::-1]
+    plus = mistake(exp, "swapped on +Y", np.where(top[:, None], swapped, value))
+    minus = mistake(exp, "swapped on −Y", np.where(bottom[:, None], swapped, value))
+    exp = Expectation(value=value, low=exp.low, high=exp.high, components=exp.components, mistakes=(plus, minus))
+    v = judge("cube_face_uv", exp, swapped, np.zeros(4, bool), {"p": np.arange(4.0)})
+    assert set(v.diagnosis) == {"swapped on +Y", "swapped on −Y"}, v.message
