@@ -14,10 +14,12 @@ from framework.oracles.expect import (Expectation, accepts, component_name, comp
 
 MAX_EXAMPLES = 5  # failing inputs shown in a message, one per diagnosed mistake first
 MAX_CLASSES = 4  # failing input classes named in a message's first line
-# When the judge names a mistake (diagnose): it must explain at least COVER of the wrong inputs it bears on, be
-# contradicted by at most CONTRADICT of the inputs where it predicts a wrong value (the submission was right there:
-# a float32 tie may round either way), and no other known mistake may explain as many of them.
-COVER = 0.9
+# When the judge names a mistake (diagnose): it explains at least COVER of the wrong inputs it bears on (three
+# quarters: the rest may be a second mistake's, or inputs where the wrong formula's float64 model and a float32
+# implementation of it part, a clamp at level 0), the submission was right on at most CONTRADICT of the inputs where
+# it predicts a wrong value (a tenth: float32 ties, denormals flushed to zero), and no other known mistake fits as
+# well. Measured on the project's mutants: benchmarks/hint_precision.py.
+COVER = 0.75
 CONTRADICT = 0.1
 
 

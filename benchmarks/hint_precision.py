@@ -8,7 +8,8 @@ hook said is put in one of four kinds:
 - wrong: the judge named another mistake for it (what this table must keep at 0);
 - survived: every test of its hook passed.
 
-A mutant whose mistake is not in the judge's list has no phrase (None): named is impossible, neutral is right.
+A mutant whose mistake is not in the judge's list has no phrase (None, or NEUTRAL in the suites that look for a
+phrase in the message): named is impossible, neutral is right.
 
     .venv/bin/python -m benchmarks.hint_precision [ASSIGNMENT ...]   # the table (a few minutes for all seven)
 """
@@ -26,6 +27,7 @@ from typing import Callable, Iterable
 
 ROOT = Path(__file__).resolve().parent.parent
 KINDS = ("named", "neutral", "wrong", "survived")
+NEUTRAL = "no known mistake explains"  # the judge's neutral line: the phrase of a mutant it must not name
 
 
 @dataclass(frozen=True)
@@ -46,13 +48,15 @@ class Suite:
     write: Callable[[Path, list[str]], Path]  # (folder, mutant names) → the submission's folder
 
 
-def kind(outcomes, mutant: Mutant) -> str:
-    """What the tests of the mutant's hook said about it (one of KINDS)."""
+def kind(outcomes, mutant: Mutant, alongside: tuple[Mutant, ...] = ()) -> str:
+    """What the tests of the mutant's hook said about it (one of KINDS); `alongside`: the other mutants of its
+    submission, whose mistakes its tests may also be told where they share a test."""
     judged = [o for o in outcomes if not mutant.tests or o.nodeid.split("::")[-1].startswith(mutant.tests)]
     failed = [o for o in judged if o.status in ("failed", "error")]
     if not failed:
         return "survived"
-    if wrong_names(failed, mutant.says):
+    shared = tuple(p for m in alongside if set(m.tests) & set(mutant.tests) for p in _phrases(m.says))
+    if wrong_names(failed, _phrases(mutant.says) + shared):
         return "wrong"
     says = _phrases(mutant.says)
     if any(p in h for o in failed for h in o.mistakes for p in says) or \
@@ -62,7 +66,7 @@ def kind(outcomes, mutant: Mutant) -> str:
 
 
 def _phrases(says: str | tuple[str, ...] | None) -> tuple[str, ...]:
-    return () if says is None else (says,) if isinstance(says, str) else says
+    return () if says is None or says == NEUTRAL else (says,) if isinstance(says, str) else says
 
 
 def wrong_names(failed: Iterable, says: str | tuple[str, ...] | None) -> list[str]:
@@ -162,7 +166,8 @@ def measure(suite: Suite, sandbox, scratch: Path) -> dict[str, str]:
     for k, names in enumerate(suite.groups):
         folder = suite.write(scratch / f"{suite.assignment}_{k}", names)
         result = grade(suite.assignment, folder, hidden=False, sandbox=sandbox, artifacts=scratch / "artifacts")
-        kinds.update({n: kind(result.outcomes, suite.mutants[n]) for n in names})
+        kinds.update({n: kind(result.outcomes, suite.mutants[n], tuple(suite.mutants[m] for m in names if m != n))
+                      for n in names})
     return kinds
 
 

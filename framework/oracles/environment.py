@@ -157,7 +157,10 @@ def expect_cube_face_uv(R, pick: int = 0) -> Expectation:
     positives = np.array([0, 3, 1, 4, 2, 5])[face]  # GL face f written at its place in +X, +Y, +Z, −X, −Y, −Z
     ma_signed = r[np.arange(n), [TABLE[f][0] for f in face]]
     sgn = np.sign(ma_signed)[:, None]
+    one_pair = [np.where(face // 2 == axis, pairs, face) for axis in range(3)]  # one axis's two faces swapped
     mistakes = [mistake(exp, FACE_PAIRS, np.column_stack([pairs, value[:, 1:]]), compared=[0]),
+                *(mistake(exp, f"{FACE_PAIRS} (the ±{AXES[axis].upper()} faces are swapped here)",
+                          np.column_stack([one_pair[axis], value[:, 1:]]), compared=[0]) for axis in range(3)),
                 mistake(exp, FACE_POSITIVES, np.column_stack([positives, value[:, 1:]]), compared=[0]),
                 mistake(exp, ST_ALL, np.column_stack([face, _st_variant(r, face, None, "swap")]), compared=[1, 2])]
     for f in range(6):

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from benchmarks.hint_precision import NEUTRAL
 from framework.hooks import SOLUTIONS
 
 SOLUTION_DIR = SOLUTIONS / "06_antialiasing"
@@ -85,6 +86,8 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                                             "not clamped"),
     "tent of the wrong radius": (G, [(TENT, "if (kind == FILTER_TENT) return max(0.0, 1.0 - r / (2.0 * radius));")],
                                  "tent's radius is wrong"),
+    "tent squared": (G, [(TENT, "if (kind == FILTER_TENT) return pow(max(0.0, 1.0 - r / radius), 2.0);")],
+                     NEUTRAL),  # not in the judge's list: a neutral hint
     "Gaussian with σ for σ²": (G, [(GAUSS, "return r <= radius ? exp(-r * r / (2.0 * sigma)) : 0.0;")],
                                "2σ instead of 2σ²"),
     "box as a disc": (G, [("if (kind == FILTER_BOX) return max(abs(d.x), abs(d.y)) <= radius ? 1.0 : 0.0;",
@@ -105,8 +108,7 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
 }
 
 # Which public tests judge a mutant or a variant, by family; one of each family shares a submission (a probe calls
-# one hook; resolve_pixel calls filter_weight, but each weight mutant changes one filter, and the resolve's
-# mistakes still explain most of its wrong rows).
+# one hook; resolve_pixel calls filter_weight: groups() keeps their mutants apart).
 FAMILIES = {"patterns": ("test_regular_pattern", "test_jittered_pattern", "test_random_pattern", "test_pattern_seeded"),
             "weights": ("test_filter_weight",), "resolve": ("test_resolve_pixel",), "adaptive": ("test_adaptive_level",)}
 WEIGHT_EDITS = ("tent", "Gaussian", "box")  # names that start so edit filter_weight
@@ -122,10 +124,12 @@ def family(name: str) -> str:
 
 
 def groups(names) -> list[list[str]]:
-    """Submissions of at most one of `names` per family: the k-th of every family in submission k."""
+    """Submissions of at most one of `names` per family: the k-th of every family in submission k. A weight's and a
+    resolve's mutant never share one: resolve_pixel calls filter_weight, and two mistakes in one output are
+    explained by neither (the judge then names none)."""
     by_family: dict[str, list[str]] = {}
     for name in names:
-        by_family.setdefault(family(name), []).append(name)
+        by_family.setdefault("resolve" if family(name) == "weights" else family(name), []).append(name)
     return [[items[k] for items in by_family.values() if k < len(items)]
             for k in range(max(len(v) for v in by_family.values()))]
 

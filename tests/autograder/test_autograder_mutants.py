@@ -81,11 +81,11 @@ MUTANTS = [
      "ivec2(mod(uv * s * size, size))", "rounds up to n"),
     # 02: wrap_texel
     ("02_reconstruction", "repeat by integer %", REPEAT, "return i % n;",
-     "integer % is undefined"),
+     ("integer % is undefined", "wrap_texel's modulo is wrong for negative")),  # the samplers see a wrong repeat
     ("02_reconstruction", "repeat by (i + n) % n", REPEAT, "return (i + n) % n;",
-     "(i + n) % n"),
+     ("(i + n) % n", "wrap_texel's modulo is wrong for negative")),
     ("02_reconstruction", "repeat by |i| % n", REPEAT, "return abs(i) % n;",
-     "|i| mod n"),
+     ("|i| mod n", "wrap_texel's modulo is wrong for negative")),
     ("02_reconstruction", "wrap modes swapped", "if (mode == WRAP_CLAMP)", "if (mode == WRAP_REPEAT)",
      ("wrap modes are swapped", "the wrap mode is the wrong one")),  # the samplers see the other mode
     ("02_reconstruction", "clamp missing", "if (mode == WRAP_CLAMP) return clamp(i, ivec2(0), n - 1);", "",

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from benchmarks.hint_precision import wrong_names
+from benchmarks.hint_precision import NEUTRAL, wrong_names
 
 import bump_variants as variants  # beside this file
 
@@ -31,6 +31,8 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str, str]] = {
     "the border always wrapped": (P, [("if int(wrap) == WRAP_REPEAT:", "if True:")], "the border wrapped as",
                                   "test_height_gradients"),
     "displaced inwards": (D, [("return p + d * n;", "return p - d * n;")], "inwards", "test_displace"),
+    "displaced by half the height": (D, [("return p + d * n;", "return p + 0.5 * d * n;")], NEUTRAL, "test_displace"),
+    # (not in the judge's list: a neutral hint)
 }
 
 

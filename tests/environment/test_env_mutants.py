@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from benchmarks.hint_precision import wrong_names
+from benchmarks.hint_precision import NEUTRAL, wrong_names
 
 from tests.environment.env_support import write_hooks
 
@@ -22,10 +22,14 @@ M = "float m = 2.0 * sqrt(R.x * R.x + R.y * R.y + (R.z + 1.0) * (R.z + 1.0));"
 MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "reflecting −I": ("reflect", [(REFLECT, "return -I - 2.0 * dot(N, -I) * N;")], "reflecting −I"),
     "reflection without the factor 2": ("reflect", [(REFLECT, "return I - dot(N, I) * N;")], "factor 2 is missing"),
+    "reflection with the sign of the normal term flipped": ("reflect", [(REFLECT, "return I + 2.0 * dot(N, I) * N;")],
+                                                            "sign of the normal term"),
+    "reflection along I instead of N": ("reflect", [(REFLECT, "return I - 2.0 * dot(N, I) * I;")],
+                                        NEUTRAL),  # not in the judge's list: a neutral hint
     "faces in the wrong order": ("cube", [("face = R.x >= 0.0 ? 0.0 : 1.0;", "face = R.x >= 0.0 ? 1.0 : 0.0;")],
                                  "faces in the wrong order"),
-    "s and t swapped on the +Y face": ("cube", [(PLUS_Y, "tc = R.x;\n        sc = R.y >= 0.0 ? R.z : -R.z;")],
-                                       "s and t swapped on the +Y (2) face"),
+    "s and t swapped on the ±Y faces": ("cube", [(PLUS_Y, "tc = R.x;\n        sc = R.y >= 0.0 ? R.z : -R.z;")],
+                                        "s and t swapped on the "),  # one branch for both: two mistakes named
     "ties falling through strict >": ("cube", [("if (a.x >= a.y && a.x >= a.z) {", "if (a.x > a.y && a.x > a.z) {"),
                                                 ("} else if (a.y >= a.z) {", "} else if (a.y > a.x && a.y > a.z) {")],
                                       "a tie fell through"),
@@ -35,13 +39,14 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "sphere map: m without the + 1": ("sphere", [(M, "float m = 2.0 * sqrt(R.x * R.x + R.y * R.y + R.z * R.z);")],
                                       "m without the + 1"),
     "sphere map: the singularity not guarded": ("sphere", [("if (m == 0.0) return vec2(1.0, 0.5);", "")],
-                                                "guard the division"),
+                                                "guard"),  # the judge's NaN line, or its guard hint where the answer is constrained
 }
 # Which public tests judge a mutant: those of the hooks it breaks (autograder/tests/05_environment's names).
 FAMILIES = {"reflect": ("test_reflect_dir",), "cube": ("test_cube_face_uv",), "lookup": ("test_sample_cube",),
             "sphere": ("test_sphere_map_uv",)}
 GROUPS = [["reflecting −I", "faces in the wrong order", "sphere map: m without the + 1"],
-          ["reflection without the factor 2", "s and t swapped on the +Y face", "ties falling through strict >",
+          ["reflection with the sign of the normal term flipped"], ["reflection along I instead of N"],
+          ["reflection without the factor 2", "s and t swapped on the ±Y faces", "ties falling through strict >",
            "lookup: s and t swapped", "sphere map: the singularity not guarded"]]
 
 
@@ -58,7 +63,8 @@ def test_mutants_lose_public_points_with_their_hints(grade_05, tmp_path, names):
         family, _, phrase = MUTANTS[name]
         failed = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(FAMILIES[family])
                   and o.status in ("failed", "error")]
-        missed += [f"{name!r} was told another mistake: {h}" for h in wrong_names(failed, phrase)]
+        alike = tuple(MUTANTS[n][2] for n in names if MUTANTS[n][0] == family)  # the group's mutants of this hook
+        missed += [f"{name!r} was told another mistake: {h}" for h in wrong_names(failed, alike)]
         if not any(phrase in o.message for o in failed):
             missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600]
                                                                                                for o in failed)

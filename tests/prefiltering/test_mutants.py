@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import pytest
 
-from benchmarks.hint_precision import wrong_names
+from benchmarks.hint_precision import NEUTRAL, wrong_names
 
 import variants  # beside this file
 
@@ -25,6 +25,8 @@ HALF = "vec2 h = 0.5 * (abs(dst_dx) + abs(dst_dy)) * size;"
 MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     # mip_level
     "λ off by one level": (G, [(CLAMP, "return clamp(log2(rho) + bias + 1.0, 0.0, max_level);")], "off by +1 level"),
+    # a mistake the judge does not know: a neutral hint (which inputs, the right formula), no other mistake's name
+    "λ halved (log2 √ρ)": (G, [(CLAMP, "return clamp(0.5 * log2(rho) + bias, 0.0, max_level);")], NEUTRAL),
     "log of ρ² taken as log of ρ": (G, [(variants.RHO, "float rho = max(dot(dst_dx * size, dst_dx * size), "
                                                         "dot(dst_dy * size, dst_dy * size));")], "log2(ρ²)"),
     "missing clamp": (G, [(CLAMP, "return log2(rho) + bias;")], "the clamp is missing"),
@@ -41,13 +43,15 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                                          "GL accepts any λ"),
     # the mip samplers
     "nearest-mip level off by one": (G, [(variants.NEAREST, "float d = ceil(l + 0.5);")], "off by one"),
-    "nearest-mip ⌊λ⌋": (G, [(variants.NEAREST, "float d = floor(l);")], "off by one"),
+    # ⌊λ⌋ is λ − 1 only where frac λ ≥ ½ (the judge's "level λ − 1" would be contradicted on the rest): neutral
+    "nearest-mip ⌊λ⌋": (G, [(variants.NEAREST, "float d = floor(l);")], NEUTRAL),
     "trilinear level off by one": (G, [("float l = clamp(lambda, 0.0, q);\n    float d1",
                                         "float l = clamp(lambda + 1.0, 0.0, q);\n    float d1")], "off by one"),
     "trilinear without the blend": (G, [("float d2 = min(d1 + 1.0, q);", "float d2 = d1;")], "blend levels"),
     # RIP
     "RIP: NaN tested after max()": (G, [(RIP_NAN, "lambda = vec2(isnan(lambda.x) ? q.x : lambda.x, "
-                                                  "isnan(lambda.y) ? q.y : lambda.y);")], "NaN derivative was dropped"),
+                                                  "isnan(lambda.y) ? q.y : lambda.y);")], NEUTRAL),
+    # (its oracle formula explains 6 of the 9 wrong inputs, under three quarters: neutral)
     "RIP: u and v levels swapped": (G, [("vec2 m = max(abs(dst_dx), abs(dst_dy)) * vec2(size);",
                                          "vec2 m = max(abs(dst_dx), abs(dst_dy)).yx * vec2(size);")], "swapped"),
     "RIP: λ from the sum of the derivatives": (G, [("vec2 m = max(abs(dst_dx), abs(dst_dy)) * vec2(size);",
@@ -80,7 +84,7 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                                      "fwidth = |dFdx| + |dFdy|"),
     "seam: uv's own derivatives kept": (G, [("vec2 du = fwidth(u1) <= fwidth(u2) ? d1 : d2;",
                                               "vec2 du = vec2(dFdx(uv.x), dFdy(uv.x));")],
-                                        "own jump is still in the derivatives"),
+                                        NEUTRAL),  # its oracle formula explains 68 % of the wrong inputs: neutral
     "seam: derivatives swapped": (G, [("duv_dx = vec2(du.x, dv.x);\n    duv_dy = vec2(du.y, dv.y);",
                                        "duv_dy = vec2(du.x, dv.x);\n    duv_dx = vec2(du.y, dv.y);")], "swapped"),
     # the numpy builders

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from benchmarks.hint_precision import wrong_names
+from benchmarks.hint_precision import NEUTRAL, wrong_names
 
 from solid_files import edited  # beside this file
 
@@ -27,12 +27,15 @@ MUTANTS: dict[str, tuple[list[tuple[str, str]], tuple[str, ...], str]] = {
     "wood around the origin": ([("fract(rings * length(p.xy)", "fract(rings * length(p)")], ("test_procedure[wood]",),
                                "distance to the axis"),
     "marble not remapped": ([("return 0.5 + 0.5 * sin(", "return sin(")], ("test_procedure[marble]",), "[0, 1]"),
+    "volume without its z weight": ([(FETCH, FETCH.replace("w.x * w.y * w.z", "w.x * w.y"))], ("test_sample_volume",),
+                                    NEUTRAL),  # not in the judge's list: a neutral hint
     "clamped octaves dropped": ([("far * TEXGL_NOISE_ABS_MEAN", "far * 0.0")], ("test_turbulence",), "were dropped"),
 }
-# Submissions: no two mutants of one hook together (both turbulence mutants would meet in test_turbulence).
-GROUPS = [["turbulence without abs", "texture in world space", "volume indices swapped", "octave limit without the minus",
-           "wood around the origin", "marble not remapped"], ["octaves scaled by 2k instead of 2^k"],
-          ["clamped octaves dropped"]]
+# Submissions: no two mutants of one hook together (both turbulence mutants would meet in test_turbulence), and no
+# procedure's mutant with a turbulence one (wood and marble call turbulence: two mistakes in one output).
+GROUPS = [["turbulence without abs", "texture in world space", "volume indices swapped", "octave limit without the minus"],
+          ["wood around the origin", "marble not remapped"],
+          ["octaves scaled by 2k instead of 2^k", "volume without its z weight"], ["clamped octaves dropped"]]
 
 
 def test_groups_cover_every_mutant():
