@@ -126,7 +126,8 @@ def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> Diagnosis:
     fits: list[_Fit] = []  # the consistent mistakes
     for j, m in enumerate(exp.mistakes):
         compared = ~(np.isneginf(m.low) & np.isposinf(m.high))  # (N, k)
-        bears = compared & constrained
+        undefined = (np.isnan(m.low) | np.isnan(m.high)) & ~np.isnan(m.value)  # (a NaN value: it gives NaN there)
+        bears = compared & constrained & ~undefined
         if not bears.any():
             continue
         predicted_ok = component_ok(exp, np.where(bears, m.value, exp.value))  # m's value, where it bears
