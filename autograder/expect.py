@@ -1,7 +1,8 @@
 """Probe verdicts: an oracle's `Expectation` and the worker's values → accepted rows and a message that names
-the input, the output, the expected value or range, which component is wrong, and the mistake the output
-matches (diagnosis: the expectation's `mistakes`, the known wrong formulas evaluated on the same inputs), or a
-neutral hint when it matches none."""
+the input, the output, the expected value or range, which component is wrong, and the mistake made when the
+output follows one (diagnose: the expectation's `mistakes`, the known wrong formulas evaluated on the same inputs,
+named only when one explains the wrong rows), else a neutral hint: which components are wrong, on which input
+classes, and the right formula."""
 
 from __future__ import annotations
 
@@ -53,7 +54,7 @@ class Verdict:
     accepted: np.ndarray  # (N,) bool
     message: str
     classes: tuple[ClassResult, ...] = ()
-    diagnosis: tuple[str, ...] = ()  # the hints of the mistakes that matched rejected rows, most rows first
+    diagnosis: tuple[str, ...] = ()  # the mistakes diagnose named (none: a neutral hint), most rows first
 
     @property
     def fraction(self) -> float:
@@ -105,10 +106,10 @@ def diagnose(exp: Expectation, values: np.ndarray, ok: np.ndarray) -> Diagnosis:
     - it *explains* a wrong row where it shows and the output matches it;
     - it is a candidate when it explains at least COVER of the wrong rows it bears on (those where a compared
       component is wrong, leaving out the rows wrong only by a NaN or ±inf where any finite value is right: no
-      formula is told apart there, the message says so apart), and where it
-      shows the submission was right on at most CONTRADICT of the rows (the wrong formula predicts an error the
-      submission did not make), counting only rows where its own interval excludes the right value (where float32
-      may round either way, being right does not contradict it);
+      formula is told apart there, the message says so apart), and where it shows the submission was right on
+      at most CONTRADICT of the rows (the wrong formula predicts an error the submission did not make), counting
+      only rows where its own interval excludes the right value (where float32 may round either way, being right
+      does not contradict it) and leaving out rows where it is undefined (a NaN interval);
     - a candidate is named unless another candidate with another hint, bearing on a common component, fits as
       well (fit: the wrong rows explained less the right rows contradicted; equal fits: the inputs cannot tell
       them apart, neutral);
