@@ -1,8 +1,9 @@
 """Mutants of the 05_environment solution, one per usual mistake: each must lose points in the PUBLIC tests of its
 hook alone, with a message that names its mistake (the oracle's mistakes, named by the judge). Mutants of different
-hooks share a submission (a probe calls one hook), two submissions for the lot: sample_cube calls cube_face_uv, so
-the lookup's mutant goes with the cube's on one face only (on that face the two swaps cancel; on the other five the
-lookup's swap shows alone). Each submission's score and render metrics are printed (pytest -s)."""
+hooks share a submission (a probe calls one hook): sample_cube calls cube_face_uv, so the lookup's mutant goes with
+no cube mutant (two swaps cancel where they meet, and neither mistake would then explain the lookup's rows). Each
+submission's score and render metrics are printed (pytest -s). A mutant the judge does not know gets a neutral hint;
+none is told another mistake (two of one hook in a submission may be told each other's)."""
 
 from __future__ import annotations
 
@@ -45,9 +46,10 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
 FAMILIES = {"reflect": ("test_reflect_dir",), "cube": ("test_cube_face_uv",), "lookup": ("test_sample_cube",),
             "sphere": ("test_sphere_map_uv",)}
 GROUPS = [["reflecting −I", "faces in the wrong order", "sphere map: m without the + 1"],
-          ["reflection with the sign of the normal term flipped"], ["reflection along I instead of N"],
+          ["reflection with the sign of the normal term flipped"],
+          ["reflection along I instead of N", "lookup: s and t swapped"],
           ["reflection without the factor 2", "s and t swapped on the ±Y faces", "ties falling through strict >",
-           "lookup: s and t swapped", "sphere map: the singularity not guarded"]]
+           "sphere map: the singularity not guarded"]]
 
 
 def test_every_mutant_is_in_one_submission():
