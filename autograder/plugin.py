@@ -69,6 +69,7 @@ class Outcome:
     seconds: float = 0.0
     timed_out: bool = False  # a request or the run went past its deadline (the submission is "timed out")
     images: list[ImageRecord] = field(default_factory=list)
+    mistakes: list[str] = field(default_factory=list)  # the known mistakes its hints name (neutral ones: none)
 
 
 class Grading:
@@ -197,6 +198,8 @@ def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo):
         return
     out.status = "error" if isinstance(exc, WorkerError) else "failed"
     out.timed_out = isinstance(exc, WorkerTimeout)
+    named = [h for v in failed_verdicts for h in v.diagnosis] + list(getattr(exc, "mistakes", ()))
+    out.mistakes = list(dict.fromkeys(named))
     if isinstance(exc, (ProbeFailure, ImageFailure, WorkerError, HookError)):
         out.message = str(exc)
     elif exc is not None:

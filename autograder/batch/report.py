@@ -134,7 +134,7 @@ def class_html(assignment: str, records: list[dict], s: dict, engine: dict | Non
             f"<p>{s['students']} submissions: {statuses or 'none'}.{who}</p>"
             f"<h2>Scores</h2><table>{hist}</table><h2>Pass rate per test</h2><table>{tests}</table>"
             f"<h2>Pass rate per hook</h2><table>{hooks}</table>"
-            "<h2>Most common diagnosed mistakes</h2><p>Students whose failures the judge put down to each mistake."
+            "<h2>Most common diagnosed mistakes</h2><p>Students whose failures the judge put down to each mistake: the names its per-test hints gave (a neutral hint counts for none)."
             f"</p><table><tr><th>students</th><th>mistake</th></tr>{mistakes}</table>"
             f"<h2>Similar hook files</h2>{similar_text(s)}<table><tr><th>file</th><th>students</th>"
             f"<th>who</th><th>lowest</th></tr>{pairs}</table>"

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import multiprocessing
 import os
-import re
 import resource
 import signal
 import threading
@@ -125,7 +124,7 @@ def grade_one(job: Job) -> dict:
                                                                "status": o.status} for o in result.outcomes},
                           failing=[o.nodeid.split("::", 1)[-1] for o in result.outcomes if o.status != "passed"],
                           mistakes=[[o.nodeid.split("::", 1)[-1], hint] for o in result.outcomes
-                                    if o.status == "failed" for hint in diagnosed(o.message)],
+                                    if o.status == "failed" for hint in o.mistakes],  # the judge's names
                           timings=timings)
         except Stopped:
             shutil.rmtree(scratch, ignore_errors=True)
@@ -141,14 +140,6 @@ def grade_one(job: Job) -> dict:
         raise Stopped(_stop["signum"])
     store.commit(job.name, scratch, record)
     return record
-
-
-_LIKELY = re.compile(r"^\s*likely mistake[^:]*:\s*(.+)$", re.M)
-
-
-def diagnosed(message: str) -> list[str]:
-    """The judge's named mistakes in a failure message (its "likely mistake (…): HINT" lines), each once."""
-    return list(dict.fromkeys(m[:200] for m in _LIKELY.findall(message)))
 
 
 def _note(signum, frame) -> None:

@@ -114,7 +114,7 @@ def test_per_student_files_and_class_report(batch):
         assert f"href='students/{name}/report.html'" in page
     assert "<script src" not in page and "http" not in page.replace("http-equiv", "")  # self-contained
     assert "Graded by 2 worker(s) (local)" in page and "does not compile" in page
-    student = json.loads((out / "students" / "carol" / "results.json").read_text())
+    student = strict_json.loads((out / "students" / "carol" / "results.json").read_text())
     assert student["extra_data"]["status"] == "does not compile" and "status: does not compile" in student["output"]
     assert "Status: <b>empty</b>" in (out / "students" / "fay" / "report.html").read_text()
 

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import pytest
 
+from benchmarks.hint_precision import NEUTRAL, wrong_names
+
 import bump_variants as variants  # beside this file
 
 pytestmark = pytest.mark.gl
@@ -29,6 +31,8 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str, str]] = {
     "the border always wrapped": (P, [("if int(wrap) == WRAP_REPEAT:", "if True:")], "the border wrapped as",
                                   "test_height_gradients"),
     "displaced inwards": (D, [("return p + d * n;", "return p - d * n;")], "inwards", "test_displace"),
+    "displaced by half the height": (D, [("return p + d * n;", "return p + 0.5 * d * n;")], NEUTRAL, "test_displace"),
+    # (not in the judge's list: a neutral hint)
 }
 
 
@@ -57,6 +61,7 @@ def test_mutants_lose_public_points_with_their_hints(grade_04, tmp_path, names):
         failed = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(tests)
                   and o.status in ("failed", "error")]
         KILLS[name] = any(phrase in o.message for o in failed)
+        missed += [f"{name!r} was told another mistake: {h}" for h in wrong_names(failed, phrase)]
         if not KILLS[name]:
             missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
                                           if failed else f"passed every public {tests}"))

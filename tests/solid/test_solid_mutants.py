@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import pytest
 
+from benchmarks.hint_precision import NEUTRAL, wrong_names
+
 from solid_files import edited  # beside this file
 
 pytestmark = pytest.mark.gl
@@ -25,12 +27,15 @@ MUTANTS: dict[str, tuple[list[tuple[str, str]], tuple[str, ...], str]] = {
     "wood around the origin": ([("fract(rings * length(p.xy)", "fract(rings * length(p)")], ("test_procedure[wood]",),
                                "distance to the axis"),
     "marble not remapped": ([("return 0.5 + 0.5 * sin(", "return sin(")], ("test_procedure[marble]",), "[0, 1]"),
+    "volume without its z weight": ([(FETCH, FETCH.replace("w.x * w.y * w.z", "w.x * w.y"))], ("test_sample_volume",),
+                                    NEUTRAL),  # not in the judge's list: a neutral hint
     "clamped octaves dropped": ([("far * TEXGL_NOISE_ABS_MEAN", "far * 0.0")], ("test_turbulence",), "were dropped"),
 }
-# Submissions: no two mutants of one hook together (both turbulence mutants would meet in test_turbulence).
-GROUPS = [["turbulence without abs", "texture in world space", "volume indices swapped", "octave limit without the minus",
-           "wood around the origin", "marble not remapped"], ["octaves scaled by 2k instead of 2^k"],
-          ["clamped octaves dropped"]]
+# Submissions: no two mutants of one hook together (both turbulence mutants would meet in test_turbulence), and no
+# procedure's mutant with a turbulence one (wood and marble call turbulence: two mistakes in one output).
+GROUPS = [["turbulence without abs", "texture in world space", "volume indices swapped", "octave limit without the minus"],
+          ["wood around the origin", "marble not remapped"],
+          ["octaves scaled by 2k instead of 2^k", "volume without its z weight"], ["clamped octaves dropped"]]
 
 
 def test_groups_cover_every_mutant():
@@ -46,6 +51,7 @@ def test_mutants_lose_public_points_with_their_hints(grade_07, tmp_path, names):
         _, tests, phrase = MUTANTS[name]
         judged = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(tests)]
         failed = [o for o in judged if o.status in ("failed", "error")]
+        missed += [f"{name!r} was told another mistake: {h}" for h in wrong_names(failed, phrase)]
         if not any(phrase in o.message for o in failed):
             missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
                                           if failed else "passed every public test of its hook"))
