@@ -9,6 +9,7 @@ import numpy as np
 from autograder import oracles
 from autograder.expect import ProbeFailure
 from autograder.grids import ulp_either_side
+from framework.scene.schema import MAX_OCTAVES
 
 oracle = oracles.load("solid")
 F = np.float32
@@ -53,7 +54,19 @@ def turbulence_inputs(seed: int = 1, extent: float = 4.0) -> tuple[np.ndarray, n
     octaves = np.concatenate([octaves, rng.uniform(1.0, 6.0, 210), np.full(60, 5.0)])
     counts = np.concatenate([counts, np.repeat(["far points", "lattice points"], [210, 60])])
     kept, clamping = _kept(rng, octaves)
-    return p.astype(F), np.stack([octaves, kept], axis=1).astype(F), np.char.add(np.char.add(counts, ", "), clamping)
+    top_p, top_ok = _top_octaves(_rng(seed + 1000))
+    return (np.concatenate([p, top_p]).astype(F), np.concatenate([np.stack([octaves, kept], axis=1), top_ok]).astype(F),
+            np.concatenate([np.char.add(np.char.add(counts, ", "), clamping), np.full(len(top_p), "9 to 16 octaves")]))
+
+
+def _top_octaves(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """(p, (octaves, kept)) at the top of the contract's range (TEXGL_MAX_OCTAVES = 16, the scene's limit): 16
+    octaves with 16, 15.5, 9 and 0 kept, and octave counts from 8 to 16 with every octave kept."""
+    p = rng.uniform(-4.0, 4.0, (160, 3))
+    ok = np.concatenate([np.column_stack([np.full(80, MAX_OCTAVES), np.repeat([16.0, 15.5, 9.0, 0.0], 20)]),
+                         np.repeat(rng.uniform(8.0, 16.0, 40), 2).reshape(-1, 2),
+                         np.repeat(np.arange(9.0, 17.0).repeat(5), 2).reshape(-1, 2)])
+    return p, ok
 
 
 def check_turbulence(probe, expect, p, octaves_kept, classes=None):
@@ -108,6 +121,18 @@ def limit_inputs(seed: int = 3) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.
     octaves = np.concatenate([octaves, np.full(200, 10.0), rng.uniform(1.0, 9.0, 200)])
     classes = np.concatenate([classes, np.repeat(["powers of two", "a zero derivative", "zero derivatives"],
                                                  [200, 150, 50])])
+    # the ends: octaves up to 16 (the scene's limit) with w = 2^-k exactly (k = 12 … 20: below, at and past 16),
+    # and w from 1e-30 (every octave) to 1e30 (none)
+    ks = np.arange(12.0, 21.0)
+    w_top = np.concatenate([2.0 ** -ks, [1e-30, 1e-20, 1e20, 1e30]])
+    top_dx = np.zeros((len(w_top), 3))
+    top_dx[:, 0] = w_top
+    top_dy = top_dx[:, ::-1] * 0.5
+    top_octaves = np.concatenate([np.full(len(w_top), float(MAX_OCTAVES)), np.full(len(w_top), 15.5)])
+    rows_dx = np.concatenate([rows_dx, top_dx, -top_dy])
+    rows_dy = np.concatenate([rows_dy, top_dy, top_dx])
+    octaves = np.concatenate([octaves, top_octaves])
+    classes = np.concatenate([classes, np.full(2 * len(w_top), "up to 16 octaves, w from 1e-30 to 1e30")])
     return rows_dx.astype(F), rows_dy.astype(F), octaves.astype(F), classes
 
 

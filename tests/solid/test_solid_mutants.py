@@ -26,11 +26,17 @@ MUTANTS: dict[str, tuple[list[tuple[str, str]], tuple[str, ...], str]] = {
                                "distance to the axis"),
     "marble not remapped": ([("return 0.5 + 0.5 * sin(", "return sin(")], ("test_procedure[marble]",), "[0, 1]"),
     "clamped octaves dropped": ([("far * TEXGL_NOISE_ABS_MEAN", "far * 0.0")], ("test_turbulence",), "were dropped"),
+    # wrong only at an end of the contract (issue 18): the input class that holds that end is named
+    "turbulence capped at 8 octaves": ([("k < TEXGL_MAX_OCTAVES &&", "k < 8 &&")], ("test_turbulence",),
+                                       "9 to 16 octaves"),
+    "octave limit with w floored at 1e-4": ([("float w = max(length(dpdx), length(dpdy));",
+                                              "float w = max(max(length(dpdx), length(dpdy)), 1e-4);")],
+                                            ("test_octave_limit",), "up to 16 octaves"),
 }
 # Submissions: no two mutants of one hook together (both turbulence mutants would meet in test_turbulence).
 GROUPS = [["turbulence without abs", "texture in world space", "volume indices swapped", "octave limit without the minus",
            "wood around the origin", "marble not remapped"], ["octaves scaled by 2k instead of 2^k"],
-          ["clamped octaves dropped"]]
+          ["clamped octaves dropped"], ["turbulence capped at 8 octaves", "octave limit with w floored at 1e-4"]]
 
 
 def test_groups_cover_every_mutant():
