@@ -119,7 +119,8 @@ def expect_bump_normal(n, pu, pv, du, dv) -> Expectation:
 def bump_inputs(seed: int = 40) -> tuple[dict[str, np.ndarray], np.ndarray]:
     """Probe inputs for bump_normal, {"N", "P_u", "P_v", "d_u", "d_v"} (M rows) and a class name per row:
     zero gradients, orthonormal and scaled frames (a sphere's |P_u| = 2π r sin θ against |P_v| = π r), sheared,
-    left-handed (mirrored uvs), N interpolated off P_u × P_v, steep slopes, tiny and huge frames."""
+    left-handed (mirrored uvs), N interpolated off P_u × P_v, steep slopes, tiny and huge frames; then the ends of
+    the README's range: frames of 1e-15 and of 1e15, P_u and P_v 30 decades apart, slopes of 1e15 on a 1e-15 frame."""
     rng = np.random.default_rng(seed)
     rows: list[tuple[np.ndarray, ...]] = []
     names: list[str] = []
@@ -157,6 +158,19 @@ def bump_inputs(seed: int = 40) -> tuple[dict[str, np.ndarray], np.ndarray]:
     add("tiny frame", n, t * 1e-3, b * 2e-3, rng.uniform(-2e-3, 2e-3, m), rng.uniform(-2e-3, 2e-3, m))
     n, t, b = frames(m)
     add("huge frame", n, t * 1e3, b * 3e3, rng.uniform(-2e3, 2e3, m), rng.uniform(-2e3, 2e3, m))
+    # the ends of the contract's range, 1e-15 … 1e15 (own stream: the rows above stay as they were)
+    rng = np.random.default_rng(seed + 1000)
+    k = 16
+    n, t, b = frames(k)
+    add("1e-15 frame", n, t * 1e-15, b * 3e-15, rng.uniform(-2e-15, 2e-15, k), rng.uniform(-2e-15, 2e-15, k))
+    n, t, b = frames(k)
+    add("1e15 frame", n, t * 1e15, -b * 4e14, rng.uniform(-2e15, 2e15, k), rng.uniform(-2e15, 2e15, k))
+    n, t, b = frames(k)
+    add("P_u and P_v 30 decades apart", n, t * 1e-15, b * 1e15, rng.uniform(-1e-15, 1e-15, k),
+        rng.uniform(-1e15, 1e15, k))
+    n, t, b = frames(k)
+    add("slopes 1e15 on a 1e-15 frame", n, t * 1e-15, b * 2e-15, rng.choice([-1e15, 1e15], k) * rng.uniform(0.5, 1, k),
+        rng.uniform(-1e15, 1e15, k))
     cols = [np.concatenate(c) for c in zip(*rows)]
     inputs = {k: np.asarray(v, dtype=np.float32) for k, v in zip(("N", "P_u", "P_v", "d_u", "d_v"), cols)}
     return inputs, np.array(names)

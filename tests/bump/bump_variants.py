@@ -29,7 +29,10 @@ PADDED = """        pad = [(0, 0), (0, 0)]
 
 # One submission: a variant of each file (they do not meet: each test calls one hook, the renders use all three).
 VARIANTS: dict[str, tuple[str, list[tuple[str, str]]]] = {
-    "bump_normal as N + offset / a, then normalize": ("bump.glsl", [(RESULT, "    return normalize(N + offset / a);")]),
+    # dividing by a is legal, normalize() squaring 1e30 is not: the largest component first (the README's rule)
+    "bump_normal as N + offset / a, over its largest component, then normalize": (
+        "bump.glsl", [(RESULT, "    vec3 q = N + offset / a;\n    vec3 m = abs(q);\n"
+                               "    return normalize(q / max(m.x, max(m.y, m.z)));")]),
     "height_gradients with np.pad (wrap / edge)": ("bump.py", [(NEIGHBOURS, PADDED)]),
     "displace written d·n + p": ("displace.glsl", [("return p + d * n;", "return d * n + p;")]),
 }

@@ -26,6 +26,10 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str, str]] = {
                                                          "without the texel spacing", "test_height_gradients"),
     "central difference over one texel's spacing": (P, [(SPACING, SPACING.replace("(n / 2.0)", "n"))],
                                                     "over one texel's spacing", "test_height_gradients"),
+    # wrong only at the ends of the contract's range (issue 18): normalize() squares 1e-30 to 0 and 1e30 to ∞
+    "N' normalised without scaling it first": (G, [(variants.RESULT, "    vec3 n = abs(a) * N + sign(a) * offset;\n"
+                                                                     "    return normalize(n);")],
+                                               "1e-15 frame", "test_bump_normal"),
     "the border always wrapped": (P, [("if int(wrap) == WRAP_REPEAT:", "if True:")], "the border wrapped as",
                                   "test_height_gradients"),
     "displaced inwards": (D, [("return p + d * n;", "return p - d * n;")], "inwards", "test_displace"),

@@ -16,7 +16,7 @@ pytestmark = pytest.mark.hidden
 @pytest.mark.points(2)
 @pytest.mark.partial_credit
 def test_bump_normal_other_frames(probe, expect):
-    """bump_normal on another 576 frames of every kind"""
+    """bump_normal on another 640 frames of every kind, 1e-15 to 1e15"""
     inputs, classes = oracle.bump_inputs(seed=140)
     checks.check_bump_normal(probe, expect, inputs, classes)
 

@@ -18,8 +18,8 @@ INPUTS, CLASSES = oracle.bump_inputs(seed=40)
 @pytest.mark.points(4)
 @pytest.mark.partial_credit
 def test_bump_normal(probe, expect):
-    """bump_normal on 576 frames: zero gradients, orthonormal, scaled, sheared, left-handed, N off P_u × P_v, steep,
-    tiny and huge frames"""
+    """bump_normal on 640 frames: zero gradients, orthonormal, scaled, sheared, left-handed, N off P_u × P_v, steep,
+    tiny and huge frames, 1e-15 to 1e15"""
     checks.check_bump_normal(probe, expect, INPUTS, CLASSES)
 
 
