@@ -59,9 +59,12 @@ def axes() -> np.ndarray:
     return np.array(out, F32)
 
 
+LENGTHS = (1e-30, 1e-20, 1e-3, 7.0, 1e20, 1e30)  # the README's 1e-30 … 1e30 (no component is then denormal)
+
+
 def lengths(d: np.ndarray) -> np.ndarray:
-    """d at lengths 1e-20, 1e-3, 7 and 1e20 (cube_face_uv takes any nonzero length)."""
-    return np.concatenate([d * F32(s) for s in (1e-20, 1e-3, 7.0, 1e20)]).astype(F32)
+    """d at lengths from 1e-30 to 1e30, the ends of the README's range for cube_face_uv."""
+    return np.concatenate([d * F32(s) for s in LENGTHS]).astype(F32)
 
 
 def face_directions() -> np.ndarray:
@@ -85,7 +88,7 @@ def back_directions() -> np.ndarray:
 
 def reflect_inputs(seed: int = 5) -> tuple[np.ndarray, np.ndarray]:
     """(I, N): random unit normals with incident directions from head-on to grazing (N·I = −1 … −1e-6 and
-    slightly past it), of lengths 1 and 1e-3 … 1e3."""
+    slightly past it), of lengths 1 and 1e-3 … 1e3, then 1e-30 and 1e30."""
     rng = np.random.default_rng(seed)
     n = sphere(600)
     t = rng.normal(size=(600, 3))
@@ -95,7 +98,9 @@ def reflect_inputs(seed: int = 5) -> tuple[np.ndarray, np.ndarray]:
                            -rng.uniform(0, 0.01, 25)])  # the last: I grazing from behind the surface
     i = cos[:, None] * n + np.sqrt(1 - cos[:, None] ** 2) * t
     scale = np.repeat([1.0, 1e-3, 1e3, 1.0], 150)[:, None]
-    return (i * scale).astype(F32), n.astype(F32)
+    # then the ends of "I any length": the first 100 again at 1e-30 and 1e30 (I·N and 2(N·I)N stay finite)
+    i = np.concatenate([i * scale, i[:50] * 1e-30, i[50:100] * 1e30])
+    return i.astype(F32), np.concatenate([n, n[:100]]).astype(F32)
 
 
 def strip(w: int = 8, seed: int = 9) -> np.ndarray:

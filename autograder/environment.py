@@ -15,10 +15,14 @@ oracle = oracles.load("environment")
 
 
 def reflect_classes(I: np.ndarray, N: np.ndarray) -> np.ndarray:
-    """(N,) the incidence of each row: head-on, oblique, grazing (|cos| < 0.1), or from behind the surface."""
-    cos = np.sum(np.asarray(I, np.float64) * np.asarray(N, np.float64), axis=1) / np.linalg.norm(I, axis=1)
-    return np.where(cos > 0, "from behind", np.where(cos < -0.99, "head-on", np.where(cos > -0.1, "grazing",
-                                                                                         "oblique")))
+    """(N,) the incidence of each row: head-on, oblique, grazing (|cos| < 0.1), or from behind the surface; the
+    lengths at the ends (1e-30, 1e30) apart."""
+    i = np.asarray(I, np.float64)
+    length = np.linalg.norm(i, axis=1)
+    cos = np.sum(i * np.asarray(N, np.float64), axis=1) / length
+    names = np.where(cos > 0, "from behind", np.where(cos < -0.99, "head-on", np.where(cos > -0.1, "grazing",
+                                                                                          "oblique")))
+    return np.where((length < 1e-20) | (length > 1e20), "|I| of 1e-30 or 1e30", names)
 
 
 def check_reflect_dir(probe, expect, I: np.ndarray, N: np.ndarray):
@@ -55,17 +59,45 @@ def check_cube_face_uv(probe, expect, R: np.ndarray):
         other = oracle.expect_cube_face_uv(R[tie], pick)
         hit = chosen == other.value[:, 0]
         exp = _row(exp, tie[hit], other, np.flatnonzero(hit))
-    return expect("cube_face_uv", exp, probed, {"R": R}, default_hint=oracle.CUBE, classes=oracle.cube_classes(R))
+    return expect("cube_face_uv", exp, probed, {"R": R}, default_hint=oracle.CUBE, classes=cube_classes(R))
+
+
+def cube_classes(R: np.ndarray) -> np.ndarray:
+    """The oracle's classes (the face), the lengths at the ends of the range apart (|R| ≤ 1e-20, ≥ 1e20)."""
+    length = np.linalg.norm(np.asarray(R, np.float64), axis=1)
+    end = np.where(length <= 1e-19, ", |R| ≤ 1e-20", np.where(length >= 1e19, ", |R| ≥ 1e20", ""))
+    return np.char.add(oracle.cube_classes(R), end)
+
+
+RIM_TOL = 1e-6  # |(s, t) − (½, ½)| within this of ½: a rim point computed in float32 (a few ulps of 1)
+
+
+def on_the_rim(exp: Expectation, got: np.ndarray) -> Expectation:
+    """Where the oracle leaves (s, t) free (R = (0, 0, −1), m = 0), the README prescribes a kind of answer, a point
+    of the rim |(s, t) − (½, ½)| = ½: those rows are judged against the rim point nearest the hook's own (s, t), so
+    any rim point passes and anything else (the centre, a point inside, NaN) fails."""
+    rim = np.flatnonzero(exp.free.any(axis=1)) if exp.free is not None else np.array([], int)
+    if not rim.size:
+        return exp
+    g = np.asarray(got, np.float64)[rim, :2]
+    d = g - 0.5
+    r = np.hypot(d[:, 0], d[:, 1])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        nearest = np.where((r > 0)[:, None], 0.5 + 0.5 * d / r[:, None], [1.0, 0.5])
+    value, low, high, free = exp.value.copy(), exp.low.copy(), exp.high.copy(), exp.free.copy()
+    value[rim], low[rim], high[rim], free[rim] = nearest, nearest - RIM_TOL, nearest + RIM_TOL, False
+    return dataclasses.replace(exp, value=value, low=low, high=high, free=free)
 
 
 def check_sphere_map_uv(probe, expect, R: np.ndarray):
-    return expect("sphere_map_uv", oracle.expect_sphere_map_uv(R), probe("sphere_map_uv", R), {"R": R},
-                  default_hint=oracle.SPHERE, classes=oracle.sphere_classes(R))
+    probed = probe("sphere_map_uv", R)
+    exp = on_the_rim(oracle.expect_sphere_map_uv(R), probed.values)
+    return expect("sphere_map_uv", exp, probed, {"R": R}, default_hint=oracle.SPHERE, classes=oracle.sphere_classes(R))
 
 
 def check_sample_cube(probe, expect, faces: np.ndarray, R: np.ndarray):
     return expect("sample_cube", oracle.expect_sample_cube(faces, R), probe("sample_cube", R, texture=faces),
-                  {"R": R}, default_hint=oracle.LOOKUP, classes=oracle.cube_classes(R))
+                  {"R": R}, default_hint=oracle.LOOKUP, classes=cube_classes(R))
 
 
 def check_sample_sphere_map(probe, expect, image: np.ndarray, R: np.ndarray):

@@ -34,13 +34,26 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                                       "m without the + 1"),
     "sphere map: the singularity not guarded": ("sphere", [("if (m == 0.0) return vec2(1.0, 0.5);", "")],
                                                 "guard the division"),
+    # wrong only at an end of the contract (issue 18): the class holding that end is named
+    "reflect: I normalised, its length put back": ("reflect", [(REFLECT, "float l = length(I);\n    vec3 J = I / l;\n"
+                                                              "    return l * (J - 2.0 * dot(N, J) * N);")],
+                                                  "|I| of 1e-30 or 1e30"),
+    "cube: |m_a| + 1e-30 against a division by 0": (
+        "cube", [("return vec3(face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0));",
+                  "ma += 1e-30;\n    return vec3(face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0));")],
+        "|R| ≤ 1e-20"),
+    "sphere map: the centre, not a rim point, at m = 0": ("sphere", [("if (m == 0.0) return vec2(1.0, 0.5);",
+                                                                     "if (m == 0.0) return vec2(0.5);")],
+                                                         "back, near the rim"),
 }
 # Which public tests judge a mutant: those of the hooks it breaks (autograder/tests/05_environment's names).
 FAMILIES = {"reflect": ("test_reflect_dir",), "cube": ("test_cube_face_uv",), "lookup": ("test_sample_cube",),
             "sphere": ("test_sphere_map_uv",)}
 GROUPS = [["reflecting −I", "faces in the wrong order", "sphere map: m without the + 1"],
           ["reflection without the factor 2", "s and t swapped on the +Y face", "ties falling through strict >",
-           "lookup: s and t swapped", "sphere map: the singularity not guarded"]]
+           "lookup: s and t swapped", "sphere map: the singularity not guarded"],
+          ["reflect: I normalised, its length put back", "cube: |m_a| + 1e-30 against a division by 0",
+           "sphere map: the centre, not a rim point, at m = 0"]]
 
 
 def test_every_mutant_is_in_one_submission():

@@ -15,7 +15,7 @@ from autograder.rules import ENVIRONMENT
 @pytest.mark.points(2)
 @pytest.mark.partial_credit
 def test_reflect_dir(probe, expect):
-    """reflect_dir from head-on to grazing incidence (and from behind), |I| from 1e-3 to 1e3"""
+    """reflect_dir from head-on to grazing incidence (and from behind), |I| from 1e-30 to 1e30"""
     env.check_reflect_dir(probe, expect, *d.reflect_inputs(seed=5))
 
 
@@ -34,7 +34,7 @@ def test_cube_face_uv_edges_and_corners(probe, expect):
 
 @pytest.mark.points(1)
 def test_cube_face_uv_lengths(probe, expect):
-    """cube_face_uv at lengths 1e-20, 1e-3, 7 and 1e20: only the direction matters"""
+    """cube_face_uv at lengths 1e-30 to 1e30: only the direction matters"""
     env.check_cube_face_uv(probe, expect, d.lengths(d.sphere(120)))
 
 
