@@ -12,6 +12,7 @@ fixed, so a submission's verdict does not change from run to run.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -180,9 +181,21 @@ def weight_inputs(seed: int, n: int = 1200, radii=(0.5, 0.75, 1.0, 1.5, 2.0, 2.5
     return out.astype(np.float32)
 
 
+def box_ties(exp, d: np.ndarray, r: np.ndarray, k: np.ndarray):
+    """The box's edge decided: max(|d.x|, |d.y|) = radius exactly (abs, max and ≤ are exact in float32) is inside,
+    weight 1; the oracle's float32 interval accepts either side there, as it must for the other filters (a GPU's
+    length() may round)."""
+    tie = (k == 0) & (np.abs(d).max(axis=1) == r)
+    if not tie.any():
+        return exp
+    low, high, value = exp.low.copy(), exp.high.copy(), exp.value.copy()
+    low[tie], high[tie], value[tie] = 1.0, 1.0, 1.0
+    return dataclasses.replace(exp, value=value, low=low, high=high)
+
+
 def check_weights(probe, expect, rows: np.ndarray):
     d, r, k = rows[:, :2].astype(np.float64), rows[:, 2].astype(np.float64), rows[:, 3].astype(np.float64)
-    exp = oracle.weight_expectation(d, r, k)
+    exp = box_ties(oracle.weight_expectation(d, r, k), d, r, k)
     probed = probe("filter_weight", rows)
     return expect("filter_weight", exp, probed, {"d": d, "radius": r, "filter": k},
                   default_hint="box: max(|d.x|, |d.y|) ≤ radius; tent: max(0, 1 − |d|/radius); gaussian: "
@@ -199,6 +212,8 @@ def resolve_samples(w: int, h: int, count: int, seed: int, missing: float = 0.2)
     i = np.arange(n)
     corner = np.stack(np.meshgrid(i, i), -1).reshape(-1, 2)
     positions = ((corner + rng.random((count, 2))) / n)[None]
+    positions[0, 0] = (0.0, 0.5 / n)  # x = 0 exactly: in the pixel ⌊radius + ½⌋ to the right, on a box's edge (a tie
+    # the contract decides: included), which a reach of ⌊radius⌋ misses at radius k + ½
     colours = rng.random((h, w, count, 3))
     top = slice(h // 2, h)  # above: HDR columns (up to 20) three black ones apart, where Lanczos undershoots
     colours[top, ::4] *= 20.0
@@ -244,15 +259,39 @@ def adaptive_samples(w: int, h: int, level: int, seed: int):
     jj, ii = np.mgrid[0:m, 0:m]
     right = (ii[None, None] >= cut[..., None, None])[..., None]  # a vertical edge: the right part steps
     upper = (jj[None, None] >= cut[..., None, None])[..., None]  # a horizontal edge: the upper part steps
+    # the channels differ independently: half the edges step in one channel only (max(|Δr|, |Δg|, |Δb|) decides)
+    one = np.eye(3)[rng.integers(0, 3, (h, w))][:, :, None, None, :]
+    step = step * np.where(rng.random((h, w, 1, 1, 1)) < 0.5, one, 1.0)
     colours += np.where((kind == 1)[..., None, None, None] & right, step, 0.0)
     colours += np.where((kind == 2)[..., None, None, None] & upper, step, 0.0)
     colours += np.where((kind == 3)[..., None, None, None] & (right & upper), step, 0.0)
     return colours.reshape(h, w, m * m, 3)
 
 
-def check_adaptive(probe, expect, colours, rows: np.ndarray):
+def adaptive_tie_samples(w: int, h: int, level: int, seed: int):
+    """colours (H, W, 4^level, 3) in values float32 holds exactly: grey ½, and edges (as adaptive_samples') that step
+    by exactly ±¼ in one channel and ±⅛ in another (r, g, b chosen apart per pixel), so that at threshold ¼ every
+    difference ties with it (no subdivision: "more than threshold"), at ⅛ the ¼ step subdivides and the ⅛ one ties."""
+    rng = np.random.default_rng(seed)
+    m = 1 << level
+    kind = rng.choice(4, (h, w), p=[0.1, 0.3, 0.3, 0.3])
+    cut = rng.integers(0, m + 1, (h, w))
+    first = rng.integers(0, 3, (h, w))
+    second = (first + rng.integers(1, 3, (h, w))) % 3
+    step = (np.eye(3)[first] * 0.25 + np.eye(3)[second] * 0.125) * rng.choice([-1.0, 1.0], (h, w, 1))
+    jj, ii = np.mgrid[0:m, 0:m]
+    right = ii[None, None] >= cut[..., None, None]
+    upper = jj[None, None] >= cut[..., None, None]
+    moved = ((kind == 1)[..., None, None] & right) | ((kind == 2)[..., None, None] & upper) | \
+        ((kind == 3)[..., None, None] & right & upper)
+    colours = 0.5 + np.where(moved[..., None], step[:, :, None, None, :], 0.0)
+    return colours.reshape(h, w, m * m, 3)
+
+
+def check_adaptive(probe, expect, colours, rows: np.ndarray, margin: float = 1e-6):
     """adaptive_level at rows (x, y, level, threshold, max_level) on the store of `colours` (every pixel at the
-    rows' level)."""
+    rows' level). Where a difference lies within `margin` of the threshold either decision is accepted; margin 0
+    (exact inputs: adaptive_tie_samples) holds the hook to the contract's tie, "more than threshold"."""
     h, w, count = np.shape(colours)[:3]
     pixel, level = rows[:, :2].astype(int), rows[:, 2].astype(int)
     threshold, max_level = rows[:, 3].astype(np.float64), rows[:, 4].astype(int)
@@ -260,7 +299,7 @@ def check_adaptive(probe, expect, colours, rows: np.ndarray):
     grids = np.full((h, w, count), lv)
     positions = np.zeros((lv + 1, count, 2))
     levels = np.full((h, w), lv)
-    exp = oracle.adaptive_expectation(colours, levels, pixel, level, threshold, max_level)
+    exp = oracle.adaptive_expectation(colours, levels, pixel, level, threshold, max_level, margin=margin)
     a0 = np.column_stack([pixel, level]).astype(np.float32)
     a1 = np.column_stack([threshold, max_level]).astype(np.float32)
     probed = probe("adaptive_level", a0, a1, texture=store_array(colours, grids, positions))
@@ -269,7 +308,14 @@ def check_adaptive(probe, expect, colours, rows: np.ndarray):
                   default_hint="level + 1 when two horizontally or vertically adjacent samples (the neighbouring "
                                "pixels' nearest ones included) differ by more than threshold in some channel, and "
                                "level < max_level; else level",
-                  classes=oracle.adaptive_classes(colours, levels, pixel, level, threshold, max_level))
+                  classes=_tie_classes(oracle.adaptive_classes(colours, levels, pixel, level, threshold, max_level),
+                                       oracle.adaptive_level(colours, levels, pixel, level, threshold - 1e-6,
+                                                             max_level) != exp.value[:, 0]))
+
+
+def _tie_classes(classes: np.ndarray, tied: np.ndarray) -> np.ndarray:
+    """The rows where a difference equals the threshold (subdividing there is the `>=` mistake) apart."""
+    return np.where(tied, np.char.add(classes, ", a difference equals threshold"), classes)
 
 
 def adaptive_rows(w: int, h: int, level: int, thresholds=(0.1,), max_levels=(2, 4)) -> np.ndarray:

@@ -78,9 +78,6 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                                               "own samples"),
     "resolve divided by the number of samples": (G, [("                total += w;", "                total += 1.0;")],
                                                  "number of samples"),
-    "resolve: no clamp of negative lobes": (G, [(RESOLVE_RETURN,
-                                                 "return vec4(total != 0.0 ? sum / total : vec3(0.0), 1.0);")],
-                                            "not clamped"),
     "tent of the wrong radius": (G, [(TENT, "if (kind == FILTER_TENT) return max(0.0, 1.0 - r / (2.0 * radius));")],
                                  "tent's radius is wrong"),
     "Gaussian with σ for σ²": (G, [(GAUSS, "return r <= radius ? exp(-r * r / (2.0 * sigma)) : 0.0;")],
@@ -100,6 +97,26 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                                                       "a + 1 < m && texgl_aa_grid_sample(samples, pixel, level, b, "
                                                       "a + 1, c1)")],
                                                     "neighbouring pixels' samples are not compared"),
+    # wrong only at an end of the contract or on a tie it decides (issue 18): the input class is named
+    "random capped at 64 samples": (P, [("return np.random.default_rng(seed).random((pixels, count, 2))",
+                                         "return np.random.default_rng(seed).random((pixels, min(count, 64), 2))")],
+                                    "expected (400, 256, 2)"),
+    "box without its edge (<, not ≤)": (G, [("max(abs(d.x), abs(d.y)) <= radius ? 1.0 : 0.0;",
+                                             "max(abs(d.x), abs(d.y)) < radius ? 1.0 : 0.0;")],
+                                        "box at the support's edge"),
+    "resolve: a reach of ⌊radius⌋": (G, [("int reach = int(floor(radius + 0.5));", "int reach = int(radius);")],
+                                     "box inside"),
+    "adaptive subdividing at a tie (≥)": (G, [(f"any(greaterThan(abs(c1 - c0), vec3(threshold)))) return level + 1;  // {s}",
+                                               f"any(greaterThanEqual(abs(c1 - c0), vec3(threshold)))) return level + 1;  // {s}")
+                                              for s in ("horizontal", "vertical")], "a difference equals threshold"),
+    "adaptive comparing the red channel only": (G, [(f"any(greaterThan(abs(c1 - c0), vec3(threshold)))) return level + 1;  // {s}",
+                                                     f"any(greaterThan(abs(c1 - c0).rrr, vec3(threshold)))) return level + 1;  // {s}")
+                                                    for s in ("horizontal", "vertical")], "neighbours differ"),
+    # last of its family: the box's edge mutant (4th of the weights) changes the resolve's box rows too, so it shares
+    # a submission with the resolve's reach mutant (box rows wrong either way), not with this one
+    "resolve: no clamp of negative lobes": (G, [(RESOLVE_RETURN,
+                                                 "return vec4(total != 0.0 ? sum / total : vec3(0.0), 1.0);")],
+                                            "not clamped"),
 }
 
 # Which public tests judge a mutant or a variant, by family; one of each family shares a submission (a probe calls

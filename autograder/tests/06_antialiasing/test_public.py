@@ -13,14 +13,14 @@ from autograder import antialiasing as checks
 
 
 @pytest.mark.points(1)
-@pytest.mark.parametrize("n", [1, 2, 4, 5])
+@pytest.mark.parametrize("n", [1, 2, 4, 5, 16])
 def test_regular_pattern(n, call):
     """regular_pattern: the n×n stratum centres in every pixel"""
     checks.check_pattern(call, "regular", n, pixels=3, seed=0)
 
 
 @pytest.mark.points(2)
-@pytest.mark.parametrize("n", [2, 4])
+@pytest.mark.parametrize("n", [2, 4, 16])
 def test_jittered_pattern(n, call):
     """jittered_pattern on 400 pixels: one sample per stratum, uniform inside it (KS, χ²), independent between
     pixels (a contingency χ², sample by sample), at significance 1e-4 each"""
@@ -28,7 +28,7 @@ def test_jittered_pattern(n, call):
 
 
 @pytest.mark.points(2)
-@pytest.mark.parametrize("count", [1, 16])
+@pytest.mark.parametrize("count", [1, 16, 256])
 def test_random_pattern(count, call):
     """random_pattern on 400 pixels: uniform over the pixel (KS, χ²), independent between pixels"""
     checks.check_pattern(call, "random", count, pixels=400, seed=12)
@@ -47,11 +47,14 @@ def test_pattern_seeded(name, call):
 @pytest.mark.points(3)
 @pytest.mark.partial_credit
 def test_filter_weight(probe, expect):
-    """filter_weight: box, tent, Gaussian and Lanczos at radii ½ to 2½, inside, beyond and at the support's edge"""
-    checks.check_weights(probe, expect, checks.weight_inputs(seed=1))
+    """filter_weight: box, tent, Gaussian and Lanczos at radii 1/16 to 4 (the scene's limit), inside, beyond and at
+    the support's edge (the box's edge exactly: inside)"""
+    checks.check_weights(probe, expect, checks.weight_inputs(seed=1, radii=(0.0625, 0.5, 0.75, 1.0, 1.5, 2.0, 2.5,
+                                                                             4.0)))
 
 
-COMBOS = [(0.5, 0), (1.0, 0), (1.0, 1), (1.5, 1), (1.5, 2), (2.0, 3), (1.0, 3)]  # (radius, filter)
+COMBOS = [(0.5, 0), (1.0, 0), (1.0, 1), (1.5, 1), (1.5, 2), (2.0, 3), (1.0, 3), (1.5, 0), (4.0, 1), (4.0, 0)]
+# (radius, filter): up to 4 (the scene's limit, a reach of 4 pixels); the box at 1.5 with a sample on its edge
 
 
 @pytest.mark.points(3)
@@ -70,6 +73,17 @@ def test_adaptive_level(level, max_levels, probe, expect):
     maximum level"""
     colours = checks.adaptive_samples(12, 10, level, seed=3 + level)
     checks.check_adaptive(probe, expect, colours, checks.adaptive_rows(12, 10, level, max_levels=max_levels))
+
+
+@pytest.mark.points(1)
+@pytest.mark.partial_credit
+@pytest.mark.parametrize("level", [1, 2])
+def test_adaptive_level_ties(level, probe, expect):
+    """adaptive_level where a difference equals the threshold exactly (no subdivision: more than threshold) and where
+    one channel alone differs"""
+    colours = checks.adaptive_tie_samples(8, 6, level, seed=30 + level)
+    checks.check_adaptive(probe, expect, colours, checks.adaptive_rows(8, 6, level, thresholds=(0.25, 0.125),
+                                                                        max_levels=(level + 1,)), margin=0.0)
 
 
 # --- renders ------------------------------------------------------------------------------------------------------
