@@ -176,6 +176,21 @@ def tile_edges(ns=((4, 4), (8, 2), (16, 16), (6, 3)), ss=((1, 1), (2, 0.5), (4, 
     return np.concatenate(uv).astype(F), np.concatenate(s).astype(F), np.concatenate(n).astype(F)
 
 
+def tile_top(ns=((7, 3), (1662, 1), (16, 16), (5, 6)), ss=((1, 1), (0.5, 3), (4, 0.25))):
+    """(uv, s, n): |u·s·n| just below 2²⁴, the end of tile_index's exact range (README), and 2²³, both signs,
+    sizes that are not powers of two among them (1662: the README's example)."""
+    uv, s, n = [], [], []
+    for nn in ns:
+        for sv in ss:
+            for sign in (1.0, -1.0):
+                for k in (1, 2, 3, 10, 100, 1000, 4096):
+                    x, y = sign * (2.0**24 - k - 0.5), sign * (2.0**23 - k - 0.25)
+                    uv.append((x / (sv[0] * nn[0]), y / (sv[1] * nn[1])))
+                    s.append(sv)
+                    n.append(nn)
+    return np.array(uv, F), np.array(s, F), np.array(n, F)
+
+
 def wrap_cases(sizes=(1, 3, 4, 7)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(i, n, mode): i from −2n − 1 to 2n + 1 along one axis, the other inside, for both axes, sizes and modes."""
     i, n, m = [], [], []

@@ -28,11 +28,12 @@ def test_sphere_uv_near_poles(probe, expect):
 
 @pytest.mark.points(1)
 def test_tile_index_large(probe, expect):
-    """tile_index at large and negative coordinates"""
+    """tile_index at large and negative coordinates, |u·s·n| up to 2²⁴ (the end of its exact range)"""
     rng = np.random.default_rng(11)
     uv = rng.uniform(-300, 300, size=(128, 2)).astype(np.float32)
     s = np.tile(np.float32([1.0, 2.0]), (128, 1))
     n = np.tile(np.float32([6, 5]), (128, 1))  # not powers of two: an unsigned % is wrong too
+    uv, s, n = (np.concatenate(a) for a in zip((uv, s, n), grids.tile_top()))
     expect("tile_index", oracle.expect_tile_index(uv, s, n), probe("tile_index", uv, s, n),
            {"uv": uv, "s": s, "n": n}, default_hint="i = ⌊(u·s·n_x) mod n_x⌋ with a positive modulo")
 
