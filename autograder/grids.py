@@ -208,6 +208,28 @@ def wrap_cases(sizes=(1, 3, 4, 7)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return np.concatenate(i).astype(F), np.concatenate(n).astype(F), np.concatenate(m).astype(F)
 
 
+# Integers exact in float32 (the probe passes floats), at the ends of "exact for every int": 2²⁴ and past it, where
+# a float modulo goes wrong, to int32's ends.
+FAR_INDICES = np.array([2**24, -(2**24), 2**24 + 2, -(2**24) - 2, -123456784, 10**9, 2**31 - 128, -(2**31),
+                        -(2**31) + 128], dtype=np.float64)
+
+
+def wrap_far(sizes=(1, 7, 1662, 16384)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(i, n, mode): FAR_INDICES along each axis (the other inside), for each size, both modes."""
+    i, n, m = [], [], []
+    for size in sizes:
+        nn = np.array([size, size + 3])
+        for axis in (0, 1):
+            block = np.empty((FAR_INDICES.size, 2))
+            block[:, axis] = FAR_INDICES
+            block[:, 1 - axis] = np.arange(FAR_INDICES.size) % nn[1 - axis]
+            for mode in (0, 1):
+                i.append(block)
+                n.append(np.broadcast_to(nn, block.shape))
+                m.append(np.full(FAR_INDICES.size, mode))
+    return np.concatenate(i).astype(F), np.concatenate(n).astype(F), np.concatenate(m).astype(F)
+
+
 def tile_classes(uv, s, n) -> np.ndarray:
     """(N,) classes of tile_index inputs: negative u·s·n (either axis), within an ulp below a multiple of n,
     on other texel edges, elsewhere."""
@@ -223,6 +245,7 @@ def tile_classes(uv, s, n) -> np.ndarray:
 def wrap_classes(i, n, mode) -> np.ndarray:
     """(N,) classes of wrap_texel inputs: the mode, and below 0, inside, at or past n (either axis)."""
     where = np.where((i < 0).any(axis=1), "i < 0", np.where((i >= n).any(axis=1), "i ≥ n", "0 ≤ i < n"))
+    where = np.where((np.abs(i.astype(np.float64)) >= 2**24).any(axis=1), np.char.add(where, ", |i| ≥ 2²⁴"), where)
     return np.char.add(np.where(mode == 1, "clamp, ", "repeat, "), where)
 
 

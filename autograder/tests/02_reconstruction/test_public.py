@@ -30,8 +30,8 @@ def both_modes(st):
 @pytest.mark.points(2)
 @pytest.mark.partial_credit
 def test_wrap_texel(probe, expect):
-    """wrap_texel: repeat and clamp, negative indices and indices past n, along each axis"""
-    i, n, mode = (np.concatenate(a) for a in zip(grids.wrap_indices(), grids.wrap_cases()))
+    """wrap_texel: repeat and clamp, negative indices and indices past n, along each axis, to int32's ends"""
+    i, n, mode = (np.concatenate(a) for a in zip(grids.wrap_indices(), grids.wrap_cases(), grids.wrap_far()))
     expect("wrap_texel", oracle.expect_wrap_texel(i, n, mode), probe("wrap_texel", i, n, mode),
            {"i": i, "n": n, "mode": mode}, default_hint=WRAP, classes=grids.wrap_classes(i, n, mode))
 

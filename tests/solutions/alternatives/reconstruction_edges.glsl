@@ -1,11 +1,12 @@
 // Alternative correct 02_reconstruction hooks (tests only), at the edges of what the contracts allow: the
 // positive modulo taken at the texel's centre (i + ½, then truncated: immune to the rounding of the float
-// modulo), clamp as max(min()), nearest clamped in float before the index is wrapped, the blend's weights by
+// modulo; i brought near [0, n) in int first, for |i| past 2²⁴), clamp as max(min()), nearest clamped in float before the index is wrapped, the blend's weights by
 // fract and its mix written out, Hermite's polynomial in another order.
 
 ivec2 wrap_texel(ivec2 i, ivec2 n, int mode) {
     if (mode == WRAP_CLAMP) return max(min(i, n - 1), ivec2(0));
-    return ivec2(mod(vec2(i) + 0.5, vec2(n)));
+    ivec2 r = i - n * ivec2(floor(vec2(i) / vec2(n)));  // past 2²⁴ vec2(i) rounds: bring i near [0, n) first
+    return ivec2(mod(vec2(r) + 0.5, vec2(n)));
 }
 
 vec4 sample_nearest(sampler2D tex, vec2 st, int wrap) {

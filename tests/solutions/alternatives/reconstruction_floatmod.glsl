@@ -1,10 +1,12 @@
-// Alternative correct 02_reconstruction hooks (tests only): the positive modulo as i − n·⌊i/n⌋ in float
-// (exact for the integers a probe uses), nested mix, Hermite written out.
+// Alternative correct 02_reconstruction hooks (tests only): the positive modulo as i − n·⌊i/n⌋ in float, twice
+// (past 2²⁴ float(i) and the quotient round: the first pass leaves |r| ≤ 128 + 3n, which the second makes exact),
+// nested mix, Hermite written out.
 
 ivec2 wrap_texel(ivec2 i, ivec2 n, int mode) {
     if (mode == WRAP_CLAMP) return clamp(i, ivec2(0), n - 1);
     vec2 fi = vec2(i), fn = vec2(n);
-    ivec2 r = i - n * ivec2(floor(fi / fn));
+    ivec2 r = i - n * ivec2(floor(fi / fn));  // int arithmetic wraps: exact up to a few n past 2²⁴
+    r -= n * ivec2(floor(vec2(r) / fn));
     // a division rounded up to an integer leaves r = −n or n: fold it back
     return r + n * ivec2(lessThan(r, ivec2(0))) - n * ivec2(greaterThanEqual(r, n));
 }

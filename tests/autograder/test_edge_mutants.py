@@ -1,0 +1,48 @@
+"""Mutants wrong only at an end of 01 and 02's contracts (issue 18): each loses points in the PUBLIC tests of its
+hook, in the input class that holds that end. The hint's name is not asserted here (test_autograder_mutants.py
+does that for the usual mistakes): these are about the probes reaching the ends. One submission per assignment
+(the mutants edit different hooks, or a hook the others' probes do not reach at that end)."""
+
+from __future__ import annotations
+
+import pytest
+
+from framework.hooks import SOLUTIONS
+
+pytestmark = pytest.mark.gl
+
+REPEAT = ("ivec2 k = max(i, -1 - i);\n    ivec2 r = ivec2(uvec2(k) % uvec2(n));\n"
+          "    return ivec2(i.x < 0 ? n.x - 1 - r.x : r.x, i.y < 0 ? n.y - 1 - r.y : r.y);")
+NEAREST = "return texelFetch(tex, wrap_texel(ivec2(floor(st * vec2(n))), n, wrap), 0);"
+TILE = "clamp(ivec2(mod(floor(uv * s * size), size)), ivec2(0), n - 1)"
+
+# assignment: (file, [(name, old, new, the test that must lose points, the class its message must name)])
+EDGE_MUTANTS = {
+    "01_mapping": ("mapping.glsl", [
+        # the README's "below a multiple of n_x": n_x − 1 there, and the index n that mod rounds to is not 0
+        ("tiling: mod rounding up to n, wrapped to 0", TILE, "ivec2(floor(mod(uv * s * size, size))) % n",
+         "test_tile_index", "negative"),
+    ]),
+    "02_reconstruction": ("reconstruction.glsl", [
+        # "exact for every int": a float modulo is exact below 2²⁴ only
+        ("repeat by a float mod", REPEAT, "return ivec2(mod(vec2(i), vec2(n)));", "test_wrap_texel", "|i| ≥ 2²⁴"),
+        # the README's "just below 0": fract(st) rounds up to 1, and the texel is w − 1, not 0
+        ("nearest by fract(st), n wrapped to 0", NEAREST,
+         "return texelFetch(tex, wrap_texel(ivec2(floor((wrap == WRAP_REPEAT ? fract(st) : st) * vec2(n))), n, "
+         "wrap), 0);", "test_sample_nearest[repeat]", "st=(-1e-30"),
+    ]),
+}
+
+
+@pytest.mark.parametrize("assignment", sorted(EDGE_MUTANTS))
+def test_edge_mutants_lose_public_points(graded, assignment):
+    file, mutants = EDGE_MUTANTS[assignment]
+    text = (SOLUTIONS / assignment / file).read_text()
+    for name, old, new, *_ in mutants:
+        assert text.count(old) == 1, f"{name}: the mutation no longer applies: {old!r}"
+        text = text.replace(old, new)
+    by = graded(assignment, files={file: text}, hidden=False).by_name()
+    missed = [f"{name}: {test} {by[test].status}, {by[test].score}/{by[test].points}: {by[test].message[:400]}"
+              for name, _, _, test, says in mutants
+              if not (by[test].score < by[test].points and says in by[test].message)]
+    assert not missed, "\n".join(missed)
