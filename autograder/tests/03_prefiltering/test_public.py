@@ -59,8 +59,9 @@ def test_mip_level_magnification(probe, expect):
 
 @pytest.mark.points(1)
 def test_mip_level_bias(probe, expect):
-    """mip_level with a bias (and the clamp after it)"""
-    checks.check_level(probe, expect, *grids.axis_aligned_levels(ks=range(-2, 10), biases=(-1.5, 0.5, 1.0)))
+    """mip_level with a bias from −16 to 16 (the scene's limit), and the clamp after it"""
+    checks.check_level(probe, expect, *grids.axis_aligned_levels(ks=range(-2, 10), biases=(-16.0, -1.5, 0.5, 1.0,
+                                                                                           16.0)))
 
 
 # --- the mip samplers -------------------------------------------------------------------------------------
@@ -174,13 +175,14 @@ def test_build_sat(w, h, call):
 
 
 RENDERS = {"trilinear_plane": TRILINEAR_PLANE, "mip_debug_levels": LEVEL_COLOURS, "rip_plane": PREFILTERED,
-           "sat_plane": PREFILTERED}
+           "sat_plane": PREFILTERED, "sat_plane_clamp": PREFILTERED}  # wrap = "clamp" too: sample_sat's own path
 
 
 @pytest.mark.points(2)
 @pytest.mark.parametrize("scene", list(RENDERS))
 def test_render_prefiltered(scene, render, compare_images):
-    """render: the grazing plane, trilinear (your pyramid), the level colours, the RIP map, the SAT"""
+    """render: the grazing plane, trilinear (your pyramid), the level colours, the RIP map, the SAT (repeat and
+    clamp)"""
     compare_images(scene, render(scene), RENDERS[scene])
 
 

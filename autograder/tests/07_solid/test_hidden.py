@@ -38,8 +38,9 @@ def test_sample_volume_other(size, probe, expect):
 
 
 @pytest.mark.points(1)
-@pytest.mark.parametrize("scene", ["turbulence_plane", "volume_slices_clamp", "marble_teapot"])
+@pytest.mark.parametrize("scene", ["turbulence_plane", "volume_slices_clamp", "marble_teapot", "marble_cube_supersample"])
 def test_render_hidden(scene, render, compare_images):
-    """render: the grazing turbulence plane (clamped octaves), a clamped volume of slices, a marble teapot"""
+    """render: the grazing turbulence plane (clamped octaves), a clamped volume of slices, a marble teapot, the marble
+    cube supersampled (2², 16 octaves)"""
     compare_images(scene, render(scene), CONTINUOUS)
 
