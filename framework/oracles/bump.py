@@ -116,7 +116,7 @@ def expect_bump_normal(n, pu, pv, du, dv) -> Expectation:
     return with_mistakes(exp, [mistake(exp, hint, v) for hint, v in wrong])
 
 
-def bump_inputs(seed: int = 40) -> tuple[dict[str, np.ndarray], np.ndarray]:
+def bump_inputs(seed: int = 40, ends: bool = True) -> tuple[dict[str, np.ndarray], np.ndarray]:
     """Probe inputs for bump_normal, {"N", "P_u", "P_v", "d_u", "d_v"} (M rows) and a class name per row:
     zero gradients, orthonormal and scaled frames (a sphere's |P_u| = 2π r sin θ against |P_v| = π r), sheared,
     left-handed (mirrored uvs), N interpolated off P_u × P_v, steep slopes, tiny and huge frames; then the ends of
@@ -158,9 +158,10 @@ def bump_inputs(seed: int = 40) -> tuple[dict[str, np.ndarray], np.ndarray]:
     add("tiny frame", n, t * 1e-3, b * 2e-3, rng.uniform(-2e-3, 2e-3, m), rng.uniform(-2e-3, 2e-3, m))
     n, t, b = frames(m)
     add("huge frame", n, t * 1e3, b * 3e3, rng.uniform(-2e3, 2e3, m), rng.uniform(-2e3, 2e3, m))
-    # the ends of the contract's range, 1e-15 … 1e15 (own stream: the rows above stay as they were)
+    # the ends of the contract's range, 1e-15 … 1e15 (own stream: the rows above stay as they were); ends=False
+    # leaves them out, for callers that scale the frames themselves (texgl stress)
     rng = np.random.default_rng(seed + 1000)
-    k = 16
+    k = 16 if ends else 0
     n, t, b = frames(k)
     add("1e-15 frame", n, t * 1e-15, b * 3e-15, rng.uniform(-2e-15, 2e-15, k), rng.uniform(-2e-15, 2e-15, k))
     n, t, b = frames(k)

@@ -173,8 +173,8 @@ def bump_cases() -> list[Group]:
     """The probes' frames (every kind, slopes to ±40); the same scaled by 1e-12 … 1e11 (inside the contract's range,
     |P| from 1e-15 to 3e14: the result is scale-free); near-degenerate frames, P_v turned towards P_u until
     sin(angle) = 1e-7 (only a finite unit result is promised: the surface folds there); zero and huge slopes."""
-    inputs, _ = bump.bump_inputs(seed=7)
-    out = [_bump_group("every kind of frame, slopes to ±40", inputs)]
+    out = [_bump_group("every kind of frame, slopes to ±40, and the ends 1e-15 … 1e15", bump.bump_inputs(seed=7)[0])]
+    inputs, _ = bump.bump_inputs(seed=7, ends=False)  # scaled below: the ends would leave the range
     scaled = {k: np.concatenate([v * s if k != "N" else v for s in (1e-12, 1e-6, 1e6, 1e11)]) for k, v in inputs.items()}
     out.append(_bump_group("frames and slopes scaled 1e-12 … 1e11 (|P| 1e-15 … 3e14)", scaled))
     n = len(inputs["N"])
