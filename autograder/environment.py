@@ -59,10 +59,10 @@ def check_cube_face_uv(probe, expect, R: np.ndarray):
         other = oracle.expect_cube_face_uv(R[tie], pick)
         hit = chosen == other.value[:, 0]
         exp = _row(exp, tie[hit], other, np.flatnonzero(hit))
-    return expect("cube_face_uv", exp, probed, {"R": R}, default_hint=oracle.CUBE, classes=cube_classes(R))
+    return expect("cube_face_uv", exp, probed, {"R": R}, default_hint=oracle.CUBE, classes=face_and_length_classes(R))
 
 
-def cube_classes(R: np.ndarray) -> np.ndarray:
+def face_and_length_classes(R: np.ndarray) -> np.ndarray:
     """The oracle's classes (the face), the lengths at the ends of the range apart (|R| ≤ 1e-20, ≥ 1e20)."""
     length = np.linalg.norm(np.asarray(R, np.float64), axis=1)
     end = np.where(length <= 1e-19, ", |R| ≤ 1e-20", np.where(length >= 1e19, ", |R| ≥ 1e20", ""))
@@ -97,7 +97,7 @@ def check_sphere_map_uv(probe, expect, R: np.ndarray):
 
 def check_sample_cube(probe, expect, faces: np.ndarray, R: np.ndarray):
     return expect("sample_cube", oracle.expect_sample_cube(faces, R), probe("sample_cube", R, texture=faces),
-                  {"R": R}, default_hint=oracle.LOOKUP, classes=cube_classes(R))
+                  {"R": R}, default_hint=oracle.LOOKUP, classes=face_and_length_classes(R))
 
 
 def check_sample_sphere_map(probe, expect, image: np.ndarray, R: np.ndarray):
