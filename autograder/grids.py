@@ -191,13 +191,14 @@ def tile_top(ns=((7, 3), (1662, 1), (16, 16), (5, 6)), ss=((1, 1), (0.5, 3), (4,
     return np.array(uv, F), np.array(s, F), np.array(n, F)
 
 
-def wrap_cases(sizes=(1, 3, 4, 7)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(i, n, mode): i from −2n − 1 to 2n + 1 along one axis, the other inside, for both axes, sizes and modes."""
+def _wrap_blocks(sizes, step: int, indices) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(i, n, mode): for each size, n = (size, size + step), indices(n along the axis) along one axis, the other
+    inside, for both axes and modes."""
     i, n, m = [], [], []
     for size in sizes:
-        nn = np.array([size, size + 1])
+        nn = np.array([size, size + step])
         for axis in (0, 1):
-            k = np.arange(-2 * nn[axis] - 1, 2 * nn[axis] + 2)
+            k = indices(nn[axis])
             block = np.empty((k.size, 2))
             block[:, axis] = k
             block[:, 1 - axis] = np.arange(k.size) % nn[1 - axis]
@@ -208,6 +209,11 @@ def wrap_cases(sizes=(1, 3, 4, 7)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return np.concatenate(i).astype(F), np.concatenate(n).astype(F), np.concatenate(m).astype(F)
 
 
+def wrap_cases(sizes=(1, 3, 4, 7)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(i, n, mode): i from −2n − 1 to 2n + 1 along one axis, the other inside, for both axes, sizes and modes."""
+    return _wrap_blocks(sizes, 1, lambda size: np.arange(-2 * size - 1, 2 * size + 2))
+
+
 # Integers exact in float32 (the probe passes floats), at the ends of "exact for every int": 2²⁴ and past it, where
 # a float modulo goes wrong, to int32's ends.
 FAR_INDICES = np.array([2**24, -(2**24), 2**24 + 2, -(2**24) - 2, -123456784, 10**9, 2**31 - 128, -(2**31),
@@ -216,18 +222,7 @@ FAR_INDICES = np.array([2**24, -(2**24), 2**24 + 2, -(2**24) - 2, -123456784, 10
 
 def wrap_far(sizes=(1, 7, 1662, 16384)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(i, n, mode): FAR_INDICES along each axis (the other inside), for each size, both modes."""
-    i, n, m = [], [], []
-    for size in sizes:
-        nn = np.array([size, size + 3])
-        for axis in (0, 1):
-            block = np.empty((FAR_INDICES.size, 2))
-            block[:, axis] = FAR_INDICES
-            block[:, 1 - axis] = np.arange(FAR_INDICES.size) % nn[1 - axis]
-            for mode in (0, 1):
-                i.append(block)
-                n.append(np.broadcast_to(nn, block.shape))
-                m.append(np.full(FAR_INDICES.size, mode))
-    return np.concatenate(i).astype(F), np.concatenate(n).astype(F), np.concatenate(m).astype(F)
+    return _wrap_blocks(sizes, 3, lambda size: FAR_INDICES)
 
 
 def tile_classes(uv, s, n) -> np.ndarray:
