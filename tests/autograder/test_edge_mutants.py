@@ -1,7 +1,8 @@
-"""Mutants wrong only at an end of 01 and 02's contracts (issue 18): each loses points in the PUBLIC tests of its
-hook, in the input class that holds that end. The hint's name is not asserted here (test_autograder_mutants.py
-does that for the usual mistakes): these are about the probes reaching the ends. One submission per assignment
-(the mutants edit different hooks, or a hook the others' probes do not reach at that end)."""
+"""Mutants wrong only at an end of 02's contract (issue 18): each loses points in the PUBLIC tests of its hook, in
+the input class that holds that end. The hint's name is not asserted here (test_autograder_mutants.py does that for
+the usual mistakes): these are about the probes reaching the ends. One submission (the mutants edit different
+hooks, and the float mod is exact on the samplers' indices). (01's end, mod(x, n) rounding up to n just below a
+multiple of n, is test_autograder_mutants.py's "tiling: modulo before floor".)"""
 
 from __future__ import annotations
 
@@ -14,15 +15,9 @@ pytestmark = pytest.mark.gl
 REPEAT = ("ivec2 k = max(i, -1 - i);\n    ivec2 r = ivec2(uvec2(k) % uvec2(n));\n"
           "    return ivec2(i.x < 0 ? n.x - 1 - r.x : r.x, i.y < 0 ? n.y - 1 - r.y : r.y);")
 NEAREST = "return texelFetch(tex, wrap_texel(ivec2(floor(st * vec2(n))), n, wrap), 0);"
-TILE = "clamp(ivec2(mod(floor(uv * s * size), size)), ivec2(0), n - 1)"
 
 # assignment: (file, [(name, old, new, the test that must lose points, the class its message must name)])
 EDGE_MUTANTS = {
-    "01_mapping": ("mapping.glsl", [
-        # the README's "below a multiple of n_x": n_x − 1 there, and the index n that mod rounds to is not 0
-        ("tiling: mod rounding up to n, wrapped to 0", TILE, "ivec2(floor(mod(uv * s * size, size))) % n",
-         "test_tile_index", "negative"),
-    ]),
     "02_reconstruction": ("reconstruction.glsl", [
         # "exact for every int": a float modulo is exact below 2²⁴ only
         ("repeat by a float mod", REPEAT, "return ivec2(mod(vec2(i), vec2(n)));", "test_wrap_texel", "|i| ≥ 2²⁴"),

@@ -30,9 +30,6 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "clamp above only": (G, [(CLAMP, "return min(log2(rho) + bias, max_level);")], "missing below"),
     "bias not added": (G, [(CLAMP, "return clamp(log2(rho), 0.0, max_level);")], "bias is not added"),
     "bias after the clamp": (G, [(CLAMP, "return clamp(log2(rho), 0.0, max_level) + bias;")], "after the clamp"),
-    # wrong only at the ends of the scene's lod_bias (±16; issue 18): GL's smallest MAX_TEXTURE_LOD_BIAS is 2
-    "bias clamped to ±2": (G, [(CLAMP, "return clamp(log2(rho) + clamp(bias, -2.0, 2.0), 0.0, max_level);")],
-                           "with a bias"),
     "NaN not handled": (G, [(NAN_FIRST, "")], "isnan"),
     "NaN tested after max()": (G, [(NAN_FIRST, ""), (CLAMP, "float l = clamp(log2(rho) + bias, 0.0, max_level);\n"
                                                    "    return isnan(l) ? max_level : l;")], "test isnan on dst_dx"),

@@ -106,3 +106,11 @@ def test_render_mip_debug_nearest(render, compare_images):
     from autograder.rules import NEAREST_LEVEL_COLOURS
 
     compare_images("mip_debug_nearest", render("mip_debug_nearest"), NEAREST_LEVEL_COLOURS)
+
+
+@pytest.mark.points(1)
+def test_render_sat_clamp(render, compare_images):
+    """render: the grazing plane through the SAT with wrap = clamp (sample_sat's own path: the box kept inside)"""
+    from autograder.rules import PREFILTERED
+
+    compare_images("sat_plane_clamp", render("sat_plane_clamp"), PREFILTERED)

@@ -175,14 +175,13 @@ def test_build_sat(w, h, call):
 
 
 RENDERS = {"trilinear_plane": TRILINEAR_PLANE, "mip_debug_levels": LEVEL_COLOURS, "rip_plane": PREFILTERED,
-           "sat_plane": PREFILTERED, "sat_plane_clamp": PREFILTERED}  # wrap = "clamp" too: sample_sat's own path
+           "sat_plane": PREFILTERED}
 
 
 @pytest.mark.points(2)
 @pytest.mark.parametrize("scene", list(RENDERS))
 def test_render_prefiltered(scene, render, compare_images):
-    """render: the grazing plane, trilinear (your pyramid), the level colours, the RIP map, the SAT (repeat and
-    clamp)"""
+    """render: the grazing plane, trilinear (your pyramid), the level colours, the RIP map, the SAT"""
     compare_images(scene, render(scene), RENDERS[scene])
 
 

@@ -57,3 +57,9 @@ def test_adaptive_level_more(probe, expect):
 def test_render_jittered(render, compare_images):
     """render: 4×4 jittered samples under a Gaussian (your stream: a statistical allowance)"""
     compare_images("jittered_gaussian", render("jittered_gaussian"), checks.JITTERED_RENDER)
+
+
+@pytest.mark.points(1)
+def test_render_lanczos(render, compare_images):
+    """render: the checker plane, 2×2 regular samples under Lanczos of radius 2 (its negative lobes)"""
+    compare_images("regular_lanczos", render("regular_lanczos"), checks.RENDER)

@@ -90,8 +90,7 @@ def test_adaptive_level_ties(level, probe, expect):
 
 
 @pytest.mark.points(2)
-@pytest.mark.parametrize("scene", ["regular_tent", "regular_lanczos", "adaptive_box"])
+@pytest.mark.parametrize("scene", ["regular_tent", "adaptive_box"])
 def test_render(scene, render, compare_images):
-    """render: the checker plane to the horizon, 4×4 regular samples under a tent, 2×2 under Lanczos (radius 2), and
-    adaptive (levels 1 to 2)"""
+    """render: the checker plane to the horizon, 4×4 regular samples under a tent, and adaptive (levels 1 to 2)"""
     compare_images(scene, render(scene), checks.RENDER)
