@@ -176,13 +176,29 @@ def tile_edges(ns=((4, 4), (8, 2), (16, 16), (6, 3)), ss=((1, 1), (2, 0.5), (4, 
     return np.concatenate(uv).astype(F), np.concatenate(s).astype(F), np.concatenate(n).astype(F)
 
 
-def wrap_cases(sizes=(1, 3, 4, 7)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(i, n, mode): i from −2n − 1 to 2n + 1 along one axis, the other inside, for both axes, sizes and modes."""
+def tile_top(ns=((7, 3), (1662, 1), (16, 16), (5, 6)), ss=((1, 1), (0.5, 3), (4, 0.25))):
+    """(uv, s, n): |u·s·n| just below 2²⁴, the end of tile_index's exact range (README), and 2²³, both signs,
+    sizes that are not powers of two among them (1662: the README's example)."""
+    uv, s, n = [], [], []
+    for nn in ns:
+        for sv in ss:
+            for sign in (1.0, -1.0):
+                for k in (1, 2, 3, 10, 100, 1000, 4096):
+                    x, y = sign * (2.0**24 - k - 0.5), sign * (2.0**23 - k - 0.25)
+                    uv.append((x / (sv[0] * nn[0]), y / (sv[1] * nn[1])))
+                    s.append(sv)
+                    n.append(nn)
+    return np.array(uv, F), np.array(s, F), np.array(n, F)
+
+
+def _wrap_blocks(sizes, step: int, indices) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(i, n, mode): for each size, n = (size, size + step), indices(n along the axis) along one axis, the other
+    inside, for both axes and modes."""
     i, n, m = [], [], []
     for size in sizes:
-        nn = np.array([size, size + 1])
+        nn = np.array([size, size + step])
         for axis in (0, 1):
-            k = np.arange(-2 * nn[axis] - 1, 2 * nn[axis] + 2)
+            k = indices(nn[axis])
             block = np.empty((k.size, 2))
             block[:, axis] = k
             block[:, 1 - axis] = np.arange(k.size) % nn[1 - axis]
@@ -191,6 +207,22 @@ def wrap_cases(sizes=(1, 3, 4, 7)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
                 n.append(np.broadcast_to(nn, block.shape))
                 m.append(np.full(k.size, mode))
     return np.concatenate(i).astype(F), np.concatenate(n).astype(F), np.concatenate(m).astype(F)
+
+
+def wrap_cases(sizes=(1, 3, 4, 7)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(i, n, mode): i from −2n − 1 to 2n + 1 along one axis, the other inside, for both axes, sizes and modes."""
+    return _wrap_blocks(sizes, 1, lambda size: np.arange(-2 * size - 1, 2 * size + 2))
+
+
+# Integers exact in float32 (the probe passes floats), at the ends of "exact for every int": 2²⁴ and past it, where
+# a float modulo goes wrong, to int32's ends.
+FAR_INDICES = np.array([2**24, -(2**24), 2**24 + 2, -(2**24) - 2, -123456784, 10**9, 2**31 - 128, -(2**31),
+                        -(2**31) + 128], dtype=np.float64)
+
+
+def wrap_far(sizes=(1, 7, 1662, 16384)) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(i, n, mode): FAR_INDICES along each axis (the other inside), for each size, both modes."""
+    return _wrap_blocks(sizes, 3, lambda size: FAR_INDICES)
 
 
 def tile_classes(uv, s, n) -> np.ndarray:
@@ -208,6 +240,7 @@ def tile_classes(uv, s, n) -> np.ndarray:
 def wrap_classes(i, n, mode) -> np.ndarray:
     """(N,) classes of wrap_texel inputs: the mode, and below 0, inside, at or past n (either axis)."""
     where = np.where((i < 0).any(axis=1), "i < 0", np.where((i >= n).any(axis=1), "i ≥ n", "0 ≤ i < n"))
+    where = np.where((np.abs(i.astype(np.float64)) >= 2**24).any(axis=1), np.char.add(where, ", |i| ≥ 2²⁴"), where)
     return np.char.add(np.where(mode == 1, "clamp, ", "repeat, "), where)
 
 

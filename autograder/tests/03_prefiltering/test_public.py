@@ -59,8 +59,9 @@ def test_mip_level_magnification(probe, expect):
 
 @pytest.mark.points(1)
 def test_mip_level_bias(probe, expect):
-    """mip_level with a bias (and the clamp after it)"""
-    checks.check_level(probe, expect, *grids.axis_aligned_levels(ks=range(-2, 10), biases=(-1.5, 0.5, 1.0)))
+    """mip_level with a bias from −16 to 16 (the scene's limit), and the clamp after it"""
+    checks.check_level(probe, expect, *grids.axis_aligned_levels(ks=range(-2, 10), biases=(-16.0, -1.5, 0.5, 1.0,
+                                                                                           16.0)))
 
 
 # --- the mip samplers -------------------------------------------------------------------------------------
