@@ -15,6 +15,7 @@ from ..errors import TexglError
 from .mesh import Mesh
 from .tangents import from_triangles
 
+MAX_MAGNITUDE = 1e6  # scene/values.py's bound on scene numbers (that module imports this one's package)
 MAX_ELEMENTS = 10_000_000  # per list (v, vt, vn, triangles): far beyond any teaching model, bounded memory
 MAX_LINE_BYTES = 1 << 20
 
@@ -49,6 +50,9 @@ class _Reader:
         if not math.isfinite(value):
             raise self.error(f"number {text!r} in a '{statement}' statement is not finite: "
                              f"only finite decimal numbers are allowed")
+        if abs(value) > MAX_MAGNITUDE:  # as scene numbers: keeps solid textures' p·scale within their contracts
+            raise self.error(f"number {text!r} in a '{statement}' statement: magnitude above {MAX_MAGNITUDE:g} "
+                             f"(float32 keeps 7 digits: larger values are not precise enough)")
         return value
 
     def attribute(self, statement: str, fields: list[str]) -> None:

@@ -184,9 +184,29 @@ def bump_cases() -> list[Group]:
     unit_u = pu / np.linalg.norm(pu, axis=1, keepdims=True)
     folded = unit_u * np.linalg.norm(pv, axis=1, keepdims=True) + sines[:, None] * pv
     out.append(_bump_group("P_u × P_v nearly 0 (sin 1e-3 … 1e-7)", {**inputs, "P_v": folded}, exact=False))
+    out.append(_bump_group("N nearly in the tangent plane: a = N·(P_u × P_v) down to 1e-38", _in_plane_normals()))
     slopes = np.repeat([0.0, 1e6, -1e10], (n + 2) // 3)[:n]
     out.append(_bump_group("slopes 0, 1e6, −1e10", {**inputs, "d_u": slopes, "d_v": -0.5 * slopes}, exact=False))
     return out
+
+
+def _in_plane_normals() -> dict[str, np.ndarray]:
+    """Unit frames (orthonormal and sheared, both hands) with N turned into their tangent plane until
+    a = N·(P_u × P_v) is 1e-10 … 1.4e-38, normal in float32 (|a| N flushed to the zero vector before the scaling:
+    N = (√½, √½, 1.4e-38) on the unit frame gave NaN; where float32's a itself flushes to 0 the contract's a = 0 → N
+    applies); slopes 0 and ±1."""
+    rows = {k: [] for k in ("N", "P_u", "P_v", "d_u", "d_v")}
+    frames = (((1, 0, 0), (0, 1, 0), 1.4e-38), ((1, 0, 0), (0.6, 0.8, 0), 2e-38), ((0, 1, 0), (1, 0, 0), 1.4e-38))
+    for pu, pv, smallest in frames:
+        for a in (1e-10, 1e-30, 1e-37, smallest, -smallest):
+            for phi in (0.25 * np.pi, 1.0, 2.5):
+                for du, dv in ((0.0, 0.0), (1.0, -1.0), (1e-3, 0.0)):
+                    rows["N"].append((np.cos(phi), np.sin(phi), a))
+                    rows["P_u"].append(pu)
+                    rows["P_v"].append(pv)
+                    rows["d_u"].append(du)
+                    rows["d_v"].append(dv)
+    return {k: np.array(v, np.float64) for k, v in rows.items()}
 
 
 def displace_cases() -> list[Group]:

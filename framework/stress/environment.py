@@ -31,10 +31,13 @@ def reflect_cases() -> list[Group]:
     i0, n0 = grids.reflect_inputs(seed=23)
     unit_i = i0 / np.linalg.norm(i0.astype(np.float64), axis=1, keepdims=True)
     out = []
+    top = (1e34, 1e36, 1e38)  # the contract's edge: 2 (N·I) N stays finite for |I| ≤ 1e38
     for label, (i, n) in {"grazing: N·I = −1e-1 … −1e-7 and 0": _grazing(),
                           "|I| 1e-30 … 1e30, head-on to grazing": (
                               np.concatenate([unit_i * s for s in SCALES]).astype(F32),
-                              np.tile(n0, (len(SCALES), 1)))}.items():
+                              np.tile(n0, (len(SCALES), 1))),
+                          "|I| 1e34 … 1e38 (the contract's edge)": (
+                              np.concatenate([unit_i * s for s in top]).astype(F32), np.tile(n0, (len(top), 1)))}.items():
         ref = oracle.reflect_dir(i, n)
         size = np.linalg.norm(i.astype(np.float64), axis=1, keepdims=True)
         low, high = -size * np.ones((1, 3)) * 1.0001, size * np.ones((1, 3)) * 1.0001  # |R| = |I|
@@ -59,7 +62,23 @@ def cube_cases() -> list[Group]:
     return [_cube_group("edges and corners exactly (either face)", edges[exact_ties]),
             _cube_group("one ulp off the edges and corners", edges[~exact_ties]),
             _cube_group("the axes, signed zeros", grids.axes()),
-            _cube_group("|R| 1e-30 … 1e30", np.concatenate([d * F32(s) for s in SCALES]))]
+            _cube_group("|R| 1e-30 … 1e30", np.concatenate([d * F32(s) for s in SCALES])),
+            _cube_group("components 0 or normal down to 2⁻¹²⁶ (the contract's edge)", _smallest_normals())]
+
+
+def _smallest_normals() -> np.ndarray:
+    """R whose largest component is the smallest normal float32 (and 2, 4 × it), the others 0 or normal: below it
+    the device flushes a component to 0 (R = (1e-40, 0, 0) is the zero vector there: outside the contract)."""
+    tiny = float(np.finfo(F32).tiny)
+    rows = []
+    for big in (tiny, 2 * tiny, 4 * tiny, 1e-37):
+        for other in (0.0, tiny, -tiny, big / 2 if big / 2 >= tiny else 0.0):
+            for axis in range(3):
+                for sign in (1.0, -1.0):
+                    r = np.full(3, other)
+                    r[axis] = sign * big
+                    rows.append(r)
+    return np.array(rows)
 
 
 def _sphere_group(label: str, r: np.ndarray) -> Group:
@@ -72,7 +91,10 @@ def _sphere_group(label: str, r: np.ndarray) -> Group:
 
 def sphere_cases() -> list[Group]:
     i, n = _grazing()
+    tiny = np.array([[x, y, -1.0] for x in (0.0, 1.05e-19, -3e-20, 1.2e-19, 1e-10) for y in (0.0, 1.2e-19, -1.05e-19, 5e-20)
+                     if x or y])  # components whose squares flush to 0 (below 1.1e-19) next to R = (0, 0, −1)
     return [_sphere_group("R = (0, 0, −1), one ulp off, 1e-20 … 0.3 rad from it", grids.back_directions()),
+            _sphere_group("R = (±1e-19…, ±1e-19…, −1): squares that flush to 0", tiny),
             _sphere_group("unit R over the sphere", grids.sphere(2000)),
             _sphere_group("R from grazing incidence", oracle.reflect_dir(i, n))]
 
@@ -94,7 +116,7 @@ def _lookup_group(hook: str, label: str, image: np.ndarray, r: np.ndarray, expec
 def lookup_cases() -> list[Group]:
     r = grids.face_directions()
     return [_lookup_group("sample_cube", f"{w}×{w}: HDR faces ±1e-2 … ±1e4; the sphere, edges, lengths",
-                          _hdr_strip(w, w), r, oracle.expect_sample_cube) for w in (1, 8)]
+                          _hdr_strip(w, w), r, oracle.expect_sample_cube) for w in (1, 8, 128)]
 
 
 def sphere_lookup_cases() -> list[Group]:

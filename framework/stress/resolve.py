@@ -68,6 +68,10 @@ def resolve_cases() -> list[Group]:
     out.append(_resolve_group("HDR and negative colours (±1e4), 16 jittered samples, radii ½ … 2",
                               hdr, np.zeros((H, W, 16), int), jittered,
                               np.vstack([_every_pixel(W, H, r) for r in RADII])))
+    edge = rng.choice([-1e30, 1e30], (H, W, 16, 3)) * rng.uniform(0.5, 1.0, (H, W, 16, 3))
+    out.append(_resolve_group("colours ±1e30 (the contract's edge), 16 jittered samples, radii ½ … 4", edge,
+                              np.zeros((H, W, 16), int), jittered,
+                              np.vstack([_every_pixel(W, H, r) for r in (*RADII, 4.0)])))
     for r in RADII:  # a sample at offset q + px − (x + ½) = radius, px = frac(r + ½), and px one ulp either side
         positions = np.stack([_edge_positions(r), np.full(3, 0.5, F32)], axis=1)[:, None, :]
         grids = np.broadcast_to((np.arange(H) % 3)[:, None, None], (H, W, 1)).copy()  # row y: grid y mod 3

@@ -12,7 +12,8 @@ from framework.oracles import solid
 from framework.stress.model import Group
 
 F32 = np.float32
-MAGNITUDES = {"|p| ≤ 4": (0.0, 4.0), "|p| 1e2 … 1e6": (1e2, 1e6), "|p| 1e7 … 1e30 (lattice points: noise 0)": (1e7, 1e30)}
+MAGNITUDES = {"|p| ≤ 4": (0.0, 4.0), "|p| 1e2 … 1e6": (1e2, 1e6), "|p| 1e7 … 1e30 (lattice points: noise 0)": (1e7, 1e30),
+              "|p| 1e30 … 3e38 (2^k p overflows: noise 0)": (1e30, 3e38)}
 
 
 def _points(lo: float, hi: float, n: int, seed: int) -> np.ndarray:
@@ -53,6 +54,14 @@ def _procedure_cases(hook: str) -> list[Group]:
         label = label.replace("1e6", "1e3")
         out.append(Group(hook, label, [p, params], np.hstack([p, params]).astype(np.float64), ref[:, None],
                          np.zeros((len(p), 1)), np.ones((len(p), 1)), period=(1.0,) if hook == "wood" else ()))
+    # the contract's edge, |p| to 1e13 (a scene's 1e6 coordinates times its 1e6 scale): the phase keeps no fraction
+    # there, only a finite result in range is promised
+    p = _points(1e3, 1e13, 600, 10)
+    params = np.column_stack([np.random.default_rng(11).uniform(0.5, 8.0, 600), np.full(600, 2.0), _octaves(600, 12)])
+    params = params.astype(F32)
+    ref = getattr(solid, hook)(p.astype(np.float64), *params.astype(np.float64).T)
+    out.append(Group(hook, "|p| 1e3 … 1e13 (range only)", [p, params], np.hstack([p, params]).astype(np.float64),
+                     ref[:, None], np.zeros((len(p), 1)), np.ones((len(p), 1)), exact=False))
     return out
 
 

@@ -342,6 +342,7 @@ def test_obj_tetrahedron_model_is_valid_and_closed() -> None:
         ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", 4, "face index 0 is not allowed"),
         ("v 0 0 0\nv 1 zero 0\n", 2, "malformed number 'zero' in a 'v' statement"),
         ("v 0 0 nan\n", 1, "is not finite"),
+        ("v 0 0 0\nv 0 -2e19 0\n", 2, "'-2e19' in a 'v' statement: magnitude above 1e+06"),
         ("v 0 0\n", 1, "'v' needs at least 3 numbers, found 2"),
         ("v 0 0 0\nv 1 0 0\nf 1 2\n", 3, "a face needs at least 3 vertices, found 2"),
         ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", 4, "malformed face index 'x'"),

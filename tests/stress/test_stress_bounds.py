@@ -73,9 +73,11 @@ BOUNDS = {
     "marble": lambda o: 1e-5 if "≤ 4" in o.label else 2e-3, "wood": lambda o: 1e-5 if "≤ 4" in o.label else 2e-3,
     "sample_volume": lambda o: 2 * max(int(n) for n in o.label.split(":")[0].split("×")) * F24 + 1e-6,
     # 05_environment: R within 1e-6 of |I|; (face, s, t) and the sphere map's (s, t) within 4 ulps of 1 (the face
-    # exact, either one at a tie); the lookups within 4 ulps of st times the face's width (the texel slope) + 1e-6
+    # exact, either one at a tie); the sphere map's lookup within 4 ulps of st times the map's width (the texel
+    # slope) + 1e-6; the cube's, derived (05's README): 2·w·(4 ulps of st + 1 of st·w − ½) + 3 lerps' roundings
+    # (the faces' values have both signs: max|value| ≤ their range)
     "reflect_dir": lambda o: 1e-6, "cube_face_uv": lambda o: 4 * F24, "sphere_map_uv": lambda o: 4 * F24,
-    "sample_cube": lambda o: 4 * _texels(o.label) * F24 + 1e-6,
+    "sample_cube": lambda o: 2 * _texels(o.label) * 5 * F24 + 3 * F24,
     "sample_sphere_map": lambda o: 4 * _texels(o.label) * F24 + 1e-6,
     # 06: the Gaussian's weight steps by exp(−4.5) at its cut (|d| = radius, where one ulp of length(d) picks the side)
     "filter_weight": lambda o: float(np.exp(-4.5)) + 1e-6 if o.label.startswith("gaussian") else 2.5e-7,

@@ -39,7 +39,7 @@ class Made:
 
 
 def sampler(frame: Frame) -> moderngl.Sampler:
-    """LINEAR, clamped: the strip is read inside each face (texgl_cube_face), the sphere map inside its disc."""
+    """LINEAR, clamped: for the sphere map inside its disc (the strip is read with texelFetch, which ignores it)."""
     return frame.resources.cached(("environment_sampler",), lambda: frame.gl.sampler(
         filter=(moderngl.LINEAR, moderngl.LINEAR), repeat_x=False, repeat_y=False))
 

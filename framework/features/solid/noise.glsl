@@ -6,7 +6,9 @@
 // float32: d = p − ⌊p⌋ is exact and the cell index is taken mod 256 in floats (exact for every finite p; int(p)
 // is undefined past 2³¹), so texgl_noise(p) is the exact noise of the float32 point p to a few ulps. The point
 // itself is what float32 loses: for |p| ≥ 2^e the points are 2^(e−23) apart, so past 2²³ every point is a
-// lattice point and the noise is 0 (the README measures this).
+// lattice point and the noise is 0 (the README measures this). Past 2³¹ a float32 coordinate is a multiple of 256,
+// so the noise along it is the noise at 0: texgl_noise takes 0 there, which also covers ±∞ (turbulence's 2^k·p
+// overflowing for |p| ≳ 1e34: the exact product is a multiple of 256 too), where p − ⌊p⌋ would be NaN.
 
 const int TEXGL_PERM[256] = int[256](
     151, 160, 137, 91, 90, 15, 131, 13, 201, 95, 96, 53, 194, 233, 7, 225, 140, 36, 103, 30, 69, 142, 8, 99,
@@ -40,6 +42,7 @@ float texgl_grad(int hash, vec3 d) {
 }
 
 float texgl_noise(vec3 p) {
+    p = mix(vec3(0.0), p, lessThan(abs(p), vec3(2147483648.0)));  // a selection (no 0·∞): ±∞ and |p| ≥ 2³¹ → 0
     vec3 c = floor(p);
     vec3 d = p - c;
     ivec3 i = ivec3(c - 256.0 * floor(c / 256.0));  // the cell mod 256, in [0, 255]
