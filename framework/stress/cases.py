@@ -37,8 +37,11 @@ def _full(n: int, k: int, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]
 # --- 01_mapping --------------------------------------------------------------------------------------------
 
 def _directions() -> np.ndarray:
-    """Unit-ish directions: around the axis (the seam at y = ±0 included), towards the poles, signed zeros."""
-    a = np.linspace(0.0, 2 * np.pi, 48, endpoint=False)
+    """Unit-ish directions: around the axis (the seam at y = ±0 included, and 1e-6 … 1e-2 rad either side of it and
+    of the half turn, where acos is ill-conditioned), towards the poles, signed zeros."""
+    near = np.concatenate([np.geomspace(1e-6, 1e-2, 25), [4.2e-4]])  # 4.2e-4: issue 22's 6.7e-5 turn
+    a = np.concatenate([np.linspace(0.0, 2 * np.pi, 48, endpoint=False), near, 2 * np.pi - near, np.pi + near,
+                        np.pi - near])
     theta = np.array([0.0, 1e-3, 0.3, np.pi / 2, 2.0, np.pi - 1e-3, np.pi])
     aa, tt = np.meshgrid(a, theta)
     d = np.stack([np.cos(aa) * np.sin(tt), np.sin(aa) * np.sin(tt), np.cos(tt)], axis=-1).reshape(-1, 3)

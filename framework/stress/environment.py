@@ -91,8 +91,8 @@ def _sphere_group(label: str, r: np.ndarray) -> Group:
 
 def sphere_cases() -> list[Group]:
     i, n = _grazing()
-    tiny = np.array([[x, y, -1.0] for x in (0.0, 1.05e-19, -3e-20, 1.2e-19, 1e-10) for y in (0.0, 1.2e-19, -1.05e-19, 5e-20)
-                     if x or y])  # components whose squares flush to 0 (below 1.1e-19) next to R = (0, 0, −1)
+    small = ((0.0, 1.05e-19, -3e-20, 1.2e-19, 1e-10), (0.0, 1.2e-19, -1.05e-19, 5e-20))
+    tiny = np.array([[x, y, -1.0] for x in small[0] for y in small[1] if x or y])  # components whose squares flush to 0 (below 1.1e-19) next to R = (0, 0, −1)
     return [_sphere_group("R = (0, 0, −1), one ulp off, 1e-20 … 0.3 rad from it", grids.back_directions()),
             _sphere_group("R = (±1e-19…, ±1e-19…, −1): squares that flush to 0", tiny),
             _sphere_group("unit R over the sphere", grids.sphere(2000)),

@@ -12,8 +12,8 @@ from framework.oracles import solid
 from framework.stress.model import Group
 
 F32 = np.float32
-MAGNITUDES = {"|p| ≤ 4": (0.0, 4.0), "|p| 1e2 … 1e6": (1e2, 1e6), "|p| 1e7 … 1e30 (lattice points: noise 0)": (1e7, 1e30),
-              "|p| 1e30 … 3e38 (2^k p overflows: noise 0)": (1e30, 3e38)}
+MAGNITUDES = {"|p| ≤ 4": (0.0, 4.0), "|p| 1e2 … 1e6": (1e2, 1e6),
+              "|p| 1e7 … 1e30 (lattice points: noise 0)": (1e7, 1e30), "|p| 1e30 … 3e38 (2^k p overflows: noise 0)": (1e30, 3e38)}
 
 
 def _points(lo: float, hi: float, n: int, seed: int) -> np.ndarray:
@@ -109,7 +109,7 @@ def object_point_cases() -> list[Group]:
 
 def volume_cases() -> list[Group]:
     out = []
-    for w, h, d in ((1, 1, 1), (1, 1, 9), (9, 1, 1), (7, 3, 5)):
+    for w, h, d in ((1, 1, 1), (1, 1, 9), (9, 1, 1), (7, 3, 5), (32, 32, 32), (2048, 1, 1)):  # 32³: agate.npy's size
         vol = np.random.default_rng(w + 10 * h + 100 * d).uniform(-4.0, 60.0, (d, h, w, 4)).astype(F32)
         edges = []
         for axis, n in enumerate((w, h, d)):

@@ -24,7 +24,7 @@ vec3 bump_normal(vec3 N, vec3 P_u, vec3 P_v, float d_u, float d_v) {
     float a = dot(cross(P_u, P_v), N);
     if (a == 0.0) return N;
     vec3 o = abs(offset);
-    float s = max(abs(a), max(max(o.x, o.y), o.z));  // |a| N would flush to 0 for |a| < 2⁻¹²⁶: scale a and offset first
+    float s = max(abs(a), max(max(o.x, o.y), o.z));  // scaled first: |a| N flushes to 0 for |a| < 2⁻¹²⁶
     vec3 n = (abs(a) / s) * N + sign(a) * (offset / s);
     vec3 m = abs(n);
     return normalize(n / max(max(m.x, m.y), m.z));

@@ -10,7 +10,9 @@ from framework.hooks import SOLUTIONS
 SOLUTION_DIR = SOLUTIONS / "04_bump"
 FILES = ("bump.glsl", "bump.py", "displace.glsl")
 
-RESULT = ("    vec3 n = abs(a) * N + sign(a) * offset;\n    vec3 m = abs(n);\n"
+RESULT = ("    vec3 o = abs(offset);\n"
+          "    float s = max(abs(a), max(max(o.x, o.y), o.z));  // scaled first: |a| N flushes to 0 for |a| < 2⁻¹²⁶\n"
+          "    vec3 n = (abs(a) / s) * N + sign(a) * (offset / s);\n    vec3 m = abs(n);\n"
           "    return normalize(n / max(max(m.x, m.y), m.z));")
 OFFSET = "vec3 offset = d_u * cross(N, P_v) + d_v * cross(P_u, N);"
 NEIGHBOURS = """        if int(wrap) == WRAP_REPEAT:

@@ -14,7 +14,7 @@ pytestmark = pytest.mark.gl
 
 REFLECT = "return I - 2.0 * dot(N, I) * N;"
 PLUS_Y = "sc = R.x;\n        tc = R.y >= 0.0 ? R.z : -R.z;"
-M = "float m = 2.0 * sqrt(R.x * R.x + R.y * R.y + (R.z + 1.0) * (R.z + 1.0));"
+Q = "vec3 q = vec3(R.xy, R.z + 1.0);"
 
 # name: (family, [(text in the solution, its mutant)], a phrase the failing message must contain)
 MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
@@ -30,9 +30,9 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "lookup: s and t swapped": ("lookup", [("return texgl_cube_face(faces, int(f.x), f.yz);",
                                           "return texgl_cube_face(faces, int(f.x), f.zy);")],
                                 "s and t swapped in the lookup"),
-    "sphere map: m without the + 1": ("sphere", [(M, "float m = 2.0 * sqrt(R.x * R.x + R.y * R.y + R.z * R.z);")],
+    "sphere map: m without the + 1": ("sphere", [(Q, "vec3 q = R;")],
                                       "m without the + 1"),
-    "sphere map: the singularity not guarded": ("sphere", [("if (m == 0.0) return vec2(1.0, 0.5);", "")],
+    "sphere map: the singularity not guarded": ("sphere", [("if (big == 0.0) return vec2(1.0, 0.5);", "")],
                                                 "guard the division"),
 }
 # Which public tests judge a mutant: those of the hooks it breaks (autograder/tests/05_environment's names).

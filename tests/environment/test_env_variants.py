@@ -31,9 +31,8 @@ VARIANTS = [
     } else if (true) {"""),
     ("return vec3(face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0));",
      "return vec3(face, vec2(sc, tc) / (2.0 * ma) + 0.5);"),
-    ("if (m == 0.0) return vec2(1.0, 0.5);", "if (m == 0.0) return vec2(0.5, 0.0);"),  # another rim point
-    ("float m = 2.0 * sqrt(R.x * R.x + R.y * R.y + (R.z + 1.0) * (R.z + 1.0));",
-     "float m = 2.0 * length(R + vec3(0.0, 0.0, 1.0));"),
+    ("if (big == 0.0) return vec2(1.0, 0.5);", "if (big == 0.0) return vec2(0.5, 0.0);"),  # another rim point
+    ("float m = 2.0 * big * length(q / big);", "vec3 unit = q / big;\n    float m = (big + big) * sqrt(dot(unit, unit));"),
     ("return I - 2.0 * dot(N, I) * N;", "float d = dot(I, N);\n    return I - (d + d) * N;"),
 ]
 

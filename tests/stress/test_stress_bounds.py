@@ -47,7 +47,8 @@ def _within_texels(o: Outcome) -> float:
     return 2 * _texels(o.label) * F24 + 1e-6
 
 
-# The README figures: u in turns (llvmpipe's acos is off by up to 1.25e-4 in the oracle's floor, 2.4e-5 here);
+# The README figures: u in turns (llvmpipe's acos is off by up to 1.25e-4 in the oracle's floor, 6.7e-5 here, at
+# 4.2e-4 rad from the seam);
 # indices exact; the samplers' weights as _within_texels; the SAT's average within 1e-6 of the image's range;
 # λ within GLSL's log2 (3 ulps of λ ≤ 29: 1e-5); the SAT's lookups within the README's 2⁻²¹·|average| +
 # max|image|·W·H·2⁻⁶¹ (in units of max|image|), its table read exactly within the quantisation; the pyramids within
@@ -68,10 +69,11 @@ BOUNDS = {
     "height_gradients": lambda o: F24,  # relative: the float64 difference rounded once to float32
     # 07_solid: the point within 1e-6 of cond(M)·|p|; turbulence within 2e-6 (the noise's float32 arithmetic);
     # octave_limit within 1e-6; marble and wood within 1e-5 for |p| ≤ 4 and 2e-3 to |p| = 1e3 (the phase's
-    # rounding: 4 ulps of 8e3); sample_volume's weights as bilinear's, 2 ulps of the largest texel coordinate.
+    # rounding: 4 ulps of 8e3); sample_volume derived (07's README): each axis's weight within half an ulp of
+    # |u| ≤ 2n (2n·2⁻²⁴), 8 roundings of the blend (the volumes' values have both signs: max|value| ≤ their range).
     "object_point": lambda o: 1e-6, "turbulence": lambda o: 2e-6, "octave_limit": lambda o: 1e-6,
     "marble": lambda o: 1e-5 if "≤ 4" in o.label else 2e-3, "wood": lambda o: 1e-5 if "≤ 4" in o.label else 2e-3,
-    "sample_volume": lambda o: 2 * max(int(n) for n in o.label.split(":")[0].split("×")) * F24 + 1e-6,
+    "sample_volume": lambda o: 2 * sum(int(n) for n in o.label.split(":")[0].split("×")) * F24 + 8 * F24,
     # 05_environment: R within 1e-6 of |I|; (face, s, t) and the sphere map's (s, t) within 4 ulps of 1 (the face
     # exact, either one at a tie); the sphere map's lookup within 4 ulps of st times the map's width (the texel
     # slope) + 1e-6; the cube's, derived (05's README): 2·w·(4 ulps of st + 1 of st·w − ½) + 3 lerps' roundings
