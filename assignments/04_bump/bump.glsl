@@ -11,7 +11,8 @@
 // the frame's signed area (P_u × P_v = a N; a < 0 for a left-handed frame: mirrored uvs, a bottom cap):
 //   N' = normalize(N + (d_u (N × P_v) + d_v (P_u × N)) / a)
 // Pitfalls: a left-handed frame flips the offset (divide by a, not by |P_u × P_v|); normalize the result; a tiny a
-// makes the quotient overflow: multiply N by |a| instead of dividing the offset (same direction); a = 0 → N.
+// makes the quotient overflow: multiply N by |a| instead of dividing the offset (same direction), both divided by
+// the larger of |a| and the offset's largest component (|a| N flushes to 0 when |a| is below 2⁻¹²⁶); a = 0 → N.
 // Contract: |P_u|, |P_v| and the slopes' |d_u|, |d_v| (world units) within 1e-15 … 1e15 (or 0 for the slopes), so
 // that products of two stay in float32's range; normalize() squares its argument, so divide it by its largest
 // component first (a frame of 1e-10 has |a| ~ 1e-20, whose square flushes to 0).

@@ -6,7 +6,8 @@
 // and FACE_POSITIVE_X … FACE_NEGATIVE_Z; from hook_support.glsl: TEXGL_TODO.
 #include "environment_support.glsl"
 
-// The mirror direction of I about N (N unit length; I any length, R has its length):
+// The mirror direction of I about N (N unit length; I of any length up to 1e38, R has its length; past it
+// 2 (N·I) overflows float32):
 //   R = I − 2 (N·I) N
 // Write the formula yourself (GLSL's reflect() computes the same; the autograder checks R against its float64 oracle).
 vec3 reflect_dir(vec3 I, vec3 N) {
@@ -21,7 +22,8 @@ vec3 reflect_dir(vec3 I, vec3 N) {
 //   +Y 2  +r_y   +r_x   +r_z        −Y 3  −r_y   +r_x   −r_z
 //   +Z 4  +r_z   +r_x   −r_y        −Z 5  −r_z   −r_x   −r_y
 //   s = (s_c/|m_a| + 1)/2,  t = (t_c/|m_a| + 1)/2
-// Returns (face, s, t), the face index as a float (0 … 5). R is nonzero and finite (any length). Where two
+// Returns (face, s, t), the face index as a float (0 … 5). R is nonzero and finite (any length), each component
+// 0 or a normal float (|r| ≥ 2⁻¹²⁶: GL flushes denormals to 0, so R = (1e-40, 0, 0) is the zero vector). Where two
 // components tie for the largest magnitude (an edge or a corner of the cube) either face is right: GL leaves the
 // choice to the implementation, and both faces' texels meet there.
 vec3 cube_face_uv(vec3 R) {
@@ -33,7 +35,9 @@ vec3 cube_face_uv(vec3 R) {
 //   m = 2 √(r_x² + r_y² + (r_z + 1)²),   s = r_x/m + ½,   t = r_y/m + ½
 // The map is a picture of a mirror ball seen along −z: the centre (½, ½) is R = (0, 0, 1), and the whole rim,
 // |(s, t) − (½, ½)| = ½, is the one direction R = (0, 0, −1), where m = 0. There (m = 0 in float32) return a
-// point on the rim: (1, ½) is the limit from +x. Never divide by zero: the result must be finite.
+// point on the rim: (1, ½) is the limit from +x. Never divide by zero: the result must be finite. Near
+// R = (0, 0, −1) the squares flush to 0 (|r_x| < 1.1e-19): divide (r_x, r_y, r_z + 1) by its largest component
+// before squaring, or (s, t) leaves the disc.
 vec2 sphere_map_uv(vec3 R) {
     // TODO: m, the guard for m = 0, then s and t.
     return TEXGL_TODO(vec2(0.0));
