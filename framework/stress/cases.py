@@ -11,7 +11,7 @@ from collections.abc import Callable, Iterable, Iterator
 
 import numpy as np
 
-from framework.features.antialiasing.stress import filter_cases
+from framework.features.antialiasing.stress import filter_cases, filter_inside_cases
 from framework.oracles import bump, mapping, reconstruction
 from framework.stress import environment, heights, patterns, prefiltering, resolve, solid
 from framework.stress.inputs import F32, INF
@@ -172,6 +172,13 @@ def _bump_group(label: str, inputs: dict[str, np.ndarray], exact: bool = True) -
     return Group("bump_normal", label, args, shown, ref, low, high, exact=exact)
 
 
+def bump_dense_cases() -> list[Group]:
+    """The probes' kinds of frame over 20 seeds, and the sheared frames 50 times denser (`texgl stress`)."""
+    rows = [bump.bump_inputs(seed=s)[0] for s in range(100, 120)]
+    inputs = {k: np.concatenate([r[k] for r in rows]) for k in rows[0]}
+    return [_bump_group("every kind of frame, slopes to ±40, 20 seeds", inputs), _sheared_group(per=2400, seed=10)]
+
+
 def bump_cases() -> list[Group]:
     """The probes' frames (every kind, slopes to ±40); the same scaled by 1e-12 … 1e11 (inside the contract's range,
     |P| from 1e-15 to 3e14: the result is scale-free); near-degenerate frames, P_v turned towards P_u until
@@ -188,9 +195,33 @@ def bump_cases() -> list[Group]:
     folded = unit_u * np.linalg.norm(pv, axis=1, keepdims=True) + sines[:, None] * pv
     out.append(_bump_group("P_u × P_v nearly 0 (sin 1e-3 … 1e-7)", {**inputs, "P_v": folded}, exact=False))
     out.append(_bump_group("N nearly in the tangent plane: a = N·(P_u × P_v) down to 1e-38", _in_plane_normals()))
+    out.append(_sheared_group())
     slopes = np.repeat([0.0, 1e6, -1e10], (n + 2) // 3)[:n]
     out.append(_bump_group("slopes 0, 1e6, −1e10", {**inputs, "d_u": slopes, "d_v": -0.5 * slopes}, exact=False))
     return out
+
+
+def _sheared_group(per: int = 48, seed: int = 9) -> Group:
+    """Frames of both hands with sin θ (θ between P_u and P_v) from 1e-3 to 1 and N tilted from P_u × P_v by 0 to
+    80°, |P| 0.1 … 10, slopes to ±40: the offset is divided by a = |P_u × P_v| cos φ, so float32's error grows as
+    1/(sin θ cos φ); the error is measured in that unit (max error · sin θ cos φ)."""
+    rng = np.random.default_rng(seed)
+    sines = np.repeat(np.geomspace(1e-3, 1.0, 7), per)
+    m = len(sines)
+    q, _ = np.linalg.qr(rng.normal(size=(m, 3, 3)))
+    t, b, normal = q[:, :, 0], q[:, :, 1], q[:, :, 2]
+    theta = np.arcsin(sines) * rng.choice([1.0, -1.0], m)  # P_v on either side of P_u: both hands
+    pu = t * 10.0 ** rng.uniform(-1, 1, (m, 1))
+    pv = (np.cos(theta)[:, None] * t + np.sin(theta)[:, None] * b) * 10.0 ** rng.uniform(-1, 1, (m, 1))
+    phi = np.radians(rng.uniform(0.0, 80.0, m))
+    side = rng.normal(size=(m, 3))
+    side -= np.sum(side * normal, axis=1, keepdims=True) * normal
+    side /= np.linalg.norm(side, axis=1, keepdims=True)
+    n = np.cos(phi)[:, None] * normal + np.sin(phi)[:, None] * side
+    inputs = {"N": n, "P_u": pu, "P_v": pv, "d_u": rng.uniform(-40, 40, m), "d_v": rng.uniform(-40, 40, m)}
+    g = _bump_group("sheared and left-handed frames, sin θ 1e-3 … 1, N tilted 0 … 80° (error · sin θ cos φ)", inputs)
+    unit = 1.0 / (sines * np.cos(phi))[:, None]
+    return Group(g.hook, g.label, g.args, g.shown, g.reference, g.low, g.high, unit=np.broadcast_to(unit, g.reference.shape))
 
 
 def _in_plane_normals() -> dict[str, np.ndarray]:
@@ -273,6 +304,14 @@ BUILDERS: dict[str, Callable[[], Iterable[Group]]] = {
 LARGE: dict[str, Callable[[], Iterable[Group]]] = {
     "sat_box": lambda: prefiltering.sat_box_cases((4096, 8192)),
     "build_sat": lambda: prefiltering.build_sat_cases((4096, 8192)),
+    # the READMEs' maxima: the tests' domains with 20 to 50 times the points
+    "bump_normal": bump_dense_cases,
+    "filter_weight": lambda: filter_inside_cases(200_000),
+    "reflect_dir": environment.reflect_dense_cases,
+    "sphere_map_uv": environment.sphere_dense_cases,
+    "sample_sphere_map": environment.sphere_lookup_dense_cases,
+    "resolve_pixel": resolve.resolve_dense_cases,
+    **solid.LARGE,
 }
 
 

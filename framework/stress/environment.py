@@ -38,12 +38,29 @@ def reflect_cases() -> list[Group]:
                               np.tile(n0, (len(SCALES), 1))),
                           "|I| 1e34 … 1e38 (the contract's edge)": (
                               np.concatenate([unit_i * s for s in top]).astype(F32), np.tile(n0, (len(top), 1)))}.items():
-        ref = oracle.reflect_dir(i, n)
-        size = np.linalg.norm(i.astype(np.float64), axis=1, keepdims=True)
-        low, high = -size * np.ones((1, 3)) * 1.0001, size * np.ones((1, 3)) * 1.0001  # |R| = |I|
-        out.append(Group("reflect_dir", label, [i, n], np.hstack([i, n]).astype(np.float64), ref, low, high,
-                         unit=np.broadcast_to(size, ref.shape)))
+        out.append(_reflect_group(label, i, n))
     return out
+
+
+def reflect_dense_cases() -> list[Group]:
+    """`texgl stress` (not --quick): grazing incidence 50 times denser, and the probes' I over 20 seeds at lengths
+    1e-30 … 1e38."""
+    i, n = _grazing(20_000, seed=30)
+    rows = [grids.reflect_inputs(seed=s) for s in range(100, 120)]
+    i0, n0 = np.concatenate([r[0] for r in rows]), np.concatenate([r[1] for r in rows])
+    unit_i = i0 / np.linalg.norm(i0.astype(np.float64), axis=1, keepdims=True)
+    lengths = (*SCALES, 1e38)
+    far = np.concatenate([unit_i * s for s in lengths]).astype(F32), np.tile(n0, (len(lengths), 1))
+    return [_reflect_group("grazing: N·I = −1e-1 … −1e-7 and 0, 20,000", i, n),
+            _reflect_group("|I| 1e-30 … 1e38, head-on to grazing, 20 seeds", *far)]
+
+
+def _reflect_group(label: str, i: np.ndarray, n: np.ndarray) -> Group:
+    ref = oracle.reflect_dir(i, n)
+    size = np.linalg.norm(i.astype(np.float64), axis=1, keepdims=True)
+    low, high = -size * np.ones((1, 3)) * 1.0001, size * np.ones((1, 3)) * 1.0001  # |R| = |I|
+    return Group("reflect_dir", label, [i, n], np.hstack([i, n]).astype(np.float64), ref, low, high,
+                 unit=np.broadcast_to(size, ref.shape))
 
 
 def _cube_group(label: str, r: np.ndarray, exact: bool = True) -> Group:
@@ -99,6 +116,12 @@ def sphere_cases() -> list[Group]:
             _sphere_group("R from grazing incidence", oracle.reflect_dir(i, n))]
 
 
+def sphere_dense_cases() -> list[Group]:
+    i, n = _grazing(20_000, seed=31)
+    return [_sphere_group("unit R over the sphere, 100,000", grids.sphere(100_000)),
+            _sphere_group("R from grazing incidence, 20,000", oracle.reflect_dir(i, n))]
+
+
 def _hdr_strip(w: int, seed: int) -> np.ndarray:
     rng = np.random.default_rng(seed)
     return (rng.uniform(-1.0, 1.0, (6 * w, w, 4)) * 10.0 ** rng.uniform(-2, 4, (6 * w, w, 1))).astype(F32)
@@ -123,4 +146,10 @@ def sphere_lookup_cases() -> list[Group]:
     image = _hdr_strip(16, 4)[:16]
     r = np.concatenate([grids.sphere(800), grids.back_directions()])
     return [_lookup_group("sample_sphere_map", "16×16: HDR map; the sphere, and near R = (0, 0, −1)", image, r,
+                          oracle.expect_sample_sphere_map)]
+
+
+def sphere_lookup_dense_cases() -> list[Group]:
+    image = _hdr_strip(16, 4)[:16]
+    return [_lookup_group("sample_sphere_map", "16×16: HDR map; the sphere, 100,000", image, grids.sphere(100_000),
                           oracle.expect_sample_sphere_map)]

@@ -88,6 +88,16 @@ def resolve_cases() -> list[Group]:
     return out
 
 
+def resolve_dense_cases() -> list[Group]:
+    """`texgl stress` (not --quick): one sample a pixel at 40 random positions (each the same in every pixel),
+    radii ½ … 4, every filter."""
+    rng = np.random.default_rng(64)
+    one = rng.uniform(0.0, 1.0, (H, W, 1, 3))
+    rows = np.vstack([_every_pixel(W, H, r) for r in (*RADII, 2.5, 3.0, 4.0)])
+    return [_resolve_group(f"one sample a pixel, position {k + 1} of 40, radii ½ … 4", one, np.zeros((H, W, 1), int),
+                           rng.random((1, 1, 2)), rows) for k in range(40)]
+
+
 def _adaptive_group(label: str, colours: np.ndarray, level: int, threshold: np.ndarray, max_level: int,
                     exact: bool = True) -> Group:
     h, w, count = colours.shape[:3]

@@ -32,10 +32,11 @@ def _octaves(n: int, seed: int) -> np.ndarray:
     return np.stack([octaves, kept], axis=1).astype(F32)
 
 
-def turbulence_cases() -> list[Group]:
+def turbulence_cases(n: int = 600, dense: str = "") -> list[Group]:
     out = []
     for label, (lo, hi) in MAGNITUDES.items():
-        p, ok = _points(lo, hi, 600, 1), _octaves(600, 2)
+        label += dense
+        p, ok = _points(lo, hi, n, 1 + 100 * bool(dense)), _octaves(n, 2 + 100 * bool(dense))
         ref = solid.turbulence(p.astype(np.float64), ok[:, 0].astype(np.float64), ok[:, 1].astype(np.float64))
         top = 2.0 * 1.1  # Σ 1/2^k · max|noise| (< 1.1)
         out.append(Group("turbulence", label, [p, ok], np.hstack([p, ok]).astype(np.float64), ref[:, None],
@@ -43,17 +44,19 @@ def turbulence_cases() -> list[Group]:
     return out
 
 
-def _procedure_cases(hook: str) -> list[Group]:
+def _procedure_cases(hook: str, n: int = 600, dense: str = "") -> list[Group]:
     out = []
     for label, (lo, hi) in list(MAGNITUDES.items())[:2]:  # |phase| ≤ 1e6 · 8: sin's argument keeps its fraction
-        p = _points(lo, min(hi, 1e3), 600, 3)
-        rng = np.random.default_rng(4)
-        ok = _octaves(600, 5)
-        params = np.column_stack([rng.uniform(0.5, 8.0, 600), rng.uniform(0.0, 4.0, 600), ok]).astype(F32)
+        p = _points(lo, min(hi, 1e3), n, 3 + 100 * bool(dense))
+        rng = np.random.default_rng(4 + 100 * bool(dense))
+        ok = _octaves(n, 5 + 100 * bool(dense))
+        params = np.column_stack([rng.uniform(0.5, 8.0, n), rng.uniform(0.0, 4.0, n), ok]).astype(F32)
         ref = getattr(solid, hook)(p.astype(np.float64), *params.astype(np.float64).T)
-        label = label.replace("1e6", "1e3")
+        label = label.replace("1e6", "1e3") + dense
         out.append(Group(hook, label, [p, params], np.hstack([p, params]).astype(np.float64), ref[:, None],
                          np.zeros((len(p), 1)), np.ones((len(p), 1)), period=(1.0,) if hook == "wood" else ()))
+    if dense:
+        return out
     # the contract's edge, |p| to 1e13 (a scene's 1e6 coordinates times its 1e6 scale): the phase keeps no fraction
     # there, only a finite result in range is promised
     p = _points(1e3, 1e13, 600, 10)
@@ -65,17 +68,20 @@ def _procedure_cases(hook: str) -> list[Group]:
     return out
 
 
-def octave_limit_cases() -> list[Group]:
-    rng = np.random.default_rng(6)
-    dirs = rng.normal(size=(400, 3))
+def octave_limit_cases(n: int = 400, dense: str = "") -> list[Group]:
+    rng = np.random.default_rng(6 + 100 * bool(dense))
+    dirs = rng.normal(size=(n, 3))
     dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
-    scale = 10.0 ** rng.uniform(-30.0, 30.0, (400, 1))
+    scale = 10.0 ** rng.uniform(-30.0, 30.0, (n, 1))
     dx, dy = (dirs * scale).astype(F32), (dirs[::-1] * scale[::-1] * 0.5).astype(F32)
     special = np.array([0.0, np.finfo(F32).tiny, 1e-30, 1.0, 1e30, np.inf])
     sx = np.array([[a, 0.0, 0.0] for a in special for _ in special], F32)
     sy = np.array([[0.0, b, 0.0] for _ in special for b in special], F32)
     out = []
-    for label, (x, y) in {"footprints 1e-30 … 1e30": (dx, dy), "0, tiny, 1, huge, inf": (sx, sy)}.items():
+    classes = {"footprints 1e-30 … 1e30" + dense: (dx, dy)}
+    if not dense:
+        classes["0, tiny, 1, huge, inf"] = (sx, sy)
+    for label, (x, y) in classes.items():
         octaves = np.random.default_rng(7).uniform(0.0, 16.0, len(x)).astype(F32)
         ref = solid.octave_limit(x.astype(np.float64), y.astype(np.float64), octaves.astype(np.float64))
         out.append(Group("octave_limit", label, [x, y, octaves], np.hstack([x, y, octaves[:, None]]).astype(np.float64),
@@ -83,15 +89,15 @@ def octave_limit_cases() -> list[Group]:
     return out
 
 
-def object_point_cases() -> list[Group]:
+def object_point_cases(n: int = 300, dense: str = "") -> list[Group]:
     """Rigid motions far from the origin and scales from 1e-3 to 1e3 (the error unit: the point's magnitude times
     the matrix's condition number, as an inverse amplifies float32 rounding by it)."""
-    rng = np.random.default_rng(8)
+    rng = np.random.default_rng(8 + 100 * bool(dense))
     out = []
-    for label, (t, s) in {"translations to 1e4, scale 1": (1e4, (1.0, 1.0)),
-                          "scales 1e-3 … 1e3": (10.0, (1e-3, 1e3))}.items():
+    for label, (t, s) in {"translations to 1e4, scale 1" + dense: (1e4, (1.0, 1.0)),
+                          "scales 1e-3 … 1e3" + dense: (10.0, (1e-3, 1e3))}.items():
         models, worlds = [], []
-        for _ in range(300):
+        for _ in range(n):
             m = np.eye(4)
             q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
             m[:3, :3] = q @ np.diag(10.0 ** rng.uniform(np.log10(s[0]), np.log10(s[1]), 3))
@@ -132,6 +138,12 @@ def volume_cases() -> list[Group]:
                              unit=float(vol.max() - vol.min()), texture=vol))
     return out
 
+
+# `texgl stress` without --quick (cases.LARGE): the same domains, 50 times the points, for the READMEs' maxima
+DENSE = ", 50× the points"
+LARGE = {"object_point": lambda: object_point_cases(15_000, DENSE), "turbulence": lambda: turbulence_cases(30_000, DENSE),
+         "octave_limit": lambda: octave_limit_cases(20_000, DENSE),
+         "marble": lambda: _procedure_cases("marble", 30_000, DENSE), "wood": lambda: _procedure_cases("wood", 30_000, DENSE)}
 
 BUILDERS = {"object_point": object_point_cases, "turbulence": turbulence_cases, "octave_limit": octave_limit_cases,
             "marble": lambda: _procedure_cases("marble"), "wood": lambda: _procedure_cases("wood"),

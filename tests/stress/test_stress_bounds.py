@@ -51,8 +51,8 @@ def _within_texels(o: Outcome) -> float:
 # 4.2e-4 rad from the seam);
 # indices exact; the samplers' weights as _within_texels; the SAT's average within 1e-6 of the image's range;
 # λ within GLSL's log2 (3 ulps of λ ≤ 29: 1e-5); the SAT's lookups within the README's 2⁻²¹·|average| +
-# max|image|·W·H·2⁻⁶¹ (in units of max|image|), its table read exactly within the quantisation; the pyramids within
-# 16 float32 ulps of max|image| (a level is rounded once, and made of levels rounded before it); the seam's
+# max|image|·W·H·2⁻⁶¹ (in units of max|image|), its table read exactly within the quantisation; the pyramids derived
+# (03's README): the mip chain's level L within L·2⁻²⁴ of max|image|, the RIP map (float64 throughout) 2⁻²⁴; the seam's
 # derivatives within 16 ulps of the quad's max(|u|, |v|, 1), the grader's own tolerance.
 BOUNDS = {
     "cylinder_uv": lambda o: 1e-4, "sphere_uv": lambda o: 1e-4, "cylinder_uv_atan": lambda o: 1e-5,
@@ -63,15 +63,18 @@ BOUNDS = {
     "sample_mip_nearest": _within_texels, "sample_trilinear": _within_texels, "sample_rip": _within_texels,
     "sat_box": lambda o: 2.0**-21 + _sat_size(o.label) * 2.0**-61,
     "build_sat": lambda o: _sat_size(o.label) * 2.0**-61 + 1e-15,
-    "build_mip_pyramid": lambda o: 16 * F24, "build_rip_map": lambda o: 16 * F24,
+    "build_mip_pyramid": lambda o: max(1, int(np.log2(_texels(o.label.split(",")[0] + ":")))) * F24,
+    "build_rip_map": lambda o: F24,
     "seamless_gradients": lambda o: 16 * 2.0**-23,
-    "bump_normal": lambda o: 2e-6, "displace": lambda o: 2 * F24,  # 04: a unit vector's components; p + d·n
+    # 04: a unit vector's components (the sheared group's in units of 1/(sin θ cos φ)); p + d·n derived, 3 roundings
+    "bump_normal": lambda o: 2e-6, "displace": lambda o: 3 * F24,
     "height_gradients": lambda o: F24,  # relative: the float64 difference rounded once to float32
-    # 07_solid: the point within 1e-6 of cond(M)·|p|; turbulence within 2e-6 (the noise's float32 arithmetic);
+    # 07_solid: the point within 1e-6 of cond(M)·|p|; turbulence derived: Σ 2⁻ᵏ · the noise's 2e-6 + 16 roundings
+    # of a sum ≤ 2.2;
     # octave_limit within 1e-6; marble and wood within 1e-5 for |p| ≤ 4 and 2e-3 to |p| = 1e3 (the phase's
     # rounding: 4 ulps of 8e3); sample_volume derived (07's README): each axis's weight within half an ulp of
     # |u| ≤ 2n (2n·2⁻²⁴), 8 roundings of the blend (the volumes' values have both signs: max|value| ≤ their range).
-    "object_point": lambda o: 1e-6, "turbulence": lambda o: 2e-6, "octave_limit": lambda o: 1e-6,
+    "object_point": lambda o: 1e-6, "turbulence": lambda o: 2 * 2e-6 + 16 * 2.2 * F24, "octave_limit": lambda o: 1e-6,
     "marble": lambda o: 1e-5 if "≤ 4" in o.label else 2e-3, "wood": lambda o: 1e-5 if "≤ 4" in o.label else 2e-3,
     "sample_volume": lambda o: 2 * sum(int(n) for n in o.label.split(":")[0].split("×")) * F24 + 8 * F24,
     # 05_environment: R within 1e-6 of |I|; (face, s, t) and the sphere map's (s, t) within 4 ulps of 1 (the face
@@ -146,3 +149,23 @@ def test_the_edge_inputs_of_04_and_06_are_among_the_cases(groups):
     half, below_one = np.float32(0.5), np.nextafter(np.float32(1), np.float32(0))
     assert list(edge["samples at the support's edge ± 1 ulp, radius 1.0"]) == [half, half + 2**-24, half - 2**-25]
     assert list(edge["samples at the support's edge ± 1 ulp, radius 0.5"]) == [0, 2**-126, below_one]
+
+
+def test_issue_22s_inputs_are_among_the_cases(groups):
+    """The inputs issue 22 found NaN, Inf or out-of-disc results and loose bounds with stay in the groups."""
+    _shown = lambda hook: np.concatenate([g.shown for g in groups[hook]])  # noqa: E731
+    f32 = np.float32
+    n = _shown("bump_normal")[:, :3].astype(f32)
+    assert (np.all(n == f32([np.sqrt(0.5), np.sqrt(0.5), 1.4e-38]), axis=1)).any()
+    r = _shown("sphere_map_uv")[:, :3].astype(f32)
+    assert (np.all(r == f32([1.05e-19, 1.2e-19, -1.0]), axis=1)).any()
+    assert np.abs(_shown("cube_face_uv")[:, :3]).max(axis=1).min() <= np.finfo(f32).tiny
+    assert np.linalg.norm(_shown("reflect_dir")[:, :3], axis=1).max() >= 0.99e38
+    assert np.abs(_shown("turbulence")[:, :3]).max() >= 1e38
+    colours = [g.texture for g in groups["resolve_pixel"] if "1e30" in g.label]
+    assert colours and np.nanmax(np.abs(colours[0])) >= 0.99e30
+    assert any(g.label.startswith("128×128") for g in groups["sample_cube"])
+    assert any(g.label.startswith("32×32×32") for g in groups["sample_volume"])
+    seam = _shown("cylinder_uv")
+    angle = np.abs(np.arctan2(seam[:, 1], seam[:, 0]))
+    assert ((angle > 4.1e-4) & (angle < 4.3e-4)).any()  # 6.7e-5 turn at (1, −4.2e-4, 0.85) in issue 22

@@ -35,10 +35,26 @@ def _far_rows() -> np.ndarray:
     return np.array([(a, b, r) for a in far for b in (0.0, 0.5, -3e20) for r in RADII], np.float64)
 
 
+def _inside_rows(n: int = 4000, seed: int = 63) -> np.ndarray:
+    """d uniform over the square of half-side r (the support and past it along the diagonal), r uniform in
+    [1e-3, 4]: the weights' own float32 error, away from the edge's step."""
+    rng = np.random.default_rng(seed)
+    r = rng.uniform(1e-3, 4.0, n)
+    return np.column_stack([rng.uniform(-1.0, 1.0, (n, 2)) * r[:, None], r])
+
+
 def filter_cases() -> list[Group]:
+    return _groups({"at the support's edge, ± 1 ulp": _edge_rows(), "d at and around 0": _near_zero_rows(),
+                    "far outside, |d| 5 … 1e30": _far_rows()}) + filter_inside_cases(4000)
+
+
+def filter_inside_cases(n: int) -> list[Group]:
+    return _groups({f"d inside r, r 1e-3 … 4 ({n:,} points)": _inside_rows(n)})
+
+
+def _groups(classes: dict[str, np.ndarray]) -> list[Group]:
     out = []
-    for label, rows in {"at the support's edge, ± 1 ulp": _edge_rows(), "d at and around 0": _near_zero_rows(),
-                        "far outside, |d| 5 … 1e30": _far_rows()}.items():
+    for label, rows in classes.items():
         for kind, name in enumerate(FILTERS):
             r = rows.astype(F32)
             arg = np.column_stack([r, np.full(len(r), kind)]).astype(F32)
