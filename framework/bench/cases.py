@@ -4,11 +4,9 @@ the teapot, each as shipped but for its texture's filter, which the bench swaps 
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from framework.bench import analytic
 from framework.scene import load_scene
 from framework.scene.schema import Scene
 
@@ -19,11 +17,10 @@ SCENES = Path(__file__).resolve().parents[2] / "scenes"
 class Case:
     name: str
     path: Path
-    closed_form: Callable | None = None  # (scene, size, ss) → its ground truth without GL (framework/bench/truth.py)
 
 
 CASES: tuple[Case, ...] = (
-    Case("grazing checker plane", SCENES / "03_prefiltering" / "plane_trilinear.toml", analytic.checker_plane),
+    Case("grazing checker plane", SCENES / "03_prefiltering" / "plane_trilinear.toml"),
     Case("zone plate", SCENES / "03_prefiltering" / "zone_plate_trilinear.toml"),
     Case("teapot photograph", SCENES / "teapot.toml"),
 )

@@ -8,7 +8,7 @@ import statistics
 from framework.bench import metrics, pareto, timing
 from framework.bench.cases import SCENES, Case, load, with_filter
 from framework.bench.methods import Method
-from framework.bench.truth import closed_form_truth, ground_truth
+from framework.bench.truth import ground_truth, resolved
 
 
 BASE = "gl_linear"  # every method's time is also given as a ratio to GL's bilinear, which every GL has
@@ -21,8 +21,7 @@ def measure_case(context, case: Case, methods: tuple[Method, ...], size: tuple[i
 
     shipped = load(case, size)
     truth_renderer = Renderer(context, resolver(solution=True))
-    truth = (ground_truth(truth_renderer, shipped, size, ss) if case.closed_form is None
-             else closed_form_truth(truth_renderer, shipped, size, ss, case.closed_form))
+    truth = ground_truth(truth_renderer, shipped, size, ss)
     scenes = {m.filter: with_filter(shipped, m.filter, size) for m in methods}
     renderers = {m.filter: Renderer(context, resolver(solution=True)) for m in methods}
     errors = {f: metrics.error(renderers[f].render(s).pixels[..., :3], truth.rgb) for f, s in scenes.items()}
@@ -35,5 +34,6 @@ def measure_case(context, case: Case, methods: tuple[Method, ...], size: tuple[i
     for row, on in zip(rows, pareto.front([(r["ms"], r["rms"]) for r in rows])):
         row["pareto"] = on
     return {"name": case.name, "scene": case.path.relative_to(SCENES.parent).as_posix(),
-            "truth_ss": ss, "truth_self_rms": truth.self_rms, "truth_kind": truth.kind,
-            "truth_supersampled_rms": truth.supersampled_rms, "methods": rows}
+            "truth_ss": truth.ss, "truth_self_rms": truth.error, "truth_kind": truth.kind, "truth_how": truth.how,
+            "truth_supersampled_rms": truth.supersampled_rms,
+            "resolved": resolved(truth, [r["rms"] for r in rows]), "methods": rows}

@@ -12,18 +12,19 @@ def _g(x: float | None) -> str:
 def method_tables(result: dict) -> str:
     w, h = result["size"]
     ss = result["cases"][0]["truth_ss"]
-    out = [f"{result['device']}, {w}×{h}, median of {result['runs']} interleaved frames; ground truth: where the "
-           f"scene has a closed form (the checker plane), the checker box-filtered exactly over {ss}² sub-cells a "
-           "pixel, in float64 on the CPU without GL (framework/bench/analytic.py); elsewhere GL_LINEAR at "
-           f"{ss}² samples a pixel, box-filtered in float64. "
-           "★: on the Pareto front of (ms, RMS). × GL_LINEAR: the median, over rounds, of the frame's time over "
-           "GL_LINEAR's in the same round."]
+    out = [f"{result['device']}, {w}×{h}, median of {result['runs']} interleaved frames. Ground truth, computed "
+           "without the methods it ranks where it can be (framework/bench/truth.py): the checker plane exactly (each "
+           "square's area inside each pixel, in float64 on the CPU), the zone plate by jittered supersampling of the "
+           "texture's float64 bilinear reconstruction on the CPU; the teapot (a mesh) through GL_LINEAR at "
+           f"{ss}² samples a pixel, which is not independent of GL_LINEAR and bilinear. Each table gives its truth's "
+           "estimated error; its ★ are resolved only where that truth is independent and its error at most a tenth of "
+           "the smallest RMS in the table. ★: on the Pareto front of (ms, RMS). × GL_LINEAR: the median, over rounds, "
+           "of the frame's time over GL_LINEAR's in the same round."]
     for case in result["cases"]:
-        if case.get("truth_kind") == "closed form":
-            truth = (f"closed-form truth; its own RMS against {ss // 2}² sub-cells: {case['truth_self_rms']:.3g}; "
-                     f"the GL_LINEAR {ss}² truth against it: {case['truth_supersampled_rms']:.3g}")
-        else:
-            truth = f"the ground truth's own RMS against {ss // 2}² samples: {case['truth_self_rms']:.3g}"
+        truth = f"truth: {case['truth_how']}: {case['truth_self_rms']:.2g}"
+        if case.get("truth_supersampled_rms") is not None:
+            truth += f"; the GL_LINEAR {ss}² truth against it: {case['truth_supersampled_rms']:.3g}"
+        truth += "; ★ resolved" if case.get("resolved") else "; **★ unresolved** (the truth cannot rank these)"
         out += ["", f"**{case['name']}** (`{case['scene']}`; {truth})", "",
                 "| method | by | RMS | max | FLIP | ms per frame | × GL_LINEAR | texels per pixel |",
                 "|---|---|---:|---:|---:|---:|---:|---:|"]

@@ -1,27 +1,32 @@
-"""Ground truth for a bench scene: a closed form computed on the CPU without GL where the case has one
-(framework/bench/analytic.py: the checker plane), else the scene point-sampled through GL_LINEAR at `ss`×`ss`
-samples a pixel on a regular grid, box-filtered down in float64 (facts.md, "Ground truth"). A regular grid aliases
-above its own Nyquist limit (near the checker plane's horizon), so either truth comes with its own convergence:
-its RMS against the same at (ss/2)², which is as small as an error against it can meaningfully be; a closed form
-also gives the supersampled truth's RMS against it (how far GL_LINEAR's truth would have been off)."""
+"""Ground truth for a bench scene, with its own estimated error. Computed without the methods it ranks where it can
+be (framework/bench/analytic.py, float64 on the CPU): the checker plane exactly (polygon areas), a textured plane
+by jittered supersampling of the texture's float64 bilinear reconstruction; else (the teapot: a mesh, no CPU
+rasterizer here) the scene point-sampled through GL_LINEAR at `ss`×`ss` samples a pixel on a regular grid,
+box-filtered in float64, which is neither independent of GL_LINEAR and `bilinear` nor free of aliasing (its error
+is estimated against the same at (ss/2)²). A ranking is resolved where the truth is independent and its error is at
+most a tenth of the smallest error it ranks (`resolved`); the bench says so beside each table."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from framework.bench import analytic
 from framework.bench.cases import with_filter
+
+RESOLUTION = 10  # a truth resolves errors this many times its own
 
 
 @dataclass(frozen=True)
 class Truth:
     rgb: np.ndarray  # (H, W, 3) float64, linear
     ss: int
-    self_rms: float  # against the (ss/2)² subset
-    kind: str = "supersampled"  # or "closed form"
-    supersampled_rms: float | None = None  # closed form: the supersampled truth's RMS against it
+    error: float  # its estimated RMS error
+    kind: str  # "exact", "float64 supersampled" or "GL_LINEAR supersampled"
+    how: str  # how `error` was estimated, for the table
+    independent: bool  # computed without GL (and so without the methods it ranks)
+    supersampled_rms: float | None = None  # the GL_LINEAR ss² truth's RMS against it (what that truth was off by)
 
 
 def box_down(img: np.ndarray, k: int) -> np.ndarray:
@@ -30,16 +35,31 @@ def box_down(img: np.ndarray, k: int) -> np.ndarray:
     return img[:h * k, :w * k].reshape(h, k, w, k, -1).mean(axis=(1, 3), dtype=np.float64)
 
 
-def ground_truth(renderer, scene, size: tuple[int, int], ss: int) -> Truth:
+def gl_truth(renderer, scene, size: tuple[int, int], ss: int) -> Truth:
     big = renderer.render(with_filter(scene, "gl_linear", (size[0] * ss, size[1] * ss))).pixels[..., :3]
     rgb = box_down(big, ss)
     half = box_down(big[::2, ::2], ss // 2) if ss >= 2 else rgb
-    return Truth(rgb=rgb, ss=ss, self_rms=float(np.sqrt(np.mean((rgb - half) ** 2))))
+    return Truth(rgb=rgb, ss=ss, error=float(np.sqrt(np.mean((rgb - half) ** 2))), kind="GL_LINEAR supersampled",
+                 how=f"GL_LINEAR at {ss}² samples a pixel; its RMS against {ss // 2}²", independent=False)
 
 
-def closed_form_truth(renderer, scene, size: tuple[int, int], ss: int, closed_form: Callable) -> Truth:
-    """closed_form(scene, size, ss) → (rgb at ss² sub-cells, at (ss/2)²), both (H, W, 3) float64."""
-    rgb, coarse = closed_form(scene, size, ss)
-    sampled = ground_truth(renderer, scene, size, ss)
-    return Truth(rgb=rgb, ss=ss, self_rms=float(np.sqrt(np.mean((rgb - coarse) ** 2))), kind="closed form",
-                 supersampled_rms=float(np.sqrt(np.mean((sampled.rgb - rgb) ** 2))))
+def ground_truth(renderer, scene, size: tuple[int, int], ss: int) -> Truth:
+    """The scene's truth: exact, else float64 on the CPU, else GL_LINEAR's (see the module's docstring)."""
+    if analytic.is_checker_plane(scene):
+        rgb, rounding = analytic.checker_plane(scene, size)
+        truth = Truth(rgb=rgb, ss=ss, error=rounding, kind="exact", independent=True,
+                      how="exact, polygon areas in float64; its rounding: max |Σ areas − 1| over covered pixels")
+    elif analytic.is_textured_plane(scene):
+        n = 2 * ss
+        rgb, error = analytic.textured_plane(scene, size, n)
+        truth = Truth(rgb=rgb, ss=n, error=error, kind="float64 supersampled", independent=True,
+                      how=f"float64 bilinear at {n}² jittered samples a pixel; half the RMS between its two halves")
+    else:
+        return gl_truth(renderer, scene, size, ss)
+    sampled = gl_truth(renderer, scene, size, ss)
+    return Truth(**{**truth.__dict__, "supersampled_rms": float(np.sqrt(np.mean((sampled.rgb - truth.rgb) ** 2)))})
+
+
+def resolved(truth: Truth, errors: list[float]) -> bool:
+    """Whether the truth can rank these RMS errors: independent of them, and RESOLUTION times below the least."""
+    return truth.independent and RESOLUTION * truth.error <= min(errors)

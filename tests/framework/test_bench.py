@@ -73,7 +73,8 @@ def test_quick_bench_writes_its_tables_json_and_chart(tmp_path):
     for case in result["cases"]:
         assert [r["method"] for r in case["methods"]] == list(QUICK_METHODS)
         assert all(r["rms"] >= 0 and r["max"] >= r["rms"] * 0.999 and r["ms"] > 0 for r in case["methods"])
-        assert any(r["pareto"] for r in case["methods"]) and case["truth_ss"] == 4
+        assert any(r["pareto"] for r in case["methods"]) and isinstance(case["resolved"], bool)
+        assert case["truth_ss"] == (8 if case["truth_kind"] == "float64 supersampled" else 4)  # the CPU's: 2·ss
         assert next(r for r in case["methods"] if r["method"] == "gl_linear")["x_gl_linear"] == 1.0
     for case in result["features"]:
         assert all(u["same_image"] for u in case["unused"]), case  # switching an unused feature on changes nothing
@@ -129,38 +130,84 @@ params = {{ size = 64, squares = 8 }}
 """
 
 
-@pytest.mark.parametrize("n,expected", [(8, "squares"), (4, "grey")])
-def test_the_closed_form_truth_box_filters_the_checker_exactly(write_scene, n, expected):
+@pytest.mark.parametrize("n,expected", [(8, "squares"), (4, "grey"), (5, "fractions")])
+def test_the_exact_truth_box_filters_the_checker_exactly(write_scene, n, expected):
     """Seen from above, the 2×2 plane fills the view: at 8² pixels each pixel is one square (0 or 1: colour_a,
-    white, in the image's top-left corner, which is the view's), at 4² each covers 2×2 squares (½ exactly); beyond
-    the plane, the background."""
+    white, in the image's top-left corner, which is the view's), at 4² each covers 2×2 squares (½ exactly), at 5²
+    a pixel covers 1.6² squares (its black area counted square by square); beyond the plane, the background."""
     from framework.bench import analytic
     from framework.scene import load_scene
 
     scene = load_scene(write_scene(CHECKER_FROM_ABOVE.format(n=n, height=2.0)))
     assert analytic.is_checker_plane(scene)
-    rgb, coarse = analytic.checker_plane(scene, (n, n), cells=4)
+    rgb, rounding = analytic.checker_plane(scene, (n, n))
+    assert rounding < 1e-12
+    rows, cols = np.mgrid[:n, :n]
     if expected == "grey":
-        assert np.allclose(rgb, 0.5, atol=1e-12) and np.allclose(coarse, 0.5, atol=1e-12)
-    else:
-        rows, cols = np.mgrid[:n, :n]
-        white = (rows + cols) % 2 == 0
-        assert np.allclose(rgb[..., 0], np.where(white, 1.0, 0.0), atol=1e-12)
+        assert np.allclose(rgb, 0.5, atol=1e-12)
+    elif expected == "squares":
+        assert np.allclose(rgb[..., 0], np.where((rows + cols) % 2 == 0, 1.0, 0.0), atol=1e-12)
+    else:  # pixel [c, c + 1.6) × [r, r + 1.6) in squares (the image's top-left square white): its white area
+        edges = np.arange(n + 1) * 8 / n
+        def white_fraction(r: int, c: int) -> float:
+            area = 0.0
+            for i in range(8):
+                for j in range(8):
+                    dx = max(0.0, min(edges[c + 1], j + 1) - max(edges[c], j))
+                    dy = max(0.0, min(edges[r + 1], i + 1) - max(edges[r], i))
+                    area += dx * dy * ((i + j) % 2 == 0)
+            return area / 1.6**2
+        expected_rgb = np.array([[white_fraction(r, c) for c in range(n)] for r in range(n)])
+        assert np.allclose(rgb[..., 0], expected_rgb, atol=1e-12)
     wide = load_scene(write_scene(CHECKER_FROM_ABOVE.format(n=n, height=4.0), "wide.toml"))
-    rgb, _ = analytic.checker_plane(wide, (n, n), cells=4)
+    rgb, _ = analytic.checker_plane(wide, (n, n))
     assert np.allclose(rgb[0, 0], [0.2, 0.3, 0.4]) and np.allclose(rgb[n // 2, n // 2], rgb[n // 2, n // 2][0])
 
 
-@pytest.mark.gl
-def test_the_closed_form_and_the_supersampled_truths_agree_on_the_checker_plane(renderer):
-    """The grazing plane at 64²: the two truths differ only by GL_LINEAR's blur of the squares' edges and the
-    supersampling's aliasing near the horizon (RMS 0.058), not by a mapping, a flip or a parity (0.5)."""
-    from framework.bench import analytic
-    from framework.bench.truth import ground_truth
+def test_the_pixel_areas_match_sutherland_hodgman():
+    """coverage.py's edge integrals against 06's polygon clipping (framework/features/antialiasing/coverage.py),
+    pixel by pixel, for convex polygons of both orientations, partly off the image."""
+    from framework.bench.coverage import area_inside_pixels
+    from framework.features.antialiasing import coverage as clipping
 
-    scene = load(CASES[0], (64, 64))
-    rgb, coarse = analytic.checker_plane(scene, (64, 64), cells=4)
-    sampled = ground_truth(renderer, scene, (64, 64), 4)
-    rms = float(np.sqrt(np.mean((rgb - sampled.rgb) ** 2)))
-    assert rms < 0.1 and float(np.sqrt(np.mean((rgb - coarse) ** 2))) < rms
-    assert not analytic.is_checker_plane(load(CASES[1], (64, 64)))  # the zone plate: no closed form here
+    rng = np.random.default_rng(5)
+    w, h = 9, 7
+    polygons = []
+    for k in range(12):
+        angles = np.sort(rng.uniform(0, 2 * np.pi, 5))[:: 1 if k % 2 else -1]
+        polygons.append(rng.uniform(-2, 10, 2) + rng.uniform(0.3, 5) * np.stack([np.cos(angles), np.sin(angles)], 1))
+    polygons = np.array(polygons)
+    weights = rng.uniform(0.5, 2.0, len(polygons))
+    got = area_inside_pixels(polygons, weights, (w, h))
+    expected = np.zeros((h, w))
+    for poly, weight in zip(polygons, weights):
+        ccw = clipping.counter_clockwise([tuple(p) for p in poly])
+        for r in range(h):
+            for c in range(w):
+                square = [(c, r), (c + 1, r), (c + 1, r + 1), (c, r + 1)]
+                part = clipping.clip(ccw, square)
+                expected[r, c] += weight * (clipping.area(part) if len(part) >= 3 else 0.0)
+    assert np.abs(got - expected).max() < 1e-12
+
+
+@pytest.mark.gl
+def test_the_truths_are_independent_and_estimate_their_error(renderer):
+    """The grazing plane at 64²: the exact truth and GL_LINEAR's differ by GL_LINEAR's blur of the squares' edges and
+    the supersampling's aliasing near the horizon, not by a mapping, a flip or a parity (0.5); the zone plate's
+    float64 truth agrees with GL_LINEAR's supersampled one, and its error estimate is about its distance to a
+    truth with 4 times the samples; the teapot's truth is GL's, so its stars are unresolved."""
+    from framework.bench import analytic
+    from framework.bench.truth import ground_truth, resolved
+
+    checker = ground_truth(renderer, load(CASES[0], (64, 64)), (64, 64), 4)
+    assert checker.kind == "exact" and checker.independent and checker.error < 1e-12
+    assert 0.01 < checker.supersampled_rms < 0.1
+    zone = load(CASES[1], (64, 64))
+    truth = ground_truth(renderer, zone, (64, 64), 2)
+    finer, _ = analytic.textured_plane(zone, (64, 64), 8, seed=3)
+    distance = float(np.sqrt(np.mean((truth.rgb - finer) ** 2)))
+    assert truth.kind == "float64 supersampled" and truth.supersampled_rms < 0.1
+    assert 0.5 * distance < truth.error < 2.0 * distance
+    teapot = ground_truth(renderer, load(CASES[2], (64, 64)), (64, 64), 2)
+    assert not teapot.independent and not resolved(teapot, [1.0])
+    assert resolved(checker, [1e-11]) and not resolved(truth, [5 * truth.error])
