@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from framework.bench import metrics, timing
+from framework.bench.truth import RESOLUTION
 from framework.scene import load_scene
 from framework.scene.schema import Antialiasing
 
@@ -55,11 +56,9 @@ def methods(quick: bool, case: str) -> list[tuple[str, Antialiasing | None]]:
     return out
 
 
-def _truth(scene, aa: Antialiasing | None) -> np.ndarray:
-    from framework.features.antialiasing import truth
-
-    filt, radius = (aa.filter, aa.radius) if aa is not None and aa.pattern != "msaa" else ("box", 0.5)
-    return truth.ground_truth(scene, filt, radius)
+def _filter(aa: Antialiasing | None) -> tuple[str, float]:
+    """The filter a method is measured against: its own (MSAA and one sample: the box of the pixel)."""
+    return (aa.filter, aa.radius) if aa is not None and aa.pattern != "msaa" else ("box", 0.5)
 
 
 def slanted_edge(scene) -> tuple[np.ndarray, np.ndarray]:
@@ -103,19 +102,23 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
     renderer = Renderer(context, resolver(solution=True))
     cases = []
     for name in (QUICK_CASES if quick else CASES):
+        from framework.features.antialiasing import truth as truths
+
         base = dataclasses.replace(load_scene(SCENES / CASES[name]), size=size)
+        wanted = sorted({_filter(aa) for _, aa in methods(quick, name)})
+        truth_of = dict(zip(wanted, truths.ground_truth(base, wanted)))  # (rgb, its estimated error)
         rows, frames = [], {}
         for label, aa in methods(quick, name):
             if aa is not None and aa.pattern == "msaa" and context.gl.info.get("GL_MAX_SAMPLES", 0) < aa.samples:
                 continue
             scene = dataclasses.replace(base, antialiasing=aa)
             image = renderer.render(scene)
-            truth = _truth(base, aa)
+            truth, truth_error = truth_of[_filter(aa)]
             err = metrics.error(image.pixels[..., :3], truth)
             shaded = image.metadata.get("counters", {}).get("samples shaded", size[0] * size[1])
             rows.append({"method": label, "pattern": aa.pattern if aa else "none",
                          "filter": aa.filter if aa and aa.pattern != "msaa" else "box",
-                         "rms": err.rms, "max": err.max, "flip": err.flip,
+                         "rms": err.rms, "max": err.max, "flip": err.flip, "truth_error": truth_error,
                          "spp": shaded / (size[0] * size[1]), "tile": aa.tile if aa else 1})
             if name == "zone plate":  # where even the 8×8 grid undersamples: 4 cycles a pixel and more
                 high = beyond_nyquist(size, 4.0)
@@ -124,8 +127,11 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
         times = timing.interleaved(frames, context.gl.finish, runs)
         for row in rows:
             row["ms"] = 1000 * statistics.median(times[row["method"]])
+        box_error = truth_of[("box", 0.5)][1]
+        box_rms = [r["rms"] for r in rows if r["filter"] == "box"]
         cases.append({"name": name, "scene": f"scenes/06_antialiasing/{CASES[name]}", "rows": rows,
-                      "slopes": _slopes(rows)})
+                      "slopes": _slopes(rows), "truth_error": max(e for _, e in truth_of.values()),
+                      "resolved": RESOLUTION * box_error <= min(box_rms)})
         if name == "zone plate":
             cases[-1]["slopes_beyond_nyquist"] = _slopes(rows, "rms_beyond_nyquist")
     return {"size": list(size), "runs": runs, "cases": cases, "adaptive": _adaptive(cases)}
@@ -159,11 +165,17 @@ def _g(x) -> str:
 def markdown(section: dict) -> str:
     w, h = section["size"]
     out = [f"### Antialiasing (06)\n\n{w}×{h}, median of {section['runs']} interleaved frames; ground truth: the "
-           "scene evaluated on the CPU in float64 at 16×16 samples a pixel and filtered like resolve_pixel (the "
-           "box truth of the flat-coloured star and slanted edge: each pixel's exact covered area, by polygon "
-           "clipping). Each method against the truth of its own filter; spp: samples shaded a pixel (MSAA: coverage samples, shaded once a pixel)."]
+           "scene evaluated on the CPU in float64 at one jittered sample in each of 64×64 strata a pixel (32×32 for the "
+           "filters wider than the box) and filtered "
+           "like resolve_pixel, its error estimated from two interleaved halves of the samples (the box truth of the "
+           "flat-coloured star and slanted edge: each pixel's exact covered area, by polygon clipping). Each method "
+           "against the truth of its own filter; spp: samples shaded a pixel (MSAA: coverage samples, shaded once a "
+           "pixel). The ranking and slopes are resolved where the box truth's error is at most a tenth of the least "
+           "box RMS."]
     for case in section["cases"]:
-        out.append(f"\n**{case['name']}** (`{case['scene']}`)\n")
+        resolved = "resolved" if case.get("resolved") else "**unresolved**: the truth's error is above a tenth of it"
+        out.append(f"\n**{case['name']}** (`{case['scene']}`; the truth's estimated RMS error: "
+                   f"{case.get('truth_error', 0.0):.2g}; {resolved})\n")
         out.append("| method | filter | RMS | max | FLIP | spp | ms per frame |\n|---|---|---:|---:|---:|---:|---:|")
         for r in case["rows"]:
             out.append(f"| {r['method']} | {r['filter']} | {r['rms']:.4f} | {r['max']:.3f} | {_g(r['flip'])} | "

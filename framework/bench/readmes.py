@@ -24,15 +24,19 @@ HEADING = {"README.fr.md": "## Temps de calcul contre erreur (`texgl bench`)",
            "README.md": "## Run time against error (`texgl bench`)"}
 INTRO = {"README.fr.md": (
     "Chaque méthode de filtrage (celles de GL et les hooks des solutions) sur trois scènes, contre une vérité "
-    "terrain (exacte, calculée en float64 sans GL, pour le damier ; suréchantillonnée sinon) : erreur RMS, max et FLIP, ms par image (médiane, mesures entrelacées dans un "
+    "terrain calculée sans les méthodes qu'elle classe quand c'est possible (exacte en float64 pour le damier, "
+    "suréchantillonnée en float64 sur le CPU pour la zone plate, par GL_LINEAR pour la théière), son erreur "
+    "estimée imprimée à côté, et ses ★ dites non résolues quand elle ne les sépare pas : erreur RMS, max et FLIP, ms par image (médiane, mesures entrelacées dans un "
     "seul processus), texels lus par pixel ; puis ce que coûte chaque fonctionnalité. `.venv/bin/texgl bench "
     "--out out/bench` (moins de 5 min sur 2 cœurs, `--quick` moins de 1 min) écrit bench.json, bench.md et "
     "pareto.png ; `texgl bench --update-readmes` récrit ce bloc (tableaux en anglais) et docs/bench/, et un "
     "test échoue quand leurs sources ont changé depuis. Les ms sont celles de cette machine ; les rapports "
     "se comparent d'une machine à l'autre."),
          "README.md": (
-    "Every filtering method (GL's and the solutions' hooks) on three scenes against a ground truth (in closed form, "
-    "float64 without GL, for the checker plane; supersampled elsewhere): RMS, max and FLIP error, ms per frame (medians, all methods interleaved in one process), texels fetched "
+    "Every filtering method (GL's and the solutions' hooks) on three scenes against a ground truth computed without "
+    "the methods it ranks where it can be (exact in float64 for the checker plane, supersampled in float64 on the "
+    "CPU for the zone plate, through GL_LINEAR for the teapot), its estimated error printed beside, its ★ said "
+    "unresolved where it cannot separate them: RMS, max and FLIP error, ms per frame (medians, all methods interleaved in one process), texels fetched "
     "per pixel; then what each feature costs. `.venv/bin/texgl bench --out out/bench` (under 5 min on 2 cores, "
     "`--quick` under 1) writes bench.json, bench.md and pareto.png; `texgl bench --update-readmes` rewrites this "
     "block and docs/bench/, and a test fails when their sources have changed since. The milliseconds are this "

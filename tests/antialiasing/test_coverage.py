@@ -69,16 +69,20 @@ def test_scenes_it_does_not_apply_to_are_refused():
         coverage.image(checker)
 
 
-def test_the_star_truth_is_area_sampling_and_the_dense_one_agrees(monkeypatch, tmp_path):
-    """The box truth of a flat-coloured scene is exact (area sampling, cached like the others); the 16×16 dense
-    evaluation of the other filters agrees with it to its own sampling error."""
+def test_the_star_truth_is_area_sampling_and_the_jittered_one_agrees(monkeypatch, tmp_path):
+    """The box truth of a flat-coloured scene is exact (area sampling, error 0, cached like the others); the
+    jittered evaluation the other filters use agrees with it to about its own estimated error, and that estimate
+    shrinks with the strata."""
     from framework.features.antialiasing import truth
 
     monkeypatch.setattr(truth, "CACHE", tmp_path)
     scene = dataclasses.replace(load_scene(ROOT / "scenes/06_antialiasing/star.toml"), size=(40, 40),
                                 antialiasing=None)
-    exact = truth.ground_truth(scene, "box", 0.5)
-    assert np.array_equal(exact, coverage.image(scene)) and len(list(tmp_path.iterdir())) == 1
-    dense = truth.filtered(truth.dense(scene, 16), "box", 0.5)[::-1]
-    # each row of the 16×16 grid miscounts each of a ray's two edges by at most one sample, 2·16/256 a pixel
-    assert np.abs(exact - dense).max() <= 1 / 8 and np.abs(exact - dense).mean() < 0.01
+    [(exact, error)] = truth.ground_truth(scene, [("box", 0.5)])
+    assert np.array_equal(exact, coverage.image(scene)) and error == 0.0 and len(list(tmp_path.iterdir())) == 1
+    (coarse, coarse_error), = truth.jittered(scene, [("box", 0.5)], 6)
+    (fine, fine_error), = truth.jittered(scene, [("box", 0.5)], 16)
+    for rgb, estimate in ((coarse[::-1], coarse_error), (fine[::-1], fine_error)):
+        actual = float(np.sqrt(np.mean((rgb - exact) ** 2)))
+        assert 0.3 * estimate < actual < 3.0 * estimate
+    assert fine_error < 0.5 * coarse_error

@@ -1,7 +1,8 @@
 """Ground truth for the antialiasing scenes, computed on the CPU in float64, independently of the GL path: the
 scene's continuous image (unlit planes, optionally with a GL_NEAREST texture: exactly what a sample sees) is
-evaluated on a dense regular grid of M×M points a pixel, then filtered with the scene's filter as resolve_pixel's
-contract says (weights normalised per pixel). Under the box filter of radius ½ a flat-coloured scene (the star, the
+evaluated at one jittered point in each of M×M strata of every pixel (M = 64 for the box, 32 for the wider filters:
+a 16×16 regular grid was 0.007–0.014 RMS from 8,192 jittered samples, the 64-sample methods' own error), then filtered with the scene's filter as
+resolve_pixel's contract says (weights normalised per pixel), its error estimated from two interleaved halves. Under the box filter of radius ½ a flat-coloured scene (the star, the
 slanted edge) has an exact truth instead, area sampling (coverage.py: each pixel's covered area by polygon clipping);
 the slanted edge also has a closed form (`edge_coverage`), which the tests compare both with.
 Results are cached by the digest of what made them (the scene as read, M, this file's, coverage.py's and the
@@ -72,70 +73,80 @@ def radiance(scene: Scene, x: np.ndarray, y: np.ndarray, textures: list) -> np.n
     return out
 
 
-def dense(scene: Scene, m: int) -> np.ndarray:
-    """(H, W, M, M, 3): the radiance at the M×M stratum centres of every pixel (rows bottom first, as GL)."""
+def jittered(scene: Scene, filters: list[tuple[str, float]], m: int, seed: int = 0) -> list[tuple[np.ndarray, float]]:
+    """Per (filter, radius): (H, W, 3) resolved as resolve_pixel does (Σ w·c / Σ w, clamped ≥ 0; rows bottom first,
+    as GL) from one jittered sample in each of M×M strata of every pixel, and its estimated RMS error: half the RMS
+    between the images of the strata of either parity (two interleaved halves of the samples, each an estimate of
+    its own). A stratum's jitter is the same in every pixel, so its weights are one number per neighbour (as a
+    regular grid's), and one stratum is evaluated at a time for every pixel: memory is a few images, whatever M."""
     w, h = scene.size
-    a = (np.arange(m) + 0.5) / m
-    out = np.empty((h, w, m, m, 3))
+    rng = np.random.default_rng(seed)
     textures = [_texture(obj) for obj in scene.objects]
-    for row in range(h):  # a row at a time: bounded memory
-        px, sy, sx = np.meshgrid(np.arange(w), a, a, indexing="ij")
-        x = (px + sx).ravel()
-        y = (row + sy).ravel()
-        out[row] = radiance(scene, x, y, textures).reshape(w, m, m, 3)
+    kinds = [(AA_FILTERS.index(f), r, int(np.floor(r + 0.5))) for f, r in filters]
+    reach = max(k[2] for k in kinds)
+    acc = np.zeros((len(kinds), 2, h, w, 3))
+    total = np.zeros((len(kinds), 2, h, w))
+    present = np.pad(np.ones((h, w)), reach)
+    py, px = np.mgrid[0:h, 0:w]
+    for i in range(m):  # a column of strata at a time: one radiance call for m·H·W points
+        sx = (i + rng.random(m)) / m
+        sy = (np.arange(m) + rng.random(m)) / m  # stratum (i, j)'s sample in its pixel: (sx[j], sy[j])
+        x = (px[None] + sx[:, None, None]).ravel()
+        y = (py[None] + sy[:, None, None]).ravel()
+        colours = radiance(scene, x, y, textures).reshape(m, h, w, 3)
+        pad = np.pad(colours, ((0, 0), (reach, reach), (reach, reach), (0, 0)))
+        halves = np.stack([(i + np.arange(m)) % 2 == 0, (i + np.arange(m)) % 2 == 1]).astype(np.float64)  # (2, m)
+        for k, (kind, radius, r) in enumerate(kinds):
+            for dy in range(-r, r + 1):
+                for dx in range(-r, r + 1):
+                    wgt = weight(dx + sx - 0.5, dy + sy - 0.5, radius, kind) * halves  # (2, m): each half's weights
+                    if not wgt.any():
+                        continue
+                    rows, cols = slice(reach + dy, reach + dy + h), slice(reach + dx, reach + dx + w)
+                    acc[k] += np.tensordot(wgt, pad[:, rows, cols], axes=(1, 0))
+                    total[k] += wgt.sum(axis=1)[:, None, None] * present[rows, cols]
+    out = []
+    for k in range(len(kinds)):
+        with np.errstate(invalid="ignore", divide="ignore"):
+            whole = np.maximum(acc[k].sum(0) / total[k].sum(0)[..., None], 0.0)
+            parts = np.maximum(acc[k] / total[k][..., None], 0.0)
+        out.append((np.nan_to_num(whole), float(0.5 * np.sqrt(np.mean(np.nan_to_num(parts[0] - parts[1]) ** 2)))))
     return out
 
 
-def filtered(samples: np.ndarray, filt: str, radius: float) -> np.ndarray:
-    """(H, W, 3): the dense samples (H, W, M, M, 3) resolved as resolve_pixel does (Σ w·c / Σ w, clamped ≥ 0)."""
-    h, w, m = samples.shape[:3]
-    kind = AA_FILTERS.index(filt)
-    reach = int(np.floor(radius + 0.5))
-    a = (np.arange(m) + 0.5) / m - 0.5
-    pad = np.pad(samples, ((reach, reach), (reach, reach), (0, 0), (0, 0), (0, 0)))
-    present = np.pad(np.ones((h, w)), reach)
-    total = np.zeros((h, w))
-    acc = np.zeros((h, w, 3))
-    for dy in range(-reach, reach + 1):
-        for dx in range(-reach, reach + 1):
-            sy, sx = np.meshgrid(dy + a, dx + a, indexing="ij")
-            k = weight(sx, sy, radius, kind)  # (M, M): the weights of that neighbour's samples
-            block = pad[reach + dy: reach + dy + h, reach + dx: reach + dx + w]
-            acc += np.einsum("yxabc,ab->yxc", block, k)
-            total += present[reach + dy: reach + dy + h, reach + dx: reach + dx + w] * k.sum()
-    return np.maximum(acc / total[..., None], 0.0)
-
-
-def _digest(scene: Scene, m: int, *extra) -> str:
+def _digest(scene: Scene, strata: object, *extra) -> str:
     from dataclasses import replace
 
     code = inspect.getsource(inspect.getmodule(_digest)) + inspect.getsource(procedural) + inspect.getsource(coverage)
-    key = repr((replace(scene, path=Path(scene.path).name, antialiasing=None), m, *extra))
+    key = repr((replace(scene, path=Path(scene.path).name, antialiasing=None), strata, *extra))
     return hashlib.blake2b((code + key).encode(), digest_size=12).hexdigest()
 
 
-_DENSE: dict[str, np.ndarray] = {}  # the last scene's dense samples: its filters' truths share them
+M = 64  # jittered strata per axis for the box of radius ½ (one neighbour: 4,096 samples a pixel cost little)
+M_WIDE = 32  # for the wider filters, whose 9 to 25 neighbours each sample weighs in
 
 
-def ground_truth(scene: Scene, filt: str = "box", radius: float = 0.5, m: int = 16) -> np.ndarray:
-    """(H, W, 3) float64, top row first (as `Image.pixels`): the scene's converged image under this filter, from
-    M×M samples a pixel, or exact (area sampling) for a flat-coloured scene under the box of radius ½; cached under
-    ~/.cache/texgl/aa_truth by the digest of its sources."""
-    path = CACHE / f"{_digest(scene, m, filt, radius)}.npy"
+def ground_truth(scene: Scene, filters: list[tuple[str, float]]) -> list[tuple[np.ndarray, float]]:
+    """Per (filter, radius): (H, W, 3) float64, top row first (as `Image.pixels`), the scene's converged image under
+    that filter, and its estimated RMS error: exact (area sampling, error 0) for a flat-coloured scene under the box
+    of radius ½, else `jittered` at M×M (M_WIDE² for the other filters); cached under ~/.cache/texgl/aa_truth by the
+    digest of its sources."""
+    path = CACHE / f"{_digest(scene, (M, M_WIDE), tuple(filters))}.npz"
     if path.is_file():
-        return np.load(path)
-    if filt == "box" and radius == 0.5 and coverage.applies(scene):
-        out = coverage.image(scene)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        np.save(path, out)
-        return out
-    key = _digest(scene, m)
-    if key not in _DENSE:
-        _DENSE.clear()
-        _DENSE[key] = dense(scene, m)
-    out = filtered(_DENSE[key], filt, radius)[::-1]
+        with np.load(path) as saved:
+            return [(saved[f"rgb{k}"], float(saved[f"error{k}"])) for k in range(len(filters))]
+    out: list[tuple[np.ndarray, float] | None] = [None] * len(filters)
+    if coverage.applies(scene):
+        for k, f in enumerate(filters):
+            if f == ("box", 0.5):
+                out[k] = (coverage.image(scene), 0.0)
+    for m, wide in ((M, False), (M_WIDE, True)):
+        rest = [k for k, o in enumerate(out) if o is None and (filters[k] != ("box", 0.5)) == wide]
+        if rest:
+            for k, (rgb, error) in zip(rest, jittered(scene, [filters[k] for k in rest], m)):
+                out[k] = (rgb[::-1], error)
     path.parent.mkdir(parents=True, exist_ok=True)
-    np.save(path, out)
+    np.savez(path, **{f"rgb{k}": o[0] for k, o in enumerate(out)}, **{f"error{k}": o[1] for k, o in enumerate(out)})
     return out
 
 
