@@ -152,7 +152,8 @@ def measure_case(context, case: Case, size: tuple[int, int], runs: int) -> dict:
                                   context.gl.finish, PAIRS_PER_RUN * runs)
 
     def row(k: str) -> dict:
-        return {"feature": k, "ratio": round(ratio[k][0], 3), "spread": round(ratio[k][1], 3)}
+        return {"feature": k, "ratio": round(ratio[k][0], 3), "spread": round(ratio[k][1], 3),
+                "ci": [round(ratio[k][2], 3), round(ratio[k][3], 3)]}
 
     noise = round(max(abs(ratio["as shipped, again"][0] - 1.0), ratio["as shipped, again"][1]), 3)
     return {"name": case.name, "shipped_ms": round(base_s * 1e3, 3), "features": list(plan.features), "noise": noise,

@@ -37,7 +37,12 @@ def method_tables(result: dict) -> str:
 
 def _unused(u: dict, noise: float) -> str:
     marks = ("" if within_noise(u, noise) else " †") + ("" if u["same_image"] else " (image changed!)")
-    return f"{u['feature']} {u['ratio']:.2f} ±{u['spread']:.2f}{marks}"
+    return f"{u['feature']} {u['ratio']:.2f} {_ci(u)}{marks}"
+
+
+def _ci(row: dict) -> str:
+    lo, hi = row["ci"]
+    return f"[{lo:.2f}, {hi:.2f}]"
 
 
 def _noise_summary(result: dict) -> str:
@@ -48,13 +53,13 @@ def _noise_summary(result: dict) -> str:
 
 
 def feature_tables(result: dict) -> str:
-    out = ["Frame time as a ratio to the scene as shipped: the median of frames timed in neighbouring pairs (± half "
-           "their interquartile range); noise: the shipped plan against itself. " + _noise_summary(result), "",
+    out = ["Frame time as a ratio to the scene as shipped: the median of frames timed in neighbouring pairs [its 95 % "
+           "bootstrap interval over the pairs]; noise: the shipped plan against itself. " + _noise_summary(result), "",
            "| scene | ms as shipped | noise | unused feature switched on: ratio (image unchanged) | feature used: ratio |",
            "|---|---:|---:|---|---|"]
     for c in result["features"]:
         unused = ", ".join(_unused(u, c["noise"]) for u in c["unused"]) or "–"
-        used = ", ".join(f"{u['feature']} {u['ratio']:.2f} ±{u['spread']:.2f}" for u in c["used"]) or "–"
+        used = ", ".join(f"{u['feature']} {u['ratio']:.2f} {_ci(u)}" for u in c["used"]) or "–"
         out.append(f"| {c['name']} | {c['shipped_ms']:.2f} | ±{c['noise']:.2f} | {unused} | {used} |")
     return "\n".join(out)
 

@@ -53,9 +53,9 @@ def round_ratio(times: dict[Hashable, list[float]], key: Hashable, base: Hashabl
 
 
 def paired(base: Callable[[], object], variants: dict[Hashable, Callable[[], object]], finish: Callable[[], None],
-           runs: int, warmup: int = 1) -> tuple[float, dict[Hashable, tuple[float, float]]]:
-    """The base's median seconds per frame, and per variant the median and half the interquartile range of
-    variant/base over `runs` pairs, each pair two frames back to back (which first alternates): a ratio of
+           runs: int, warmup: int = 1) -> tuple[float, dict[Hashable, tuple[float, float, float, float]]]:
+    """The base's median seconds per frame, and per variant the median, half the interquartile range and the
+    median's 95 % bootstrap interval (low, high) of variant/base over `runs` pairs, each pair two frames back to back (which first alternates): a ratio of
     neighbours is steadier on a busy machine than a ratio of medians taken across a long round."""
     for draw in (base, *variants.values()):
         for _ in range(warmup):
@@ -81,5 +81,18 @@ def paired(base: Callable[[], object], variants: dict[Hashable, Callable[[], obj
     spread = {}
     for k, values in ratios.items():
         q1, _, q3 = statistics.quantiles(values, n=4)
-        spread[k] = (statistics.median(values), (q3 - q1) / 2)
+        spread[k] = (statistics.median(values), (q3 - q1) / 2, *bootstrap_median(values))
     return statistics.median(base_times), spread
+
+
+def bootstrap_median(values: list[float], resamples: int = 2000, level: float = 0.95,
+                     seed: int = 0) -> tuple[float, float]:
+    """A `level` confidence interval of the median of `values` (the pairs' ratios): the percentile bootstrap,
+    `resamples` resamplings of the pairs with replacement (Efron and Tibshirani 1993, ch. 13)."""
+    import numpy as np
+
+    v = np.asarray(values, np.float64)
+    picks = np.random.default_rng(seed).integers(0, len(v), (resamples, len(v)))
+    medians = np.median(v[picks], axis=1)
+    lo, hi = np.quantile(medians, [(1 - level) / 2, (1 + level) / 2])
+    return float(lo), float(hi)

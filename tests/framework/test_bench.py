@@ -211,3 +211,15 @@ def test_the_truths_are_independent_and_estimate_their_error(renderer):
     teapot = ground_truth(renderer, load(CASES[2], (64, 64)), (64, 64), 2)
     assert not teapot.independent and not resolved(teapot, [1.0])
     assert resolved(checker, [1e-11]) and not resolved(truth, [5 * truth.error])
+
+
+def test_the_bootstrap_interval_holds_the_median_and_narrows_with_pairs():
+    from framework.bench.timing import bootstrap_median
+
+    rng = np.random.default_rng(2)
+    few, many = list(rng.normal(1.0, 0.05, 10)), list(rng.normal(1.0, 0.05, 250))
+    for values in (few, many):
+        lo, hi = bootstrap_median(values)
+        assert lo <= float(np.median(values)) <= hi
+    (lo_few, hi_few), (lo_many, hi_many) = bootstrap_median(few), bootstrap_median(many)
+    assert hi_many - lo_many < 0.5 * (hi_few - lo_few) and lo_many < 1.0 < hi_many
