@@ -96,17 +96,17 @@ def slope(counts: list[int], rms: list[float]) -> float:
 
 
 def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
+    from framework.features.antialiasing import truth as truths
     from framework.hooks import resolver
     from framework.renderer import Renderer
 
     renderer = Renderer(context, resolver(solution=True))
+    strata = (32, 16) if quick else (truths.M, truths.M_WIDE)  # --quick: a quarter of the samples
     cases = []
     for name in (QUICK_CASES if quick else CASES):
-        from framework.features.antialiasing import truth as truths
-
         base = dataclasses.replace(load_scene(SCENES / CASES[name]), size=size)
         wanted = sorted({_filter(aa) for _, aa in methods(quick, name)})
-        truth_of = dict(zip(wanted, truths.ground_truth(base, wanted)))  # (rgb, its estimated error)
+        truth_of = dict(zip(wanted, truths.ground_truth(base, wanted, strata)))  # (rgb, its estimated error)
         rows, frames = [], {}
         for label, aa in methods(quick, name):
             if aa is not None and aa.pattern == "msaa" and context.gl.info.get("GL_MAX_SAMPLES", 0) < aa.samples:
@@ -134,7 +134,8 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
                       "resolved": RESOLUTION * box_error <= min(box_rms)})
         if name == "zone plate":
             cases[-1]["slopes_beyond_nyquist"] = _slopes(rows, "rms_beyond_nyquist")
-    return {"size": list(size), "runs": runs, "cases": cases, "adaptive": _adaptive(cases)}
+    return {"size": list(size), "runs": runs, "cases": cases, "adaptive": _adaptive(cases),
+            "strata": list(strata)}
 
 
 def _slopes(rows: list[dict], key: str = "rms") -> dict[str, float]:
@@ -165,8 +166,8 @@ def _g(x) -> str:
 def markdown(section: dict) -> str:
     w, h = section["size"]
     out = [f"### Antialiasing (06)\n\n{w}×{h}, median of {section['runs']} interleaved frames; ground truth: the "
-           "scene evaluated on the CPU in float64 at one jittered sample in each of 64×64 strata a pixel (32×32 for the "
-           "filters wider than the box) and filtered "
+           f"scene evaluated on the CPU in float64 at one jittered sample in each of {section['strata'][0]}² strata a "
+           f"pixel ({section['strata'][1]}² for the filters wider than the box) and filtered "
            "like resolve_pixel, its error estimated from two interleaved halves of the samples (the box truth of the "
            "flat-coloured star and slanted edge: each pixel's exact covered area, by polygon clipping). Each method "
            "against the truth of its own filter; spp: samples shaded a pixel (MSAA: coverage samples, shaded once a "

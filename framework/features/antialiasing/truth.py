@@ -126,12 +126,13 @@ M = 64  # jittered strata per axis for the box of radius ½ (one neighbour: 4,09
 M_WIDE = 32  # for the wider filters, whose 9 to 25 neighbours each sample weighs in
 
 
-def ground_truth(scene: Scene, filters: list[tuple[str, float]]) -> list[tuple[np.ndarray, float]]:
+def ground_truth(scene: Scene, filters: list[tuple[str, float]],
+                 strata: tuple[int, int] = (M, M_WIDE)) -> list[tuple[np.ndarray, float]]:
     """Per (filter, radius): (H, W, 3) float64, top row first (as `Image.pixels`), the scene's converged image under
     that filter, and its estimated RMS error: exact (area sampling, error 0) for a flat-coloured scene under the box
-    of radius ½, else `jittered` at M×M (M_WIDE² for the other filters); cached under ~/.cache/texgl/aa_truth by the
-    digest of its sources."""
-    path = CACHE / f"{_digest(scene, (M, M_WIDE), tuple(filters))}.npz"
+    of radius ½, else `jittered` at strata[0]² (strata[1]² for the other filters); cached under ~/.cache/texgl/aa_truth
+    by the digest of its sources."""
+    path = CACHE / f"{_digest(scene, strata, tuple(filters))}.npz"
     if path.is_file():
         with np.load(path) as saved:
             return [(saved[f"rgb{k}"], float(saved[f"error{k}"])) for k in range(len(filters))]
@@ -140,7 +141,7 @@ def ground_truth(scene: Scene, filters: list[tuple[str, float]]) -> list[tuple[n
         for k, f in enumerate(filters):
             if f == ("box", 0.5):
                 out[k] = (coverage.image(scene), 0.0)
-    for m, wide in ((M, False), (M_WIDE, True)):
+    for m, wide in ((strata[0], False), (strata[1], True)):
         rest = [k for k, o in enumerate(out) if o is None and (filters[k] != ("box", 0.5)) == wide]
         if rest:
             for k, (rgb, error) in zip(rest, jittered(scene, [filters[k] for k in rest], m)):
