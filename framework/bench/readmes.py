@@ -24,8 +24,10 @@ NOT_SOURCES = {"framework/bench/readmes.py", "framework/shaders/glsl/present.gls
 BLOCK = re.compile(r"<!-- bench:begin sources=(?P<digest>[0-9a-f]*) -->\n.*?<!-- bench:end -->", re.S)
 HEADING = "## Run time against error (`texgl bench`)"
 INTRO = (
-    "Every filtering method (GL's and the solutions' hooks) on three scenes against a ground truth (in closed form, "
-    "float64 without GL, for the checker plane; supersampled elsewhere): RMS, max and FLIP error, ms per frame (medians, all methods interleaved in one process), texels fetched "
+    "Every filtering method (GL's and the solutions' hooks) on three scenes against a ground truth computed without "
+    "the methods it ranks where it can be (exact in float64 for the checker plane, supersampled in float64 on the "
+    "CPU for the zone plate, through GL_LINEAR for the teapot), its estimated error printed beside, its ★ said "
+    "unresolved where it cannot separate them: RMS, max and FLIP error, ms per frame (medians, all methods interleaved in one process), texels fetched "
     "per pixel; then what each feature costs. `.venv/bin/texgl bench --out out/bench` (under 5 min on 2 cores, "
     "`--quick` under 1) writes bench.json, bench.md and pareto.png; `texgl bench --update-readmes` rewrites this "
     "block and docs/bench/, and a test fails when their sources have changed since. The milliseconds are this "

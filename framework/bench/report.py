@@ -14,18 +14,19 @@ def method_tables(result: dict) -> str:
     ss = result["cases"][0]["truth_ss"]
     load = (f", load average {' '.join(map(str, result['load_average']))} on {result['cores']} cores"
             if "load_average" in result else "")
-    out = [f"{result['device']}, {w}×{h}{load}, median of {result['runs']} interleaved frames; ground truth: where the "
-           f"scene has a closed form (the checker plane), the checker box-filtered exactly over {ss}² sub-cells a "
-           "pixel, in float64 on the CPU without GL (framework/bench/analytic.py); elsewhere GL_LINEAR at "
-           f"{ss}² samples a pixel, box-filtered in float64. "
-           "★: on the Pareto front of (ms, RMS). × GL_LINEAR: the median, over rounds, of the frame's time over "
-           "GL_LINEAR's in the same round."]
+    out = [f"{result['device']}, {w}×{h}{load}, median of {result['runs']} interleaved frames. Ground truth, computed "
+           "without the methods it ranks where it can be (framework/bench/truth.py): the checker plane exactly (each "
+           "square's area inside each pixel, in float64 on the CPU), the zone plate by jittered supersampling of the "
+           "texture's float64 bilinear reconstruction on the CPU; the teapot (a mesh) through GL_LINEAR at "
+           f"{ss}² samples a pixel, which is not independent of GL_LINEAR and bilinear. Each table gives its truth's "
+           "estimated error; its ★ are resolved only where that truth is independent and its error at most a tenth of "
+           "the smallest RMS in the table. ★: on the Pareto front of (ms, RMS). × GL_LINEAR: the median, over rounds, "
+           "of the frame's time over GL_LINEAR's in the same round."]
     for case in result["cases"]:
-        if case.get("truth_kind") == "closed form":
-            truth = (f"closed-form truth; its own RMS against {ss // 2}² sub-cells: {case['truth_self_rms']:.3g}; "
-                     f"the GL_LINEAR {ss}² truth against it: {case['truth_supersampled_rms']:.3g}")
-        else:
-            truth = f"the ground truth's own RMS against {ss // 2}² samples: {case['truth_self_rms']:.3g}"
+        truth = f"truth: {case['truth_how']}: {case['truth_self_rms']:.2g}"
+        if case.get("truth_supersampled_rms") is not None:
+            truth += f"; the GL_LINEAR {ss}² truth against it: {case['truth_supersampled_rms']:.3g}"
+        truth += "; ★ resolved" if case.get("resolved") else "; **★ unresolved** (the truth cannot rank these)"
         out += ["", f"**{case['name']}** (`{case['scene']}`; {truth})", "",
                 "| method | by | RMS | max | FLIP | ms per frame | × GL_LINEAR | texels per pixel |",
                 "|---|---|---:|---:|---:|---:|---:|---:|"]
@@ -38,7 +39,12 @@ def method_tables(result: dict) -> str:
 
 def _unused(u: dict, noise: float) -> str:
     marks = ("" if within_noise(u, noise) else " †") + ("" if u["same_image"] else " (image changed!)")
-    return f"{u['feature']} {u['ratio']:.2f} ±{u['spread']:.2f}{marks}"
+    return f"{u['feature']} {u['ratio']:.2f} {_ci(u)}{marks}"
+
+
+def _ci(row: dict) -> str:
+    lo, hi = row["ci"]
+    return f"[{lo:.2f}, {hi:.2f}]"
 
 
 def _noise_summary(result: dict) -> str:
@@ -49,13 +55,13 @@ def _noise_summary(result: dict) -> str:
 
 
 def feature_tables(result: dict) -> str:
-    out = ["Frame time as a ratio to the scene as shipped: the median of frames timed in neighbouring pairs (± half "
-           "their interquartile range); noise: the shipped plan against itself. " + _noise_summary(result), "",
+    out = ["Frame time as a ratio to the scene as shipped: the median of frames timed in neighbouring pairs [its 95 % "
+           "bootstrap interval over the pairs]; noise: the shipped plan against itself. " + _noise_summary(result), "",
            "| scene | ms as shipped | noise | unused feature switched on: ratio (image unchanged) | feature used: ratio |",
            "|---|---:|---:|---|---|"]
     for c in result["features"]:
         unused = ", ".join(_unused(u, c["noise"]) for u in c["unused"]) or "–"
-        used = ", ".join(f"{u['feature']} {u['ratio']:.2f} ±{u['spread']:.2f}" for u in c["used"]) or "–"
+        used = ", ".join(f"{u['feature']} {u['ratio']:.2f} {_ci(u)}" for u in c["used"]) or "–"
         out.append(f"| {c['name']} | {c['shipped_ms']:.2f} | ±{c['noise']:.2f} | {unused} | {used} |")
     return "\n".join(out)
 

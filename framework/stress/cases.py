@@ -11,7 +11,7 @@ from collections.abc import Callable, Iterable, Iterator
 
 import numpy as np
 
-from framework.features.antialiasing.stress import filter_cases
+from framework.features.antialiasing.stress import filter_cases, filter_inside_cases
 from framework.oracles import bump, mapping, reconstruction
 from framework.stress import environment, heights, patterns, prefiltering, resolve, solid
 from framework.stress.inputs import F32, INF
@@ -37,8 +37,11 @@ def _full(n: int, k: int, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]
 # --- 01_mapping --------------------------------------------------------------------------------------------
 
 def _directions() -> np.ndarray:
-    """Unit-ish directions: around the axis (the seam at y = ±0 included), towards the poles, signed zeros."""
-    a = np.linspace(0.0, 2 * np.pi, 48, endpoint=False)
+    """Unit-ish directions: around the axis (the seam at y = ±0 included, and 1e-6 … 1e-2 rad either side of it and
+    of the half turn, where acos is ill-conditioned), towards the poles, signed zeros."""
+    near = np.concatenate([np.geomspace(1e-6, 1e-2, 25), [4.2e-4]])  # 4.2e-4: issue 22's 6.7e-5 turn
+    a = np.concatenate([np.linspace(0.0, 2 * np.pi, 48, endpoint=False), near, 2 * np.pi - near, np.pi + near,
+                        np.pi - near])
     theta = np.array([0.0, 1e-3, 0.3, np.pi / 2, 2.0, np.pi - 1e-3, np.pi])
     aa, tt = np.meshgrid(a, theta)
     d = np.stack([np.cos(aa) * np.sin(tt), np.sin(aa) * np.sin(tt), np.cos(tt)], axis=-1).reshape(-1, 3)
@@ -169,6 +172,13 @@ def _bump_group(label: str, inputs: dict[str, np.ndarray], exact: bool = True) -
     return Group("bump_normal", label, args, shown, ref, low, high, exact=exact)
 
 
+def bump_dense_cases() -> list[Group]:
+    """The probes' kinds of frame over 20 seeds, and the sheared frames 50 times denser (`texgl stress`)."""
+    rows = [bump.bump_inputs(seed=s)[0] for s in range(100, 120)]
+    inputs = {k: np.concatenate([r[k] for r in rows]) for k in rows[0]}
+    return [_bump_group("every kind of frame, slopes to ±40, 20 seeds", inputs), _sheared_group(per=2400, seed=10)]
+
+
 def bump_cases() -> list[Group]:
     """The probes' frames (every kind, slopes to ±40); the same scaled by 1e-12 … 1e11 (inside the contract's range,
     |P| from 1e-15 to 3e14: the result is scale-free); near-degenerate frames, P_v turned towards P_u until
@@ -184,9 +194,53 @@ def bump_cases() -> list[Group]:
     unit_u = pu / np.linalg.norm(pu, axis=1, keepdims=True)
     folded = unit_u * np.linalg.norm(pv, axis=1, keepdims=True) + sines[:, None] * pv
     out.append(_bump_group("P_u × P_v nearly 0 (sin 1e-3 … 1e-7)", {**inputs, "P_v": folded}, exact=False))
+    out.append(_bump_group("N nearly in the tangent plane: a = N·(P_u × P_v) down to 1e-38", _in_plane_normals()))
+    out.append(_sheared_group())
     slopes = np.repeat([0.0, 1e6, -1e10], (n + 2) // 3)[:n]
     out.append(_bump_group("slopes 0, 1e6, −1e10", {**inputs, "d_u": slopes, "d_v": -0.5 * slopes}, exact=False))
     return out
+
+
+def _sheared_group(per: int = 48, seed: int = 9) -> Group:
+    """Frames of both hands with sin θ (θ between P_u and P_v) from 1e-3 to 1 and N tilted from P_u × P_v by 0 to
+    80°, |P| 0.1 … 10, slopes to ±40: the offset is divided by a = |P_u × P_v| cos φ, so float32's error grows as
+    1/(sin θ cos φ); the error is measured in that unit (max error · sin θ cos φ)."""
+    rng = np.random.default_rng(seed)
+    sines = np.repeat(np.geomspace(1e-3, 1.0, 7), per)
+    m = len(sines)
+    q, _ = np.linalg.qr(rng.normal(size=(m, 3, 3)))
+    t, b, normal = q[:, :, 0], q[:, :, 1], q[:, :, 2]
+    theta = np.arcsin(sines) * rng.choice([1.0, -1.0], m)  # P_v on either side of P_u: both hands
+    pu = t * 10.0 ** rng.uniform(-1, 1, (m, 1))
+    pv = (np.cos(theta)[:, None] * t + np.sin(theta)[:, None] * b) * 10.0 ** rng.uniform(-1, 1, (m, 1))
+    phi = np.radians(rng.uniform(0.0, 80.0, m))
+    side = rng.normal(size=(m, 3))
+    side -= np.sum(side * normal, axis=1, keepdims=True) * normal
+    side /= np.linalg.norm(side, axis=1, keepdims=True)
+    n = np.cos(phi)[:, None] * normal + np.sin(phi)[:, None] * side
+    inputs = {"N": n, "P_u": pu, "P_v": pv, "d_u": rng.uniform(-40, 40, m), "d_v": rng.uniform(-40, 40, m)}
+    g = _bump_group("sheared and left-handed frames, sin θ 1e-3 … 1, N tilted 0 … 80° (error · sin θ cos φ)", inputs)
+    unit = 1.0 / (sines * np.cos(phi))[:, None]
+    return Group(g.hook, g.label, g.args, g.shown, g.reference, g.low, g.high, unit=np.broadcast_to(unit, g.reference.shape))
+
+
+def _in_plane_normals() -> dict[str, np.ndarray]:
+    """Unit frames (orthonormal and sheared, both hands) with N turned into their tangent plane until
+    a = N·(P_u × P_v) is 1e-10 … 1.4e-38, normal in float32 (|a| N flushed to the zero vector before the scaling:
+    N = (√½, √½, 1.4e-38) on the unit frame gave NaN; where float32's a itself flushes to 0 the contract's a = 0 → N
+    applies); slopes 0 and ±1."""
+    rows = {k: [] for k in ("N", "P_u", "P_v", "d_u", "d_v")}
+    frames = (((1, 0, 0), (0, 1, 0), 1.4e-38), ((1, 0, 0), (0.6, 0.8, 0), 2e-38), ((0, 1, 0), (1, 0, 0), 1.4e-38))
+    for pu, pv, smallest in frames:
+        for a in (1e-10, 1e-30, 1e-37, smallest, -smallest):
+            for phi in (0.25 * np.pi, 1.0, 2.5):
+                for du, dv in ((0.0, 0.0), (1.0, -1.0), (1e-3, 0.0)):
+                    rows["N"].append((np.cos(phi), np.sin(phi), a))
+                    rows["P_u"].append(pu)
+                    rows["P_v"].append(pv)
+                    rows["d_u"].append(du)
+                    rows["d_v"].append(dv)
+    return {k: np.array(v, np.float64) for k, v in rows.items()}
 
 
 def displace_cases() -> list[Group]:
@@ -250,6 +304,14 @@ BUILDERS: dict[str, Callable[[], Iterable[Group]]] = {
 LARGE: dict[str, Callable[[], Iterable[Group]]] = {
     "sat_box": lambda: prefiltering.sat_box_cases((4096, 8192)),
     "build_sat": lambda: prefiltering.build_sat_cases((4096, 8192)),
+    # the READMEs' maxima: the tests' domains with 20 to 50 times the points
+    "bump_normal": bump_dense_cases,
+    "filter_weight": lambda: filter_inside_cases(200_000),
+    "reflect_dir": environment.reflect_dense_cases,
+    "sphere_map_uv": environment.sphere_dense_cases,
+    "sample_sphere_map": environment.sphere_lookup_dense_cases,
+    "resolve_pixel": resolve.resolve_dense_cases,
+    **solid.LARGE,
 }
 
 

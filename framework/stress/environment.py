@@ -31,16 +31,36 @@ def reflect_cases() -> list[Group]:
     i0, n0 = grids.reflect_inputs(seed=23)
     unit_i = i0 / np.linalg.norm(i0.astype(np.float64), axis=1, keepdims=True)
     out = []
+    top = (1e34, 1e36, 1e38)  # the contract's edge: 2 (N·I) N stays finite for |I| ≤ 1e38
     for label, (i, n) in {"grazing: N·I = −1e-1 … −1e-7 and 0": _grazing(),
                           "|I| 1e-30 … 1e30, head-on to grazing": (
                               np.concatenate([unit_i * s for s in SCALES]).astype(F32),
-                              np.tile(n0, (len(SCALES), 1)))}.items():
-        ref = oracle.reflect_dir(i, n)
-        size = np.linalg.norm(i.astype(np.float64), axis=1, keepdims=True)
-        low, high = -size * np.ones((1, 3)) * 1.0001, size * np.ones((1, 3)) * 1.0001  # |R| = |I|
-        out.append(Group("reflect_dir", label, [i, n], np.hstack([i, n]).astype(np.float64), ref, low, high,
-                         unit=np.broadcast_to(size, ref.shape)))
+                              np.tile(n0, (len(SCALES), 1))),
+                          "|I| 1e34 … 1e38 (the contract's edge)": (
+                              np.concatenate([unit_i * s for s in top]).astype(F32), np.tile(n0, (len(top), 1)))}.items():
+        out.append(_reflect_group(label, i, n))
     return out
+
+
+def reflect_dense_cases() -> list[Group]:
+    """`texgl stress` (not --quick): grazing incidence 50 times denser, and the probes' I over 20 seeds at lengths
+    1e-30 … 1e38."""
+    i, n = _grazing(20_000, seed=30)
+    rows = [grids.reflect_inputs(seed=s) for s in range(100, 120)]
+    i0, n0 = np.concatenate([r[0] for r in rows]), np.concatenate([r[1] for r in rows])
+    unit_i = i0 / np.linalg.norm(i0.astype(np.float64), axis=1, keepdims=True)
+    lengths = (*SCALES, 1e38)
+    far = np.concatenate([unit_i * s for s in lengths]).astype(F32), np.tile(n0, (len(lengths), 1))
+    return [_reflect_group("grazing: N·I = −1e-1 … −1e-7 and 0, 20,000", i, n),
+            _reflect_group("|I| 1e-30 … 1e38, head-on to grazing, 20 seeds", *far)]
+
+
+def _reflect_group(label: str, i: np.ndarray, n: np.ndarray) -> Group:
+    ref = oracle.reflect_dir(i, n)
+    size = np.linalg.norm(i.astype(np.float64), axis=1, keepdims=True)
+    low, high = -size * np.ones((1, 3)) * 1.0001, size * np.ones((1, 3)) * 1.0001  # |R| = |I|
+    return Group("reflect_dir", label, [i, n], np.hstack([i, n]).astype(np.float64), ref, low, high,
+                 unit=np.broadcast_to(size, ref.shape))
 
 
 def _cube_group(label: str, r: np.ndarray, exact: bool = True) -> Group:
@@ -59,7 +79,23 @@ def cube_cases() -> list[Group]:
     return [_cube_group("edges and corners exactly (either face)", edges[exact_ties]),
             _cube_group("one ulp off the edges and corners", edges[~exact_ties]),
             _cube_group("the axes, signed zeros", grids.axes()),
-            _cube_group("|R| 1e-30 … 1e30", np.concatenate([d * F32(s) for s in SCALES]))]
+            _cube_group("|R| 1e-30 … 1e30", np.concatenate([d * F32(s) for s in SCALES])),
+            _cube_group("components 0 or normal down to 2⁻¹²⁶ (the contract's edge)", _smallest_normals())]
+
+
+def _smallest_normals() -> np.ndarray:
+    """R whose largest component is the smallest normal float32 (and 2, 4 × it), the others 0 or normal: below it
+    the device flushes a component to 0 (R = (1e-40, 0, 0) is the zero vector there: outside the contract)."""
+    tiny = float(np.finfo(F32).tiny)
+    rows = []
+    for big in (tiny, 2 * tiny, 4 * tiny, 1e-37):
+        for other in (0.0, tiny, -tiny, big / 2 if big / 2 >= tiny else 0.0):
+            for axis in range(3):
+                for sign in (1.0, -1.0):
+                    r = np.full(3, other)
+                    r[axis] = sign * big
+                    rows.append(r)
+    return np.array(rows)
 
 
 def _sphere_group(label: str, r: np.ndarray) -> Group:
@@ -72,9 +108,18 @@ def _sphere_group(label: str, r: np.ndarray) -> Group:
 
 def sphere_cases() -> list[Group]:
     i, n = _grazing()
+    small = ((0.0, 1.05e-19, -3e-20, 1.2e-19, 1e-10), (0.0, 1.2e-19, -1.05e-19, 5e-20))
+    tiny = np.array([[x, y, -1.0] for x in small[0] for y in small[1] if x or y])  # components whose squares flush to 0 (below 1.1e-19) next to R = (0, 0, −1)
     return [_sphere_group("R = (0, 0, −1), one ulp off, 1e-20 … 0.3 rad from it", grids.back_directions()),
+            _sphere_group("R = (±1e-19…, ±1e-19…, −1): squares that flush to 0", tiny),
             _sphere_group("unit R over the sphere", grids.sphere(2000)),
             _sphere_group("R from grazing incidence", oracle.reflect_dir(i, n))]
+
+
+def sphere_dense_cases() -> list[Group]:
+    i, n = _grazing(20_000, seed=31)
+    return [_sphere_group("unit R over the sphere, 100,000", grids.sphere(100_000)),
+            _sphere_group("R from grazing incidence, 20,000", oracle.reflect_dir(i, n))]
 
 
 def _hdr_strip(w: int, seed: int) -> np.ndarray:
@@ -94,11 +139,17 @@ def _lookup_group(hook: str, label: str, image: np.ndarray, r: np.ndarray, expec
 def lookup_cases() -> list[Group]:
     r = grids.face_directions()
     return [_lookup_group("sample_cube", f"{w}×{w}: HDR faces ±1e-2 … ±1e4; the sphere, edges, lengths",
-                          _hdr_strip(w, w), r, oracle.expect_sample_cube) for w in (1, 8)]
+                          _hdr_strip(w, w), r, oracle.expect_sample_cube) for w in (1, 8, 128)]
 
 
 def sphere_lookup_cases() -> list[Group]:
     image = _hdr_strip(16, 4)[:16]
     r = np.concatenate([grids.sphere(800), grids.back_directions()])
     return [_lookup_group("sample_sphere_map", "16×16: HDR map; the sphere, and near R = (0, 0, −1)", image, r,
+                          oracle.expect_sample_sphere_map)]
+
+
+def sphere_lookup_dense_cases() -> list[Group]:
+    image = _hdr_strip(16, 4)[:16]
+    return [_lookup_group("sample_sphere_map", "16×16: HDR map; the sphere, 100,000", image, grids.sphere(100_000),
                           oracle.expect_sample_sphere_map)]

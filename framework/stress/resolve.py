@@ -68,6 +68,10 @@ def resolve_cases() -> list[Group]:
     out.append(_resolve_group("HDR and negative colours (±1e4), 16 jittered samples, radii ½ … 2",
                               hdr, np.zeros((H, W, 16), int), jittered,
                               np.vstack([_every_pixel(W, H, r) for r in RADII])))
+    edge = rng.choice([-1e30, 1e30], (H, W, 16, 3)) * rng.uniform(0.5, 1.0, (H, W, 16, 3))
+    out.append(_resolve_group("colours ±1e30 (the contract's edge), 16 jittered samples, radii ½ … 4", edge,
+                              np.zeros((H, W, 16), int), jittered,
+                              np.vstack([_every_pixel(W, H, r) for r in (*RADII, 4.0)])))
     for r in RADII:  # a sample at offset q + px − (x + ½) = radius, px = frac(r + ½), and px one ulp either side
         positions = np.stack([_edge_positions(r), np.full(3, 0.5, F32)], axis=1)[:, None, :]
         grids = np.broadcast_to((np.arange(H) % 3)[:, None, None], (H, W, 1)).copy()  # row y: grid y mod 3
@@ -82,6 +86,16 @@ def resolve_cases() -> list[Group]:
     out.append(_resolve_group("Lanczos, Σ w ≈ 0 (samples at sinc's zeros ± 1 ulp), radii ½ … 2", one * 4.0,
                               grids, positions, np.vstack([_every_pixel(W, H, r, [lanczos]) for r in RADII]), exact=False))
     return out
+
+
+def resolve_dense_cases() -> list[Group]:
+    """`texgl stress` (not --quick): one sample a pixel at 40 random positions (each the same in every pixel),
+    radii ½ … 4, every filter."""
+    rng = np.random.default_rng(64)
+    one = rng.uniform(0.0, 1.0, (H, W, 1, 3))
+    rows = np.vstack([_every_pixel(W, H, r) for r in (*RADII, 2.5, 3.0, 4.0)])
+    return [_resolve_group(f"one sample a pixel, position {k + 1} of 40, radii ½ … 4", one, np.zeros((H, W, 1), int),
+                           rng.random((1, 1, 2)), rows) for k in range(40)]
 
 
 def _adaptive_group(label: str, colours: np.ndarray, level: int, threshold: np.ndarray, max_level: int,

@@ -17,7 +17,7 @@ pytestmark = pytest.mark.gl
 
 REFLECT = "return I - 2.0 * dot(N, I) * N;"
 PLUS_Y = "sc = R.x;\n        tc = R.y >= 0.0 ? R.z : -R.z;"
-M = "float m = 2.0 * sqrt(R.x * R.x + R.y * R.y + (R.z + 1.0) * (R.z + 1.0));"
+Q = "vec3 q = vec3(R.xy, R.z + 1.0);"
 
 # name: (family, [(text in the solution, its mutant)], a phrase the failing message must contain)
 MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
@@ -37,9 +37,9 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "lookup: s and t swapped": ("lookup", [("return texgl_cube_face(faces, int(f.x), f.yz);",
                                           "return texgl_cube_face(faces, int(f.x), f.zy);")],
                                 "s and t swapped in the lookup"),
-    "sphere map: m without the + 1": ("sphere", [(M, "float m = 2.0 * sqrt(R.x * R.x + R.y * R.y + R.z * R.z);")],
+    "sphere map: m without the + 1": ("sphere", [(Q, "vec3 q = R;")],
                                       "m without the + 1"),
-    "sphere map: the singularity not guarded": ("sphere", [("if (m == 0.0) return vec2(1.0, 0.5);", "")],
+    "sphere map: the singularity not guarded": ("sphere", [("if (big == 0.0) return vec2(1.0, 0.5);", "")],
                                                 "guard"),  # the judge's NaN line, or its guard hint where the answer is constrained
     # wrong only at an end of the contract (issue 18): the class holding that end is named
     "reflect: I normalised, its length put back": ("reflect", [(REFLECT, "float l = length(I);\n    vec3 J = I / l;\n"
@@ -49,7 +49,7 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
         "cube", [("return vec3(face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0));",
                   "ma += 1e-30;\n    return vec3(face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0));")],
         "|R| ≤ 1e-20"),
-    "sphere map: the centre, not a rim point, at m = 0": ("sphere", [("if (m == 0.0) return vec2(1.0, 0.5);",
+    "sphere map: the centre, not a rim point, at m = 0": ("sphere", [("if (big == 0.0) return vec2(1.0, 0.5);",
                                                                      "if (m == 0.0) return vec2(0.5);")],
                                                          "back, near the rim"),
 }
