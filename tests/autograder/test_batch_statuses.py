@@ -5,15 +5,16 @@ out", never full marks, and every report written with the names escaped."""
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
 from pathlib import Path
 
 import pytest
 
+
 from autograder import status
 from autograder.batch import run, store
+from framework import strict_json
 from framework.hooks import SOLUTIONS
 from framework.shaders.loop_guard import guard_loops
 
@@ -106,6 +107,6 @@ def test_an_endless_loop_times_out_and_odd_names_are_escaped(tmp_path):
     write_results(result, tmp_path / "results.json")
     page = (tmp_path / "report.html").read_text(encoding="utf-8")  # strict: the page is UTF-8
     assert "caf\\xe9" in page and "notes\\xff.glsl" in page and "Status: <b>timed out</b>" in page
-    results = json.loads((tmp_path / "results.json").read_text(encoding="utf-8"))
+    results = strict_json.loads((tmp_path / "results.json").read_text(encoding="utf-8"))
     assert results["extra_data"]["status"] == "timed out" and "notes\\xff.glsl" in results["output"]
     shutil.rmtree(folder)

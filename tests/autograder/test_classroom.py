@@ -23,6 +23,7 @@ import yaml
 from autograder import classroom
 from autograder.grade import GradeResult
 from autograder.plugin import Outcome
+from framework import strict_json
 from framework.hooks import ROOT, SOLUTIONS
 
 ASSIGNMENT = "01_mapping"
@@ -120,7 +121,7 @@ def test_the_steps_run_here_and_the_reporter_gets_the_grading_points(workflow, t
         elif step["uses"].startswith(classroom.REPORTER.split("@")[0]):
             given = {k: outputs[m[1]][m[2]] for k, v in step["env"].items() if (m := _OUTPUT.match(v))}
             points, max_points, failed = _reporter(given, step["with"]["runners"])
-    graded = json.loads((checkout / "results.json").read_text())  # Gradescope's, from the same grading
+    graded = strict_json.loads((checkout / "results.json").read_text())  # Gradescope's, from the same grading
     assert points == max_points == sum(t["max_score"] for t in graded["tests"]) == graded["score"] > 0
     assert not failed and (checkout / "report.html").is_file()
 
