@@ -11,7 +11,6 @@ from pathlib import Path
 
 import pytest
 
-
 from autograder import status
 from autograder.batch import run, store
 from framework import strict_json
