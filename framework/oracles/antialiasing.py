@@ -113,7 +113,7 @@ def _gather(colours, grids, positions, pixel, reach: int):
     return np.concatenate(offs, 1), np.concatenate(cols, 1), np.concatenate(present, 1)
 
 
-def resolved(colours, grids, positions, pixel, radius, kind, normalise: bool = True, clamp: bool = True,
+def resolved_pixel(colours, grids, positions, pixel, radius, kind, normalise: bool = True, clamp: bool = True,
             own_only: bool = False, by_count: bool = False) -> np.ndarray:
     """(N, 3): Σ w·c / Σ w over the samples within each row's filter support (radius, kind: (N,) or scalars),
     clamped to ≥ 0 (0 where Σ w = 0). The keywords are the mistakes' knobs."""
@@ -136,7 +136,7 @@ def resolve_expectation(colours, grids, positions, pixel, radius, kind, tol: flo
     """resolve_pixel on these samples at each row's pixel (N, 2), radius and filter (N,): rgb and alpha 1,
     within tol (float32 sums of up to a few hundred weighted samples) of the colours' largest magnitude, and
     the usual mistakes."""
-    value = resolved(colours, grids, positions, pixel, radius, kind)
+    value = resolved_pixel(colours, grids, positions, pixel, radius, kind)
     value = np.column_stack([value, np.ones(len(value))])
     slack = tol * max(1.0, float(np.abs(colours).max()))
     exp = Expectation(value=value, low=value - slack, high=value + slack, components=("r", "g", "b", "a"))
@@ -144,13 +144,13 @@ def resolve_expectation(colours, grids, positions, pixel, radius, kind, tol: flo
     args = (colours, grids, positions, pixel, radius, kind)
     mistakes = [
         mistake(exp, "the weights are not normalised: divide Σ w·colour by Σ w, the weights this pixel's samples "
-                     "actually have", one(resolved(*args, normalise=False))),
+                     "actually have", one(resolved_pixel(*args, normalise=False))),
         mistake(exp, "divided by the number of samples, not by Σ w: the weights must add up to 1",
-                one(resolved(*args, by_count=True))),
+                one(resolved_pixel(*args, by_count=True))),
         mistake(exp, "negative results are not clamped: Lanczos's negative lobes may undershoot, the output is "
-                     "max(Σ w·c / Σ w, 0)", one(resolved(*args, clamp=False))),
+                     "max(Σ w·c / Σ w, 0)", one(resolved_pixel(*args, clamp=False))),
         mistake(exp, "only the pixel's own samples are filtered: a filter wider than ½ reaches its neighbours' "
-                     "samples (pixels within ⌊radius + ½⌋)", one(resolved(*args, own_only=True))),
+                     "samples (pixels within ⌊radius + ½⌋)", one(resolved_pixel(*args, own_only=True))),
     ]
     return Expectation(value=value, low=exp.low, high=exp.high, components=exp.components, mistakes=tuple(mistakes))
 

@@ -44,7 +44,7 @@ def _resolve_group(label: str, colours, grids, positions, rows: np.ndarray, exac
     rows = rows.astype(F32)
     pixel, r, k = rows[:, :2].astype(int), rows[:, 2].astype(np.float64), rows[:, 3].astype(np.float64)
     colours = np.asarray(colours, F32)
-    rgb = oracle.resolved(colours.astype(np.float64), grids, np.asarray(positions, F32).astype(np.float64),
+    rgb = oracle.resolved_pixel(colours.astype(np.float64), grids, np.asarray(positions, F32).astype(np.float64),
                           pixel, r, k)
     ref = np.column_stack([rgb, np.ones(len(rgb))])
     big = np.full(ref.shape, np.inf)

@@ -105,7 +105,7 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     # wrong only at an end of the contract or on a tie it decides (issue 18): the input class is named
     "random capped at 64 samples": (P, [("return np.random.default_rng(seed).random((pixels, count, 2))",
                                          "return np.random.default_rng(seed).random((pixels, min(count, 64), 2))")],
-                                    "expected (400, 256, 2)"),
+                                    "the pattern's shape"),
     "box without its edge (<, not ≤)": (G, [("max(abs(d.x), abs(d.y)) <= radius ? 1.0 : 0.0;",
                                              "max(abs(d.x), abs(d.y)) < radius ? 1.0 : 0.0;")],
                                         "box at the support's edge"),

@@ -12,15 +12,15 @@ from framework.hooks import SOLUTIONS
 
 pytestmark = pytest.mark.gl
 
-REPEAT = ("ivec2 k = max(i, -1 - i);\n    ivec2 r = ivec2(uvec2(k) % uvec2(n));\n"
-          "    return ivec2(i.x < 0 ? n.x - 1 - r.x : r.x, i.y < 0 ? n.y - 1 - r.y : r.y);")
+REPEAT = "    ivec2 k = max(i, -1 - i);\n    vec2 size = vec2(n);\n"  # the solution's repeat branch, to its return
 NEAREST = "return texelFetch(tex, wrap_texel(ivec2(floor(st * vec2(n))), n, wrap), 0);"
 
 # assignment: (file, [(name, old, new, the test that must lose points, the class its message must name)])
 EDGE_MUTANTS = {
     "02_reconstruction": ("reconstruction.glsl", [
         # "exact for every int": a float modulo is exact below 2²⁴ only
-        ("repeat by a float mod", REPEAT, "return ivec2(mod(vec2(i), vec2(n)));", "test_wrap_texel", "|i| ≥ 2²⁴"),
+        ("repeat by a float mod", REPEAT, "    return ivec2(mod(vec2(i), vec2(n)));\n    ivec2 k = max(i, -1 - i);\n"
+         "    vec2 size = vec2(n);\n", "test_wrap_texel", "|i| ≥ 2²⁴"),
         # the README's "just below 0": fract(st) rounds up to 1, and the texel is w − 1, not 0
         ("nearest by fract(st), n wrapped to 0", NEAREST,
          "return texelFetch(tex, wrap_texel(ivec2(floor((wrap == WRAP_REPEAT ? fract(st) : st) * vec2(n))), n, "

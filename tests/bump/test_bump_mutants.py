@@ -22,8 +22,10 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str, str]] = {
     "N' not normalised": (G, [(variants.RESULT, "    return N + offset / a;")], "not normalised", "test_bump_normal"),
     "tangents from the wrong UV axis": (G, [(OFFSET, "vec3 offset = d_u * cross(N, P_u) + d_v * cross(P_v, N);")],
                                         "wrong UV axis", "test_bump_normal"),
+    # |P_u × P_v| by length(): also squares to 0 or ∞ on the contract's 1e-15 and 1e15 frames, a second mistake, so
+    # no one known mistake explains its wrong inputs: neutral
     "the frame's handedness ignored": (G, [("float a = dot(cross(P_u, P_v), N);", "float a = length(cross(P_u, P_v));")],
-                                       "handedness", "test_bump_normal"),
+                                       NEUTRAL, "test_bump_normal"),
     "heights differentiated without the texel spacing": (P, [(SPACING, SPACING.replace("(n / 2.0)", "0.5"))],
                                                          "without the texel spacing", "test_height_gradients"),
     "central difference over one texel's spacing": (P, [(SPACING, SPACING.replace("(n / 2.0)", "n"))],

@@ -40,7 +40,7 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
     "sphere map: m without the + 1": ("sphere", [(Q, "vec3 q = R;")],
                                       "m without the + 1"),
     "sphere map: the singularity not guarded": ("sphere", [("if (big == 0.0) return vec2(1.0, 0.5);", "")],
-                                                "guard"),  # the judge's NaN line, or its guard hint where the answer is constrained
+                                                NEUTRAL),  # NaN where a rim point is asked: no known formula explains it
     # wrong only at an end of the contract (issue 18): the class holding that end is named
     "reflect: I normalised, its length put back": ("reflect", [(REFLECT, "float l = length(I);\n    vec3 J = I / l;\n"
                                                               "    return l * (J - 2.0 * dot(N, J) * N);")],
@@ -50,7 +50,7 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                   "ma += 1e-30;\n    return vec3(face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0));")],
         "|R| ≤ 1e-20"),
     "sphere map: the centre, not a rim point, at m = 0": ("sphere", [("if (big == 0.0) return vec2(1.0, 0.5);",
-                                                                     "if (m == 0.0) return vec2(0.5);")],
+                                                                     "if (big == 0.0) return vec2(0.5);")],
                                                          "back, near the rim"),
 }
 # Which public tests judge a mutant: those of the hooks it breaks (autograder/tests/05_environment's names).
