@@ -27,6 +27,7 @@ def _context(args: argparse.Namespace):
 
 
 def cmd_info(args: argparse.Namespace) -> int:
+    isolation = _isolation()  # a level below the minimum asked for is said before a GL context is made
     ctx = _context(args)
     gl = ctx.gl
     info = {
@@ -35,7 +36,7 @@ def cmd_info(args: argparse.Namespace) -> int:
         "max_anisotropy": gl.max_anisotropy, "compute_shaders": gl.version_code >= 430,
     }
     ctx.release()
-    info.update(_isolation())
+    info.update(isolation)
     if args.json:
         print(json.dumps(info, indent=2))
     else:

@@ -9,6 +9,8 @@ import os
 import resource
 import stat
 import struct
+import subprocess
+import sys
 import zipfile
 from pathlib import Path
 
@@ -17,7 +19,7 @@ import pytest
 
 from autograder.protocol import MAX_PAYLOAD, ProtocolError, decode_arrays, flatten, unflatten
 from autograder.submission import MAX_FILE, check_glsl, from_files, read_submission
-from framework.hooks import ASSIGNMENTS, SOLUTIONS
+from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 from sandbox_support import forced_level, level_params
 
 MAPPING = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
@@ -310,8 +312,11 @@ def test_levels_are_checked_and_strict_refuses_anything_below_bwrap(monkeypatch,
         assert "TEXGL_SANDBOX_STRICT: isolation level" in capsys.readouterr().err
     monkeypatch.delenv("TEXGL_SANDBOX_STRICT")
     monkeypatch.setenv("TEXGL_SANDBOX_LEVEL", levels[-1])
-    assert main(["info"]) == (0 if levels[-1] == "uid-fallback" else 2)
-    out = capsys.readouterr().out
+    # in a process of its own: a second GL context in this one would end the session's (the other tests' renders)
+    done = subprocess.run([sys.executable, "-m", "framework.cli", "info"], capture_output=True, text=True,
+                          timeout=120, cwd=ROOT)
+    assert done.returncode == (0 if levels[-1] == "uid-fallback" else 2), done.stderr
+    out = done.stdout
     assert levels[-1] == "none" or "isolation         uid-fallback" in out and "abstract Unix sockets" in out
 
 
