@@ -76,11 +76,15 @@ def _status(assignment: str, folder: Path | None, sb: Sandbox | None, attach: _A
     sub = sb.submission if sb is not None else None
     present = [f for f in expected if sub is not None and (f in sub.files or f in sub.problems)]
     try:
-        entries = sum(not p.name.startswith(".") for p in folder.iterdir()) if folder is not None else 1
+        entries = (sum(not p.name.startswith(".") for p in folder.iterdir()) if folder is not None and folder.is_dir()
+                   else 1)  # a zip, or files given as texts
     except OSError:
         entries = 0
+    # a hook file refused at reading (its GLSL as the compiler reads it, its size, its kind) cannot run either
+    refused = {f"{name} does not load": message for name, message in (sub.problems.items() if sub else ())
+               if name in expected}
     return of_grading(expected, present if sub is not None else expected, entries, attach.collected, len(outcomes),
-                      code, [o.message for o in outcomes if o.timed_out], broken)
+                      code, [o.message for o in outcomes if o.timed_out], {**broken, **refused})
 
 
 def grade(assignment: str, submission: Path | None = None, hidden: bool = False, sandbox: Sandbox | None = None,
