@@ -505,47 +505,43 @@ def test_a_runner_dies_with_its_grader_and_sweep_removes_its_folder(level, tmp_p
         assert not processes_of({int(uid)})
 
 
+# the hook writes an answer of its own on the runner's pipes: `send` a framed header and body, or `forge` one
+FORGE = """
+    import io, json, struct
+    def send(head, body):
+        for fd in range(3, 64):
+            try:
+                if os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:"):
+                    os.write(fd, struct.pack(">II", len(head), len(body)) + head + body)
+            except OSError:
+                pass
+    def forge(header, arrays):
+        buf = io.BytesIO()
+        np.savez(buf, **arrays)
+        send(json.dumps(header).encode(), buf.getvalue())
+    """
+
+
 def test_decompression_bomb_in_a_forged_answer_is_refused_unread(sb, after):
     """The runner's own answer channel, written by the hook: a deflated member of 128 KiB that inflates to 128 MiB
     (the protocol's bound on the total is 256 MiB, inflated or not)."""
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    result = attack(sb, """
-        import io, json, struct, zipfile, zlib
-        buf = io.BytesIO()
-        with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
-            with z.open("out0.npy", "w", force_zip64=True) as f:
-                head = b"\\x93NUMPY\\x01\\x00" + struct.pack("<H", 118) + b"{'descr': '|u1', 'fortran_order': False, 'shape': (134217728,), }".ljust(117) + b"\\n"
-                f.write(head)
-                zero = bytes(1 << 24)
-                for _ in range(8):
-                    f.write(zero)
-        head = json.dumps({"ok": True, "shape": "array", "count": 1}).encode()
-        body = buf.getvalue()
-        for fd in range(3, 64):
-            try:
-                if os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:"):
-                    os.write(fd, struct.pack(">II", len(head), len(body)) + head + body)
-            except OSError:
-                pass
-        return [np.zeros(1)]
-        """)
+    result = attack(sb, FORGE + """
+    import zipfile
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+        with z.open("out0.npy", "w", force_zip64=True) as f:
+            head = b"\\x93NUMPY\\x01\\x00" + struct.pack("<H", 118) + b"{'descr': '|u1', 'fortran_order': False, 'shape': (134217728,), }".ljust(117) + b"\\n"
+            f.write(head)
+            zero = bytes(1 << 24)
+            for _ in range(8):
+                f.write(zero)
+    send(json.dumps({"ok": True, "shape": "array", "count": 1}).encode(), buf.getvalue())
+    return [np.zeros(1)]
+    """)
     assert isinstance(result, WorkerError) and "compressed members are refused" in str(result)
     assert resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - rss < 200 << 10  # KiB: nothing was inflated
 
-
-FORGE = """
-    import io, json, struct
-    def forge(header, arrays):
-        buf = io.BytesIO()
-        np.savez(buf, **arrays)
-        head, body = json.dumps(header).encode(), buf.getvalue()
-        for fd in range(3, 64):
-            try:
-                if os.readlink(f"/proc/self/fd/{fd}").startswith("pipe:"):
-                    os.write(fd, struct.pack(">II", len(head), len(body)) + head + body)
-            except OSError:
-                pass
-    """
 
 
 def test_forged_figures_about_the_runner_itself_are_ignored(sb, after):
