@@ -30,10 +30,10 @@ SEAMLESS = ("TEXGL_SEAMLESS", "seamless_gradients")  # a define rather than a fe
 
 def scene_hooks(scene: Path) -> list[str]:
     """The hooks `scene` renders through, in the order of its features (empty when the scene uses none)."""
-    from framework.plan import make_plan
+    from framework.features import plan_scene
     from framework.scene import load_scene
 
-    plan = make_plan(load_scene(scene))
+    plan = plan_scene(load_scene(scene))
     found = [h for f in plan.features for h in FEATURE_HOOKS.get(f, ())]
     if any(name == SEAMLESS[0] for p in plan.programs for name, _ in p.defines):
         found.append(SEAMLESS[1])

@@ -109,7 +109,7 @@ def _renderer(args: argparse.Namespace, needed: tuple[str, ...] = ()):
 def _render_compare(args: argparse.Namespace) -> int:
     """SCENE (a public test's scene) rendered at its reference's size, beside the reference and their diff."""
     from autograder.side_by_side import find, side_by_side
-    from framework.plan import make_plan
+    from framework.features import plan_scene
     from framework.scene import load_scene
     from framework.textures.image_file import read_image, write_image
 
@@ -124,7 +124,7 @@ def _render_compare(args: argparse.Namespace) -> int:
     if out.suffix.lower() not in (".png", ".exr"):
         raise TexglError(f'"{out}": --compare writes .png or .exr', where="-o")
     check_output_file(out, "-o")
-    renderer = _renderer(args, make_plan(scene).hook_files())
+    renderer = _renderer(args, plan_scene(scene).hook_files())
     image, measures = side_by_side(renderer.render(scene).pixels, reference)
     write_image(out, image)
     print(f"{out}: your render | the reference | the difference ×16  ({measures})")
@@ -132,12 +132,12 @@ def _render_compare(args: argparse.Namespace) -> int:
 
 
 def cmd_render(args: argparse.Namespace) -> int:
-    from framework.plan import make_plan
+    from framework.features import plan_scene
 
     if args.compare:
         return _render_compare(args)
     scene = _load(args, Path(args.scene))
-    plan = make_plan(scene)
+    plan = plan_scene(scene)
     if args.plan:
         print(plan.to_json())
         return 0
@@ -163,13 +163,13 @@ def require_display(command: str) -> None:
 
 def cmd_view(args: argparse.Namespace) -> int:
     from framework.look import target
-    from framework.plan import make_plan
+    from framework.features import plan_scene
     from framework.viewer import KEYS, view
 
     if unknown := sorted(set(args.keys) - set(KEYS)):
         raise TexglError(f"{''.join(unknown)!r}: the keys are 1, 2, 3, space, +, -, 0, r, s, q", where="--keys")
     shown = target(args.scene)
-    hooks = _hooks(args, make_plan(_scene(shown.scene)).hook_files() if args.hooks else ())
+    hooks = _hooks(args, plan_scene(_scene(shown.scene)).hook_files() if args.hooks else ())
     require_display("view")  # after what the command line itself got wrong
     screenshot = Path(args.screenshot) if args.screenshot else None
     return view(shown, hooks, frames=args.frames, screenshot=screenshot, keys=args.keys)
@@ -184,9 +184,9 @@ def cmd_serve(args: argparse.Namespace) -> int:
     shown = target(args.scene)
     if args.host not in ("127.0.0.1", "localhost", "::1"):
         print(f"texgl serve: listening on {args.host}: anyone who reaches this machine sees your work")
-    from framework.plan import make_plan
+    from framework.features import plan_scene
 
-    needed = make_plan(_scene(shown.scene)).hook_files() if args.hooks else ()
+    needed = plan_scene(_scene(shown.scene)).hook_files() if args.hooks else ()
     return serve(shown, _renderer(args, needed), host=args.host, port=args.port)
 
 

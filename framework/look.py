@@ -85,12 +85,12 @@ def render_frame(target: Target, renderer) -> Frame:
 
 def watched(scene_path: Path, renderer) -> dict[Path, int]:
     """Files whose change calls for a new frame: the scene, its images and meshes, the hook files it includes."""
-    from framework.plan import make_plan
+    from framework.features import plan_scene
     from framework.scene import load_scene
 
     files = {scene_path}
     try:
-        plan = make_plan(load_scene(scene_path))
+        plan = plan_scene(load_scene(scene_path))
         files |= {Path(t.image) for t in plan.textures if t.image}
         files |= {Path(m.file) for m in plan.meshes if m.file}
         if renderer.resources.hooks:

@@ -22,7 +22,8 @@ from framework.features.bump.unit import BUMP_HOOKS
 from framework.features.solid.unit import SOLID_HOOKS
 from framework.features.environment import ENVIRONMENT_HOOKS
 from framework.features.texture import MAPPING_HOOKS, PREFILTER_HOOKS, RECONSTRUCTION_HOOKS
-from framework.plan import RenderPlan, make_plan
+from framework.features import plan_scene
+from framework.plan import RenderPlan
 from framework.scene.schema import LOD_FILTERS, PREFILTERED, Bump, Scene
 
 
@@ -138,11 +139,11 @@ def measure_case(context, case: Case, size: tuple[int, int], runs: int) -> dict:
     from framework.renderer import Renderer
 
     shipped = load(case, size)
-    plan = make_plan(shipped)
+    plan = plan_scene(shipped)
     unused = {name: variant for name, toggle in UNUSED.items() if (variant := toggle(plan)) is not None}
     used = {name: scene for name, change in USED.items() if (scene := change(shipped)) is not None}
     frames = {"as shipped, again": (shipped, plan), **{k: (shipped, v) for k, v in unused.items()},
-              **{k: (s, make_plan(s)) for k, s in used.items()}}
+              **{k: (s, plan_scene(s)) for k, s in used.items()}}
     base = Renderer(context, resolver(solution=True))
     renderers = {k: Renderer(context, resolver(solution=True)) for k in frames}
     reference = base.render(shipped, plan).pixels

@@ -5,19 +5,24 @@ scene's camera, a capture or a jittered pass with another camera or projection."
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
+from typing import Protocol
 
 import moderngl
 import numpy as np
 
 from framework.camera import gl_bytes, model_matrix, normal_matrix
-from framework.features import FEATURES
 from framework.gpu.resources import Resources
 from framework.plan.types import DrawPlan, RenderPlan
-from framework.scene.schema import MAX_LIGHTS, Light, Scene
+from framework.scene.schema import MAX_LIGHTS, Light, Object, Scene
 
-_UNITS = {f.name: f for f in FEATURES}
+
+class BindUnit(Protocol):
+    """The render side of a feature unit (framework/features/base.py): what it binds for one draw. The frame is
+    given the units by name (the renderer passes them) and imports none of them, so imports run one way."""
+
+    def bind(self, frame: Frame, draw: DrawPlan, obj: Object, binder: Binder) -> None: ...
 
 
 def set_uniform(program: moderngl.Program, name: str, value: object) -> None:
@@ -72,6 +77,7 @@ class Frame:
     resources: Resources
     scene: Scene
     plan: RenderPlan
+    units: Mapping[str, BindUnit] = field(default_factory=dict)  # every unit a draw of the plan names
     targets: dict[str, object] = field(default_factory=dict)
     counters: Counter[str] = field(default_factory=Counter)
 
@@ -102,7 +108,7 @@ class Frame:
                              "u_base_colour": mat.colour, "u_ambient": mat.ambient, "u_specular": mat.specular,
                              "u_shininess": mat.shininess})
             for name, _ in draw.units:
-                _UNITS[name].bind(self, draw, obj, binder)
+                self.units[name].bind(self, draw, obj, binder)
             for name, value in binder.uniforms.items():
                 set_uniform(program, name, value)
             sampled.update(binder.sampled)

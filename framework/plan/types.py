@@ -101,3 +101,17 @@ class RenderPlan:
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), indent=2, default=str)
+
+
+@dataclass
+class Part:
+    """What one unit adds to one object's draw: the program variant's pieces and defines, the mesh's attributes,
+    and the unit's own data for `bind` (hashable: a frozen dataclass, an int…)."""
+
+    defines: dict[str, str] = field(default_factory=dict)
+    pieces: list[str] = field(default_factory=list)  # fragment, between lighting.glsl and surface_main.glsl
+    vertex_pieces: list[str] = field(default_factory=list)  # before surface_vertex.glsl
+    hooks: list[str] = field(default_factory=list)  # "assignment/file", included as "hooks/<file>"
+    attributes: list[str] = field(default_factory=list)  # mesh attributes beyond position, normal, uv
+    tessellation: int = 1  # the mesh's triangles cut into tessellation² (the finest any unit asks for)
+    data: object = None

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from framework.hooks import resolver
+from framework.features import FEATURES, plan_scene
 from framework.plan import PassPlan, make_plan
 from framework.plan.types import CORE_PASSES
 from framework.scene import load_scene
@@ -33,28 +34,26 @@ def solution_renderer(gl_context):
     return Renderer(gl_context, resolver(solution=True))
 
 
-def test_scenes_without_the_table_plan_as_before(monkeypatch):
-    import framework.plan.build as build
+WITHOUT_AA = tuple(f for f in FEATURES if f.name != "antialiasing")
 
+
+def test_scenes_without_the_table_plan_as_before():
     scenes = [load_scene(p) for p in OTHER_SCENES]
-    with_unit = [make_plan(s) for s in scenes]
-    monkeypatch.setattr(build, "FEATURES", tuple(f for f in build.FEATURES if f.name != "antialiasing"))
-    without = [make_plan(s) for s in scenes]
+    with_unit = [plan_scene(s) for s in scenes]
+    without = [make_plan(s, WITHOUT_AA) for s in scenes]
     assert with_unit == without
     assert all(p.passes == CORE_PASSES and p.unit("antialiasing") is None for p in with_unit)
     assert not any("antialiasing" in f for p in with_unit for f in p.features)
 
 
 @pytest.mark.gl
-def test_a_scene_without_the_table_renders_as_before_and_builds_nothing_of_it(gl_context, monkeypatch):
+def test_a_scene_without_the_table_renders_as_before_and_builds_nothing_of_it(gl_context):
     from framework.renderer import Renderer
-    import framework.plan.build as build
 
     scene = _small(load_scene(CHECKER), None)
     r1 = Renderer(gl_context, resolver(solution=True))
     image = r1.render(scene)
-    monkeypatch.setattr(build, "FEATURES", tuple(f for f in build.FEATURES if f.name != "antialiasing"))
-    r2 = Renderer(gl_context, resolver(solution=True))
+    r2 = Renderer(gl_context, resolver(solution=True), units=WITHOUT_AA)
     before = r2.render(scene)
     assert np.array_equal(image.pixels, before.pixels)
     assert r1.resources.built == r2.resources.built
@@ -64,13 +63,13 @@ def test_a_scene_without_the_table_renders_as_before_and_builds_nothing_of_it(gl
 
 def test_the_plan_replaces_surfaces_by_the_units_passes():
     scene = load_scene(CHECKER)
-    plan = make_plan(scene)
+    plan = plan_scene(scene)
     assert plan.passes == (PassPlan("aa_accumulate", "antialiasing"), PassPlan("aa_resolve", "antialiasing"),
                            PassPlan("readback", "core"))
     assert {"antialiasing", "antialiasing:regular", "aa_filter:tent"} <= set(plan.features)
-    adaptive = make_plan(_small(scene, Antialiasing("adaptive", levels=(1, 2))))
+    adaptive = plan_scene(_small(scene, Antialiasing("adaptive", levels=(1, 2))))
     assert [p.kind for p in adaptive.passes] == ["aa_adaptive", "aa_resolve", "readback"]
-    msaa = make_plan(_small(scene, Antialiasing("msaa", 4)))
+    msaa = plan_scene(_small(scene, Antialiasing("msaa", 4)))
     assert [p.kind for p in msaa.passes] == ["aa_msaa", "readback"]
 
 

@@ -14,7 +14,7 @@ import pytest
 from framework.gpu.resources import vertex_layout
 from framework.hooks import SOLUTIONS, resolver
 from framework.oracles import bump as oracle
-from framework.plan import make_plan
+from framework.features import plan_scene
 from framework.renderer import Renderer
 from framework.scene import load_scene
 from framework.shaders.compose import compose
@@ -57,7 +57,7 @@ def vertex_outputs(gl_context, scene, hooks) -> tuple[np.ndarray, np.ndarray]:
     """(v_displaced_normal, v_uv) per vertex of the scene's first draw, from its own composed vertex stage with the
     unit's uniforms (as BumpMap.bind sets them)."""
     renderer = Renderer(gl_context, resolver(hooks, solution=True))
-    plan = make_plan(scene)
+    plan = plan_scene(scene)
     draw = plan.draws[0]
     program_plan, mesh_plan = plan.programs[draw.program], plan.meshes[draw.mesh]
     search = {f"hooks/{h.split('/')[1]}": renderer.resources.hooks(h) for h in program_plan.hooks}

@@ -9,7 +9,7 @@ import dataclasses
 import pytest
 
 from framework.hooks import resolver
-from framework.plan import make_plan
+from framework.features import plan_scene
 from framework.renderer import Renderer
 from framework.scene import load_scene
 
@@ -47,7 +47,7 @@ def scene(write_scene, derivatives=None, displace=False, shadow=False, tessellat
 
 
 def test_no_bump_no_tangents_no_defines(write_scene):
-    plan = make_plan(scene(write_scene))
+    plan = plan_scene(scene(write_scene))
     assert all(m.attributes == () and m.tessellation == 1 for m in plan.meshes)
     defines = {k for p in plan.programs for k, _ in p.defines}
     assert not any(k.startswith(("TEXGL_BUMP", "TEXGL_TANGENTS", "TEXGL_DISPLACEMENT", "TEXGL_SHADOW")) for k in defines)
@@ -59,7 +59,7 @@ def test_no_bump_no_tangents_no_defines(write_scene):
 
 @pytest.mark.parametrize("derivatives", ["precomputed", "on_the_fly"])
 def test_bump_adds_its_own_to_the_bumped_object_only(write_scene, derivatives):
-    plan = make_plan(scene(write_scene, derivatives))
+    plan = plan_scene(scene(write_scene, derivatives))
     sphere, floor = plan.draws
     assert plan.meshes[sphere.mesh].attributes == ("tangents",) and plan.meshes[floor.mesh].attributes == ()
     assert ("TEXGL_TANGENTS", "1") in plan.programs[sphere.program].defines
@@ -70,7 +70,7 @@ def test_bump_adds_its_own_to_the_bumped_object_only(write_scene, derivatives):
 
 
 def test_displacement_tessellates_and_adds_a_vertex_piece(write_scene):
-    plan = make_plan(scene(write_scene, "precomputed", displace=True, tessellation=3))
+    plan = plan_scene(scene(write_scene, "precomputed", displace=True, tessellation=3))
     sphere = plan.draws[0]
     assert plan.meshes[sphere.mesh].tessellation == 3
     assert plan.programs[sphere.program].vertex_pieces == ("bump/displace_vertex.glsl", "surface_vertex.glsl")
@@ -84,8 +84,8 @@ def test_displacement_tessellates_and_adds_a_vertex_piece(write_scene):
 
 
 def test_shadow_pass_only_when_a_light_asks(write_scene):
-    assert "shadow_map" not in [s.kind for s in make_plan(scene(write_scene, "precomputed")).passes]
-    plan = make_plan(scene(write_scene, shadow=True))
+    assert "shadow_map" not in [s.kind for s in plan_scene(scene(write_scene, "precomputed")).passes]
+    plan = plan_scene(scene(write_scene, shadow=True))
     assert [s.kind for s in plan.passes] == ["shadow_map", "surfaces", "readback"]
     assert all(("TEXGL_SHADOW", "1") in p.defines for p in plan.programs) and "shadow" in plan.features
 
@@ -96,7 +96,7 @@ def test_a_point_light_shadow_is_refused(write_scene):
     s = scene(write_scene, shadow=True)
     light = dataclasses.replace(s.lights[0], kind="point")
     with pytest.raises(TexglError, match=r"directional light only") as info:
-        make_plan(dataclasses.replace(s, lights=(light,)))
+        plan_scene(dataclasses.replace(s, lights=(light,)))
     assert "lights[0].shadow" in str(info.value)
 
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from framework.hooks import resolver
-from framework.plan import make_plan
+from framework.features import plan_scene
 from framework.scene import load_scene
 
 pytestmark = pytest.mark.gl
@@ -50,7 +50,7 @@ def _environment_counts(built) -> dict:
 
 def test_no_reflective_material_no_capture(write_scene, gl_context):
     scene = load_scene(write_scene(HEAD + _object("sphere", (0, 0, 0))))
-    plan = make_plan(scene)
+    plan = plan_scene(scene)
     assert [p.kind for p in plan.passes] == ["surfaces", "readback"]
     assert plan.unit("environment") is None and not any("environment" in f for f in plan.features)
     assert not any("TEXGL_ENV" in d for p in plan.programs for d, _ in p.defines)
@@ -65,7 +65,7 @@ def test_two_mirrors_at_one_centre_share_one_capture(write_scene, gl_context):
     text = HEAD + _object("sphere", (0, 0, 0), "size = 16") + _object("torus", (0, 0, 0), 'size = 16\nlookup = "cube"',
                                                                         params="params = { major = 1.6, minor = 0.1 }")
     scene = load_scene(write_scene(text))
-    plan = make_plan(scene)
+    plan = plan_scene(scene)
     assert [p.kind for p in plan.passes] == ["environment_capture", "surfaces", "readback"]
     assert len(plan.unit("environment").sources) == 1
     renderer = _renderer(gl_context)
@@ -81,7 +81,7 @@ def test_another_centre_another_capture_and_a_sphere_map_only_when_looked_up(wri
     text = (HEAD + _object("sphere", (-1.5, 0, 0), "size = 16")
             + _object("sphere", (1.5, 0, 0), 'size = 16\nlookup = "sphere"'))
     scene = load_scene(write_scene(text))
-    plan = make_plan(scene)
+    plan = plan_scene(scene)
     assert plan.unit("environment").spheres == (False, True)
     renderer = _renderer(gl_context)
     renderer.render(scene)

@@ -16,7 +16,7 @@ from framework.bench import feature_cost, pareto, readmes
 from framework.bench.cases import CASES, SCENES, Case, load
 from framework.bench.methods import METHODS, QUICK_METHODS
 from framework.cli import main
-from framework.plan import make_plan
+from framework.features import plan_scene
 from framework.scene.schema import FILTERS
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -33,16 +33,16 @@ def test_every_reconstruction_and_prefiltering_filter_is_a_method():
 
 
 def test_unused_features_switch_on_in_the_plan_and_used_ones_are_left_alone():
-    teapot = make_plan(load(CASES[2], (64, 64)))  # gl_trilinear: mipmaps built, no hooks
+    teapot = plan_scene(load(CASES[2], (64, 64)))  # gl_trilinear: mipmaps built, no hooks
     assert feature_cost.UNUSED["mip pyramid built"](teapot) is None
     biased = feature_cost.UNUSED["LOD-bias variant"](teapot)
     assert ("TEXGL_LOD_BIAS", "1") in biased.programs[0].defines
     linked = feature_cost.UNUSED["03 hooks linked"](teapot)
     assert "hooks/prefilter.glsl" in linked.programs[0].pieces and linked.programs[0].pieces[-1] == "surface_main.glsl"
-    plane = make_plan(load(CASES[0], (64, 64)))  # 03's trilinear: its own hooks, no GL sampling
+    plane = plan_scene(load(CASES[0], (64, 64)))  # 03's trilinear: its own hooks, no GL sampling
     assert feature_cost.UNUSED["03 hooks linked"](plane) is None
     assert feature_cost.UNUSED["LOD-bias variant"](plane) is None
-    nearest = make_plan(load(Case("n", SCENES / "plane_zone_nearest.toml"), (64, 64)))
+    nearest = plan_scene(load(Case("n", SCENES / "plane_zone_nearest.toml"), (64, 64)))
     assert feature_cost.UNUSED["mip pyramid built"](nearest).textures[0].mipmaps
 
 

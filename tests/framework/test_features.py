@@ -10,6 +10,7 @@ import pytest
 
 from framework.features.base import Feature, Part
 from framework.passes import PASSES, register
+from framework.features import FEATURES, plan_scene
 from framework.plan import PassPlan, make_plan
 from framework.scene import load_scene
 
@@ -57,8 +58,6 @@ class TintUnit(Feature):
 
 @pytest.fixture
 def tint_unit(monkeypatch, tmp_path):
-    import framework.passes.frame as frame_module
-    import framework.plan.build as build
     import framework.shaders.compose as compose
 
     unit = TintUnit()
@@ -66,14 +65,18 @@ def tint_unit(monkeypatch, tmp_path):
     (tmp_path / "tint" / "tint.glsl").write_text(
         "uniform float u_tint;\n#define TEXGL_ALBEDO(albedo) ((albedo) * u_tint)\n")
     monkeypatch.setattr(compose, "UNIT_PIECES", tmp_path)
-    monkeypatch.setattr(build, "FEATURES", (*build.FEATURES, unit))
-    monkeypatch.setattr(frame_module, "_UNITS", {**frame_module._UNITS, unit.name: unit})
     monkeypatch.setitem(PASSES, "tint_count", lambda frame, step: frame.counters.update(tint_passes=1))
     return unit
 
 
-def test_a_unit_adds_its_piece_define_data_and_pass_only_where_used(write_scene, tint_unit):
-    plan = make_plan(load_scene(write_scene(SCENE)))
+@pytest.fixture
+def with_tint(tint_unit):
+    """Every unit and the tint unit, given to the planner and the renderer as any unit list is (nothing patched)."""
+    return (*FEATURES, tint_unit)
+
+
+def test_a_unit_adds_its_piece_define_data_and_pass_only_where_used(write_scene, with_tint):
+    plan = make_plan(load_scene(write_scene(SCENE)), with_tint)
     plane, cube = (plan.programs[d.program] for d in plan.draws)
     assert "tint/tint.glsl" in cube.pieces and ("TEXGL_TINT", "1") in cube.defines
     assert "tint/tint.glsl" not in plane.pieces and "TEXGL_TINT" not in dict(plane.defines)
@@ -82,9 +85,11 @@ def test_a_unit_adds_its_piece_define_data_and_pass_only_where_used(write_scene,
     assert [p.kind for p in plan.passes] == ["tint_count", "surfaces", "readback"] and "tint" in plan.features
 
 
-def test_the_renderer_carries_out_the_units_passes_and_bindings(write_scene, tint_unit, fresh_renderer):
+def test_the_renderer_carries_out_the_units_passes_and_bindings(write_scene, with_tint, gl_context):
+    from framework.renderer import Renderer
+
     scene = load_scene(write_scene(SCENE))
-    image = fresh_renderer.render(scene)
+    image = Renderer(gl_context, units=with_tint).render(scene)
     assert image.metadata["counters"] == {"tint_passes": 1}
     centre = image.pixels[4, 7, :3]  # the cube, unlit white, tinted by half
     np.testing.assert_allclose(centre, [0.5, 0.5, 0.5], atol=1e-6)
@@ -94,7 +99,7 @@ def test_the_renderer_carries_out_the_units_passes_and_bindings(write_scene, tin
 
 def test_a_scene_no_unit_uses_has_only_the_core(write_scene, renderer):
     scene = load_scene(write_scene(SCENE))
-    plan = make_plan(scene)
+    plan = plan_scene(scene)
     assert [p.kind for p in plan.passes] == ["surfaces", "readback"] and plan.units == ()
     assert all(d.units == () for d in plan.draws)
     assert all(p.pieces == ("surface_inputs.glsl", "lighting.glsl", "surface_main.glsl")

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from framework.cli import main
-from framework.plan import make_plan
+from framework.features import plan_scene
 from framework.scene import load_scene
 from framework.scene.presets import UNLIT_PLANE
 
@@ -36,7 +36,7 @@ filter = "{filter}"
 
 def _plan(write_scene, text):
     scene = load_scene(write_scene(text))
-    return scene, make_plan(scene)
+    return scene, plan_scene(scene)
 
 
 @pytest.mark.gl
@@ -113,7 +113,7 @@ def test_release_keeps_only_the_frameworks_own_programs(gl_context, write_scene)
     renderer = Renderer(gl_context, resolver(solution=True))
     framework_only = load_scene(write_scene(textured("gl_linear")))
     hooked = load_scene(Path(__file__).resolve().parents[2] / "scenes/01_mapping/cylinder.toml")
-    assert not make_plan(framework_only).programs[0].hooks and make_plan(hooked).programs[0].hooks
+    assert not plan_scene(framework_only).programs[0].hooks and plan_scene(hooked).programs[0].hooks
     for scene in (framework_only, hooked):
         renderer.render(dataclasses.replace(scene, size=(16, 16)))
     assert renderer.resources.built["program"] == 2 and renderer.resources.built["texture"] == 2

@@ -11,7 +11,7 @@ import pytest
 
 from framework.hooks import resolver
 from framework.hookspec import HOOKS
-from framework.plan import make_plan
+from framework.features import plan_scene
 from framework.renderer import Renderer
 from framework.scene import load_scene
 from framework.scene.presets import UNLIT_PLANE, full_frame
@@ -44,7 +44,7 @@ PREFILTERED = ("mip_pyramid", "rip_map", "sat")
                                               ("mip_nearest", "mip_pyramid"), ("trilinear", "mip_pyramid"),
                                               ("rip", "rip_map"), ("sat", "sat")])
 def test_plan_asks_only_for_what_the_filter_needs(write_scene, filter_, resource):
-    plan = make_plan(load_scene(write_scene(textured(filter_))))
+    plan = plan_scene(load_scene(write_scene(textured(filter_))))
     assert [t.prefiltered for t in plan.textures] == [resource]
     assert [f for f in plan.features if f.startswith("prefiltered:")] == ([f"prefiltered:{resource}"] if resource else [])
     if resource:

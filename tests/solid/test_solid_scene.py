@@ -12,7 +12,7 @@ import pytest
 
 from framework.errors import TexglError
 from framework.features.solid.volume import read_volume
-from framework.plan import make_plan
+from framework.features import plan_scene
 from framework.scene import load_scene
 
 CUBE = """
@@ -103,8 +103,8 @@ def test_a_bad_volume_is_one_message_and_exit_2(write_scene, tmp_path, cli_in_pr
 
 
 def test_the_plan_has_the_unit_only_where_a_material_is_solid(write_scene):
-    plain = make_plan(load_scene(write_scene(CUBE)))
-    solid = make_plan(load_scene(solid_scene(write_scene, 'procedure = "wood"\nfilter = "supersample"\nsamples = 3\n')))
+    plain = plan_scene(load_scene(write_scene(CUBE)))
+    solid = plan_scene(load_scene(solid_scene(write_scene, 'procedure = "wood"\nfilter = "supersample"\nsamples = 3\n')))
     assert not any("solid" in f for f in plain.features) and all(d.unit("solid") is None for d in plain.draws)
     assert all("solid/solid_albedo.glsl" not in p.pieces and "07_solid/solid.glsl" not in p.hooks for p in plain.programs)
     (program,) = solid.programs

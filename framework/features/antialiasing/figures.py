@@ -20,15 +20,7 @@ RADII = {"box": 0.5, "tent": 1.0, "gaussian": 1.5, "lanczos": 2.0}
 
 def _render(renderer, scene, aa):
     """(pixels, the level of each pixel's samples (adaptive) or None)."""
-    from framework.passes import PASSES
-    from framework.passes.frame import Frame
-    from framework.plan import make_plan
-
-    scene = dataclasses.replace(scene, antialiasing=aa)
-    plan = make_plan(scene)
-    frame = Frame(renderer.gl, renderer.resources, scene, plan)
-    for step in plan.passes:
-        PASSES[step.kind](frame, step)
+    frame = renderer.run(dataclasses.replace(scene, antialiasing=aa))
     levels = None
     if aa is not None and aa.pattern == "adaptive":
         layout = frame.targets["aa_layout"]
