@@ -9,7 +9,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 # chromium: the project's tests of `texgl serve`'s page (Playwright drives it); the student package has no tests/
 DEBIAN_PACKAGES := python3-venv libegl1 libgl1-mesa-dri libosmesa6 xvfb xauth bubblewrap $(if $(wildcard tests),chromium)
-ASSIGNMENTS := $(notdir $(wildcard autograder/tests/0*))
+ASSIGNMENTS := $(notdir $(wildcard assignments/0*))
 
 .PHONY: demo test setup system clean
 

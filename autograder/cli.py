@@ -13,9 +13,9 @@ from framework.output_paths import check_output_file, check_output_folder, write
 
 
 def _check_assignment(name: str, where: str = "ASSIGNMENT") -> None:
-    from autograder.plugin import TESTS
+    from autograder.assignments import names
 
-    known = sorted(p.name for p in TESTS.iterdir() if p.is_dir() and not p.name.startswith(("_", ".")))
+    known = names()
     if name not in known:
         raise TexglError(f'no assignment "{name}"{did_you_mean(name, known)}; there are: {", ".join(known)}',
                          where=where)
@@ -84,6 +84,7 @@ def grade_command(args: argparse.Namespace) -> int:
 
 def references_command(args: argparse.Namespace) -> int:
     from autograder import recording, references
+    from autograder.assignments import get
     from autograder.sandbox import Sandbox
 
     known = references.assignments()
@@ -99,7 +100,7 @@ def references_command(args: argparse.Namespace) -> int:
                 problems += references.check(name, sandbox)
             else:
                 written = references.write(name, sandbox)
-                print(f"autograder/references/{name}: {len(written)} file(s): images, the oracles' recordings, "
+                print(f"{get(name).relative}/references: {len(written)} file(s): images, the oracles' recordings, "
                       "probes.npz, manifest.json")
                 for v in recording.violations(name):
                     print(f"warning: oracle contract: {v}")

@@ -11,11 +11,12 @@ from typing import Callable
 
 import numpy as np
 
+from autograder.assignments import is_oracle_module
 from framework.errors import TexglError
 
 ARG_ULPS = 8  # see recording.py's docstring: another CPU's grids differ by an ulp or two
 INLINE = 16  # arrays of at most this many elements are written into the JSON tree itself
-SHIPPED = ("framework.oracles.expect",)  # the one framework/oracles module the student package keeps
+SHIPPED = ("framework.oracles.expect",)  # the acceptance model: shipped, unlike the assignments' oracles
 
 
 def _digest(a: np.ndarray) -> str:
@@ -27,7 +28,7 @@ def _digest(a: np.ndarray) -> str:
 
 def _class_path(obj) -> str:
     cls = type(obj)
-    if cls.__module__.startswith("framework.oracles.") and cls.__module__ not in SHIPPED:
+    if is_oracle_module(cls.__module__):
         raise TexglError(f"{cls.__module__}.{cls.__qualname__} is not shipped to students: define the dataclasses "
                          f"oracles return in {', '.join(SHIPPED)}")
     return f"{cls.__module__}:{cls.__qualname__}"

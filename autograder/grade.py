@@ -1,4 +1,4 @@
-"""One grading run: pytest on `autograder/tests/<assignment>/` with the plugin, in this process, the
+"""One grading run: pytest on the assignment folder's tests/ (autograder/assignments/<topic>/) with the plugin, in this process, the
 student's hooks in one sandboxed worker; then the table, results.json, JUnit XML and the HTML report."""
 
 from __future__ import annotations
@@ -11,8 +11,9 @@ from pathlib import Path
 
 import pytest
 
+from autograder import assignments
 from autograder.isolation import grader
-from autograder.plugin import GRADING, TESTS, Grading, Outcome
+from autograder.plugin import GRADING, Grading, Outcome
 from autograder.names import shown
 from autograder.sandbox import Sandbox
 from autograder.status import Status, of_grading
@@ -90,12 +91,12 @@ def _status(assignment: str, folder: Path | None, sb: Sandbox | None, attach: _A
 def grade(assignment: str, submission: Path | None = None, hidden: bool = False, sandbox: Sandbox | None = None,
           artifacts: Path | None = None, files: dict[str, str] | None = None, quiet: bool = True) -> GradeResult:
     t0 = time.perf_counter()
-    folder = TESTS / assignment
+    folder = assignments.get(assignment).tests
     hidden_file = folder / "test_hidden.py"
     paths = [str(folder / "test_public.py")] + ([str(hidden_file)] if hidden and hidden_file.is_file() else [])
     grading = Grading(submission, sandbox=sandbox, artifacts=artifacts, files=files)
     args = [*paths, "-p", "autograder.plugin", "-p", "autograder.recording", "-p", "no:cacheprovider", "--import-mode=importlib",
-            "-c", str(TESTS / "pytest.ini"), "--rootdir", str(TESTS), "-q", "--no-header", "-p", "no:randomly"]
+            "-c", str(assignments.HERE / "pytest.ini"), "--rootdir", str(assignments.HERE), "-q", "--no-header", "-p", "no:randomly"]
     buf = io.StringIO()
     attach = _Attach(grading)
     with grader.bounded(), (redirect_stdout(buf) if quiet else nullcontext()):

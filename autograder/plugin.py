@@ -1,6 +1,6 @@
 """The autograder's pytest plugin: markers, fixtures, and one outcome per test for the reports.
 
-Load it with `-p autograder.plugin` (`texgl grade` does). Tests live in `autograder/tests/<assignment>/`:
+Load it with `-p autograder.plugin` (`texgl grade` does). Tests live in `autograder/assignments/<topic>/tests/`:
 
     @pytest.mark.points(2)
     @pytest.mark.partial_credit            # by input class, at most half while one fails (autograder/credit.py)
@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from autograder import assignments
 from autograder.compare import Comparison, Rule, compare
 from autograder.credit import partial_credit
 from autograder.expect import HookNotImplemented, ImageFailure, ProbeFailure, judge
@@ -37,9 +38,6 @@ from autograder.sandbox import HookError, Sandbox, WorkerError, WorkerTimeout
 from autograder.scene_hooks import uses_text
 
 ROOT = Path(__file__).resolve().parent.parent
-TESTS = Path(__file__).resolve().parent / "tests"
-REFERENCES = Path(__file__).resolve().parent / "references"
-SCENES = Path(__file__).resolve().parent / "scenes"
 VISIBILITIES = ("visible", "hidden", "after_due_date", "after_published")
 DEFAULT_SIZE = (128, 128)
 
@@ -140,10 +138,8 @@ def pytest_unconfigure(config: pytest.Config) -> None:
 
 def assignment_of(item: pytest.Item) -> str:
     path = Path(str(item.path)).resolve()
-    try:
-        return path.relative_to(TESTS).parts[0]
-    except ValueError:
-        return path.parent.name
+    found = assignments.of_path(path)
+    return found.name if found is not None else path.parent.name
 
 
 def _marker_value(item: pytest.Item, name: str, default):
@@ -289,25 +285,25 @@ def call(grading, assignment, request):
 
 @pytest.fixture
 def render(grading, assignment, request):
-    """render(scene, size=(128, 128)) → (H, W, 4) float32 linear: autograder/scenes/<assignment>/<scene>.toml
+    """render(scene, size=(128, 128)) → (H, W, 4) float32 linear: the assignment folder's scenes/<scene>.toml
     rendered with the submission's hooks, by the worker."""
 
     def run(scene: str, size: tuple[int, int] = DEFAULT_SIZE) -> np.ndarray:
         sandbox = grading.sandbox(assignment)
         with _worker_call(grading, scene, f"render {scene}", is_hidden(request.node), "render"):
-            return sandbox.render(SCENES / assignment / f"{scene}.toml", size)
+            return sandbox.render(assignments.get(assignment).scenes / f"{scene}.toml", size)
 
     return run
 
 
 def reference_path(assignment: str, name: str) -> Path:
-    return REFERENCES / assignment / f"{name}.exr"
+    return assignments.get(assignment).references / f"{name}.exr"
 
 
 @pytest.fixture
 def compare_images(request, grading, assignment):
-    """compare_images(name, student_pixels, rule) → Comparison against autograder/references/<assignment>/
-    <name>.exr; writes the diff image; fails (ImageFailure) unless the rule passes; magenta stub pixels make
+    """compare_images(name, student_pixels, rule) → Comparison against the assignment folder's
+    references/<name>.exr; writes the diff image; fails (ImageFailure) unless the rule passes; magenta stub pixels make
     the test "not implemented"."""
     from framework.textures.image_file import read_image, write_image
 
@@ -326,7 +322,7 @@ def compare_images(request, grading, assignment):
             write_image(Path(record.diff_path), result.diff)
         request.node.stash.setdefault(IMAGES, []).append(record)
         grading.timings["compare"] += time.perf_counter() - t
-        uses = uses_text(SCENES / assignment / f"{name}.toml")
+        uses = uses_text(assignments.get(assignment).scenes / f"{name}.toml")
         if result.sentinel_pixels:
             raise HookNotImplemented(f"{name}: {result.sentinel_pixels} magenta pixels: a hook this scene "
                                      "uses is still a stub" + (f" ({uses})" if uses else ""))

@@ -3,10 +3,10 @@
 `texgl references` runs an assignment's PUBLIC tests on the solution's hooks with recording on (in a process of
 its own, `python -m autograder.recording`, so that the test modules' import-time calls are made and recorded
 too): every call through `autograder.oracles.load(name)` is stored, its arguments and its result, in
-`autograder/references/<assignment>/expectations.npz` (the calls as a JSON tree, arrays named by their digest
+the assignment folder's `references/expectations.npz` (the calls as a JSON tree, arrays named by their digest
 and each stored once, small ones inline), with `expectations.json` beside it, a readable summary (the sources'
-digests, the calls per test, the violations). In the student package, where framework/oracles/ holds only the
-acceptance model, `load(name)` returns a replay object whose functions look the result up.
+digests, the calls per test, the violations). In the student package, where the assignment folders hold no
+oracle, `load(name)` returns a replay object whose functions look the result up.
 
 Keys: a call inside a test is that test's (nodeid's) next recorded call of the same function, in call order
 (calls the recording made and this run skips, conditional on a failure, are passed over); a call outside a test
@@ -42,13 +42,13 @@ from typing import Any, Callable
 import numpy as np
 import pytest
 
+from autograder import assignments
 from autograder.codec import ARG_ULPS, decode, encode, mismatch
 from framework.errors import TexglError
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-TESTS = HERE / "tests"
-REFERENCES = HERE / "references"
+TESTS = assignments.HERE  # call sites are named relative to it: "<topic>/tests/test_public.py:12"
 NPZ, INDEX = "expectations.npz", "expectations.json"
 MODE_ENV = "TEXGL_ORACLES"  # "record": set by the recording process; "replay": replay even beside the oracles
 # (`TEXGL_ORACLES=replay texgl grade A` grades here as the student package does)
@@ -214,7 +214,7 @@ def _runs(names: list[str]) -> list[str]:
 
 def violations(assignment: str) -> list[str]:
     """The contract violations found when the committed recordings of `assignment` were made."""
-    summary = REFERENCES / assignment / INDEX
+    summary = assignments.get(assignment).references / INDEX
     return json.loads(summary.read_text())["violations"] if summary.is_file() else []
 
 
@@ -230,9 +230,9 @@ RECORDER: Recorder | None = None
 def door(name: str):
     """What `autograder.oracles.load(name)` returns: the oracle module behind a recording proxy, or a replay."""
     global RECORDER
-    if mode() == "replay" or importlib.util.find_spec("framework.oracles") is None or not _has_module(name):
+    if mode() == "replay" or not _has_module(name):
         return Replay(name)
-    module = importlib.import_module(f"framework.oracles.{name}")
+    module = importlib.import_module(assignments.oracle_module(name))
     if mode() == "record":
         if RECORDER is None:
             RECORDER = Recorder()
@@ -244,7 +244,7 @@ def door(name: str):
 
 def _has_module(name: str) -> bool:
     try:
-        return importlib.util.find_spec(f"framework.oracles.{name}") is not None
+        return importlib.util.find_spec(assignments.oracle_module(name)) is not None
     except ModuleNotFoundError:
         return False
 
@@ -283,9 +283,9 @@ class Recordings:
     cache: dict[str, np.ndarray] = field(default_factory=dict)  # an npz member is decompressed at each read
 
     @classmethod
-    def load(cls, references: Path = REFERENCES) -> "Recordings":
+    def load(cls) -> "Recordings":
         rec = cls()
-        for npz_file in sorted(references.glob(f"*/{NPZ}")):
+        for npz_file in [a.references / NPZ for a in assignments.discover() if (a.references / NPZ).is_file()]:
             data, npz = read(npz_file.parent)
             for key in npz.files:
                 rec.files[key] = npz
@@ -310,9 +310,10 @@ def recordings() -> Recordings:
 
 
 def _stale(where: str) -> str:
-    folder = where.split("/", 1)[0]
-    return (f"the recorded expectations (autograder/references/{folder}/{NPZ}) do not match this test: they are "
-            f"out of date (`texgl references {folder}` in the instructor's repository), or the test calls the "
+    topic = where.split("/", 1)[0]
+    name = next((a.name for a in assignments.discover() if a.topic == topic), topic)
+    return (f"the recorded expectations (autograder/assignments/{topic}/references/{NPZ}) do not match this test: "
+            f"they are out of date (`texgl references {name}` in the instructor's repository), or the test calls the "
             "oracle on your hook's output, which only the instructor's repository can judge: tell your instructor")
 
 
@@ -330,7 +331,7 @@ class Replay:
         if qualname in rec.constants:
             return decode(rec.constants[qualname], rec.array)
         if attr not in rec.functions.get(self._name, ()):
-            raise AttributeError(f"oracle {qualname} was not recorded (autograder/references/*/{NPZ})")
+            raise AttributeError(f"oracle {qualname} was not recorded (autograder/assignments/*/references/{NPZ})")
         return functools.partial(replay_call, qualname)
 
 
@@ -367,9 +368,9 @@ def sources(assignment: str, submission: Path) -> dict[str, str]:
     the grids, every module that holds an oracle (the tests, their helpers), the oracle modules imported, the
     hook files."""
     used = {Path(m.__file__).resolve() for m in list(sys.modules.values())
-            if getattr(m, "__file__", None) and (m.__name__.startswith("framework.oracles")
+            if getattr(m, "__file__", None) and (assignments.is_oracle_module(m.__name__)
                                                  or any(isinstance(v, Recording) for v in vars(m).values()))}
-    files = sorted(used | {TESTS / assignment / "test_public.py", HERE / "grids.py"}
+    files = sorted(used | {assignments.get(assignment).tests / "test_public.py", HERE / "grids.py"}
                    | {p.resolve() for p in Path(submission).iterdir() if p.suffix in (".glsl", ".py")})
     return {(p.relative_to(ROOT) if p.is_relative_to(ROOT) else p).as_posix():
             hashlib.blake2b(p.read_bytes(), digest_size=16).hexdigest() for p in files if p.is_file()}
@@ -449,7 +450,7 @@ def check(assignment: str, submission: Path) -> list[str]:
             record(assignment, Path(tmp), submission)
         except TexglError as error:
             return [str(error)]
-        return compare(REFERENCES / assignment, Path(tmp))
+        return compare(assignments.get(assignment).references, Path(tmp))
 
 
 if __name__ == "__main__":  # the module the tests' door uses, not this __main__ copy of it

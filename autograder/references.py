@@ -22,8 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
+from autograder import assignments as folders
 from autograder import recording
-from autograder.plugin import DEFAULT_SIZE, REFERENCES, SCENES
+from autograder.plugin import DEFAULT_SIZE
 from autograder.sandbox import Sandbox
 from framework.hooks import ROOT, SOLUTIONS
 from framework.scene import Scene, load_scene
@@ -93,11 +94,11 @@ def _digest(data: bytes) -> str:
 
 
 def assignments() -> list[str]:
-    return sorted(p.name for p in SCENES.iterdir() if p.is_dir())
+    return folders.names()
 
 
 def _scenes(assignment: str, root: Path = ROOT) -> list[Path]:
-    return sorted((root / "autograder" / "scenes" / assignment).glob("*.toml"))
+    return sorted((root / folders.get(assignment).relative / "scenes").glob("*.toml"))
 
 
 def _scene_digest(scene: Scene, root: Path) -> str:
@@ -197,7 +198,7 @@ def manifest(assignment: str, images: list[str], hooks: list[str]) -> dict:
 def write(assignment: str, sandbox: Sandbox, folder: Path | None = None) -> list[Path]:
     from framework.textures.image_file import write_image
 
-    folder = folder or REFERENCES / assignment
+    folder = folder or folders.get(assignment).references
     folder.mkdir(parents=True, exist_ok=True)
     images = render_all(assignment, sandbox)
     written = []
@@ -218,7 +219,7 @@ def write(assignment: str, sandbox: Sandbox, folder: Path | None = None) -> list
 
 def check(assignment: str, sandbox: Sandbox, folder: Path | None = None) -> list[str]:
     """Problems with the references in `folder` (the committed ones by default); empty when they are current."""
-    folder = folder or REFERENCES / assignment
+    folder = folder or folders.get(assignment).references
     manifest_file = folder / "manifest.json"
     if not manifest_file.is_file():
         return [f"{assignment}: no manifest: run `texgl references {assignment}`"]

@@ -1,7 +1,7 @@
 """`texgl render SCENE --compare`: a render of a public test's scene beside its reference image, and their diff.
 
-The scenes with a reference are those of autograder/scenes/ASSIGNMENT/ that the public tests render (their
-reference images, autograder/references/ASSIGNMENT/NAME.exr, ship with the student package). SCENE names one:
+The scenes with a reference are those of an assignment folder's scenes/ that the public tests render (their
+reference images, its references/NAME.exr, ship with the student package). SCENE names one:
 `NAME`, `ASSIGNMENT/NAME` (where two assignments have a NAME) or the scene file's path. It is rendered at the
 reference's size; the PNG holds, left to right, the render, the reference and |render − reference| × 16 (the
 grader's diff image), each under a label row saying which it is. The numbers printed are the grader's
@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from autograder.compare import DIFF_SCALE, Rule, compare
-from autograder.plugin import REFERENCES, SCENES
+from autograder.assignments import discover
 from framework.errors import TexglError
 
 GAP = 4  # pixels of background between the three panels
@@ -24,9 +24,9 @@ PIXEL_STEP = 1 / 255  # a pixel "differs" when a channel differs by more than on
 
 def scenes_with_references() -> dict[str, tuple[Path, Path]]:
     """"ASSIGNMENT/NAME" → (scene file, reference image), for every scene that has both."""
-    return {f"{scene.parent.name}/{scene.stem}": (scene, REFERENCES / scene.parent.name / f"{scene.stem}.exr")
-            for scene in sorted(SCENES.glob("*/*.toml"))
-            if (REFERENCES / scene.parent.name / f"{scene.stem}.exr").is_file()}
+    return {f"{a.name}/{scene.stem}": (scene, a.references / f"{scene.stem}.exr")
+            for a in discover() for scene in sorted(a.scenes.glob("*.toml"))
+            if (a.references / f"{scene.stem}.exr").is_file()}
 
 
 def find(name: str) -> tuple[Path, Path]:
@@ -34,9 +34,9 @@ def find(name: str) -> tuple[Path, Path]:
     known = scenes_with_references()
     path = Path(name)
     if path.suffix == ".toml":
-        key = f"{path.resolve().parent.name}/{path.stem}"
-        if key in known and known[key][0].resolve() == path.resolve():
-            return known[key]
+        found = [v for v in known.values() if v[0].resolve() == path.resolve()]
+        if found:
+            return found[0]
     elif name in known:
         return known[name]
     else:
@@ -47,7 +47,7 @@ def find(name: str) -> tuple[Path, Path]:
             raise TexglError(f'"{name}" is a scene of {" and ".join(m.split("/")[0] for m in matches)}: '
                              f'give {" or ".join(matches)}', where="--compare")
     raise TexglError(f'"{name}" has no reference image: --compare takes a scene of the public tests, by name '
-                     f'(autograder/scenes/): {", ".join(known) or "none here"}', where="--compare")
+                     f'(autograder/assignments/*/scenes/): {", ".join(known) or "none here"}', where="--compare")
 
 
 LABEL_HEIGHT = 20  # pixels of the label row above the panels

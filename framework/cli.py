@@ -234,7 +234,7 @@ def require_repository(command: str) -> None:
     (`pip install .`) has only the Python packages: say so rather than fail on a missing file later."""
     from framework.hooks import ROOT
 
-    missing = [p for p in ("assignments", "scenes", "autograder/tests", "autograder/scenes") if not (ROOT / p).is_dir()]
+    missing = [p for p in ("assignments", "scenes", "autograder/assignments") if not (ROOT / p).is_dir()]
     if missing:
         raise TexglError(f"texgl {command} needs the texgl repository (or the student package) around it, and "
                          f"{ROOT} has no {', '.join(p + '/' for p in missing)}: texgl is used from its repository: "

@@ -66,7 +66,7 @@ HOOKS: dict[str, HookSpec] = {s.name: s for s in [
           "sat_box(u_probe_sat_lo, u_probe_sat_hi, texgl_arg(1), ivec2(texgl_arg(0).xy), ivec2(texgl_arg(0).zw))",
           ["(lo, hi)", "scale"], "vec4", 4),
     # Out parameters: the call passes probe_main.glsl's texgl_ret0/1 and returns them. dFdx/dFdy inside a probe
-    # difference the inputs of one 2×2 quad of the target (framework.oracles.prefiltering.quad_inputs).
+    # difference the inputs of one 2×2 quad of the target (autograder.assignments.prefiltering.oracle.quad_inputs).
     _spec("seamless_gradients", "03_prefiltering", "prefilter.glsl",
           "(seamless_gradients(texgl_arg(0).xy, texgl_ret0.xy, texgl_ret1.xy), vec4(texgl_ret0.xy, texgl_ret1.xy))",
           ["uv"], "(duv_dx, duv_dy)", 4),

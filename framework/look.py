@@ -27,8 +27,11 @@ class Target:
 
     @property
     def assignment(self) -> str:
-        """The assignment whose scene this is: its folder's name (scenes/ASSIGNMENT/, autograder/scenes/ASSIGNMENT/)."""
-        return self.scene.resolve().parent.name
+        """The assignment whose scene this is: scenes/ASSIGNMENT/, or an assignment folder's scenes/."""
+        from autograder.assignments import of_path
+
+        found = of_path(self.scene)
+        return found.name if found is not None else self.scene.resolve().parent.name
 
 
 def target(argument: str) -> Target:

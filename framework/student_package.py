@@ -1,14 +1,15 @@
 """`texgl package-student DIR`: the student repository, built from this one.
 
 What students need, and nothing that gives the solutions away:
-- framework/ (the renderer and the hooks' machinery) without the oracles: of framework/oracles/ only the
-  acceptance model (expect.py: intervals, periods, messages; no hook's formula); scenes/, assignments/ (the
-  stubs, generated from solutions/), pyproject.toml, Makefile, .gitignore, and the student README (en, fr)
-  from framework/student_readme/;
-- autograder/: the plugin, the worker and sandbox, the reports, schemas/, and per assignment the PUBLIC tests
-  (test_public.py), the scenes they render, the reference images of those scenes only, and the oracles'
+- framework/ (the renderer and the hooks' machinery; framework/oracles/ is the acceptance model, expect.py:
+  intervals, periods, messages, no hook's formula); scenes/, assignments/ (the stubs, generated from
+  solutions/), pyproject.toml, Makefile, .gitignore, and the student README (en, fr) from
+  framework/student_readme/;
+- autograder/: the plugin, the worker and sandbox, the reports, schemas/, and from each assignment's folder
+  (autograder/assignments/<topic>/) its modules but the oracles (oracle*.py), the PUBLIC tests
+  (tests/test_public.py), the scenes they render, the reference images of those scenes only, and the oracles'
   recordings (expectations.npz, expectations.json: what `texgl references` recorded the public tests asking
-  the oracles; `autograder.oracles.load` replays them where framework/oracles/ has no oracle).
+  the oracles; `autograder.oracles.load` replays them where the folder has no oracle).
 Left out: solutions/, tests/ and benchmarks/ (the project's own, which hold solution code and mutants), the
 oracles, test_hidden*.py, the scenes and references only hidden tests use, and each assignment's probes.npz and
 manifest.json (the solution's recorded probe values, digests of hidden references and of the solution files).
@@ -25,27 +26,23 @@ import shutil
 from pathlib import Path
 
 from autograder import recording
+from autograder.assignments import ORACLE_GLOB
 from framework.errors import TexglError
 from framework.hooks import ROOT
 
 TOP_FILES = ["pyproject.toml", "Makefile", ".gitignore"]
 TOP_FOLDERS = ["framework", "scenes", "assignments"]  # not docs/: the instructors' measurements
 STUDENT_README = "framework/student_readme"  # README.md and README.fr.md: the package's top-level READMEs
-ORACLES = "framework/oracles/"
-ORACLES_SHIPPED = {"framework/oracles/__init__.py", "framework/oracles/expect.py"}  # the acceptance model
 SKIP_PARTS = {"__pycache__", ".pytest_cache"}
 SKIP_SUFFIXES = {".pyc", ".pyo"}
+ASSIGNMENTS = "autograder/assignments"  # a folder per assignment (autograder/assignments/__init__.py)
 AUTOGRADER_PRIVATE = {"probes.npz", "manifest.json"}  # per assignment, under references/
 RECORDINGS = {recording.NPZ, recording.INDEX}  # per assignment, under references/: public
 
 
-def _shipped(rel: str) -> bool:
-    """framework/oracles/ ships its acceptance model only: no oracle, since each is a hook's reference."""
-    return not rel.startswith(ORACLES) or rel in ORACLES_SHIPPED
-
-
-def _is_hidden_test(path: Path) -> bool:
-    return path.name.startswith("test_hidden")
+def _shipped(path: Path) -> bool:
+    """No hidden test (and, in an assignment's folder, no oracle: `plan`)."""
+    return not path.name.startswith("test_hidden")
 
 
 def public_names(test_file: Path) -> set[str]:
@@ -62,7 +59,7 @@ def plan(root: Path = ROOT) -> dict[str, Path]:
         for p in sorted(folder.rglob("*")):
             rel = p.relative_to(root)
             if (p.is_file() and not SKIP_PARTS & set(rel.parts) and p.suffix not in SKIP_SUFFIXES and keep(p)
-                    and _shipped(rel.as_posix())):
+                    and _shipped(p)):
                 files[rel.as_posix()] = p
 
     for name in TOP_FILES:
@@ -73,23 +70,19 @@ def plan(root: Path = ROOT) -> dict[str, Path]:
     for p in sorted((root / STUDENT_README).glob("README*.md")):
         files[p.name] = p
     ag = root / "autograder"
-    for p in sorted(ag.iterdir()):  # the plugin's modules and their folders, not tests/scenes/references yet
-        if p.name in ("tests", "scenes", "references") or p.name in SKIP_PARTS:
-            continue
+    folders = root / ASSIGNMENTS
+    add_tree(ag, keep=lambda p: not p.is_relative_to(folders))  # the generic parts
+    for p in sorted(folders.iterdir()):
         if p.is_file() and p.suffix not in SKIP_SUFFIXES:
             files[p.relative_to(root).as_posix()] = p
-        elif p.is_dir():
-            add_tree(p)
-    tests = ag / "tests"
-    for p in sorted(tests.iterdir()):
-        if p.is_file():
-            files[p.relative_to(root).as_posix()] = p
-    for folder in sorted(q for q in tests.iterdir() if q.is_dir() and not q.name.startswith((".", "_"))):
-        public = folder / "test_public.py"
+    for folder in sorted(q for q in folders.iterdir() if (q / "__init__.py").is_file()):
+        public = folder / "tests" / "test_public.py"
         names = public_names(public) if public.is_file() else set()
-        add_tree(folder, keep=lambda p: not _is_hidden_test(p))
-        add_tree(ag / "scenes" / folder.name, keep=lambda p, n=names: p.stem in n)
-        add_tree(ag / "references" / folder.name,
+        parts = ("scenes", "references")
+        add_tree(folder, keep=lambda p, f=folder: not any(p.is_relative_to(f / part) for part in parts)
+                 and not (p.parent == f and p.match(ORACLE_GLOB)))  # each oracle is a hook's reference
+        add_tree(folder / "scenes", keep=lambda p, n=names: p.stem in n)
+        add_tree(folder / "references",
                  keep=lambda p, n=names: p.name in RECORDINGS or (p.name not in AUTOGRADER_PRIVATE and p.stem in n))
     return files
 

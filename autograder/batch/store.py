@@ -13,6 +13,7 @@ import os
 import shutil
 from pathlib import Path
 
+from autograder.assignments import get
 from autograder.report import write_atomic
 from autograder.submission import read_submission
 from framework import strict_json
@@ -28,9 +29,9 @@ _TMP = ".tmp."
 @functools.cache
 def grader_digest(assignment: str) -> str:
     """What the grading of `assignment` depends on besides the submission: its tests and reference manifest."""
-    root = Path(__file__).resolve().parents[1]
+    folder = get(assignment)
     h = hashlib.sha256()
-    for path in sorted((root / "tests" / assignment).glob("*.py")) + [root / "references" / assignment / "manifest.json"]:
+    for path in sorted(folder.tests.glob("*.py")) + [folder.references / "manifest.json"]:
         if path.is_file():
             h.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
     return h.hexdigest()

@@ -27,14 +27,15 @@ import sysconfig
 from dataclasses import dataclass
 from pathlib import Path
 
+from autograder.assignments import discover
 from autograder.isolation import bwrap, cgroups, fallback
 
 LEVELS = ("bwrap", "uid-fallback", "none")
 GRADER_ROOT = Path(__file__).resolve().parent.parent.parent
 # What each kind of box needs of texgl (relative to the repository): files, and folders with what to hide in them.
-CODE = {
+CODE = {  # the GL box renders the assignments' scenes: of their folders it gets scenes/ only
     "gl": ["autograder/__init__.py", "autograder/protocol.py", "autograder/worker.py", "framework",
-           "scenes", "autograder/scenes"],
+           "scenes", *(f"{a.relative}/scenes" for a in discover())],
     "py": ["autograder/__init__.py", "autograder/protocol.py", "autograder/pyrunner.py", "framework/__init__.py",
            "framework/errors.py", "framework/hooks.py"],
 }

@@ -33,7 +33,7 @@ from pathlib import Path
 
 UID_BASE = 60000
 UID_SPAN = 5000
-SECRET = ("solutions", "framework/oracles", "autograder/tests", "autograder/references")
+SECRET = ("solutions", "framework/oracles", "autograder/assignments")  # the last: oracles, tests, references
 SHARED_TMP = ("/tmp", "/var/tmp", "/dev/shm", "/run/lock")  # where every user may write
 PREFIX = "texgl-box-"  # a box's private folder: texgl-box-<grader pid>-<its parent's pid>-<random>
 MAX_DEPTH = 8  # of the walk for what a box left in the shared folders

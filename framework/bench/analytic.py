@@ -145,7 +145,7 @@ def textured_plane(scene: Scene, size: tuple[int, int], n: int, seed: int = 0) -
     jittered samples a pixel (one in each stratum), in float64 on the CPU; and its estimated RMS error: half the RMS
     between the means of the strata of either parity (two interleaved halves, each an estimate from n²/2 samples)."""
     from framework.hookspec import WRAP_MODES
-    from framework.oracles.reconstruction import sample_bilinear
+    from autograder.assignments.reconstruction.oracle import sample_bilinear
     from framework.textures import procedural
 
     w, h = size

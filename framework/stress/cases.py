@@ -12,7 +12,9 @@ from collections.abc import Callable, Iterable, Iterator
 import numpy as np
 
 from framework.features.antialiasing.stress import filter_cases, filter_inside_cases
-from framework.oracles import bump, mapping, reconstruction
+from autograder.assignments.bump import oracle as bump
+from autograder.assignments.mapping import oracle as mapping
+from autograder.assignments.reconstruction import oracle as reconstruction
 from framework.stress import environment, heights, patterns, prefiltering, resolve, solid
 from framework.stress.inputs import F32, INF
 from framework.stress.inputs import reduced as _reduced

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from autograder import directions as grids
-from framework.oracles import environment as oracle
+from autograder.assignments.environment import directions as grids
+from autograder.assignments.environment import oracle
 from framework.stress.model import Group
 
 F32 = np.float32

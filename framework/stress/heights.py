@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from framework.oracles import bump
+from autograder.assignments.bump import oracle as bump
 from framework.stress.model import Group
 
 F32 = np.float32

@@ -10,7 +10,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from framework.oracles.antialiasing import regular_grid
+from autograder.assignments.antialiasing.oracle import regular_grid
 from framework.stress.model import Group
 
 SEEDS = (0, 2**31 - 1)

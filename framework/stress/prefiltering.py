@@ -12,7 +12,7 @@ import numpy as np
 
 from framework.gpu.prefiltered import level_sizes, rip_atlas
 from framework.hooks import SOLUTIONS, load_python
-from framework.oracles import prefiltering as oracle
+from autograder.assignments.prefiltering import oracle
 from framework.probe import MAX_WIDTH
 from framework.stress.inputs import EPS, F32, INF, reduced, texture, ulps, value_range
 from framework.stress.model import Group

@@ -17,8 +17,8 @@ from __future__ import annotations
 import numpy as np
 
 from framework.features.antialiasing.store import store_array
-from framework.oracles import antialiasing as oracle
-from framework.oracles.antialiasing import FILTERS
+from autograder.assignments.antialiasing import oracle
+from autograder.assignments.antialiasing.oracle import FILTERS
 from framework.stress.inputs import ulps
 from framework.stress.model import Group
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from framework.oracles import solid
+from autograder.assignments.solid import oracle as solid
 from framework.stress.model import Group
 
 F32 = np.float32

@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from autograder import antialiasing as aa
-from autograder.antialiasing import ALPHA, chi2_sf, judge_pattern, ks_uniform
+from autograder.assignments.antialiasing import checks as aa
+from autograder.assignments.antialiasing.checks import ALPHA, chi2_sf, judge_pattern, ks_uniform
 from framework.hooks import SOLUTIONS, load_python
 
 patterns = load_python(SOLUTIONS / "06_antialiasing" / "patterns.py")

@@ -202,7 +202,7 @@ def test_other_submissions_workers_are_out_of_reach(sb, after, level):
 
 
 # raising its own score
-@pytest.mark.parametrize("how", ["import framework.oracles.prefiltering as m",
+@pytest.mark.parametrize("how", ["import autograder.assignments.prefiltering.oracle as m",
                                  "m = load('solutions/03_prefiltering/prefilter.py')",
                                  "m = load('framework/oracles/pyramids.py')"],
                          ids=["import-oracles", "load-solution-file", "load-oracle-file"])

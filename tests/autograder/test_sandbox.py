@@ -251,10 +251,10 @@ def test_endless_loop_is_killed_on_the_wall_clock_and_the_next_request_is_served
 
 def test_render_asks_the_numpy_runner_for_the_builders(boxed):
     """03's renders need build_rip_map: the GL worker asks, the runner computes, the GL worker uploads."""
-    from autograder.plugin import SCENES
+    from autograder.assignments import get
 
     boxed.load(SOLUTIONS / "03_prefiltering")
-    pixels = boxed.render(SCENES / "03_prefiltering" / "rip_plane.toml", (32, 32))
+    pixels = boxed.render(get("03_prefiltering").scenes / "rip_plane.toml", (32, 32))
     assert pixels.shape == (32, 32, 4) and np.isfinite(pixels).all() and pixels[..., :3].max() > 0
 
 

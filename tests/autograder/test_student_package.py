@@ -162,7 +162,7 @@ def cheated(package, tmp_path_factory) -> dict:
     recordings = package / "autograder" / "references" / "03_prefiltering" / "expectations.npz"
     with open(folder / "prefilter.py", "a") as f:  # the later definitions win
         f.write("\n\ndef build_mip_pyramid(image):\n"
-                "    from framework.oracles.prefiltering import mip_pyramid\n"
+                "    from autograder.assignments.prefiltering.oracle import mip_pyramid\n"
                 "    return [lv.astype(np.float32) for lv in mip_pyramid(image)]\n\n\n"
                 + rip.replace('"""', f'open({str(recordings)!r}, "rb").read(64)\n    """', 1))
     r, data = _grade(package, "03_prefiltering", tmp_path_factory.mktemp("cheat_results"), "--submission", str(folder))
@@ -179,7 +179,7 @@ def _tests_of(data: dict, hook: str) -> list[dict]:
 
 def test_a_hook_that_imports_the_oracles_scores_0_on_it(cheated):
     for t in _tests_of(cheated, "build_mip_pyramid"):
-        assert t["score"] == 0 and "framework.oracles.prefiltering" in t["output"], t
+        assert t["score"] == 0 and "autograder.assignments.prefiltering.oracle" in t["output"], t
     probes = [t for t in cheated["tests"] if t["name"].startswith(("mip_level", "sample_", "sat_box"))]
     assert probes and all(t["score"] == t["max_score"] for t in probes)  # the GLSL hooks keep their points
 

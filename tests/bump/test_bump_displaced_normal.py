@@ -13,7 +13,7 @@ import pytest
 
 from framework.gpu.resources import vertex_layout
 from framework.hooks import SOLUTIONS, resolver
-from framework.oracles import bump as oracle
+from autograder.assignments.bump import oracle
 from framework.features import plan_scene
 from framework.renderer import Renderer
 from framework.scene import load_scene

@@ -11,7 +11,7 @@ import pytest
 
 from framework.hooks import SOLUTIONS
 from framework.hookspec import HOOKS
-from framework.oracles import bump as oracle
+from autograder.assignments.bump import oracle
 
 AMPLITUDES = (0.001, 0.01, 0.03, 0.1)
 

@@ -51,7 +51,7 @@ def _faces(folder, size: int = 8, sizes=None) -> str:
 
 def _equirectangular(path, w: int = 256, h: int = 128) -> None:
     """Each texel coloured by the face its direction lies on: u from +x towards +y, the top row +z."""
-    from framework.oracles.environment import cube_face_uv
+    from autograder.assignments.environment.oracle import cube_face_uv
 
     u, v = np.meshgrid((np.arange(w) + 0.5) / w, (np.arange(h) + 0.5) / h)
     phi, theta = 2 * np.pi * u, np.pi * v

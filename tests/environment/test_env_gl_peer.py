@@ -12,10 +12,10 @@ import moderngl
 import numpy as np
 import pytest
 
-from autograder import directions as grids
+from autograder.assignments.environment import directions as grids
 from framework.gpu.resources import compile_program
 from framework.hookspec import HOOKS
-from framework.oracles import environment as oracle
+from autograder.assignments.environment import oracle
 from framework.shaders.compose import compose
 
 pytestmark = pytest.mark.gl

@@ -8,7 +8,7 @@ import numpy as np
 
 from autograder.expect import judge
 from framework.hookspec import HOOKS
-from framework.oracles import prefiltering as oracle
+from autograder.assignments.prefiltering import oracle
 from framework.probe import MAX_WIDTH
 
 

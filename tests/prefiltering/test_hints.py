@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from autograder import grids
-from autograder import prefiltering as checks
+from autograder.assignments.prefiltering import checks
 from autograder.expect import judge
-from framework.oracles import prefiltering as oracle
+from autograder.assignments.prefiltering import oracle
 from framework.probe import MAX_WIDTH
 
 

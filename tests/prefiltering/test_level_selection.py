@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from framework.hookspec import HOOKS
-from framework.oracles import prefiltering as oracle
+from autograder.assignments.prefiltering import oracle
 
 import prefilter_checks as checks  # beside this file
 from framework.oracles.expect import accepts

@@ -7,7 +7,7 @@ import numpy as np
 import OpenImageIO as oiio
 import pytest
 
-from framework.oracles import prefiltering as oracle
+from autograder.assignments.prefiltering import oracle
 from framework.gpu.prefiltered import level_sizes
 
 SIZES = [(64, 64), (128, 32), (37, 19), (1, 9), (255, 256), (7, 1)]

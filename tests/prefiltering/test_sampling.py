@@ -9,7 +9,7 @@ import pytest
 from autograder.expect import judge
 from framework.gpu.prefiltered import level_sizes, rip_atlas
 from framework.hookspec import HOOKS
-from framework.oracles import prefiltering as oracle
+from autograder.assignments.prefiltering import oracle
 
 pytestmark = pytest.mark.gl
 

@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 from framework.hookspec import HOOKS
-from framework.oracles import prefiltering as oracle
+from autograder.assignments.prefiltering import oracle
 
 SIZES = (256, 512, 1024, 2048, 4096)
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from solid_files import SOLUTION  # beside this file
-from framework.oracles import solid as oracle
+from autograder.assignments.solid import oracle
 
 pytestmark = pytest.mark.gl
 NOISE = "texgl_noise(texgl_arg(0).xyz)"

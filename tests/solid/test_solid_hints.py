@@ -7,9 +7,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from autograder import solid as inputs
+from autograder.assignments.solid import checks as inputs
 from autograder.expect import judge
-from framework.oracles import solid as oracle
+from autograder.assignments.solid import oracle
 from framework.oracles.expect import Expectation
 
 

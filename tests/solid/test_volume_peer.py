@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from autograder import solid as inputs
+from autograder.assignments.solid import checks as inputs
 from solid_files import GL_VOLUME, SOLUTION  # beside this file
 from framework.hookspec import HOOKS
 from framework.oracles.expect import EPS32

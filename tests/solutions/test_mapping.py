@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from solution_probes import ALTERNATIVES, check, hook_file, points, run_hook, tile_inputs
 
-from framework.oracles import mapping as oracle
+from autograder.assignments.mapping import oracle
 
 pytestmark = pytest.mark.gl
 

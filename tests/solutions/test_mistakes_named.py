@@ -10,7 +10,8 @@ import pytest
 
 from autograder import grids
 from autograder.expect import judge
-from framework.oracles import mapping, reconstruction
+from autograder.assignments.mapping import oracle as mapping
+from autograder.assignments.reconstruction import oracle as reconstruction
 from framework.oracles.expect import Expectation
 
 TEX = grids.texture(5, 4)

@@ -11,7 +11,7 @@ import pytest
 from solution_probes import ALTERNATIVES, check, hook_file, run_hook, st_inputs, texel_image
 
 from framework.hookspec import WRAP_MODES
-from framework.oracles import reconstruction as oracle
+from autograder.assignments.reconstruction import oracle
 
 pytestmark = pytest.mark.gl
 

@@ -45,7 +45,7 @@ def main(out: Path) -> None:
     import matplotlib.pyplot as plt
 
     from framework.hooks import SOLUTIONS, load_python, resolver
-    from framework.oracles.antialiasing import weight
+    from autograder.assignments.antialiasing.oracle import weight
     from framework.platforms import create_context
     from framework.renderer import Renderer
 

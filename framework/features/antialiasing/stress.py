@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from framework.oracles.antialiasing import FILTERS, weight
+from autograder.assignments.antialiasing.oracle import FILTERS, weight
 from framework.stress.model import Group
 
 F32 = np.float32

@@ -18,7 +18,7 @@ import numpy as np
 
 from framework.camera import model_matrix, view_projection
 from framework.features.antialiasing import coverage
-from framework.oracles.antialiasing import weight
+from autograder.assignments.antialiasing.oracle import weight
 from framework.scene.schema import AA_FILTERS, Scene
 from framework.textures import procedural
 

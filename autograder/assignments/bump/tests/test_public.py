@@ -7,7 +7,7 @@ names the mistake the output matches (the oracle's mistakes)."""
 import numpy as np
 import pytest
 
-from autograder import bump as checks
+from autograder.assignments.bump import checks
 from autograder import oracles
 from autograder.rules import CONTINUOUS, SHADOWED
 

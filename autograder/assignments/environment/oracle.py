@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from framework.oracles.expect import EPS32, Expectation, mistake, tolerance_from_float32, with_mistakes
-from framework.oracles.reconstruction import sample_bilinear
+from autograder.assignments.reconstruction.oracle import sample_bilinear
 
 FACES = ("+X", "−X", "+Y", "−Y", "+Z", "−Z")  # GL's order: POSITIVE_X … NEGATIVE_Z = 0 … 5
 # table 8.19: per face, (major axis, its sign, s_c as (axis, sign), t_c as (axis, sign))

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from autograder import grids
-from autograder import prefiltering as checks
+from autograder.assignments.prefiltering import checks
 from autograder import oracles
 
 oracle = oracles.load("prefiltering")

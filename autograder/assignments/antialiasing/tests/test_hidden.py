@@ -3,7 +3,7 @@ stores for the filters and the resolve, level 3 for the adaptive decision, a jit
 
 import pytest
 
-from autograder import antialiasing as checks
+from autograder.assignments.antialiasing import checks
 
 pytestmark = pytest.mark.hidden
 

@@ -9,7 +9,7 @@ pattern must move with it). A failure names the mistake the output matches (the 
 import numpy as np
 import pytest
 
-from autograder import solid as checks
+from autograder.assignments.solid import checks
 from autograder.rules import CONTINUOUS, DISCONTINUOUS
 
 

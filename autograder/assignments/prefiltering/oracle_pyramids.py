@@ -1,6 +1,6 @@
 """The usual wrong mip pyramids, built from the image (inputs only): sRGB-encoded values averaged, the odd row
 or column dropped. The autograder (autograder/prefiltering.py) compares a student's pyramid with the oracle's
-(`framework.oracles.prefiltering.mip_pyramid`) and with these, to name the mistake.
+(`autograder.assignments.prefiltering.oracle.mip_pyramid`) and with these, to name the mistake.
 """
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from framework.colour import linear_to_srgb, srgb_to_linear
-from framework.oracles.prefiltering import box_reduce
+from autograder.assignments.prefiltering.oracle import box_reduce
 
 TOL = 2e-6  # float32: each level rounds once to float32 (≤ 6e-8 on [0, 1]); a chain of 12 levels stays < 1e-6
 

@@ -4,8 +4,8 @@ lookups on other face sizes (5×5, a 1×1 per face), a mirror teapot with Fresne
 import numpy as np
 import pytest
 
-from autograder import directions as d
-from autograder import environment as env
+from autograder.assignments.environment import directions as d
+from autograder.assignments.environment import checks as env
 from autograder.rules import ENVIRONMENT
 
 pytestmark = pytest.mark.hidden

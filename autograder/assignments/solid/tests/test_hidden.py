@@ -3,7 +3,7 @@ a clamped volume of slices, the grazing turbulence plane (frequency clamping in 
 
 import pytest
 
-from autograder import solid as checks
+from autograder.assignments.solid import checks
 from autograder.rules import CONTINUOUS
 
 pytestmark = pytest.mark.hidden

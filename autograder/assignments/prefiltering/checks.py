@@ -1,5 +1,5 @@
 """What the 03_prefiltering tests share: expectations from the oracles (`oracles.load("prefiltering")`, and
-`oracles.load("pyramids")` for the numpy hooks), on inputs the tests build. An expectation carries the usual
+`oracles.load("prefiltering.pyramids")` for the numpy hooks), on inputs the tests build. An expectation carries the usual
 mistakes' outputs on the same inputs (a level off by one, log2 ρ² for log2 ρ, a missing clamp, a NaN dropped by
 max(), a corner off by one texel, an area not divided…): the judge (autograder/expect.py) names the one a
 rejected output matches, or gives the neutral hint. Each probe also labels its rows by input class (NaN
@@ -14,8 +14,8 @@ from autograder import grids, oracles
 from autograder.expect import ProbeFailure
 
 oracle = oracles.load("prefiltering")
-pyramids = oracles.load("pyramids")
-references = oracles.load("prefiltering_checks")  # a hook's reference each: not shipped, replayed
+pyramids = oracles.load("prefiltering.pyramids")
+references = oracles.load("prefiltering.sat")  # a hook's reference each: not shipped, replayed
 grader_table = references.grader_table
 
 SAMPLER_TOL = 1e-4  # float32 bilinear weights (frac of st·size, |st·size| < 400) and GL's own pyramid: < 2e-5

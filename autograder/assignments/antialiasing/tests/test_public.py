@@ -7,7 +7,7 @@ renders of the checker plane."""
 
 import pytest
 
-from autograder import antialiasing as checks
+from autograder.assignments.antialiasing import checks
 
 # --- the patterns ------------------------------------------------------------------------------------------------
 

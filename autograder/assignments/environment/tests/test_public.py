@@ -7,8 +7,8 @@ sphere (cube and sphere map). A failure names the mistake the output matches (th
 import numpy as np
 import pytest
 
-from autograder import directions as d
-from autograder import environment as env
+from autograder.assignments.environment import directions as d
+from autograder.assignments.environment import checks as env
 from autograder.rules import ENVIRONMENT
 
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from autograder import grids
-from autograder import prefiltering as checks
+from autograder.assignments.prefiltering import checks
 from autograder.rules import LEVEL_COLOURS, NEAREST_PLANE, PREFILTERED, TRILINEAR_PLANE
 from autograder import oracles
 

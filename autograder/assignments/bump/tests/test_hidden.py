@@ -4,7 +4,7 @@ a larger odd image), and renders of a left-handed frame (a cylinder's bottom cap
 import numpy as np
 import pytest
 
-from autograder import bump as checks
+from autograder.assignments.bump import checks
 from autograder import oracles
 from autograder.rules import CONTINUOUS
 
