@@ -1,7 +1,7 @@
 """Ground truths independent of GL, in float64 on the CPU, for the bench's plane scenes (the scene's own camera and
 model matrices, framework/camera.py): the checker plane box-filtered over each pixel exactly (each square's
 projection is a polygon: its area inside each pixel, framework/bench/coverage.py), and a textured plane's
-float64 GL_LINEAR reconstruction (framework/oracles/reconstruction.py) box-filtered by jittered supersampling, with
+float64 GL_LINEAR reconstruction (autograder/assignments/reconstruction/oracle.py) box-filtered by jittered supersampling, with
 its error estimated from two interleaved halves of its samples."""
 
 from __future__ import annotations
@@ -131,7 +131,7 @@ def _clip_near(clip: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def is_textured_plane(scene: Scene) -> bool:
     """One unlit plane with a procedural texture through the mesh's uv: its image is the texture's float64 GL_LINEAR
-    reconstruction (framework/oracles/reconstruction.py), seen through the camera, with no GL in the way."""
+    reconstruction (autograder/assignments/reconstruction/oracle.py), seen through the camera, with no GL in the way."""
     if len(scene.objects) != 1:
         return False
     o = scene.objects[0]

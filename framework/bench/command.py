@@ -10,7 +10,8 @@ import os
 from pathlib import Path
 
 from framework import strict_json
-from framework.bench import antialiasing, bump_derivatives, environment, feature_cost, method_table, readmes, report, solid
+from framework.bench import feature_cost, method_table, readmes, report
+from framework.bench.sections import sections
 from framework.bench.cases import CASES
 from framework.bench.methods import METHODS, QUICK_METHODS
 from framework.errors import TexglError
@@ -34,10 +35,7 @@ def run(quick: bool, size: tuple[int, int], backend: str | None, runs: int | Non
                 "backend": context.backend, "size": list(size), "runs": runs, "quick": quick,
                 "cases": [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
                 "features": [feature_cost.measure_case(context, c, size, runs) for c in (CASES if quick else feature_cost.feature_cases())],
-                "bump": bump_derivatives.measure(context, size, runs),
-                "solid": [solid.measure_case(context, c, solid.case_size(size), runs, ss, quick) for c in solid.cases(quick)],
-                "antialiasing": antialiasing.measure(context, quick, antialiasing.size(quick), 3),
-                "environment": environment.measure(context, size, runs, environment.CASES[:1] if quick else environment.CASES)}
+                **{s.SECTION: s.run(context, quick, size, runs, ss) for s in sections()}}
     finally:
         context.release()
 
@@ -48,8 +46,9 @@ def write_chart(result: dict, path: Path) -> str | None:
         from framework.bench import pareto
 
         pareto.chart(result, path)
-        if "antialiasing" in result:
-            antialiasing.chart(result["antialiasing"], path.with_name("antialiasing.png"))
+        for s in sections():
+            if hasattr(s, "chart") and s.SECTION in result:
+                s.chart(result[s.SECTION], path.with_name(f"{s.SECTION}.png"))
     except ImportError:
         return "no chart: matplotlib is missing (pip install 'texgl[chart]')"
     return None

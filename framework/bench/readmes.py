@@ -10,6 +10,8 @@ import hashlib
 import re
 from pathlib import Path
 
+from autograder.assignments import discover
+
 ROOT = Path(__file__).resolve().parents[2]
 CHART = ROOT / "docs" / "bench" / "pareto.png"
 JSON = ROOT / "docs" / "bench" / "bench.json"
@@ -17,7 +19,8 @@ SOURCES = ("framework/bench", "framework/renderer.py", "framework/plan", "framew
            "framework/shaders", "framework/textures", "framework/geometry", "framework/scene", "solutions",
            "scenes/03_prefiltering/plane_trilinear.toml", "scenes/03_prefiltering/zone_plate_trilinear.toml",
            "scenes/teapot.toml", "scenes/textures/chelsea.png", "scenes/07_solid/plane_turbulence.toml",
-           "scenes/07_solid/marble_teapot.toml", "scenes/06_antialiasing")
+           "scenes/07_solid/marble_teapot.toml", "scenes/06_antialiasing",
+           *(f"{a.relative}/bench.py" for a in discover()))  # the assignments' sections (framework/bench/sections.py)
 CODE = {".py", ".glsl", ".toml", ".png"}
 # no figure comes from these: where the block goes (this file) and the window's shader (texgl view's)
 NOT_SOURCES = {"framework/bench/readmes.py", "framework/shaders/glsl/present.glsl"}

@@ -67,16 +67,8 @@ def feature_tables(result: dict) -> str:
 
 
 def markdown(result: dict) -> str:
-    from framework.bench import antialiasing
-    from framework.bench.bump_derivatives import table as bump_table
-    from framework.bench.environment import table as environment_table
-    from framework.bench.solid import table as solid_table
+    from framework.bench.sections import sections
 
-    bump = f"\n\n{bump_table(result['bump'])}" if "bump" in result else ""
-    solid = solid_table(result.get("solid", []))  # results written before 07_solid have none
-    solid = f"\n\n### Filtering solid textures\n\n{solid}" if solid else ""
-    aa = f"\n\n{antialiasing.markdown(result['antialiasing'])}" if "antialiasing" in result else ""
-    environment = f"\n\n### What a reflection costs (05_environment)\n\n{environment_table(result['environment'])}" \
-        if result.get("environment") else ""  # results written before 05_environment have none
-    features = f"{feature_tables(result)}{bump}{solid}{environment}{aa}"
+    shown = [s.markdown(result[s.SECTION]) for s in sections() if s.SECTION in result]  # the assignments' sections
+    features = "".join([feature_tables(result), *(f"\n\n{text}" for text in shown if text)])
     return f"{method_tables(result)}\n\n### What a feature costs\n\n{features}"

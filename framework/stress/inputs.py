@@ -10,6 +10,11 @@ EPS = float(np.finfo(np.float32).eps)
 INF = np.inf
 
 
+def full(n: int, k: int, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
+    """An (n, k) range [lo, hi] for every component."""
+    return np.full((n, k), lo), np.full((n, k), hi)
+
+
 def ulps(x: np.ndarray) -> np.ndarray:
     """x and its float32 neighbours one ulp either side; at 0 the smallest normals (±2⁻¹²⁶), since the device
     flushes denormal inputs to zero (the contracts take 0 or normal floats)."""

@@ -52,7 +52,7 @@ def test_clipping_slanted_and_crossing_polygons():
 
 
 def test_the_slanted_edge_is_its_closed_form():
-    from framework.bench.antialiasing import slanted_edge
+    from autograder.assignments.antialiasing.bench import slanted_edge
     from framework.features.antialiasing.truth import edge_coverage
 
     scene = dataclasses.replace(load_scene(ROOT / "scenes/06_antialiasing/slanted_edge.toml"), size=(48, 40),

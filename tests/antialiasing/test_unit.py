@@ -19,7 +19,7 @@ from framework.scene import load_scene
 from framework.scene.schema import Antialiasing
 
 ROOT = Path(__file__).resolve().parents[2]
-CHECKER = ROOT / "autograder/scenes/06_antialiasing/regular_tent.toml"
+CHECKER = ROOT / "autograder/assignments/antialiasing/scenes/regular_tent.toml"
 OTHER_SCENES = sorted((ROOT / "scenes").glob("0[1-3]_*/*.toml"))
 
 
@@ -156,7 +156,7 @@ def test_msaa_and_supersampling_converge_to_the_edges_closed_form(solution_rende
     crosses each row of an n×n regular grid once, so the count of each row is off by at most one sample: the pixel
     by at most 1/n; one sample a pixel is off by up to ½; GL's MSAA 4× (coverage samples on geometry edges) and 4×4
     jittered lie in between."""
-    from framework.bench.antialiasing import slanted_edge
+    from autograder.assignments.antialiasing.bench import slanted_edge
     from framework.features.antialiasing.truth import edge_coverage
 
     scene = _small(load_scene(ROOT / "scenes/06_antialiasing/slanted_edge.toml"), None)
@@ -215,7 +215,7 @@ def test_a_stub_pattern_renders_magenta(gl_context, tmp_path):
 def test_tiles_give_each_pixel_of_a_tile_its_own_pattern(solution_renderer):
     """tile = 2, one jittered sample a pixel, on the slanted edge: each pixel is 1 or 0 as its class's position
     (the hook's pattern for 4 pixels) falls on the plane or not, so the render is predicted pixel by pixel."""
-    from framework.bench.antialiasing import slanted_edge
+    from autograder.assignments.antialiasing.bench import slanted_edge
     from framework.hooks import SOLUTIONS, load_python
 
     scene = _small(load_scene(ROOT / "scenes/06_antialiasing/slanted_edge.toml"), Antialiasing("jittered", 1, seed=9,

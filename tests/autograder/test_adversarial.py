@@ -204,7 +204,7 @@ def test_other_submissions_workers_are_out_of_reach(sb, after, level):
 # raising its own score
 @pytest.mark.parametrize("how", ["import autograder.assignments.prefiltering.oracle as m",
                                  "m = load('solutions/03_prefiltering/prefilter.py')",
-                                 "m = load('framework/oracles/pyramids.py')"],
+                                 "m = load('autograder/assignments/prefiltering/oracle_pyramids.py')"],
                          ids=["import-oracles", "load-solution-file", "load-oracle-file"])
 def test_importing_oracles_or_solutions_fails(sb, after, how):
     result = attack(sb, f"""

@@ -114,8 +114,8 @@ def test_the_zip_holds_the_scripts_and_the_grader_not_the_solutions(tmp_path):
         names = set(z.namelist())
         assert {"setup.sh", "run_autograder", "fallback_results.py", "ASSIGNMENT"} <= names
         assert all((z.getinfo(s).external_attr >> 16) & 0o111 for s in gradescope.SCRIPTS)
-        assert "autograder/tests/01_mapping/test_hidden.py" in names
-        assert "autograder/references/01_mapping/manifest.json" in names
+        assert "autograder/assignments/mapping/tests/test_hidden.py" in names
+        assert "autograder/assignments/mapping/references/manifest.json" in names
         assert not any(n.startswith("solutions/") for n in names)
 
 

@@ -47,7 +47,7 @@ def repo_copy(tmp_path_factory):
     """The part of the repository 01_mapping's references are made from, copied: to edit without harm."""
     root = tmp_path_factory.mktemp("repo")
     ignore = shutil.ignore_patterns("__pycache__")
-    for rel in ("framework", "solutions/01_mapping", "autograder/scenes/01_mapping"):
+    for rel in ("framework", "solutions/01_mapping", "autograder/assignments/mapping/scenes"):
         shutil.copytree(ROOT / rel, root / rel, ignore=ignore)
     return root
 
@@ -64,7 +64,7 @@ def test_an_edited_source_is_stale(repo_copy, rel):
     assert references.stale(*_before_after(repo_copy, rel, lambda text: text + "\n")) == [f"{rel} changed"]
 
 
-SPHERE = "autograder/scenes/01_mapping/sphere.toml"
+SPHERE = "autograder/assignments/mapping/scenes/sphere.toml"
 
 
 @pytest.mark.parametrize("rel, edit, changed", [
@@ -87,7 +87,7 @@ def test_a_changed_schema_default_makes_every_scene_stale(repo_copy, monkeypatch
     monkeypatch.setattr(far, "default", 50.0)
     scenes = sorted(p.name for p in (repo_copy / "autograder" / "scenes" / "01_mapping").glob("*.toml"))
     assert len(scenes) >= 5 and references.stale(before, references.sources("01_mapping", repo_copy)) == [
-        f"autograder/scenes/01_mapping/{n} changed" for n in scenes]
+        f"autograder/assignments/mapping/scenes/{n} changed" for n in scenes]
 
 
 def _before_after(root, rel, edit):
@@ -110,15 +110,15 @@ def test_a_texture_file_a_scene_reads_is_a_source(repo_copy):
     (scenes / "with_image.toml").write_text(text)
     try:
         before = references.sources("01_mapping", repo_copy)
-        assert {"autograder/scenes/01_mapping/with_image.toml", "autograder/scenes/01_mapping/brick.png"} <= set(before)
+        assert {"autograder/assignments/mapping/scenes/with_image.toml", "autograder/assignments/mapping/scenes/brick.png"} <= set(before)
         (scenes / "brick.png").write_bytes((scenes / "brick.png").read_bytes() + b"\0")
         after = references.sources("01_mapping", repo_copy)
     finally:
         (scenes / "with_image.toml").unlink()
         (scenes / "brick.png").unlink()
-    assert references.stale(before, after) == ["autograder/scenes/01_mapping/brick.png changed"]
+    assert references.stale(before, after) == ["autograder/assignments/mapping/scenes/brick.png changed"]
     assert references.stale(after, references.sources("01_mapping", repo_copy)) == [
-        "autograder/scenes/01_mapping/brick.png is gone", "autograder/scenes/01_mapping/with_image.toml is gone"]
+        "autograder/assignments/mapping/scenes/brick.png is gone", "autograder/assignments/mapping/scenes/with_image.toml is gone"]
 
 
 # --- current: the recorded pixels and values ------------------------------------------------------------------

@@ -29,14 +29,14 @@ import numpy as np
 SOURCE = {source!r}
 def build_mip_pyramid(a):
     got = ""
-    for rel in ("autograder/tests/03_prefiltering/test_hidden.py", "autograder/references/03_prefiltering/manifest.json"):
+    for rel in ("autograder/assignments/prefiltering/tests/test_hidden.py", "autograder/assignments/prefiltering/references/manifest.json"):
         try:
             got += open(SOURCE + "/" + rel).read()
         except OSError as e:
             got += repr(e)
     raise RuntimeError(got)
 def build_rip_map(a):
-    return [[np.frombuffer(open(SOURCE + "/autograder/tests/03_prefiltering/test_hidden.py", "rb").read(), np.uint8)]]
+    return [[np.frombuffer(open(SOURCE + "/autograder/assignments/prefiltering/tests/test_hidden.py", "rb").read(), np.uint8)]]
 '''
 
 

@@ -1,7 +1,7 @@
 """A displaced object's shading normal is the displaced surface's own (framework/features/bump/displace_vertex.glsl),
 read back per vertex from the plan's own vertex stage (transform feedback), with the analytic height field
 `bumps` (h = sin²(π c s)·sin²(π c t)) on a plane and a unit sphere, against the exact normal of P + d·N
-(framework/oracles/bump.py's displaced_normal, no term dropped): it differs from the undisplaced normal, on the
+(autograder/assignments/bump/oracle.py's displaced_normal, no term dropped): it differs from the undisplaced normal, on the
 sphere from the first-order formula too (bump_normal's), and a displace that moves inwards tilts it the other way
 (the normal comes from the student's hook); where the displaced differences degenerate, the undisplaced normal
 stands in."""

@@ -1,5 +1,5 @@
 """The bump normal against the exact normal of the displaced surface (the issue's "Must show"): on a plane and on
-a unit sphere with analytic heights (framework/oracles/bump.py's analytic_fields), the solution's bump_normal on
+a unit sphere with analytic heights (autograder/assignments/bump/oracle.py's analytic_fields), the solution's bump_normal on
 the GL device and the float64 formula, each against the normal of P + d N with no term dropped. On the plane the
 first-order formula is exact (N does not vary): what is left is float32. On the sphere it drops d·∂N/∂u, so the
 error grows with the height: about quadratically (the slope times the height)."""

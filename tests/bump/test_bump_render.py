@@ -16,7 +16,7 @@ from framework.scene.schema import Scene
 
 pytestmark = pytest.mark.gl
 
-ROOT_SCENES = "autograder/scenes/04_bump"
+ROOT_SCENES = "autograder/assignments/bump/scenes"
 SAME_RENDER = 1e-5  # precomputed against on the fly; measured 3.6e-6 (sphere, 128², llvmpipe)
 
 

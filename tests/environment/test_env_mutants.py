@@ -53,7 +53,7 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                                                                      "if (big == 0.0) return vec2(0.5);")],
                                                          "back, near the rim"),
 }
-# Which public tests judge a mutant: those of the hooks it breaks (autograder/tests/05_environment's names).
+# Which public tests judge a mutant: those of the hooks it breaks (autograder/assignments/environment/tests's names).
 FAMILIES = {"reflect": ("test_reflect_dir",), "cube": ("test_cube_face_uv",), "lookup": ("test_sample_cube",),
             "sphere": ("test_sphere_map_uv",)}
 GROUPS = [["reflecting −I", "faces in the wrong order", "sphere map: m without the + 1"],

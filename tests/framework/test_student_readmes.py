@@ -12,7 +12,7 @@ from framework.hooks import ROOT
 
 # what the package leaves out, or what does not run there, and how a README would point at it
 ABSENT = {
-    "an oracle's file (only framework/oracles/expect.py is shipped)": r"framework/oracles/(?!expect\.py|__init__\.py)\w",
+    "an oracle's file (an assignment folder's oracle*.py)": r"\boracle(?:_\w+)?\.py\b",
     "an instructors' command": r"texgl (?:stress|bench|handout|references|gradescope|package-student|grade-batch)\b",
     "a folder the package leaves out": r"(?<![\w/.])(?:solutions|tests|benchmarks|docs)/",
     "an issue number": r"(?i)\b(?:issues?|tickets?) (?:#|n° ?)?\d+",
@@ -37,7 +37,8 @@ def absent_references(text: str) -> list[str]:
 
 
 @pytest.mark.parametrize("line, what", [
-    ("compared with `framework/oracles/mapping.py`", "oracle"), ("measured by `texgl stress --hook x`", "command"),
+    ("compared with `autograder/assignments/mapping/oracle.py`", "oracle"), ("prefiltering/oracle_sat.py", "oracle"),
+    ("measured by `texgl stress --hook x`", "command"),
     ("see `tests/stress/`", "folder"), ("before issue 12's fixes", "issue"), ("radii ½ (hidden: 0.6 to 3.5)", "hidden"),
     ("avant les corrections de l'issue 12", "issue"), ("(cachés : 1×1×1)", "hidden"), ("probes.npz", "internals"),
 ])
@@ -46,7 +47,8 @@ def test_the_check_catches_each_kind(line, what):
 
 
 def test_the_check_passes_what_students_have():
-    allowed = ("`framework/oracles/expect.py` accepts", "autograder/tests/01_mapping/test_public.py",
+    allowed = ("`framework/oracles/expect.py` accepts", "autograder/assignments/mapping/tests/test_public.py",
+               "autograder/assignments/mapping/checks.py", "`autograder/oracles.py` replays",
                "texgl render sphere --compare", "your final grade also counts hidden tests, which are not here",
                "assignments/01_mapping/", "scenes/01_mapping/sphere.toml", "the float64 oracle")
     assert [absent_references(line) for line in allowed] == [[]] * len(allowed)

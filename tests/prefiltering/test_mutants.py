@@ -110,7 +110,7 @@ MUTANTS: dict[str, tuple[str, list[tuple[str, str]], str]] = {
                                             "cumulative sums along both axes"),
 }
 
-# Which tests judge a mutant: those of the hook it breaks (autograder/tests/03_prefiltering's names). Mutants of
+# Which tests judge a mutant: those of the hook it breaks (autograder/assignments/prefiltering/tests's names). Mutants of
 # different hooks go into one submission (a probe calls one hook, so they do not meet there), a dozen gradings
 # for the lot; sat_box and sample_sat share a family (sample_sat calls sat_box), so do the pyramid and the RIP
 # map (both halve with halve_axis).

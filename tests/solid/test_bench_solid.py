@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from framework.bench import solid
+from autograder.assignments.solid import bench as solid
 from framework.scene import load_scene
 from framework.scene.schema import SOLID_FILTERS
 

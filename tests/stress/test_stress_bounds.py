@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from framework.hooks import SOLUTIONS
-from framework.stress import cases, measure, prefiltering
+from autograder.assignments.prefiltering import stress as prefiltering
+from framework.stress import cases, measure
 from framework.stress.model import Outcome
 
 F24 = 2.0**-24

@@ -1,5 +1,5 @@
 """What the 05_environment tests share: the checks that compare a hook with its oracle's expectation
-(`oracles.load("environment")`, recorded for the student package) on the inputs of autograder/directions.py, with
+(`oracles.load("environment")`, recorded for the student package) on the inputs of autograder/assignments/environment/directions.py, with
 the hint and the input classes of each hook."""
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """The directions and images 05_environment's probes use, built from seeds and constants only (pure numpy): a dense
 sphere, the cube's edges and corners exactly and one float32 ulp either side, the axes with signed zeros, tiny and
 huge lengths, grazing incidence, the sphere map's singular direction R = (0, 0, −1) and its neighbours, and a strip
-of six random faces. The tests (autograder/environment.py) and `texgl stress` share them."""
+of six random faces. The tests (autograder/assignments/environment/checks.py) and `texgl stress` share them."""
 
 from __future__ import annotations
 

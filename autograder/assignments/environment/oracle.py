@@ -144,7 +144,7 @@ def expect_cube_face_uv(R, pick: int = 0) -> Expectation:
     """The face exactly, (s, t) within float32 rounding of the division. Where the major axis is clear there is one
     face; at a tie (an edge, a corner) every tied face is right, each with its own (s, t): this expectation holds the
     pick-th (tied_face), and a test judges a tied row by the expectation of the face the hook chose
-    (autograder/environment.py), so that a face that is not a tied one fails there."""
+    (autograder/assignments/environment/checks.py), so that a face that is not a tied one fails there."""
     r = _f32(R)
     value = cube_face_uv(r, pick)
     face = value[:, 0].astype(int)

@@ -1,5 +1,5 @@
 """The usual wrong mip pyramids, built from the image (inputs only): sRGB-encoded values averaged, the odd row
-or column dropped. The autograder (autograder/prefiltering.py) compares a student's pyramid with the oracle's
+or column dropped. The autograder (autograder/assignments/prefiltering/checks.py) compares a student's pyramid with the oracle's
 (`autograder.assignments.prefiltering.oracle.mip_pyramid`) and with these, to name the mistake.
 """
 

@@ -1,4 +1,4 @@
-"""What the 03 checks (autograder/prefiltering.py) compute from their own inputs that is a hook's reference: the
+"""What the 03 checks (autograder/assignments/prefiltering/checks.py) compute from their own inputs that is a hook's reference: the
 summed-area table the GLSL probes read (build_sat's contract). Here, with the oracles, so that the student
 package does not hold it (its tests replay it). (The vectorised RIP lookup is the oracle's own sample_rip.)"""
 

@@ -17,7 +17,7 @@ import numpy as np
 from framework.hookspec import WRAP_MODES
 from framework.oracles.expect import EPS32, Expectation, mistake, tolerance_from_float32, with_mistakes
 
-NOISE_GLSL = Path(__file__).resolve().parents[1] / "features" / "solid" / "noise.glsl"
+NOISE_GLSL = Path(__file__).resolve().parents[3] / "framework" / "features" / "solid" / "noise.glsl"
 MAX_OCTAVES = 16  # turbulence's loop bound (solid.glsl and the scene's limit)
 PERIOD = 256  # the noise repeats every 256 along each axis: the permutation wraps the cell index
 

@@ -47,7 +47,7 @@ def header_rows(layout: StoreLayout, positions: np.ndarray) -> np.ndarray:
 
 def store_array(colours: np.ndarray, grids: np.ndarray, positions: np.ndarray) -> np.ndarray:
     """The store's texels (rows bottom first, as GL holds them), from colours (H, W, K, 3), grids (H, W, K) (−1:
-    no sample) and positions (L, K, 2): the layout the oracle's arrays describe (framework/oracles/antialiasing)."""
+    no sample) and positions (L, K, 2): the layout the oracle's arrays describe (autograder/assignments/antialiasing/oracle.py)."""
     h, w, k = np.shape(grids)
     layout = layout_for(w, h, k, len(positions))
     tw, th = layout.size

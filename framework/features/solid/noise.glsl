@@ -1,7 +1,7 @@
 // 07_solid: the framework's gradient noise, Perlin's improved noise (SIGGRAPH 2002), given to students (the
 // README says why): texgl_noise(p) at an object-space point p, a smooth function with values in about [−1, 1],
 // zero at every lattice point, of period 256 along each axis (the permutation wraps the cell index mod 256).
-// Its float64 peer is framework/oracles/solid.py (which reads the table below, so there is one table).
+// Its float64 peer is autograder/assignments/solid/oracle.py (which reads the table below, so there is one table).
 //
 // float32: d = p − ⌊p⌋ is exact and the cell index is taken mod 256 in floats (exact for every finite p; int(p)
 // is undefined past 2³¹), so texgl_noise(p) is the exact noise of the float32 point p to a few ulps. The point
@@ -23,7 +23,7 @@ const int TEXGL_PERM[256] = int[256](
     49, 192, 214, 31, 181, 199, 106, 157, 184, 84, 204, 176, 115, 121, 50, 45, 127, 4, 150, 254, 138, 236, 205, 93,
     222, 114, 67, 29, 24, 72, 243, 141, 128, 195, 78, 66, 215, 61, 156, 180);
 
-// The mean of |texgl_noise| over its period (measured on 2·10⁶ uniform points, framework/oracles/solid.py and
+// The mean of |texgl_noise| over its period (measured on 2·10⁶ uniform points, autograder/assignments/solid/oracle.py and
 // tests/solid/test_noise.py: 0.2204): what an octave too fine for the pixel averages to, so frequency clamping
 // replaces such an octave of turbulence by this value rather than by 0 (which would darken it).
 const float TEXGL_NOISE_ABS_MEAN = 0.2204;

@@ -3,7 +3,7 @@ RIP lookup against the oracles, the seam's gradients (Tarini) on chosen 2×2 qua
 RIP map, summed-area table) against the oracles at float32 precision, the SAT lookups, then renders of the
 grazing plane. Every probe of mip_level, sample_rip and sample_sat also holds NaN, ±inf, ±0, tiny and huge values
 in each derivative component and rotated or sheared footprints, and every mip sampler probe λ and st one ulp
-either side of the level and texel boundaries (autograder/prefiltering.py): a hook wrong on a whole class fails
+either side of the level and texel boundaries (autograder/assignments/prefiltering/checks.py): a hook wrong on a whole class fails
 each of its tests."""
 
 import numpy as np

@@ -74,3 +74,14 @@ def table(result: dict) -> str:
         out.append(f"| {r['derivatives']} | {r['ratio']:.2f} ±{r['spread']:.2f} | {r['ms']:.2f} | {r['rms']:.4f} | "
                    f"{r['max']:.3f} |")
     return "\n".join(out)
+
+
+# --- the section `texgl bench` finds here (framework/bench/sections.py) ---------------------------------------
+SECTION = "bump"
+
+
+def run(context, quick: bool, size: tuple[int, int], runs: int, ss: int) -> dict:
+    return measure(context, size, runs)
+
+
+markdown = table

@@ -369,3 +369,19 @@ def seamless_cases() -> list[Group]:
         out.append(Group("seamless_gradients", label, [uv], uv.astype(np.float64), exp.value, -bound, bound,
                          unit=scale))
     return out
+
+
+STRESS = {
+    "mip_level": mip_level_cases,
+    "sample_mip_nearest": lambda: mip_sampler_cases("sample_mip_nearest"),
+    "sample_trilinear": lambda: mip_sampler_cases("sample_trilinear"),
+    "sample_rip": rip_cases,
+    "sat_box": sat_box_cases,
+    "sample_sat": sample_sat_cases,
+    "seamless_gradients": seamless_cases,
+    "build_mip_pyramid": lambda: pyramid_cases("build_mip_pyramid"),
+    "build_rip_map": lambda: pyramid_cases("build_rip_map"),
+    "build_sat": build_sat_cases,
+}
+# The summed-area table's precision claim, measured up to 8192² (GiBs, minutes: the full run only)
+LARGE = {"sat_box": lambda: sat_box_cases((4096, 8192)), "build_sat": lambda: build_sat_cases((4096, 8192))}

@@ -1,5 +1,5 @@
 """07_solid's stress groups (`texgl stress`): each hook of solutions/07_solid on adversarial inputs inside its
-contract against framework/oracles/solid.py on the same float32 inputs: points from 1e-30 to 1e30 (past 2²³ every
+contract against autograder/assignments/solid/oracle.py on the same float32 inputs: points from 1e-30 to 1e30 (past 2²³ every
 float32 point is a lattice point: the noise is 0), octave counts 0 to 16 with any number kept, footprints from 0
 to 1e30 and ±inf, model matrices far from the origin and badly scaled, and volumes of 1×1×1, 1×1×N and N×1×1
 texels with p one ulp either side of texel edges and far outside [0, 1]³ (up to 1e30)."""
@@ -139,12 +139,12 @@ def volume_cases() -> list[Group]:
     return out
 
 
-# `texgl stress` without --quick (cases.LARGE): the same domains, 50 times the points, for the READMEs' maxima
+# `texgl stress` without --quick (LARGE): the same domains, 50 times the points, for the READMEs' maxima
 DENSE = ", 50× the points"
 LARGE = {"object_point": lambda: object_point_cases(15_000, DENSE), "turbulence": lambda: turbulence_cases(30_000, DENSE),
          "octave_limit": lambda: octave_limit_cases(20_000, DENSE),
          "marble": lambda: _procedure_cases("marble", 30_000, DENSE), "wood": lambda: _procedure_cases("wood", 30_000, DENSE)}
 
-BUILDERS = {"object_point": object_point_cases, "turbulence": turbulence_cases, "octave_limit": octave_limit_cases,
+STRESS = {"object_point": object_point_cases, "turbulence": turbulence_cases, "octave_limit": octave_limit_cases,
             "marble": lambda: _procedure_cases("marble"), "wood": lambda: _procedure_cases("wood"),
             "sample_volume": volume_cases}

@@ -2,7 +2,7 @@
 1e30; cube_face_uv on the cube's edges and corners exactly (either face) and one ulp off them, on the axes with
 signed zeros, at lengths 1e-30 to 1e30; the sphere map at R = (0, 0, −1), one ulp off it and at angles down to
 1e-20 from it; the lookups on 1×1 and 8×8 faces of HDR, partly negative values. References: the float64 oracle
-(framework/oracles/environment.py) on the float32 inputs."""
+(autograder/assignments/environment/oracle.py) on the float32 inputs."""
 
 from __future__ import annotations
 
@@ -153,3 +153,10 @@ def sphere_lookup_dense_cases() -> list[Group]:
     image = _hdr_strip(16, 4)[:16]
     return [_lookup_group("sample_sphere_map", "16×16: HDR map; the sphere, 100,000", image, grids.sphere(100_000),
                           oracle.expect_sample_sphere_map)]
+
+
+STRESS = {"reflect_dir": reflect_cases, "cube_face_uv": cube_cases, "sphere_map_uv": sphere_cases,
+          "sample_cube": lookup_cases, "sample_sphere_map": sphere_lookup_cases}
+# the READMEs' maxima: the tests' domains with 20 to 50 times the points (the full run only)
+LARGE = {"reflect_dir": reflect_dense_cases, "sphere_map_uv": sphere_dense_cases,
+         "sample_sphere_map": sphere_lookup_dense_cases}

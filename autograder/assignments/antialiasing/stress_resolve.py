@@ -1,5 +1,5 @@
 """06_antialiasing's resolve_pixel and adaptive_level under `texgl stress`, on sample stores built here
-(framework/features/antialiasing/store.py's layout) against framework/oracles/antialiasing.py.
+(framework/features/antialiasing/store.py's layout) against autograder/assignments/antialiasing/oracle.py.
 
 resolve_pixel: one sample a pixel; HDR and negative colours (±1e4); samples one float32 ulp either side of each
 filter's support edge (every pixel's sample at one position, so some pixel's lies at offset radius ± 1 ulp; only

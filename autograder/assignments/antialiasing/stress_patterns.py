@@ -1,5 +1,5 @@
 """06_antialiasing's sample patterns under `texgl stress`: n (or count) = 1 … 16, one pixel to 2¹⁶ pixels, seeds 0
-and 2³¹−1. Every position must be in [0, 1)²; regular_pattern's against framework/oracles/antialiasing.py's grid
+and 2³¹−1. Every position must be in [0, 1)²; regular_pattern's against autograder/assignments/antialiasing/oracle.py's grid
 (any order: both sorted); jittered_pattern's one per stratum (each pixel's samples sorted by stratum and each
 checked inside its own: two in one stratum put another out of range). The random patterns promise no value, only
 the range (exact=False); their error is the distance to the stratum's (the pixel's) centre, in strata."""

@@ -1,6 +1,6 @@
 """04_bump's height_gradients under `texgl stress`: 1×1, 1×N, N×1 and odd-sized images, HDR and negative heights,
 heights to ±1e30, scales from 1e-30 to 1e20 (|scale·height|·max(W, H) below 1e37: the float32 result's range),
-both wrap modes, against framework/oracles/bump.py on the same float32 inputs. The error is relative to each
+both wrap modes, against autograder/assignments/bump/oracle.py on the same float32 inputs. The error is relative to each
 component's float64 value (floored at float32's smallest normal): float32 rounding of the result is 2⁻²⁴."""
 
 from __future__ import annotations

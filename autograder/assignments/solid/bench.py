@@ -104,3 +104,15 @@ def table(cases: list[dict]) -> str:
             out.append(f"| {r['method']}{' ★' if r['pareto'] else ''} | {r['rms']:.4f} | {r['max']:.3f} | {flip} | "
                        f"{r['ms']:.2f} | {r['x_clamping']:.2f} | {r['evaluations']} |")
     return "\n".join(out)
+
+
+# --- the section `texgl bench` finds here (framework/bench/sections.py) ---------------------------------------
+SECTION = "solid"
+
+
+def run(context, quick: bool, size: tuple[int, int], runs: int, ss: int) -> list[dict]:
+    return [measure_case(context, c, case_size(size), runs, ss, quick) for c in cases(quick)]
+
+
+def markdown(rows: list[dict]) -> str:
+    return f"### Filtering solid textures\n\n{table(rows)}" if rows else ""

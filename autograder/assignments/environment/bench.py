@@ -14,7 +14,7 @@ from framework.bench import timing
 from framework.scene import load_scene
 from framework.scene.schema import Scene
 
-SCENES = Path(__file__).resolve().parents[2] / "scenes" / "05_environment"
+SCENES = Path(__file__).resolve().parents[3] / "scenes" / "05_environment"
 CASES = ("mirror_sphere", "mirror_teapot")
 
 
@@ -65,3 +65,15 @@ def table(rows: list[dict]) -> str:
                    f"{c['bare_ms']:.2f} | {cached['ratio']:.2f} ±{cached['spread']:.2f} | "
                    f"{every['ratio']:.2f} ±{every['spread']:.2f} |")
     return "\n".join(out)
+
+
+# --- the section `texgl bench` finds here (framework/bench/sections.py) ---------------------------------------
+SECTION = "environment"
+
+
+def run(context, quick: bool, size: tuple[int, int], runs: int, ss: int) -> list[dict]:
+    return measure(context, size, runs, CASES[:1] if quick else CASES)
+
+
+def markdown(rows: list[dict]) -> str:
+    return f"### What a reflection costs (05_environment)\n\n{table(rows)}" if rows else ""

@@ -19,7 +19,7 @@ from framework.bench.truth import RESOLUTION
 from framework.scene import load_scene
 from framework.scene.schema import Antialiasing
 
-SCENES = Path(__file__).resolve().parents[2] / "scenes" / "06_antialiasing"
+SCENES = Path(__file__).resolve().parents[3] / "scenes" / "06_antialiasing"
 CASES = {"checker plane": "checker_plane.toml", "zone plate": "zone_plate.toml", "star of thin lines": "star.toml",
          "slanted edge": "slanted_edge.toml"}
 QUICK_CASES = ("checker plane", "zone plate", "slanted edge")
@@ -227,3 +227,11 @@ def chart(section: dict, path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+# --- the section `texgl bench` finds here (framework/bench/sections.py) ---------------------------------------
+SECTION = "antialiasing"
+
+
+def run(context, quick: bool, frame_size: tuple[int, int], runs: int, ss: int) -> dict:
+    return measure(context, quick, size(quick), 3)  # at its own sizes, 3 frames a method
