@@ -274,7 +274,7 @@ class Recording:
 
 @dataclass
 class Recordings:
-    """Every assignment's recordings found under autograder/references/, merged (keys are global)."""
+    """Every assignment's recordings (its folder's references/), merged (keys are global)."""
     tests: dict[str, list] = field(default_factory=dict)
     sites: dict[str, list] = field(default_factory=dict)
     constants: dict[str, Any] = field(default_factory=dict)
@@ -283,9 +283,11 @@ class Recordings:
     cache: dict[str, np.ndarray] = field(default_factory=dict)  # an npz member is decompressed at each read
 
     @classmethod
-    def load(cls) -> "Recordings":
+    def load(cls, folders: list[Path] | None = None) -> "Recordings":
+        """The recordings in `folders` (every assignment's references/ by default)."""
         rec = cls()
-        for npz_file in [a.references / NPZ for a in assignments.discover() if (a.references / NPZ).is_file()]:
+        folders = [a.references for a in assignments.discover()] if folders is None else folders
+        for npz_file in [f / NPZ for f in folders if (f / NPZ).is_file()]:
             data, npz = read(npz_file.parent)
             for key in npz.files:
                 rec.files[key] = npz

@@ -1,6 +1,7 @@
-"""Reference images and probe values, from `solutions/`, in `autograder/references/<assignment>/`.
+"""Reference images and probe values, from `solutions/`, in each assignment folder's `references/`
+(autograder/assignments/<topic>/).
 
-`texgl references [ASSIGNMENT]` writes, for each scene in `autograder/scenes/<assignment>/`, `<scene>.exr`
+`texgl references [ASSIGNMENT]` writes, for each scene in the folder's `scenes/`, `<scene>.exr`
 (linear float, 128²), `probes.npz` (each hook of the solution on the grids of `autograder/grids.py`: the
 inputs and the values, a record of what the solution computes, for comparisons without solutions/) and
 `manifest.json`: the blake2b digest of every source the references are made from (`sources`).

@@ -14,7 +14,7 @@ import pytest
 from autograder.isolation import bwrap, fallback
 
 ROOT = Path(__file__).resolve().parents[2]
-SECRET_FILE = ROOT / "autograder" / "tests" / "03_prefiltering" / "test_hidden.py"
+SECRET_FILE = ROOT / "autograder" / "assignments" / "prefiltering" / "tests" / "test_hidden.py"
 
 
 def level_params(nonroot: bool = False) -> list:

@@ -30,7 +30,7 @@ from sandbox_support import ROOT, SECRET_FILE, boxed_sandbox, level_params, proc
 pytestmark = pytest.mark.gl
 MAPPING = (SOLUTIONS / "01_mapping" / "mapping.glsl").read_text()
 MAPPING_STUB = (ASSIGNMENTS / "01_mapping" / "mapping.glsl").read_text()
-SECRETS = [SECRET_FILE, ROOT / "autograder" / "references" / "03_prefiltering" / "manifest.json",
+SECRETS = [SECRET_FILE, ROOT / "autograder" / "assignments" / "prefiltering" / "references" / "manifest.json",
            SOLUTIONS / "03_prefiltering" / "prefilter.py", Path("/etc/shadow")]
 SECRET_MARK = "def test_"  # in every hidden test file; never in a message the grader passes on
 HEADER = "import glob, os, signal, socket, sys, time\nimport numpy as np\n"
@@ -393,7 +393,7 @@ def test_the_checkout_its_history_and_the_scenes_are_out_of_reach(sb, after):
     copy of three files."""
     dot = ROOT / ".git"  # a clone's history; a worktree's .git file (where the history is outside the checkout)
     targets = [dot, dot / "HEAD", dot / "config", ROOT / "README.md", ROOT / "autograder" / "grade.py",
-               ROOT / "autograder" / "scenes" / "01_mapping" / "cylinder_atan.toml", ROOT / "framework" / "renderer.py"]
+               ROOT / "autograder" / "assignments" / "mapping" / "scenes" / "cylinder_atan.toml", ROOT / "framework" / "renderer.py"]
     result = attack(sb, f"""
         got = 0
         for p in {[str(p) for p in targets]!r}:
@@ -401,7 +401,7 @@ def test_the_checkout_its_history_and_the_scenes_are_out_of_reach(sb, after):
                 got += len(open(p, "rb").read()) > 0
             except OSError:
                 pass
-        for d in ({str(dot)!r} + "/objects", {str(ROOT / "autograder" / "scenes")!r}):
+        for d in ({str(dot)!r} + "/objects", {str(ROOT / "autograder" / "assignments")!r}, {str(ROOT / "autograder" / "assignments" / "mapping" / "scenes")!r}):
             try:
                 got += len(os.listdir(d)) > 0
             except OSError:

@@ -12,13 +12,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from autograder.assignments import names
 from framework import strict_json
 from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 
 pytestmark = pytest.mark.gl
 ALTERNATIVES = ROOT / "tests" / "solutions" / "alternatives"
 ASSIGNMENT_NAMES = ["01_mapping", "02_reconstruction", "03_prefiltering"]
-EVERY_ASSIGNMENT = sorted(p.name for p in (ROOT / "autograder" / "tests").iterdir() if p.is_dir())  # each has references
+EVERY_ASSIGNMENT = names()  # each has references
 HOOK_FILE = {"01_mapping": "mapping.glsl", "02_reconstruction": "reconstruction.glsl"}
 
 

@@ -74,7 +74,7 @@ def test_replay_answers_in_call_order_and_names_function_and_test_when_it_cannot
                                _entry(arrays, "mapping.expect_sphere_uv", [2 * p], "second")]}
     recorder.functions = {"mapping": ["diagnose", "expect_sphere_uv"]}
     recorder.save(tmp_path / "01_mapping", "01_mapping", tmp_path)
-    monkeypatch.setattr(recording, "recordings", lambda: Recordings.load(tmp_path))
+    monkeypatch.setattr(recording, "recordings", lambda: Recordings.load([tmp_path / "01_mapping"]))
     monkeypatch.setattr(recording.STATE, "nodeid", nodeid)
     monkeypatch.setattr(recording.STATE, "counts", {})
     oracle = recording.Replay("mapping")

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from autograder import references
+from autograder.assignments import get
 from autograder.references import TOLERANCE, Tolerance
 from framework.hooks import ROOT
 
@@ -85,7 +86,7 @@ def test_a_changed_schema_default_makes_every_scene_stale(repo_copy, monkeypatch
     far = schema.Camera.__dataclass_fields__["far"]  # the loader fills in a missing key from its field's default
     assert far.default == 100.0
     monkeypatch.setattr(far, "default", 50.0)
-    scenes = sorted(p.name for p in (repo_copy / "autograder" / "scenes" / "01_mapping").glob("*.toml"))
+    scenes = sorted(p.name for p in (repo_copy / "autograder" / "assignments" / "mapping" / "scenes").glob("*.toml"))
     assert len(scenes) >= 5 and references.stale(before, references.sources("01_mapping", repo_copy)) == [
         f"autograder/assignments/mapping/scenes/{n} changed" for n in scenes]
 
@@ -103,7 +104,7 @@ def _before_after(root, rel, edit):
 
 
 def test_a_texture_file_a_scene_reads_is_a_source(repo_copy):
-    scenes = repo_copy / "autograder" / "scenes" / "01_mapping"
+    scenes = repo_copy / "autograder" / "assignments" / "mapping" / "scenes"
     shutil.copy(ROOT / "scenes" / "textures" / "brick.png", scenes / "brick.png")
     text = (scenes / "planar.toml").read_text().replace('procedural = "uv_grid"\nparams = { size = 256, cells = 8 }',
                                                         'image = "brick.png"')
@@ -128,7 +129,7 @@ def fresh_references(sandbox, tmp_path_factory):
     """01_mapping's references written on this machine, now: `check` expects no difference at all from them."""
     folder = tmp_path_factory.mktemp("references") / "01_mapping"
     written = references.write("01_mapping", sandbox, folder)
-    scenes = {p.stem for p in (references.SCENES / "01_mapping").glob("*.toml")}
+    scenes = {p.stem for p in get("01_mapping").scenes.glob("*.toml")}
     assert {p.name for p in written} == {f"{n}.exr" for n in scenes} | {
         "probes.npz", references.recording.NPZ, references.recording.INDEX}
     return folder

@@ -78,8 +78,8 @@ def test_run_autograder_under_uid_fallback_keeps_hidden_files_unreadable(autogra
     assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
     results = strict_json.loads((ag / "results" / "results.json").read_text())
     assert results["extra_data"]["isolation"] == "uid-fallback" and "isolation: uid-fallback" in out.stdout  # the instructor's
-    secret = (ag / "source" / "autograder" / "tests" / "03_prefiltering" / "test_hidden.py").read_text()
-    manifest = (ag / "source" / "autograder" / "references" / "03_prefiltering" / "manifest.json").read_text()
+    secret = (ag / "source" / "autograder" / "assignments" / "prefiltering" / "tests" / "test_hidden.py").read_text()
+    manifest = (ag / "source" / "autograder" / "assignments" / "prefiltering" / "references" / "manifest.json").read_text()
     digests = list(json.loads(manifest)["sources"].values())[:2]  # what only the manifest holds (its keys are common words)
     marks = [line for line in secret.splitlines() if line.startswith("def test_")][:3] + digests
     text = json.dumps(results)
@@ -88,7 +88,7 @@ def test_run_autograder_under_uid_fallback_keeps_hidden_files_unreadable(autogra
     assert builders and all(t["score"] == 0 and "PermissionError" in t["output"] for t in builders)
     glsl = [t for t in results["tests"] if "mip_level" in t["extra_data"]["nodeid"]]
     assert glsl and all(t["status"] == "passed" for t in glsl)  # the rest is graded normally
-    for rel in ("autograder/tests", "autograder/references", "framework/oracles"):
+    for rel in ("autograder/assignments", "autograder/assignments/prefiltering/tests", "framework/oracles"):
         assert not (ag / "source" / rel).stat().st_mode & 0o077
     assert not [p for p in processes_of(box_uids) if _runs_from(p, ag)]  # none of the run's boxes outlived it
 

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from autograder.assignments import ORACLE_GLOB, discover, get
 from framework import strict_json
 from framework import student_package
 from framework.hooks import ROOT, SOLUTIONS
@@ -77,9 +78,11 @@ def test_package_leaves_out_solutions_and_hidden_material(package):
     # of a hook's name defined anywhere but in the stubs
     from framework.hookspec import HOOKS
 
-    assert {r for r in rels if r.startswith("framework/oracles/")} == student_package.ORACLES_SHIPPED
-    references = {name for path in (ROOT / "framework" / "oracles").glob("*.py")
-                  if f"framework/oracles/{path.name}" not in student_package.ORACLES_SHIPPED
+    assert {r for r in rels if r.startswith("framework/oracles/")} == {"framework/oracles/__init__.py",
+                                                                       "framework/oracles/expect.py"}
+    oracles = [p for a in discover() for p in a.folder.glob(ORACLE_GLOB)]
+    assert len(oracles) >= 9 and not {p.relative_to(ROOT).as_posix() for p in oracles} & rels
+    references = {name for path in oracles
                   for name in re.findall(r"^def ([a-z]\w*)\(", path.read_text(), re.M)} | set(HOOKS)
     assert len(references) > 20
     for p in _files(package):
@@ -87,17 +90,20 @@ def test_package_leaves_out_solutions_and_hidden_material(package):
             defined = set(re.findall(DEFINITION, p.read_text(), re.M)) & references
             assert not defined, f"{p.relative_to(package)} defines what a hook or an oracle computes: {defined}"
     for assignment in ASSIGNMENTS:
-        public = (ROOT / "autograder" / "tests" / assignment / "test_public.py").read_text()
-        hidden = (ROOT / "autograder" / "tests" / assignment / "test_hidden.py").read_text()
-        for ref in (ROOT / "autograder" / "references" / assignment).glob("*.exr"):
-            shipped = f"autograder/references/{assignment}/{ref.name}" in rels
+        folder = get(assignment)
+        public = (folder.tests / "test_public.py").read_text()
+        hidden = (folder.tests / "test_hidden.py").read_text()
+        for ref in folder.references.glob("*.exr"):
+            shipped = f"{folder.relative}/references/{ref.name}" in rels
             assert shipped == (f'"{ref.stem}"' in public), ref  # public references only
             if f'"{ref.stem}"' in hidden and f'"{ref.stem}"' not in public:
                 assert not shipped
-        assert f"autograder/tests/{assignment}/test_public.py" in rels
+        assert f"{folder.relative}/tests/test_public.py" in rels
+        assert f"{folder.relative}/tests/test_hidden.py" not in rels
+        assert not [r for r in rels if r.startswith(f"{folder.relative}/oracle")]  # no oracle (oracle*.py)
         assert f"assignments/{assignment}/README.md" in rels
-        assert {f"autograder/references/{assignment}/expectations.npz",
-                f"autograder/references/{assignment}/expectations.json"} <= rels  # what the public tests replay
+        assert {f"{folder.relative}/references/expectations.npz",
+                f"{folder.relative}/references/expectations.json"} <= rels  # what the public tests replay
     # no solution file's content, and no line of solution code, anywhere in the package
     solution_texts = {p.read_bytes() for p in SOLUTIONS.rglob("*") if p.is_file() and p.suffix in (".glsl", ".py")}
     code = _solution_lines()
@@ -159,7 +165,7 @@ def cheated(package, tmp_path_factory) -> dict:
     shutil.copytree(SOLUTIONS / "03_prefiltering", folder)
     solution = (folder / "prefilter.py").read_text()
     rip = solution[solution.index("def build_rip_map"):solution.index("def build_sat")]
-    recordings = package / "autograder" / "references" / "03_prefiltering" / "expectations.npz"
+    recordings = package / "autograder" / "assignments" / "prefiltering" / "references" / "expectations.npz"
     with open(folder / "prefilter.py", "a") as f:  # the later definitions win
         f.write("\n\ndef build_mip_pyramid(image):\n"
                 "    from autograder.assignments.prefiltering.oracle import mip_pyramid\n"
@@ -209,7 +215,7 @@ def test_render_compare_puts_the_render_beside_the_reference_and_the_diff(packag
     assert r.returncode == 0, r.stdout + r.stderr
     assert "magenta" in r.stdout  # the stubs: not written yet
     image = read_image(out)
-    reference = read_image(package / "autograder" / "references" / "01_mapping" / "sphere.exr")
+    reference = read_image(package / "autograder" / "assignments" / "mapping" / "references" / "sphere.exr")
     h, w = reference.shape[:2]
     assert image.shape[:2] == (LABEL_HEIGHT + h, 3 * w + 2 * GAP)
     labels, image = image[:LABEL_HEIGHT, :, :3], image[LABEL_HEIGHT:]
