@@ -372,7 +372,8 @@ def sources(assignment: str, submission: Path) -> dict[str, str]:
     used = {Path(m.__file__).resolve() for m in list(sys.modules.values())
             if getattr(m, "__file__", None) and (assignments.is_oracle_module(m.__name__)
                                                  or any(isinstance(v, Recording) for v in vars(m).values()))}
-    files = sorted(used | {assignments.get(assignment).tests / "test_public.py", HERE / "grids.py"}
+    folder = assignments.get(assignment).folder
+    files = sorted(used | {folder / "tests" / "test_public.py", folder / "grids.py", HERE / "grids.py"}
                    | {p.resolve() for p in Path(submission).iterdir() if p.suffix in (".glsl", ".py")})
     return {(p.relative_to(ROOT) if p.is_relative_to(ROOT) else p).as_posix():
             hashlib.blake2b(p.read_bytes(), digest_size=16).hexdigest() for p in files if p.is_file()}

@@ -2,7 +2,7 @@
 (autograder/assignments/<topic>/).
 
 `texgl references [ASSIGNMENT]` writes, for each scene in the folder's `scenes/`, `<scene>.exr`
-(linear float, 128²), `probes.npz` (each hook of the solution on the grids of `autograder/grids.py`: the
+(linear float, 128²), `probes.npz` (each hook of the solution on the grids of the folder's `grids.py`: the
 inputs and the values, a record of what the solution computes, for comparisons without solutions/) and
 `manifest.json`: the blake2b digest of every source the references are made from (`sources`).
 
@@ -40,7 +40,7 @@ FORMAT = 2  # manifest.json's layout; a manifest of another format is reported, 
 # reworded error message does not; platforms/ (EGL and OSMesa render bit-identically, facts.md); oracles/ (they
 # judge, they do not render); the command line, viewer, bench, handout, packaging and errors; the autograder's
 # sandbox, worker and protocol, which move arrays without computing them. The probe inputs
-# (autograder/grids.py) need no digest: the recorded inputs themselves are compared with today's grids. A
+# (the grids.py of the folder) need no digest: the recorded inputs themselves are compared with today's grids. A
 # change these digests miss still shows, on the machine that makes it, as pixels beyond the tolerance.
 RENDER_CODE = (
     "framework/renderer.py", "framework/plan", "framework/features", "framework/passes", "framework/camera.py",
@@ -126,10 +126,12 @@ def _key(path: Path, root: Path) -> str:
 
 def sources(assignment: str, root: Path = ROOT) -> dict[str, str]:
     """path → digest of what the references are made from: the assignment's autograder scenes (as read), the
-    files they read, the solution's hook files and RENDER_CODE. `root` is the repository (or a copy of it)."""
+    files they read, the solution's hook files, the folder's hook table (assignment.toml) and RENDER_CODE.
+    `root` is the repository (or a copy of it)."""
     scenes = {path: load_scene(path) for path in _scenes(assignment, root)}
     files = {f for scene in scenes.values() for f in _scene_files(scene)}
     files |= {p for p in (root / "solutions" / assignment).iterdir() if p.is_file() and p.suffix in CODE_SUFFIXES}
+    files |= {root / folders.get(assignment).relative / "assignment.toml"}  # how its hooks are probed
     for rel in RENDER_CODE:
         path = root / rel
         files |= {path} if path.is_file() else {p for p in path.rglob("*") if p.suffix in CODE_SUFFIXES}
@@ -151,24 +153,10 @@ def render_all(assignment: str, sandbox: Sandbox) -> dict[str, np.ndarray]:
 
 
 def probe_sets(assignment: str) -> dict[str, tuple[list[np.ndarray], np.ndarray | None]]:
-    """hook → (args, texture): the inputs recorded in probes.npz."""
-    from autograder import grids
-    from framework.hookspec import HOOKS
-
-    tex = grids.texture()
-    st = grids.sample_points()
-    both = np.concatenate([np.zeros(len(st)), np.ones(len(st))]).astype(np.float32)
-    sets = {
-        "cylinder_uv": ([np.concatenate([grids.circle(), grids.seam(), grids.axis()])], None),
-        "sphere_uv": ([np.concatenate([grids.sphere(), grids.near_poles()])], None),
-        "planar_uv": ([grids.square()], None),
-        "tile_index": (list(grids.tiling()), None),
-        "wrap_texel": (list(grids.wrap_indices()), None),
-    }
-    sets["cylinder_uv_atan"] = sets["cylinder_uv"]
-    for hook in ("sample_nearest", "sample_bilinear", "sample_hermite"):
-        sets[hook] = ([np.concatenate([st, st]), both], tex)
-    return {h: v for h, v in sets.items() if h in HOOKS and HOOKS[h].assignment == assignment}
+    """hook → (args, texture): the inputs recorded in probes.npz, from the assignment folder's
+    `grids.probe_sets()` (none where it has none)."""
+    grids = folders.get(assignment).module("grids")
+    return grids.probe_sets() if grids is not None and hasattr(grids, "probe_sets") else {}
 
 
 def _inputs(hook: str, args: list[np.ndarray], texture: np.ndarray | None) -> dict[str, np.ndarray]:
@@ -276,7 +264,7 @@ def _check_probes(assignment: str, sandbox: Sandbox, recorded: dict, folder: Pat
         for name, today in _inputs(hook, args, texture).items():
             difference = TOLERANCE.differences(values[name], today) if name in values else "missing"
             if difference:
-                problems.append(f"{path}: {name}, the recorded input, is not autograder/grids.py's: {difference}")
+                problems.append(f"{path}: {name}, the recorded input, is not what the assignment's grids.py builds now: {difference}")
         if len(got_args) == len(args):
             fresh = sandbox.probe(hook, got_args, texture=got_texture).values
             difference = TOLERANCE.differences(values[f"{hook}.values"], fresh)

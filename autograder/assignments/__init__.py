@@ -2,7 +2,9 @@
 (the plugin, `texgl references`, `texgl stress`, `texgl bench`, `texgl package-student`, the sandbox, Gradescope)
 find them with `discover()` and name none of them.
 
-    <topic>/__init__.py    NAME = "04_bump": the assignment's folder under solutions/, assignments/ and scenes/
+    <topic>/__init__.py    a docstring: the folder is the package autograder.assignments.<topic>
+    <topic>/assignment.toml  name = "04_bump" (its folder under solutions/, assignments/ and scenes/), and its hooks:
+                           how a probe calls each GLSL hook, each numpy hook's file (read by framework/hookspec.py)
     <topic>/oracle.py      its float64 oracles (more in oracle_<what>.py): `oracles.load("<topic>")`, and
                            `oracles.load("<topic>.<what>")` for oracle_<what>.py. Never shipped to students, never
                            in a box
@@ -25,6 +27,8 @@ import importlib
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
+
+from framework.hookspec import assignment_tables
 
 HERE = Path(__file__).resolve().parent
 PACKAGE = __name__
@@ -67,13 +71,8 @@ class Assignment:
 
 @functools.lru_cache(maxsize=1)
 def discover() -> tuple[Assignment, ...]:
-    """Every assignment folder here, in the order of their names (01_…, 02_…)."""
-    found = []
-    for folder in sorted(HERE.iterdir()):
-        if (folder / "__init__.py").is_file() and not folder.name.startswith(("_", ".")):
-            package = importlib.import_module(f"{PACKAGE}.{folder.name}")
-            found.append(Assignment(package.NAME, folder.name))
-    return tuple(sorted(found, key=lambda a: a.name))
+    """Every assignment folder here (one with an assignment.toml), in the order of their names (01_…, 02_…)."""
+    return tuple(Assignment(table["name"], folder.name) for folder, table in assignment_tables(HERE))
 
 
 def names() -> list[str]:

@@ -33,9 +33,9 @@ from autograder.isolation import bwrap, cgroups, fallback
 LEVELS = ("bwrap", "uid-fallback", "none")
 GRADER_ROOT = Path(__file__).resolve().parent.parent.parent
 # What each kind of box needs of texgl (relative to the repository): files, and folders with what to hide in them.
-CODE = {  # the GL box renders the assignments' scenes: of their folders it gets scenes/ only
-    "gl": ["autograder/__init__.py", "autograder/protocol.py", "autograder/worker.py", "framework",
-           "scenes", *(f"{a.relative}/scenes" for a in discover())],
+CODE = {  # the GL box renders the assignments' scenes: of their folders it gets the scenes and the hook tables only
+    "gl": ["autograder/__init__.py", "autograder/protocol.py", "autograder/worker.py", "framework", "scenes",
+           *(f"{a.relative}/{part}" for a in discover() for part in ("scenes", "assignment.toml"))],
     "py": ["autograder/__init__.py", "autograder/protocol.py", "autograder/pyrunner.py", "framework/__init__.py",
            "framework/errors.py", "framework/hooks.py"],
 }

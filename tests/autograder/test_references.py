@@ -50,6 +50,7 @@ def repo_copy(tmp_path_factory):
     ignore = shutil.ignore_patterns("__pycache__")
     for rel in ("framework", "solutions/01_mapping", "autograder/assignments/mapping/scenes"):
         shutil.copytree(ROOT / rel, root / rel, ignore=ignore)
+    shutil.copy(ROOT / "autograder/assignments/mapping/assignment.toml", root / "autograder/assignments/mapping")
     return root
 
 
@@ -172,7 +173,7 @@ def test_a_changed_probe_value_or_input_differs(sandbox, copy_of):
     path = copy_of / "probes.npz"
     assert problems[0] == (f"{path}: sphere_uv.values, the solution's, differ from the recorded ones: 1 of "
                            f"{values.size} values differ by more than 4 float32 ulps (max 0.0001)")
-    assert problems[1].startswith(f"{path}: planar_uv.arg0, the recorded input, is not autograder/grids.py's: 1 of "
+    assert problems[1].startswith(f"{path}: planar_uv.arg0, the recorded input, is not what the assignment's grids.py builds now: 1 of "
                                   f"{inputs.size} values")
     assert problems[2].startswith(f"{path}: planar_uv.values, the solution's, differ from the recorded ones")
     assert len(problems) == 3

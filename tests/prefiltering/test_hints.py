@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder.assignments.prefiltering import grids
 from autograder.assignments.prefiltering import checks
 from autograder.expect import judge
 from autograder.assignments.prefiltering import oracle

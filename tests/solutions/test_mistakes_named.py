@@ -9,19 +9,21 @@ import numpy as np
 import pytest
 
 from autograder import grids
+from autograder.assignments.mapping import grids as mapping_grids
+from autograder.assignments.reconstruction import grids as reconstruction_grids
 from autograder.expect import judge
 from autograder.assignments.mapping import oracle as mapping
 from autograder.assignments.reconstruction import oracle as reconstruction
 from framework.oracles.expect import Expectation
 
 TEX = grids.texture(5, 4)
-ST = grids.sample_edges(5, 4)  # sample_points' last rows are random
+ST = reconstruction_grids.sample_edges(5, 4)  # sample_points' last rows are random
 ST2, MODE2 = np.concatenate([ST, ST]), np.repeat([0, 1], len(ST))
-CIRCLE = np.concatenate([grids.circle(radii=(1.0, 2.5)), grids.signed_zeros(), grids.around_seam_and_axes(),
-                         grids.seam(), grids.axis()])
-SPHERE = np.concatenate([grids.sphere(radii=(1.0, 2.0)), grids.signed_zeros(), grids.around_seam_and_axes()])
-TILES = grids.tile_edges()  # tiling() is half random
-WRAPS = [np.concatenate(a) for a in zip(grids.wrap_indices(), grids.wrap_cases())]
+CIRCLE = np.concatenate([grids.circle(radii=(1.0, 2.5)), grids.signed_zeros(), mapping_grids.around_seam_and_axes(),
+                         mapping_grids.seam(), mapping_grids.axis()])
+SPHERE = np.concatenate([grids.sphere(radii=(1.0, 2.0)), grids.signed_zeros(), mapping_grids.around_seam_and_axes()])
+TILES = mapping_grids.tile_edges()  # tiling() is half random
+WRAPS = [np.concatenate(a) for a in zip(reconstruction_grids.wrap_indices(), reconstruction_grids.wrap_cases())]
 
 CASES = {
     "cylinder_uv": lambda: mapping.expect_cylinder_uv(CIRCLE),

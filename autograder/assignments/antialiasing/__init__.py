@@ -1,3 +1,2 @@
-"""06_antialiasing — Antialiasing (supersampling patterns, reconstruction filters, adaptive sampling): what grading knows about it (autograder/assignments/__init__.py lists the files)."""
-
-NAME = "06_antialiasing"
+"""06_antialiasing, antialiasing (sample patterns, reconstruction filters, adaptive supersampling): what grading knows of it
+(the files: autograder/assignments/__init__.py)."""

@@ -1,3 +1,2 @@
-"""04_bump — Bump and displacement maps: what grading knows about it (autograder/assignments/__init__.py lists the files)."""
-
-NAME = "04_bump"
+"""04_bump, bump and displacement maps: what grading knows of it
+(the files: autograder/assignments/__init__.py)."""

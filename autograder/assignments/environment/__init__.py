@@ -1,3 +1,2 @@
-"""05_environment — Environment reflection (cube and sphere maps): what grading knows about it (autograder/assignments/__init__.py lists the files)."""
-
-NAME = "05_environment"
+"""05_environment, environment reflection (cube and sphere maps): what grading knows of it
+(the files: autograder/assignments/__init__.py)."""

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from autograder import grids, oracles
+from autograder import oracles
+from autograder.assignments.prefiltering import grids
 from autograder.expect import ProbeFailure
 
 oracle = oracles.load("prefiltering")

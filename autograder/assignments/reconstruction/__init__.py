@@ -1,3 +1,2 @@
-"""02_reconstruction — Reconstruction (nearest, bilinear and Hermite samplers, wrap modes): what grading knows about it (autograder/assignments/__init__.py lists the files)."""
-
-NAME = "02_reconstruction"
+"""02_reconstruction, reconstruction (nearest, bilinear and Hermite samplers, wrap modes): what grading knows of it
+(the files: autograder/assignments/__init__.py)."""

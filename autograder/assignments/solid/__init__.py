@@ -1,3 +1,2 @@
-"""07_solid — Solid textures (noise, turbulence, marble and wood, filtering by frequency clamping): what grading knows about it (autograder/assignments/__init__.py lists the files)."""
-
-NAME = "07_solid"
+"""07_solid, solid textures (noise, turbulence, marble, wood, frequency clamping): what grading knows of it
+(the files: autograder/assignments/__init__.py)."""

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from autograder import grids, oracles
+from autograder import oracles
+from autograder.assignments.mapping import grids
 from autograder.rules import SEAM
 
 oracle = oracles.load("mapping")

@@ -5,7 +5,8 @@ then whole renders. A failure names the mistake the output matches (the oracle's
 import numpy as np
 import pytest
 
-from autograder import grids, oracles
+from autograder import oracles
+from autograder.assignments.mapping import grids
 from autograder.rules import DISCONTINUOUS, SEAM
 
 oracle = oracles.load("mapping")

@@ -4,7 +4,7 @@
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder.assignments.prefiltering import grids
 from autograder.assignments.prefiltering import checks
 from autograder import oracles
 

@@ -9,7 +9,7 @@ each of its tests."""
 import numpy as np
 import pytest
 
-from autograder import grids
+from autograder.assignments.prefiltering import grids
 from autograder.assignments.prefiltering import checks
 from autograder.rules import LEVEL_COLOURS, NEAREST_PLANE, PREFILTERED, TRILINEAR_PLANE
 from autograder import oracles

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from autograder import grids, oracles
+from autograder import oracles
+from autograder.assignments.reconstruction import grids
 from autograder.rules import CONTINUOUS
 
 oracle = oracles.load("reconstruction")

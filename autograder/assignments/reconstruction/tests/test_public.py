@@ -6,7 +6,8 @@ matches (the oracle's `mistakes`)."""
 import numpy as np
 import pytest
 
-from autograder import grids, oracles
+from autograder import oracles
+from autograder.assignments.reconstruction import grids
 from autograder.rules import CONTINUOUS, DISCONTINUOUS
 
 oracle = oracles.load("reconstruction")
