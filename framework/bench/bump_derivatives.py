@@ -59,8 +59,8 @@ def measure(context, size: tuple[int, int], runs: int) -> dict:
     rows = []
     for k, scene in frames.items():
         err = renderers[k].render(scene).pixels[..., :3] - truth
-        rows.append({"derivatives": k, "ratio": round(ratio[k][0], 3), "spread": round(ratio[k][1], 3),
-                     "ms": round(base_s * ratio[k][0] * 1e3, 3), "rms": float(np.sqrt(np.mean(err**2))),
+        rows.append({"derivatives": k, "ratio": round(ratio[k].median, 3), "spread": round(ratio[k].spread, 3),
+                     "ms": round(base_s * ratio[k].median * 1e3, 3), "rms": float(np.sqrt(np.mean(err**2))),
                      "max": float(np.abs(err).max())})
     return {"scene": SCENE.relative_to(SCENES.parent).as_posix(), "plain_ms": round(base_s * 1e3, 3),
             "finer": FINER, "rows": rows}

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import argparse
 import os
+import time
+from collections.abc import Callable
 from pathlib import Path
 
 from framework import strict_json
@@ -29,15 +31,27 @@ def run(quick: bool, size: tuple[int, int], backend: str | None, runs: int | Non
     try:
         info = context.gl.info
         load = os.getloadavg()  # before: the figures are read beside the machine's load (it may be shared)
-        return {"device": f"{context.backend}: {info['GL_RENDERER']}", "renderer": info["GL_RENDERER"],
-                "load_average": [round(v, 2) for v in load], "cores": os.cpu_count(),
-                "backend": context.backend, "size": list(size), "runs": runs, "quick": quick,
-                "cases": [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
-                "features": [feature_cost.measure_case(context, c, size, runs) for c in (CASES if quick else feature_cost.feature_cases())],
-                "bump": bump_derivatives.measure(context, size, runs),
-                "solid": [solid.measure_case(context, c, solid.case_size(size), runs, ss, quick) for c in solid.cases(quick)],
-                "antialiasing": antialiasing.measure(context, quick, antialiasing.size(quick), 3),
-                "environment": environment.measure(context, size, runs, environment.CASES[:1] if quick else environment.CASES)}
+        result = {"device": f"{context.backend}: {info['GL_RENDERER']}", "renderer": info["GL_RENDERER"],
+                  "load_average": [round(v, 2) for v in load], "cores": os.cpu_count(),
+                  "backend": context.backend, "size": list(size), "runs": runs, "quick": quick}
+        sections: dict[str, Callable[[], object]] = {
+            "cases": lambda: [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
+            "features": lambda: [feature_cost.measure_case(context, c, size, runs, quick)
+                                 for c in (CASES if quick else feature_cost.feature_cases())],
+            "bump": lambda: bump_derivatives.measure(context, size, runs),
+            "solid": lambda: [solid.measure_case(context, c, solid.case_size(size), runs, ss, quick)
+                              for c in solid.cases(quick)],
+            "antialiasing": lambda: antialiasing.measure(context, quick, antialiasing.size(quick), 3),
+            "environment": lambda: environment.measure(context, size, runs,
+                                                       environment.CASES[:1] if quick else environment.CASES)}
+        seconds = {}
+        for name, measure in sections.items():  # each section's wall time, to see where a run's time goes
+            t0 = time.perf_counter()
+            result[name] = measure()
+            seconds[name] = round(time.perf_counter() - t0, 1)
+        result["seconds"] = seconds
+        result["load_average_after"] = [round(v, 2) for v in os.getloadavg()]
+        return result
     finally:
         context.release()
 

@@ -46,8 +46,8 @@ def measure_case(context, name: str, size: tuple[int, int], runs: int) -> dict:
     sizes = sorted({o.material.reflection.size for o in shipped.objects if o.material.reflection})
     lookups = sorted({o.material.reflection.lookup for o in shipped.objects if o.material.reflection})
     return {"name": name, "cube": sizes, "lookups": lookups, "bare_ms": round(base_s * 1e3, 3),
-            "rows": [{"frame": k, "ratio": round(r, 3), "spread": round(s, 3), "ci": [round(lo, 3), round(hi, 3)]}
-                     for k, (r, s, lo, hi) in ratio.items()]}
+            "rows": [{"frame": k, "ratio": round(r.median, 3), "spread": round(r.spread, 3),
+                      "ci": [round(r.low, 3), round(r.high, 3)], "pairs": r.pairs} for k, r in ratio.items()]}
 
 
 def measure(context, size: tuple[int, int], runs: int, names: tuple[str, ...] = CASES) -> list[dict]:

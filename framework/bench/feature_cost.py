@@ -1,16 +1,18 @@
 """What a feature costs. Unused: each bench scene as shipped against the same plan (framework/plan/) with one
-feature it does not use switched on, and the image checked unchanged; the ratio should be 1 within noise, which
-`noise` estimates from the shipped plan against itself (two renderers, same plan). Used: the scene with one feature switched on
+feature it does not use switched on, and the image checked unchanged; the ratio should be 1, and the shipped plan
+against itself (two renderers, same plan) shows what a ratio of no cost at all reads as. Used: the scene with one feature switched on
 that changes the image (lighting, a LOD bias, seamless derivatives), as a ratio to the shipped scene.
 
 A feature unit (framework/features/) adds its own entries: to UNUSED a toggle that switches it on in a plan without
 changing the image (its pieces linked, its resource built, its pass run unread), to USED a scene change that uses
-it. `within_noise` is the verdict the tables print: |ratio − 1| at most the scene's noise (the shipped plan against
-itself: its distance from 1 or its spread, the larger)."""
+it. `verdict` is what the tables print, read off each ratio's bootstrap interval: the unused features (and the
+shipped plan against itself) get pairs in batches until their interval is within ±5 % or a cap is reached
+(`stopping`), so "within noise" means a cost under about 5 %, and a ratio the cap left wider says unresolved."""
 
 from __future__ import annotations
 
 import dataclasses
+import time
 from collections.abc import Callable
 from pathlib import Path
 
@@ -119,12 +121,29 @@ USED: dict[str, Callable[[Scene], Scene | None]] = {
 }
 
 
-PAIRS_PER_RUN = 3  # the feature table's pairs per method run: its ratios are small, the noise is what limits them
+PAIRS_PER_RUN = 3  # the first pairs per method run: the ratios are small, the noise is what limits them
+HALF_WIDTH = 0.05  # an unused feature's ratio is settled when its interval is within ±5 % of its median
+# Pairs added to an unsettled ratio at a time, the most pairs it gets, and the cap on one scene's timing (s): the
+# full bench's and --quick's (whose 60 s budget leaves the features section about 10 s)
+FULL_STOP = {"batch": 9, "max_pairs": 108, "max_seconds": 40.0}
+QUICK_STOP = {"batch": 6, "max_pairs": 30, "max_seconds": 4.0}
+AGAIN = "as shipped, again"  # the shipped plan against itself: what no feature at all reads as
 
 
-def within_noise(row: dict, noise: float) -> bool:
-    """Whether a ratio is 1 within what the measurement tells apart from 1: the shipped plan against itself."""
-    return abs(row["ratio"] - 1.0) <= noise
+def stopping(runs: int, quick: bool) -> timing.Stopping:
+    return timing.Stopping(PAIRS_PER_RUN * runs, half_width=HALF_WIDTH, **(QUICK_STOP if quick else FULL_STOP))
+
+
+def verdict(row: dict, half_width: float = HALF_WIDTH) -> str:
+    """What a ratio's 95 % interval [low, high] tells: "above" 1 or "below" 1 (the interval excludes it: a cost
+    or a saving the pairs resolve, however wide), "within_noise" (1 inside an interval within ±half_width of the
+    median: any cost is under about that), else "unresolved" (1 inside a wider interval: the pairs cannot say)."""
+    low, high = row["ci"]
+    if low > 1.0:
+        return "above"
+    if high < 1.0:
+        return "below"
+    return "within_noise" if max(high - row["ratio"], row["ratio"] - low) <= half_width * row["ratio"] else "unresolved"
 
 
 def feature_cases() -> tuple[Case, ...]:
@@ -133,7 +152,7 @@ def feature_cases() -> tuple[Case, ...]:
     return CASES + tuple(Case(p.stem, p) for p in sorted(SCENES.glob("*.toml")) if p not in known)
 
 
-def measure_case(context, case: Case, size: tuple[int, int], runs: int) -> dict:
+def measure_case(context, case: Case, size: tuple[int, int], runs: int, quick: bool = False) -> dict:
     from framework.hooks import resolver
     from framework.renderer import Renderer
 
@@ -141,21 +160,25 @@ def measure_case(context, case: Case, size: tuple[int, int], runs: int) -> dict:
     plan = make_plan(shipped)
     unused = {name: variant for name, toggle in UNUSED.items() if (variant := toggle(plan)) is not None}
     used = {name: scene for name, change in USED.items() if (scene := change(shipped)) is not None}
-    frames = {"as shipped, again": (shipped, plan), **{k: (shipped, v) for k, v in unused.items()},
+    frames = {AGAIN: (shipped, plan), **{k: (shipped, v) for k, v in unused.items()},
               **{k: (s, make_plan(s)) for k, s in used.items()}}
     base = Renderer(context, resolver(solution=True))
     renderers = {k: Renderer(context, resolver(solution=True)) for k in frames}
     reference = base.render(shipped, plan).pixels
     same = {k: bool(np.array_equal(renderers[k].render(*frames[k]).pixels, reference)) for k in unused}
+    stop = stopping(runs, quick)
+    t0 = time.perf_counter()
     base_s, ratio = timing.paired(lambda: base.render(shipped, plan),
                                   {k: (lambda k=k: renderers[k].render(*frames[k])) for k in frames},
-                                  context.gl.finish, PAIRS_PER_RUN * runs)
+                                  context.gl.finish, stop, settle={AGAIN, *unused})
 
     def row(k: str) -> dict:
-        return {"feature": k, "ratio": round(ratio[k][0], 3), "spread": round(ratio[k][1], 3),
-                "ci": [round(ratio[k][2], 3), round(ratio[k][3], 3)]}
+        r = ratio[k]
+        return {"feature": k, "ratio": round(r.median, 3), "spread": round(r.spread, 3),
+                "ci": [round(r.low, 3), round(r.high, 3)], "pairs": r.pairs}
 
-    noise = round(max(abs(ratio["as shipped, again"][0] - 1.0), ratio["as shipped, again"][1]), 3)
-    return {"name": case.name, "shipped_ms": round(base_s * 1e3, 3), "features": list(plan.features), "noise": noise,
+    return {"name": case.name, "shipped_ms": round(base_s * 1e3, 3), "features": list(plan.features),
+            "seconds": round(time.perf_counter() - t0, 1), "again": row(AGAIN),
+            "stopping": dataclasses.asdict(stop),
             "unused": [{**row(k), "same_image": same[k]} for k in unused],
             "used": [row(k) for k in used]}

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from framework.bench.feature_cost import within_noise
+from framework.bench.feature_cost import HALF_WIDTH, verdict
 
 
 def _g(x: float | None) -> str:
@@ -37,32 +37,48 @@ def method_tables(result: dict) -> str:
     return "\n".join(out)
 
 
-def _unused(u: dict, noise: float) -> str:
-    marks = ("" if within_noise(u, noise) else " †") + ("" if u["same_image"] else " (image changed!)")
-    return f"{u['feature']} {u['ratio']:.2f} {_ci(u)}{marks}"
+MARKS = {"within_noise": "", "above": " †", "below": " ‡", "unresolved": " ?"}
 
 
-def _ci(row: dict) -> str:
+def _ratio(row: dict) -> str:
     lo, hi = row["ci"]
-    return f"[{lo:.2f}, {hi:.2f}]"
+    pairs = f", {row['pairs']} pairs" if "pairs" in row else ""  # results written before the stopping rule: none
+    return f"{row['ratio']:.2f} [{lo:.2f}, {hi:.2f}{pairs}]"
 
 
-def _noise_summary(result: dict) -> str:
-    rows = [(u, c["noise"]) for c in result["features"] for u in c["unused"]]
-    above = sum(not within_noise(u, noise) for u, noise in rows)
-    return (f"Unused features switched on: {len(rows) - above} of {len(rows)} within noise of 1 (|ratio − 1| ≤ the "
-            "noise)" + (f"; † marks the {above} above it." if above else "."))
+def _unused(u: dict) -> str:
+    marks = MARKS[verdict(u)] + ("" if u["same_image"] else " (image changed!)")
+    return f"{u['feature']} {_ratio(u)}{marks}"
+
+
+def _verdict_summary(result: dict) -> str:
+    rows = [u for c in result["features"] for u in c["unused"]]
+    counts = {v: sum(verdict(u) == v for u in rows) for v in MARKS}
+    stop = result["features"][0].get("stopping", {})
+    rule = (f" (from {stop['first']} pairs, {stop['batch']} more at a time, to at most {stop['max_pairs']} pairs or "
+            f"{stop['max_seconds']:g} s a scene)" if stop else "")
+    return (f"Unused features switched on: {counts['within_noise']} of {len(rows)} within noise of 1 (1 inside an "
+            f"interval within ±{HALF_WIDTH * 100:g} % of the ratio, the pairs added until it is{rule}); "
+            f"† above 1 (a cost the interval resolves): {counts['above']}; ‡ below 1: {counts['below']}; "
+            f"? unresolved (1 inside an interval the cap left wider than ±{HALF_WIDTH * 100:g} %): {counts['unresolved']}.")
 
 
 def feature_tables(result: dict) -> str:
     out = ["Frame time as a ratio to the scene as shipped: the median of frames timed in neighbouring pairs [its 95 % "
-           "bootstrap interval over the pairs]; noise: the shipped plan against itself. " + _noise_summary(result), "",
-           "| scene | ms as shipped | noise | unused feature switched on: ratio (image unchanged) | feature used: ratio |",
-           "|---|---:|---:|---|---|"]
+           "bootstrap interval over the pairs, and how many]; as shipped, again: the shipped plan against itself. "
+           + _verdict_summary(result), "",
+           "| scene | ms as shipped | as shipped, again | unused feature switched on: ratio (image unchanged) | "
+           "feature used: ratio |", "|---|---:|---|---|---|"]
     for c in result["features"]:
-        unused = ", ".join(_unused(u, c["noise"]) for u in c["unused"]) or "–"
-        used = ", ".join(f"{u['feature']} {u['ratio']:.2f} {_ci(u)}" for u in c["used"]) or "–"
-        out.append(f"| {c['name']} | {c['shipped_ms']:.2f} | ±{c['noise']:.2f} | {unused} | {used} |")
+        unused = ", ".join(_unused(u) for u in c["unused"]) or "–"
+        used = ", ".join(f"{u['feature']} {_ratio(u)}" for u in c["used"]) or "–"
+        again = f"{_ratio(c['again'])}{MARKS[verdict(c['again'])]}"
+        out.append(f"| {c['name']} | {c['shipped_ms']:.2f} | {again} | {unused} | {used} |")
+    seconds = result.get("seconds")
+    if seconds:
+        out += ["", f"This run's wall time by section: " + ", ".join(f"{k} {v:.1f} s" for k, v in seconds.items()) +
+                f" (total {sum(seconds.values()):.1f} s; load average {' '.join(map(str, result['load_average']))} "
+                f"before, {' '.join(map(str, result.get('load_average_after', [])))} after)."]
     return "\n".join(out)
 
 

@@ -5,9 +5,11 @@ waits for the GPU) and `gl.finish()`."""
 
 from __future__ import annotations
 
+import math
 import statistics
 import time
-from collections.abc import Callable, Hashable
+from collections.abc import Callable, Collection, Hashable
+from dataclasses import dataclass
 
 
 def frame_times(renderer, scene, runs: int, warmup: int = 2):
@@ -52,11 +54,70 @@ def round_ratio(times: dict[Hashable, list[float]], key: Hashable, base: Hashabl
     return statistics.median(t / b for t, b in zip(times[key], times[base]))
 
 
+@dataclass(frozen=True)
+class Ratio:
+    """Variant/base over interleaved pairs: the median, half the interquartile range, the median's 95 % bootstrap
+    interval (low, high) and the number of pairs it came from."""
+    median: float
+    spread: float
+    low: float
+    high: float
+    pairs: int
+
+    @property
+    def half_width(self) -> float:
+        """The interval's larger side, relative to the median (0.05: within ±5 %)."""
+        return max(self.high - self.median, self.median - self.low) / self.median
+
+
+def ratio(values: list[float]) -> Ratio:
+    q1, _, q3 = statistics.quantiles(values, n=4)
+    return Ratio(statistics.median(values), (q3 - q1) / 2, *bootstrap_median(values), len(values))
+
+
+@dataclass(frozen=True)
+class Stopping:
+    """How many pairs: `first` for every variant, then `batch` more at a time for each variant still to settle
+    whose interval is wider than ±`half_width` of its median, until none is, or it has `max_pairs`, or the call
+    has run `max_seconds` (a cap: a variant stopped by it keeps its wide interval, which the tables then say)."""
+    first: int
+    batch: int = 0
+    max_pairs: int = 0
+    half_width: float = 0.05
+    max_seconds: float = math.inf
+
+
+def pairs_until(pair: Callable[[Hashable, int], tuple[float, float]], keys: list[Hashable],
+                settle: Collection[Hashable], stop: Stopping,
+                clock: Callable[[], float] = time.perf_counter) -> tuple[list[float], dict[Hashable, list[float]]]:
+    """Base seconds and each key's variant/base ratios, `pair(key, index)` giving one pair's (base, variant)
+    seconds; the keys in `settle` go on in batches as `stop` says (the keys of a batch interleaved, pair by pair)."""
+    t0 = clock()
+    base: list[float] = []
+    ratios: dict[Hashable, list[float]] = {k: [] for k in keys}
+    open_keys, count = list(keys), stop.first
+    while open_keys:
+        for _ in range(count):
+            for k in open_keys:
+                tb, tv = pair(k, len(ratios[k]))
+                base.append(tb)
+                ratios[k].append(tv / tb)
+        open_keys = [k for k in open_keys if k in settle and len(ratios[k]) < stop.max_pairs
+                     and ratio(ratios[k]).half_width > stop.half_width]
+        if clock() - t0 >= stop.max_seconds:
+            break
+        count = min(stop.batch, *(stop.max_pairs - len(ratios[k]) for k in open_keys)) if open_keys else 0
+        if count <= 0:
+            break
+    return base, ratios
+
+
 def paired(base: Callable[[], object], variants: dict[Hashable, Callable[[], object]], finish: Callable[[], None],
-           runs: int, warmup: int = 1) -> tuple[float, dict[Hashable, tuple[float, float, float, float]]]:
-    """The base's median seconds per frame, and per variant the median, half the interquartile range and the
-    median's 95 % bootstrap interval (low, high) of variant/base over `runs` pairs, each pair two frames back to back (which first alternates): a ratio of
-    neighbours is steadier on a busy machine than a ratio of medians taken across a long round."""
+           runs: int | Stopping, warmup: int = 1,
+           settle: Collection[Hashable] = ()) -> tuple[float, dict[Hashable, Ratio]]:
+    """The base's median seconds per frame, and per variant its Ratio over pairs, each pair two frames back to
+    back (which first alternates): a ratio of neighbours is steadier on a busy machine than a ratio of medians
+    taken across a long round. `runs` pairs each, or as many as `Stopping` says for the variants in `settle`."""
     for draw in (base, *variants.values()):
         for _ in range(warmup):
             draw()
@@ -68,21 +129,16 @@ def paired(base: Callable[[], object], variants: dict[Hashable, Callable[[], obj
         finish()
         return time.perf_counter() - t0
 
-    base_times: list[float] = []
-    ratios: dict[Hashable, list[float]] = {k: [] for k in variants}
-    for r in range(runs):
-        for k, draw in variants.items():
-            if r % 2 == 0:
-                tb, tv = seconds(base), seconds(draw)
-            else:
-                tv, tb = seconds(draw), seconds(base)
-            base_times.append(tb)
-            ratios[k].append(tv / tb)
-    spread = {}
-    for k, values in ratios.items():
-        q1, _, q3 = statistics.quantiles(values, n=4)
-        spread[k] = (statistics.median(values), (q3 - q1) / 2, *bootstrap_median(values))
-    return statistics.median(base_times), spread
+    def pair(k: Hashable, index: int) -> tuple[float, float]:
+        if index % 2 == 0:
+            tb = seconds(base)
+            return tb, seconds(variants[k])
+        tv = seconds(variants[k])
+        return seconds(base), tv
+
+    stop = runs if isinstance(runs, Stopping) else Stopping(runs)
+    base_times, ratios = pairs_until(pair, list(variants), settle, stop)
+    return statistics.median(base_times), {k: ratio(v) for k, v in ratios.items()}
 
 
 def bootstrap_median(values: list[float], resamples: int = 2000, level: float = 0.95,

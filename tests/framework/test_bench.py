@@ -226,3 +226,33 @@ def test_the_bootstrap_interval_holds_the_median_and_narrows_with_pairs():
         assert lo <= float(np.median(values)) <= hi
     (lo_few, hi_few), (lo_many, hi_many) = bootstrap_median(few), bootstrap_median(many)
     assert hi_many - lo_many < 0.5 * (hi_few - lo_few) and lo_many < 1.0 < hi_many
+
+
+def test_pairs_go_on_in_batches_until_the_interval_is_within_its_half_width_or_the_cap():
+    """Synthetic timings (no clock read): a steady ratio settles on its first pairs, a noisy one takes batches to
+    the cap of pairs, a key not to settle keeps its first pairs, and a time cap ends the batches early."""
+    from framework.bench.timing import Stopping, pairs_until, ratio
+
+    rng = np.random.default_rng(5)
+    spread = {"steady": 0.01, "noisy": 0.5, "used": 0.5}
+    def pair(key, index):
+        return 1.0, 1.0 + spread[key] * rng.standard_normal()
+    stop = Stopping(first=15, batch=6, max_pairs=45, half_width=0.05)
+    base, ratios = pairs_until(pair, list(spread), {"steady", "noisy"}, stop)
+    assert {k: len(v) for k, v in ratios.items()} == {"steady": 15, "noisy": 45, "used": 15}
+    assert ratio(ratios["steady"]).half_width <= 0.05 < ratio(ratios["noisy"]).half_width
+    assert len(base) == 15 + 45 + 15
+    _, more = pairs_until(lambda k, i: (1.0, 1.0 + 0.1 * rng.standard_normal()), ["a"], {"a"}, stop)
+    assert 15 < len(more["a"]) < 45 and ratio(more["a"]).half_width <= 0.05  # settled by a batch before the cap
+    assert ratio(more["a"][:-6]).half_width > 0.05  # and not before it
+    ticks = iter(range(1000))
+    _, capped = pairs_until(pair, ["noisy"], {"noisy"}, Stopping(15, 6, 45, 0.05, max_seconds=1.5),
+                            clock=lambda: float(next(ticks)))
+    assert len(capped["noisy"]) == 15 + 6  # the clock passed 1.5 s after the first batch of 6
+
+
+@pytest.mark.parametrize("ci, expected", [((0.98, 1.03), "within_noise"), ((1.01, 1.04), "above"),
+                                          ((0.90, 0.97), "below"), ((0.93, 1.08), "unresolved"),
+                                          ((1.06, 1.40), "above"), ((0.97, 1.051), "unresolved")])
+def test_the_verdict_is_read_from_the_interval(ci, expected):
+    assert feature_cost.verdict({"ratio": 1.0, "ci": list(ci)}) == expected
