@@ -102,12 +102,12 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
 
     renderer = Renderer(context, resolver(solution=True))
     strata = (32, 16) if quick else (truths.M, truths.M_WIDE)  # --quick: a quarter of the samples
-    cases = []
+    cases, adaptive = [], []
     for name in (QUICK_CASES if quick else CASES):
         base = dataclasses.replace(load_scene(SCENES / CASES[name]), size=size)
         wanted = sorted({_filter(aa) for _, aa in methods(quick, name)})
         truth_of = dict(zip(wanted, truths.ground_truth(base, wanted, strata)))  # (rgb, its estimated error)
-        rows, frames = [], {}
+        rows, frames, images = [], {}, {}
         for label, aa in methods(quick, name):
             if aa is not None and aa.pattern == "msaa" and context.gl.info.get("GL_MAX_SAMPLES", 0) < aa.samples:
                 continue
@@ -124,6 +124,8 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
                 high = beyond_nyquist(size, 4.0)
                 rows[-1]["rms_beyond_nyquist"] = float(np.sqrt(np.mean((image.pixels[..., :3] - truth)[high] ** 2)))
             frames[label] = (lambda s=scene: renderer.render(s))
+            if name == "checker plane" and label in COMPARED:
+                images[label] = image.pixels[..., :3]
         times = timing.interleaved(frames, context.gl.finish, runs)
         for row in rows:
             row["ms"] = 1000 * statistics.median(times[row["method"]])
@@ -134,8 +136,12 @@ def measure(context, quick: bool, size: tuple[int, int], runs: int) -> dict:
                       "resolved": RESOLUTION * box_error <= min(box_rms)})
         if name == "zone plate":
             cases[-1]["slopes_beyond_nyquist"] = _slopes(rows, "rms_beyond_nyquist")
-    return {"size": list(size), "runs": runs, "cases": cases, "adaptive": _adaptive(cases),
-            "strata": list(strata)}
+        if name == "checker plane":
+            spp = {r["method"]: r["spp"] for r in rows}
+            adaptive = [against_uniform({k: (v, spp[k]) for k, v in images.items()}, *truth_of[("box", 0.5)], size)]
+    if not quick:  # the adaptive comparison at twice the size too: there the horizon's squares alias most
+        adaptive.append(_adaptive_at(renderer, ADAPTIVE_SIZE, strata[0]))
+    return {"size": list(size), "runs": runs, "cases": cases, "adaptive": adaptive, "strata": list(strata)}
 
 
 def _slopes(rows: list[dict], key: str = "rms") -> dict[str, float]:
@@ -148,15 +154,51 @@ def _slopes(rows: list[dict], key: str = "rms") -> dict[str, float]:
     return out
 
 
-def _adaptive(cases: list[dict]) -> list[dict]:
-    """On the checker plane: adaptive (1, 2) (rechecked, decided once, spread without recheck) against the uniform
-    4×4 (regular 16): error and samples ratios."""
-    rows = {r["method"]: r for c in cases if c["name"] == "checker plane" for r in c["rows"]}
-    u = rows.get("regular 16")
-    return [{"method": m, "rms_ratio": rows[m]["rms"] / u["rms"], "samples_ratio": rows[m]["spp"] / u["spp"],
-             "adaptive_spp": rows[m]["spp"], "threshold": ADAPTIVE.threshold}
-            for m in ("adaptive (1, 2)", "adaptive (1, 2), once", "adaptive (1, 2), spread 1")
-            if u is not None and m in rows]
+# adaptive (1, 2) rechecked, decided once a level, spread without recheck, and levels (1, 3), against the 4×4
+COMPARED = ("regular 16", "adaptive (1, 2)", "adaptive (1, 2), once", "adaptive (1, 2), spread 1", "adaptive (1, 3)")
+ADAPTIVE_SIZE = (256, 256)
+
+
+def against_uniform(images: dict[str, tuple[np.ndarray, float]], truth: np.ndarray, truth_error: float,
+                    size: tuple[int, int]) -> dict:
+    """Adaptive against the uniform 4×4 (regular 16) on the checker plane, from (rgb, samples a pixel) per method:
+    error and samples ratios, the pixels unlike the 4×4, and how far the truth's error can move each error ratio.
+    Truth off by e (RMS ε): a method's measured mean squared error is its true one − 2·mean(d·e) + mean(e²), so
+    two methods' difference moves by 2·mean((a − u)·e), at most 2·RMS(a − u)·ε (Cauchy–Schwarz): a ratio
+    r = RMS_a / RMS_u by at most RMS(a − u)·ε / (r·RMS_u²) (to first order: RMS_u itself moves by at most ε). A ratio's distance from 1 is resolved where it is at
+    least RESOLUTION times that; the table, where ε is at most a tenth of its least RMS (as the other tables)."""
+    uniform, uniform_spp = images["regular 16"]
+    rms_u = float(np.sqrt(np.mean((uniform - truth) ** 2)))
+    rows = []
+    for method in COMPARED[1:]:
+        if method not in images:
+            continue
+        rgb, spp = images[method]
+        rms = float(np.sqrt(np.mean((rgb - truth) ** 2)))
+        r = rms / rms_u
+        moved = float(np.sqrt(np.mean((rgb - uniform) ** 2))) * truth_error / (r * rms_u ** 2)
+        rows.append({"method": method, "rms": rms, "rms_ratio": r, "ratio_bound": moved,
+                     "ratio_resolved": abs(r - 1) >= RESOLUTION * moved, "samples_ratio": spp / uniform_spp,
+                     "adaptive_spp": spp, "threshold": ADAPTIVE.threshold,
+                     "unlike": int((~np.isclose(rgb, uniform, atol=1e-6).all(axis=-1)).sum())})
+    least = min([rms_u, *(r["rms"] for r in rows)])
+    return {"size": list(size), "uniform_rms": rms_u, "truth_error": truth_error,
+            "resolved": RESOLUTION * truth_error <= least, "rows": rows}
+
+
+def _adaptive_at(renderer, size: tuple[int, int], m: int) -> dict:
+    """The comparison at `size` (the checker plane's box truth at m² strata: cached, minutes the first time)."""
+    from framework.features.antialiasing import truth as truths
+
+    base = dataclasses.replace(load_scene(SCENES / CASES["checker plane"]), size=size)
+    (truth, error), = truths.ground_truth(base, [("box", 0.5)], (m, truths.M_WIDE))
+    by_label = dict(methods(False, "checker plane"))
+    images = {}
+    for label in COMPARED:
+        image = renderer.render(dataclasses.replace(base, antialiasing=by_label[label]))
+        shaded = image.metadata.get("counters", {}).get("samples shaded", size[0] * size[1])
+        images[label] = (image.pixels[..., :3], shaded / (size[0] * size[1]))
+    return against_uniform(images, truth, error, size)
 
 
 def _g(x) -> str:
@@ -189,10 +231,25 @@ def markdown(section: dict) -> str:
                               if r["pattern"] in ("regular", "jittered") and r["filter"] == "box" and r["tile"] == 1)
             out.append("\nbeyond 4 cycles a pixel (the corners, past the 8×8 grid's Nyquist limit): RMS " + shown +
                        "; slopes " + ", ".join(f"{p} {s:.2f}" for p, s in case["slopes_beyond_nyquist"].items()))
-    for a in section.get("adaptive") or ():
-        out.append(f"\n{a['method'].capitalize()} (threshold {a['threshold']}) on the checker plane: RMS "
-                   f"{a['rms_ratio']:.3f}× the uniform 4×4's with {a['samples_ratio']:.3f}× its samples "
-                   f"({a['adaptive_spp']:.2f} a pixel against 16).")
+    for table in section.get("adaptive") or ():
+        out.append(_adaptive_table(table))
+    return "\n".join(out)
+
+
+def _adaptive_table(table: dict) -> str:
+    if "rows" not in table:  # results written before the comparison had its own truth: one row a dict
+        return ""
+    w, h = table["size"]
+    resolved = "resolved" if table["resolved"] else "**unresolved**: the truth's error is above a tenth of the least RMS"
+    out = [f"\n**Adaptive against the uniform 4×4** (regular 16) on the checker plane, {w}×{h}, threshold "
+           f"{ADAPTIVE.threshold} (the box truth's estimated RMS error {table['truth_error']:.2g}; {resolved}; the "
+           f"4×4's RMS {table['uniform_rms']:.4f}; ± how far the truth's error can move the ratio, and ? where the "
+           "ratio's distance from 1 is under ten times that)\n",
+           "| method | RMS ÷ the 4×4's | samples ÷ the 4×4's | spp | pixels unlike the 4×4 |", "|---|---:|---:|---:|---:|"]
+    for r in table["rows"]:
+        mark = "" if r["ratio_resolved"] else " ?"
+        out.append(f"| {r['method']} | {r['rms_ratio']:.4f} ±{r['ratio_bound']:.1g}{mark} | {r['samples_ratio']:.3f} | "
+                   f"{r['adaptive_spp']:.2f} | {r['unlike']} |")
     return "\n".join(out)
 
 

@@ -86,3 +86,24 @@ def test_the_star_truth_is_area_sampling_and_the_jittered_one_agrees(monkeypatch
         actual = float(np.sqrt(np.mean((rgb - exact) ** 2)))
         assert 0.3 * estimate < actual < 3.0 * estimate
     assert fine_error < 0.5 * coarse_error
+
+
+def test_the_truth_cache_key_holds_what_the_truth_depends_on(monkeypatch):
+    """A cached truth is found again only for the same scene at the same size, strata, filters and code: the
+    filters' weights (the oracle's) and the camera included."""
+    import inspect
+
+    from framework import camera
+    from framework.features.antialiasing import truth
+    from framework.oracles import antialiasing as oracle
+
+    scene = load_scene(ROOT / "scenes" / "06_antialiasing" / "checker_plane.toml")
+    key = truth._digest(scene, (64, 32), (("box", 0.5),))
+    assert key == truth._digest(scene, (64, 32), (("box", 0.5),))
+    assert len({key, truth._digest(dataclasses.replace(scene, size=(128, 128)), (64, 32), (("box", 0.5),)),
+                truth._digest(scene, (32, 32), (("box", 0.5),)), truth._digest(scene, (64, 32), (("tent", 1.0),))}) == 4
+    source = inspect.getsource
+    for module in (oracle, camera):  # an edit of either makes another key
+        monkeypatch.setattr(inspect, "getsource", lambda m, module=module: source(m) + ("#" if m is module else ""))
+        assert truth._digest(scene, (64, 32), (("box", 0.5),)) != key
+        monkeypatch.setattr(inspect, "getsource", source)

@@ -256,3 +256,26 @@ def test_pairs_go_on_in_batches_until_the_interval_is_within_its_half_width_or_t
                                           ((1.06, 1.40), "above"), ((0.97, 1.051), "unresolved")])
 def test_the_verdict_is_read_from_the_interval(ci, expected):
     assert feature_cost.verdict({"ratio": 1.0, "ci": list(ci)}) == expected
+
+
+def test_the_adaptive_ratios_bound_what_the_truths_error_can_move():
+    """against_uniform on synthetic images: a truth moved by noise of RMS ε moves each error ratio by at most the
+    bound it states; an image equal to the 4×4 has ratio 1 exactly and nothing to resolve."""
+    from framework.bench.antialiasing import against_uniform
+
+    rng = np.random.default_rng(3)
+    truth = rng.random((32, 32, 3))
+    uniform = truth + 0.05 * rng.standard_normal(truth.shape)
+    near = uniform.copy()
+    near[:4] += 0.02 * rng.standard_normal(near[:4].shape)
+    images = {"regular 16": (uniform, 16.0), "adaptive (1, 2)": (near, 7.0), "adaptive (1, 2), once": (uniform, 6.0)}
+    exact = {r["method"]: r for r in against_uniform(images, truth, 0.0, (32, 32))["rows"]}
+    for scale in (1e-3, 1e-2):
+        noise = rng.standard_normal(truth.shape)
+        noise *= scale / np.sqrt(np.mean(noise ** 2))
+        table = against_uniform(images, truth + noise, scale, (32, 32))
+        rows = {r["method"]: r for r in table["rows"]}
+        moved = abs(rows["adaptive (1, 2)"]["rms_ratio"] - exact["adaptive (1, 2)"]["rms_ratio"])
+        assert 0 < moved <= rows["adaptive (1, 2)"]["ratio_bound"] * 1.01  # first order in ε: a hair of slack
+        assert rows["adaptive (1, 2), once"]["rms_ratio"] == 1.0 and rows["adaptive (1, 2), once"]["unlike"] == 0
+    assert rows["adaptive (1, 2)"]["unlike"] == 4 * 32 and rows["adaptive (1, 2)"]["samples_ratio"] == 7 / 16

@@ -5,8 +5,8 @@ a 16×16 regular grid was 0.007–0.014 RMS from 8,192 jittered samples, the 64-
 resolve_pixel's contract says (weights normalised per pixel), its error estimated from two interleaved halves. Under the box filter of radius ½ a flat-coloured scene (the star, the
 slanted edge) has an exact truth instead, area sampling (coverage.py: each pixel's covered area by polygon clipping);
 the slanted edge also has a closed form (`edge_coverage`), which the tests compare both with.
-Results are cached by the digest of what made them (the scene as read, M, this file's, coverage.py's and the
-procedural textures' code)."""
+Results are cached by the digest of what made them (the scene as read, its size included, M, the filters, and the
+code of this file, coverage.py, the procedural textures, the camera and the oracle's filter weights)."""
 
 from __future__ import annotations
 
@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from framework import camera
 from framework.camera import model_matrix, view_projection
 from framework.features.antialiasing import coverage
 from framework.oracles.antialiasing import weight
@@ -117,7 +118,10 @@ def jittered(scene: Scene, filters: list[tuple[str, float]], m: int, seed: int =
 def _digest(scene: Scene, strata: object, *extra) -> str:
     from dataclasses import replace
 
-    code = inspect.getsource(inspect.getmodule(_digest)) + inspect.getsource(procedural) + inspect.getsource(coverage)
+    # every source the pixels come from: this file, the textures, the area sampler, the camera and the filters'
+    # weights (the oracle's `weight`)
+    code = "".join(inspect.getsource(m) for m in (inspect.getmodule(_digest), procedural, coverage, camera,
+                                                    inspect.getmodule(weight)))
     key = repr((replace(scene, path=Path(scene.path).name, antialiasing=None), strata, *extra))
     return hashlib.blake2b((code + key).encode(), digest_size=12).hexdigest()
 
