@@ -2,7 +2,7 @@
 each other. On scenes/04_bump/plane_mortar.toml (the mortar's bevels at a grazing angle, magnified near and
 minified far): the frame with `precomputed` (the solution's height_gradients, sampled once) and `on_the_fly`
 (four height lookups a pixel), each as a ratio to the same scene without the bump map (timed in neighbouring
-pairs), and each one's RMS and max error against the same scene with heights 8× finer, differenced on the fly
+pairs), and each one's RMS and max error against the same scene with heights 8× finer (--quick: 4×), differenced on the fly
 (a converged bump: finer texels, the same surface)."""
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ from framework.scene.schema import Scene
 
 SCENE = SCENES / "04_bump" / "plane_mortar.toml"
 FINER = 8
+QUICK_FINER = 4  # --quick: the 512² heights at 2048² (4096² took most of the section's 12 s)
 
 
 def _bumps(scene: Scene, **changes) -> Scene:
@@ -30,10 +31,10 @@ def _bumps(scene: Scene, **changes) -> Scene:
     return dataclasses.replace(scene, objects=tuple(one(o) for o in scene.objects))
 
 
-def _finer(scene: Scene) -> Scene:
+def _finer(scene: Scene, finer: int) -> Scene:
     def params(bump):
         p = dict(bump.params)
-        return tuple(sorted({**p, "size": p["size"] * FINER}.items()))
+        return tuple(sorted({**p, "size": p["size"] * finer}.items()))
     objects = []
     for obj in scene.objects:
         bump = obj.material.bump
@@ -43,7 +44,7 @@ def _finer(scene: Scene) -> Scene:
     return dataclasses.replace(scene, objects=tuple(objects))
 
 
-def measure(context, size: tuple[int, int], runs: int) -> dict:
+def measure(context, size: tuple[int, int], runs: int, finer: int = FINER) -> dict:
     from framework.hooks import resolver
     from framework.renderer import Renderer
 
@@ -52,7 +53,7 @@ def measure(context, size: tuple[int, int], runs: int) -> dict:
               "on_the_fly": _bumps(shipped, derivatives="on_the_fly")}
     plain = _bumps(shipped, bump=None)
     renderers = {k: Renderer(context, resolver(solution=True)) for k in (*frames, "plain", "truth")}
-    truth = renderers["truth"].render(_finer(shipped)).pixels[..., :3].astype(np.float64)
+    truth = renderers["truth"].render(_finer(shipped, finer)).pixels[..., :3].astype(np.float64)
     base_s, ratio = timing.paired(lambda: renderers["plain"].render(plain),
                                   {k: (lambda k=k: renderers[k].render(frames[k])) for k in frames},
                                   context.gl.finish, runs)
@@ -63,7 +64,7 @@ def measure(context, size: tuple[int, int], runs: int) -> dict:
                      "ms": round(base_s * ratio[k].median * 1e3, 3), "rms": float(np.sqrt(np.mean(err**2))),
                      "max": float(np.abs(err).max())})
     return {"scene": SCENE.relative_to(SCENES.parent).as_posix(), "plain_ms": round(base_s * 1e3, 3),
-            "finer": FINER, "rows": rows}
+            "finer": finer, "rows": rows}
 
 
 def table(result: dict) -> str:

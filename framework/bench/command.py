@@ -37,8 +37,9 @@ def run(quick: bool, size: tuple[int, int], backend: str | None, runs: int | Non
         sections: dict[str, Callable[[], object]] = {
             "cases": lambda: [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
             "features": lambda: [feature_cost.measure_case(context, c, size, runs, quick)
-                                 for c in (CASES if quick else feature_cost.feature_cases())],
-            "bump": lambda: bump_derivatives.measure(context, size, runs),
+                                 for c in (CASES[:1] if quick else feature_cost.feature_cases())],
+            "bump": lambda: bump_derivatives.measure(context, size, runs,
+                                                     bump_derivatives.QUICK_FINER if quick else bump_derivatives.FINER),
             "solid": lambda: [solid.measure_case(context, c, solid.case_size(size), runs, ss, quick)
                               for c in solid.cases(quick)],
             "antialiasing": lambda: antialiasing.measure(context, quick, antialiasing.size(quick), 3),

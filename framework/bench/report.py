@@ -66,6 +66,7 @@ def _verdict_summary(result: dict) -> str:
 def feature_tables(result: dict) -> str:
     out = ["Frame time as a ratio to the scene as shipped: the median of frames timed in neighbouring pairs [its 95 % "
            "bootstrap interval over the pairs, and how many]; as shipped, again: the shipped plan against itself. "
+           + ("--quick: the first bench scene only (the full bench: every shipped scene). " if result.get("quick") else "")
            + _verdict_summary(result), "",
            "| scene | ms as shipped | as shipped, again | unused feature switched on: ratio (image unchanged) | "
            "feature used: ratio |", "|---|---:|---|---|---|"]

@@ -79,7 +79,8 @@ def ratio(values: list[float]) -> Ratio:
 class Stopping:
     """How many pairs: `first` for every variant, then `batch` more at a time for each variant still to settle
     whose interval is wider than ±`half_width` of its median, until none is, or it has `max_pairs`, or the call
-    has run `max_seconds` (a cap: a variant stopped by it keeps its wide interval, which the tables then say)."""
+    has run `max_seconds` (no batch starts after it; the first pairs are always taken). A variant a cap stopped
+    keeps its wide interval, which the tables then say."""
     first: int
     batch: int = 0
     max_pairs: int = 0
