@@ -8,12 +8,19 @@ most a tenth of the smallest error it ranks (`resolved`); the bench says so besi
 
 from __future__ import annotations
 
+import dataclasses
+import hashlib
+import inspect
+import os
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from framework.bench import analytic
 from framework.bench.cases import with_filter
+
+CACHE = Path.home() / ".cache" / "texgl" / "bench_truth"
 
 RESOLUTION = 10  # a truth resolves errors this many times its own
 
@@ -51,13 +58,40 @@ def ground_truth(renderer, scene, size: tuple[int, int], ss: int) -> Truth:
                       how="exact, polygon areas in float64; its rounding: max |Σ areas − 1| over covered pixels")
     elif analytic.is_textured_plane(scene):
         n = 2 * ss
-        rgb, error = analytic.textured_plane(scene, size, n)
+        rgb, error = textured_plane(scene, size, n)
         truth = Truth(rgb=rgb, ss=n, error=error, kind="float64 supersampled", independent=True,
                       how=f"float64 bilinear at {n}² jittered samples a pixel; half the RMS between its two halves")
     else:
         return gl_truth(renderer, scene, size, ss)
     sampled = gl_truth(renderer, scene, size, ss)
     return Truth(**{**truth.__dict__, "supersampled_rms": float(np.sqrt(np.mean((sampled.rgb - truth.rgb) ** 2)))})
+
+
+def _digest(scene, size: tuple[int, int], n: int) -> str:
+    """Of what a textured plane's truth depends on: the scene as read, its size, n, and the code of analytic.py,
+    the oracle's bilinear, the procedural textures and the camera (the seed is analytic.py's default)."""
+    from framework import camera
+    from framework.oracles import reconstruction
+    from framework.textures import procedural
+
+    code = "".join(inspect.getsource(m) for m in (analytic, reconstruction, procedural, camera))
+    key = repr((dataclasses.replace(scene, path=Path(scene.path).name), size, n))
+    return hashlib.blake2b((code + key).encode(), digest_size=12).hexdigest()
+
+
+def textured_plane(scene, size: tuple[int, int], n: int) -> tuple[np.ndarray, float]:
+    """analytic.textured_plane, cached under ~/.cache/texgl/bench_truth by `_digest` (the 512² zone plate's at 8²
+    samples a pixel took 24 s of a --quick run at load 9)."""
+    path = CACHE / f"{_digest(scene, size, n)}.npz"
+    if path.is_file():
+        with np.load(path) as saved:
+            return saved["rgb"], float(saved["error"])
+    rgb, error = analytic.textured_plane(scene, size, n)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_suffix(f".{os.getpid()}.npz")  # whole or absent: another bench may read it meanwhile
+    np.savez(partial, rgb=rgb, error=error)
+    os.replace(partial, path)
+    return rgb, error
 
 
 def resolved(truth: Truth, errors: list[float]) -> bool:

@@ -279,3 +279,16 @@ def test_the_adaptive_ratios_bound_what_the_truths_error_can_move():
         assert 0 < moved <= rows["adaptive (1, 2)"]["ratio_bound"] * 1.01  # first order in ε: a hair of slack
         assert rows["adaptive (1, 2), once"]["rms_ratio"] == 1.0 and rows["adaptive (1, 2), once"]["unlike"] == 0
     assert rows["adaptive (1, 2)"]["unlike"] == 4 * 32 and rows["adaptive (1, 2)"]["samples_ratio"] == 7 / 16
+
+
+def test_a_textured_planes_truth_is_cached_by_what_it_depends_on(tmp_path, monkeypatch):
+    """The second call reads what the first computed; another size or sample count is another entry."""
+    from framework.bench import analytic, truth
+
+    monkeypatch.setattr(truth, "CACHE", tmp_path)
+    zone = load(CASES[1], (8, 8))
+    first = truth.textured_plane(zone, (8, 8), 2)
+    monkeypatch.setattr(analytic, "textured_plane", lambda *a, **k: pytest.fail("computed again"))
+    again = truth.textured_plane(zone, (8, 8), 2)
+    assert np.array_equal(first[0], again[0]) and first[1] == again[1] and len(list(tmp_path.iterdir())) == 1
+    assert len({truth._digest(zone, (8, 8), 2), truth._digest(zone, (8, 6), 2), truth._digest(zone, (8, 8), 4)}) == 3
