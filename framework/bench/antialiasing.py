@@ -157,6 +157,7 @@ def _slopes(rows: list[dict], key: str = "rms") -> dict[str, float]:
 # adaptive (1, 2) rechecked, decided once a level, spread without recheck, and levels (1, 3), against the 4×4
 COMPARED = ("regular 16", "adaptive (1, 2)", "adaptive (1, 2), once", "adaptive (1, 2), spread 1", "adaptive (1, 3)")
 ADAPTIVE_SIZE = (256, 256)
+PRINTED = 5e-5  # half the last digit of a ratio as the table prints it (4 decimals)
 
 
 def against_uniform(images: dict[str, tuple[np.ndarray, float]], truth: np.ndarray, truth_error: float,
@@ -166,7 +167,8 @@ def against_uniform(images: dict[str, tuple[np.ndarray, float]], truth: np.ndarr
     Truth off by e (RMS ε): a method's measured mean squared error is its true one − 2·mean(d·e) + mean(e²), so
     two methods' difference moves by 2·mean((a − u)·e), at most 2·RMS(a − u)·ε (Cauchy–Schwarz): a ratio
     r = RMS_a / RMS_u by at most RMS(a − u)·ε / (r·RMS_u²) (to first order: RMS_u itself moves by at most ε). A ratio's distance from 1 is resolved where it is at
-    least RESOLUTION times that; the table, where ε is at most a tenth of its least RMS (as the other tables)."""
+    least RESOLUTION times that, or that is under the ratio's last printed digit (PRINTED); the table, where ε is
+    at most a tenth of its least RMS (as the other tables)."""
     uniform, uniform_spp = images["regular 16"]
     rms_u = float(np.sqrt(np.mean((uniform - truth) ** 2)))
     rows = []
@@ -178,7 +180,7 @@ def against_uniform(images: dict[str, tuple[np.ndarray, float]], truth: np.ndarr
         r = rms / rms_u
         moved = float(np.sqrt(np.mean((rgb - uniform) ** 2))) * truth_error / (r * rms_u ** 2)
         rows.append({"method": method, "rms": rms, "rms_ratio": r, "ratio_bound": moved,
-                     "ratio_resolved": abs(r - 1) >= RESOLUTION * moved, "samples_ratio": spp / uniform_spp,
+                     "ratio_resolved": moved <= max(abs(r - 1) / RESOLUTION, PRINTED), "samples_ratio": spp / uniform_spp,
                      "adaptive_spp": spp, "threshold": ADAPTIVE.threshold,
                      "unlike": int((~np.isclose(rgb, uniform, atol=1e-6).all(axis=-1)).sum())})
     least = min([rms_u, *(r["rms"] for r in rows)])
@@ -243,8 +245,8 @@ def _adaptive_table(table: dict) -> str:
     resolved = "resolved" if table["resolved"] else "**unresolved**: the truth's error is above a tenth of the least RMS"
     out = [f"\n**Adaptive against the uniform 4×4** (regular 16) on the checker plane, {w}×{h}, threshold "
            f"{ADAPTIVE.threshold} (the box truth's estimated RMS error {table['truth_error']:.2g}; {resolved}; the "
-           f"4×4's RMS {table['uniform_rms']:.4f}; ± how far the truth's error can move the ratio, and ? where the "
-           "ratio's distance from 1 is under ten times that)\n",
+           f"4×4's RMS {table['uniform_rms']:.4f}; ± how far the truth's error can move the ratio, and ? where that is "
+           "over a tenth of the ratio's distance from 1 and over its last printed digit)\n",
            "| method | RMS ÷ the 4×4's | samples ÷ the 4×4's | spp | pixels unlike the 4×4 |", "|---|---:|---:|---:|---:|"]
     for r in table["rows"]:
         mark = "" if r["ratio_resolved"] else " ?"

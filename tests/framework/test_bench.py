@@ -277,7 +277,8 @@ def test_the_adaptive_ratios_bound_what_the_truths_error_can_move():
         rows = {r["method"]: r for r in table["rows"]}
         moved = abs(rows["adaptive (1, 2)"]["rms_ratio"] - exact["adaptive (1, 2)"]["rms_ratio"])
         assert 0 < moved <= rows["adaptive (1, 2)"]["ratio_bound"] * 1.01  # first order in ε: a hair of slack
-        assert rows["adaptive (1, 2), once"]["rms_ratio"] == 1.0 and rows["adaptive (1, 2), once"]["unlike"] == 0
+        same = rows["adaptive (1, 2), once"]
+        assert same["rms_ratio"] == 1.0 and same["unlike"] == 0 and same["ratio_bound"] == 0 and same["ratio_resolved"]
     assert rows["adaptive (1, 2)"]["unlike"] == 4 * 32 and rows["adaptive (1, 2)"]["samples_ratio"] == 7 / 16
 
 
