@@ -125,7 +125,7 @@ PAIRS_PER_RUN = 3  # the first pairs per method run: the ratios are small, the n
 HALF_WIDTH = 0.05  # an unused feature's ratio is settled when its interval is within ±5 % of its median
 # Pairs added to an unsettled ratio at a time, the most pairs it gets, and the cap on one scene's timing (s): the
 # full bench's and --quick's (whose 60 s budget leaves the features section about 10 s)
-FULL_STOP = {"batch": 9, "max_pairs": 108, "max_seconds": 40.0}
+FULL_STOP = {"batch": 9, "max_pairs": 108, "max_seconds": 20.0}
 QUICK_STOP = {"batch": 6, "max_pairs": 30, "max_seconds": 4.0}
 AGAIN = "as shipped, again"  # the shipped plan against itself: what no feature at all reads as
 
