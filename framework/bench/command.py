@@ -7,13 +7,15 @@ from __future__ import annotations
 
 import argparse
 import os
+import time
+from collections.abc import Callable
 from pathlib import Path
 
 from framework import strict_json
 from framework.bench import feature_cost, method_table, readmes, report
-from framework.bench.sections import sections
 from framework.bench.cases import CASES
 from framework.bench.methods import METHODS, QUICK_METHODS
+from framework.bench.sections import sections
 from framework.errors import TexglError
 
 # (runs, ground-truth samples per axis, methods): the full bench takes under 5 min on 2 cores, --quick under 1
@@ -30,12 +32,22 @@ def run(quick: bool, size: tuple[int, int], backend: str | None, runs: int | Non
     try:
         info = context.gl.info
         load = os.getloadavg()  # before: the figures are read beside the machine's load (it may be shared)
-        return {"device": f"{context.backend}: {info['GL_RENDERER']}", "renderer": info["GL_RENDERER"],
-                "load_average": [round(v, 2) for v in load], "cores": os.cpu_count(),
-                "backend": context.backend, "size": list(size), "runs": runs, "quick": quick,
-                "cases": [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
-                "features": [feature_cost.measure_case(context, c, size, runs) for c in (CASES if quick else feature_cost.feature_cases())],
-                **{s.SECTION: s.run(context, quick, size, runs, ss) for s in sections()}}
+        result = {"device": f"{context.backend}: {info['GL_RENDERER']}", "renderer": info["GL_RENDERER"],
+                  "load_average": [round(v, 2) for v in load], "cores": os.cpu_count(),
+                  "backend": context.backend, "size": list(size), "runs": runs, "quick": quick}
+        measures: dict[str, Callable[[], object]] = {
+            "cases": lambda: [method_table.measure_case(context, c, methods, size, runs, ss) for c in CASES],
+            "features": lambda: [feature_cost.measure_case(context, c, size, runs, quick)
+                                 for c in (CASES[:1] if quick else feature_cost.feature_cases())],
+            **{s.SECTION: (lambda s=s: s.run(context, quick, size, runs, ss)) for s in sections()}}
+        seconds = {}
+        for name, measure in measures.items():  # each section's wall time, to see where a run's time goes
+            t0 = time.perf_counter()
+            result[name] = measure()
+            seconds[name] = round(time.perf_counter() - t0, 1)
+        result["seconds"] = seconds
+        result["load_average_after"] = [round(v, 2) for v in os.getloadavg()]
+        return result
     finally:
         context.release()
 

@@ -226,3 +226,70 @@ def test_the_bootstrap_interval_holds_the_median_and_narrows_with_pairs():
         assert lo <= float(np.median(values)) <= hi
     (lo_few, hi_few), (lo_many, hi_many) = bootstrap_median(few), bootstrap_median(many)
     assert hi_many - lo_many < 0.5 * (hi_few - lo_few) and lo_many < 1.0 < hi_many
+
+
+def test_pairs_go_on_in_batches_until_the_interval_is_within_its_half_width_or_the_cap():
+    """Synthetic timings (no clock read): a steady ratio settles on its first pairs, a noisy one takes batches to
+    the cap of pairs, a key not to settle keeps its first pairs, and a time cap ends the batches early."""
+    from framework.bench.timing import Stopping, pairs_until, ratio
+
+    rng = np.random.default_rng(5)
+    spread = {"steady": 0.01, "noisy": 0.5, "used": 0.5}
+    def pair(key, index):
+        return 1.0, 1.0 + spread[key] * rng.standard_normal()
+    stop = Stopping(first=15, batch=6, max_pairs=45, half_width=0.05)
+    base, ratios = pairs_until(pair, list(spread), {"steady", "noisy"}, stop)
+    assert {k: len(v) for k, v in ratios.items()} == {"steady": 15, "noisy": 45, "used": 15}
+    assert ratio(ratios["steady"]).half_width <= 0.05 < ratio(ratios["noisy"]).half_width
+    assert len(base) == 15 + 45 + 15
+    _, more = pairs_until(lambda k, i: (1.0, 1.0 + 0.1 * rng.standard_normal()), ["a"], {"a"}, stop)
+    assert 15 < len(more["a"]) < 45 and ratio(more["a"]).half_width <= 0.05  # settled by a batch before the cap
+    assert ratio(more["a"][:-6]).half_width > 0.05  # and not before it
+    ticks = iter(range(1000))
+    _, capped = pairs_until(pair, ["noisy"], {"noisy"}, Stopping(15, 6, 45, 0.05, max_seconds=1.5),
+                            clock=lambda: float(next(ticks)))
+    assert len(capped["noisy"]) == 15 + 6  # the clock passed 1.5 s after the first batch of 6
+
+
+@pytest.mark.parametrize("ci, expected", [((0.98, 1.03), "within_noise"), ((1.01, 1.04), "above"),
+                                          ((0.90, 0.97), "below"), ((0.93, 1.08), "unresolved"),
+                                          ((1.06, 1.40), "above"), ((0.97, 1.051), "unresolved")])
+def test_the_verdict_is_read_from_the_interval(ci, expected):
+    assert feature_cost.verdict({"ratio": 1.0, "ci": list(ci)}) == expected
+
+
+def test_the_adaptive_ratios_bound_what_the_truths_error_can_move():
+    """against_uniform on synthetic images: a truth moved by noise of RMS ε moves each error ratio by at most the
+    bound it states; an image equal to the 4×4 has ratio 1 exactly and nothing to resolve."""
+    from autograder.assignments.antialiasing.bench import against_uniform
+
+    rng = np.random.default_rng(3)
+    truth = rng.random((32, 32, 3))
+    uniform = truth + 0.05 * rng.standard_normal(truth.shape)
+    near = uniform.copy()
+    near[:4] += 0.02 * rng.standard_normal(near[:4].shape)
+    images = {"regular 16": (uniform, 16.0), "adaptive (1, 2)": (near, 7.0), "adaptive (1, 2), once": (uniform, 6.0)}
+    exact = {r["method"]: r for r in against_uniform(images, truth, 0.0, (32, 32))["rows"]}
+    for scale in (1e-3, 1e-2):
+        noise = rng.standard_normal(truth.shape)
+        noise *= scale / np.sqrt(np.mean(noise ** 2))
+        table = against_uniform(images, truth + noise, scale, (32, 32))
+        rows = {r["method"]: r for r in table["rows"]}
+        moved = abs(rows["adaptive (1, 2)"]["rms_ratio"] - exact["adaptive (1, 2)"]["rms_ratio"])
+        assert 0 < moved <= rows["adaptive (1, 2)"]["ratio_bound"] * 1.01  # first order in ε: a hair of slack
+        same = rows["adaptive (1, 2), once"]
+        assert same["rms_ratio"] == 1.0 and same["unlike"] == 0 and same["ratio_bound"] == 0 and same["ratio_resolved"]
+    assert rows["adaptive (1, 2)"]["unlike"] == 4 * 32 and rows["adaptive (1, 2)"]["samples_ratio"] == 7 / 16
+
+
+def test_a_textured_planes_truth_is_cached_by_what_it_depends_on(tmp_path, monkeypatch):
+    """The second call reads what the first computed; another size or sample count is another entry."""
+    from framework.bench import analytic, truth
+
+    monkeypatch.setattr(truth, "CACHE", tmp_path)
+    zone = load(CASES[1], (8, 8))
+    first = truth.textured_plane(zone, (8, 8), 2)
+    monkeypatch.setattr(analytic, "textured_plane", lambda *a, **k: pytest.fail("computed again"))
+    again = truth.textured_plane(zone, (8, 8), 2)
+    assert np.array_equal(first[0], again[0]) and first[1] == again[1] and len(list(tmp_path.iterdir())) == 1
+    assert len({truth._digest(zone, (8, 8), 2), truth._digest(zone, (8, 6), 2), truth._digest(zone, (8, 8), 4)}) == 3
