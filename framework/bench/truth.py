@@ -71,7 +71,7 @@ def _digest(scene, size: tuple[int, int], n: int) -> str:
     """Of what a textured plane's truth depends on: the scene as read, its size, n, and the code of analytic.py,
     the oracle's bilinear, the procedural textures and the camera (the seed is analytic.py's default)."""
     from framework import camera
-    from framework.oracles import reconstruction
+    from autograder.assignments.reconstruction import oracle as reconstruction
     from framework.textures import procedural
 
     code = "".join(inspect.getsource(m) for m in (analytic, reconstruction, procedural, camera))

@@ -95,7 +95,7 @@ def test_the_truth_cache_key_holds_what_the_truth_depends_on(monkeypatch):
 
     from framework import camera
     from framework.features.antialiasing import truth
-    from framework.oracles import antialiasing as oracle
+    from autograder.assignments.antialiasing import oracle
 
     scene = load_scene(ROOT / "scenes" / "06_antialiasing" / "checker_plane.toml")
     key = truth._digest(scene, (64, 32), (("box", 0.5),))
