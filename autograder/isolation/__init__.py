@@ -181,6 +181,11 @@ def _env(extra: dict[str, str]) -> dict[str, str]:
     # channel at least). A class's submissions are different GLSL and never hit it; the framework's own
     # programs are kept in the worker instead (Resources' framework_owned).
     env["MESA_SHADER_CACHE_DISABLE"] = "true"
+    # llvmpipe without LLVM's optimisation passes (a Mesa perf flag, active in release builds): a box compiles
+    # every program it runs, each for one 128² render or a few thousand probe inputs, and the passes cost more
+    # than they save: 01–07's graded renders 1.8× faster, compile included, with the same pixels (measured,
+    # benchmarks/bench_grading.py --llvm-opt)
+    env["GALLIVM_PERF"] = os.environ.get("TEXGL_GALLIVM_PERF", "nopt")
     env.update(extra)
     return env
 
