@@ -23,13 +23,16 @@ import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import OpenImageIO as oiio
 
 from framework.colour import linear_to_srgb, srgb_to_linear
 from framework.errors import TexglError
 from framework.textures.limits import size_problem
+
+if TYPE_CHECKING:
+    import OpenImageIO as oiio
 
 # extension -> (OpenImageIO pixel format, channels written, sRGB-encoded by default)
 WRITE_FORMATS = {
@@ -71,6 +74,8 @@ def read_image(path: str | Path) -> np.ndarray:
     path = Path(path).resolve()
     if not path.is_file():
         raise TexglError("no such image file" if not path.exists() else "not a file", file=path)
+    import OpenImageIO as oiio  # here, not at the top: a grading worker that reads no image file skips its 70 ms
+
     hints = oiio.ImageSpec()
     hints.attribute("oiio:UnassociatedAlpha", 1)
     with _native_stderr_kept():
@@ -124,6 +129,8 @@ def write_image(path: str | Path, img: np.ndarray, *, encode_srgb: bool | None =
     if fmt != "float":
         pixels = np.clip(pixels, 0.0, 1.0)
 
+    import OpenImageIO as oiio
+
     spec = oiio.ImageSpec(img.shape[1], img.shape[0], channels, fmt)
     spec.attribute("oiio:ColorSpace", SRGB_TAG if encode else LINEAR_TAG)
     spec.attribute("oiio:UnassociatedAlpha", 1)  # our alpha is straight: don't un-premultiply it
@@ -158,4 +165,6 @@ def _is_srgb(spec: oiio.ImageSpec) -> bool:
         return False
     if "srgb" in tag:
         return True
+    import OpenImageIO as oiio
+
     return spec.format.basetype not in (oiio.FLOAT, oiio.HALF, oiio.DOUBLE)

@@ -13,7 +13,6 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-import OpenImageIO as oiio
 
 from framework.errors import TexglError
 from framework.features.environment.cameras import face_rotation
@@ -51,6 +50,8 @@ def face_directions(face: int, size: int) -> np.ndarray:
 
 def equirectangular_strip(file: str, size: int, where: str) -> np.ndarray:
     """(6·size, size, 4) float32: the equirectangular image `file` seen through each face's texel centres."""
+    import OpenImageIO as oiio  # here: only a scene with an image file needs it (a grading worker's start)
+
     pixels = _read(file, f"{where}.environment")  # linear RGBA, checked (size, format); sRGB files decoded
     with tempfile.TemporaryDirectory(prefix="texgl-env-") as tmp:
         linear = Path(tmp) / "latlong.exr"

@@ -14,7 +14,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import OpenImageIO as oiio
 
 from framework.errors import TexglError
 from framework.colour import srgb_to_linear
@@ -73,6 +72,8 @@ def _read_npy(path: Path) -> np.ndarray:
 def _slices(path: Path) -> list[np.ndarray]:
     """Each slice as (H, W, 4) linear, top row first: every subimage, each of them one slice or (a volumetric
     image) several; each size checked from its header before its pixels are read."""
+    import OpenImageIO as oiio  # here: only a scene with an image file needs it (a grading worker's start)
+
     inp = oiio.ImageInput.open(str(path))
     if inp is None:
         raise TexglError(f"cannot read as an image: {oiio.geterror() or 'unknown format'}", file=path)
