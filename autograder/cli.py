@@ -12,9 +12,10 @@ from framework.hooks import ASSIGNMENTS, SOLUTIONS
 from framework.output_paths import check_output_file, check_output_folder, write_failed
 
 
-def _check_assignment(name: str, where: str = "ASSIGNMENT") -> None:
-    from autograder.plugin import TESTS
+TESTS = Path(__file__).resolve().parent / "tests"  # autograder.plugin's TESTS, without importing pytest
 
+
+def _check_assignment(name: str, where: str = "ASSIGNMENT") -> None:
     known = sorted(p.name for p in TESTS.iterdir() if p.is_dir() and not p.name.startswith(("_", ".")))
     if name not in known:
         raise TexglError(f'no assignment "{name}"{did_you_mean(name, known)}; there are: {", ".join(known)}',
@@ -28,13 +29,9 @@ def _shown(folder: Path) -> str:
 
 
 def grade_command(args: argparse.Namespace) -> int:
-    from autograder import classroom
-    from autograder.grade import grade, table
-    from autograder.report import write_html, write_junit, write_results
-    from autograder.sandbox import WorkerError
-    from autograder.submission import SubmissionError, read_submission
-
     from autograder.isolation import IsolationError, choose
+    from autograder.sandbox import Sandbox, WorkerError
+    from autograder.submission import SubmissionError, read_submission
 
     _check_assignment(args.assignment)
     try:
@@ -47,22 +44,30 @@ def grade_command(args: argparse.Namespace) -> int:
             read_submission(submission, args.assignment)
         except SubmissionError as error:
             raise TexglError(str(error), where="--submission") from None
-    outputs = [(flag, Path(path), writer) for flag, path, writer in (
-        ("--results", args.results, write_results), ("--junit", args.junit, write_junit),
-        ("--report", args.report, write_html), ("--classroom-output", args.classroom_output, classroom.append_output))
-        if path]
-    for flag, path, _ in outputs:
+    outputs = [(flag, Path(path)) for flag, path in (("--results", args.results), ("--junit", args.junit),
+                                                      ("--report", args.report),
+                                                      ("--classroom-output", args.classroom_output)) if path]
+    for flag, path in outputs:
         check_output_file(path, flag)
     artifacts = Path(args.artifacts) if args.artifacts else Path("out/grade")
     check_output_folder(artifacts, "--artifacts")
     print(f"grading {_shown(submission)} (--submission)" if submission is not None
           else f"grading {_shown(ASSIGNMENTS / args.assignment)} (your hooks)")
     try:
-        result = grade(args.assignment, submission, hidden=args.hidden, artifacts=artifacts)
+        with Sandbox() as sandbox:
+            sandbox.spawn()  # the GL worker starts while pytest is imported: the grader's start overlaps its own
+            from autograder import classroom
+            from autograder.grade import grade, table
+            from autograder.report import write_html, write_junit, write_results
+
+            result = grade(args.assignment, submission, hidden=args.hidden, sandbox=sandbox, artifacts=artifacts)
     except WorkerError as error:
         raise TexglError(f"the grading worker failed: {error}") from None
     print(table(result))
-    for flag, path, writer in outputs:
+    writers = {"--results": write_results, "--junit": write_junit, "--report": write_html,
+               "--classroom-output": classroom.append_output}
+    for flag, path in outputs:
+        writer = writers[flag]
         try:
             writer(result, path)
         except OSError as error:

@@ -14,7 +14,7 @@ import pytest
 from autograder.isolation import grader
 from autograder.plugin import GRADING, TESTS, Grading, Outcome
 from autograder.names import shown
-from autograder.sandbox import Sandbox
+from autograder.sandbox import Sandbox, WorkerError
 from autograder.status import Status, of_grading
 from autograder.submission import expected_files
 
@@ -61,6 +61,7 @@ class _Attach:
     def __init__(self, grading: Grading) -> None:
         self.grading = grading
         self.collected = 0
+        self.collected_at = 0.0
 
     @pytest.hookimpl(tryfirst=True)
     def pytest_configure(self, config):
@@ -68,6 +69,7 @@ class _Attach:
 
     def pytest_collection_finish(self, session):
         self.collected = len(session.items)  # a result with fewer outcomes is not final (interrupted, crashed)
+        self.collected_at = time.perf_counter()  # benchmarks: pytest's own start and collection
 
 
 def _status(assignment: str, folder: Path | None, sb: Sandbox | None, attach: _Attach, outcomes: list[Outcome],
@@ -93,6 +95,14 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
     folder = TESTS / assignment
     hidden_file = folder / "test_hidden.py"
     paths = [str(folder / "test_public.py")] + ([str(hidden_file)] if hidden and hidden_file.is_file() else [])
+    own = sandbox is None
+    started = sandbox.started if sandbox is not None else 0  # GL workers it had started before this grading
+    if own:  # its GL worker starts now, while pytest starts and collects; a Sandbox that cannot be made here is
+        try:  # made by the first test instead, which then reports why
+            sandbox = Sandbox()
+            sandbox.spawn()
+        except WorkerError:
+            sandbox = None
     grading = Grading(submission, sandbox=sandbox, artifacts=artifacts, files=files)
     args = [*paths, "-p", "autograder.plugin", "-p", "autograder.recording", "-p", "no:cacheprovider", "--import-mode=importlib",
             "-c", str(TESTS / "pytest.ini"), "--rootdir", str(TESTS), "-q", "--no-header", "-p", "no:randomly"]
@@ -102,12 +112,19 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
         code = pytest.main(args, plugins=[attach])
     grading.close()
     sb = grading._sandbox
+    if own and sandbox is not None:
+        sandbox.close()
     if sb is not None and sb.ready:
+        if sb.started > started and "waited_s" in sb.ready:  # a worker spawned for it: what the grader waited
+            grading.timings.setdefault("start", sb.ready["waited_s"])
+            grading.timings["worker_ready"] = sb.ready["start_s"]  # spawned to ready: bwrap, Python, imports, context
         grading.timings.setdefault("worker_import", sb.ready.get("import_s", 0.0))
         grading.timings.setdefault("worker_context", sb.ready.get("context_s", 0.0))
         grading.timings["compile"] = sb.compile_s
         for kind, kb in sb.peak_kb.items():  # MB, the workers' own account (benchmarks)
             grading.timings[f"{kind}_worker_mb"] = kb / 1024
+    if attach.collected_at:
+        grading.timings["collect"] = attach.collected_at - t0
     outcomes = sorted(grading.outcomes.values(), key=lambda o: o.nodeid)
     if code not in (0, 1) and not outcomes:  # collection or usage error: show pytest's words
         raise RuntimeError(f"pytest could not run the tests of {assignment} (exit {code}):\n{buf.getvalue()[-3000:]}")

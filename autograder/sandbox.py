@@ -77,9 +77,11 @@ class Sandbox:
         self._gl: Channel | None = None
         self._py: Channel | None = None
         self._py_loaded = False
+        self._spawned: float | None = None  # when spawn() started a GL worker whose ready message is not read yet
         self._run_end = time.monotonic() + run_timeout
         self.uids: set[int] = set()  # the UIDs its boxes ran as (fresh ones when the grader is root)
         self.peak_kb: dict[str, int] = {}  # each kind of worker's own account of its peak RSS (benchmarks only)
+        self.requests: list[tuple[str, float, int]] = []  # (what, the worker's seconds, programs compiled): benchmarks
 
     # processes
     @property
@@ -87,11 +89,14 @@ class Sandbox:
         """The GL worker's process (None when it is not running)."""
         return self._gl.proc if self._gl is not None else None
 
-    def _start(self, kind: str) -> Channel:
+    def _spawn(self, kind: str) -> Channel:
         box = make_box(self.level, kind)
         if box.uid is not None:
             self.uids.add(box.uid)
-        channel = Channel(box)
+        return Channel(box)
+
+    def _ready(self, channel: Channel, kind: str) -> Channel:
+        """The worker's ready message, or WorkerError (the channel closed)."""
         deadline = time.monotonic() + START_TIMEOUT
         try:
             ready, _ = channel.receive(deadline, f"the {kind} worker's start", f"{START_TIMEOUT:g} s")
@@ -106,17 +111,31 @@ class Sandbox:
             self.started += 1
         return channel
 
-    def start(self) -> None:
-        """(Re)start the GL worker and give it the current submission."""
+    def spawn(self) -> None:
+        """Start the GL worker's process and return at once: its imports and GL context (0.4–0.9 s) then overlap
+        the grader's own start (pytest's imports and collection); the first request waits for it to be ready."""
         if self._gl is not None:
             self._gl.close()
-        t0 = time.perf_counter()
-        self._gl = self._start("gl")
-        self.ready["start_s"] = time.perf_counter() - t0
-        if self.submission is not None:
-            self._ask(self._gl, self._load_message(), {}, "load")
+        self._spawned = time.perf_counter()
+        self._gl = self._spawn("gl")
+
+    def _await_gl(self) -> None:
+        if self._spawned is not None:
+            t, self._spawned = self._spawned, None
+            waited = time.perf_counter()
+            self._gl = self._ready(self._gl, "gl")
+            self.ready["start_s"] = time.perf_counter() - t
+            self.ready["waited_s"] = time.perf_counter() - waited  # what the grader did not overlap
+            if self.submission is not None:
+                self._ask(self._gl, self._load_message(), {}, "load")
+
+    def start(self) -> None:
+        """(Re)start the GL worker and give it the current submission."""
+        self.spawn()
+        self._await_gl()
 
     def _gl_channel(self) -> Channel:
+        self._await_gl()
         if self._gl is None or not self._gl.alive:
             self.start()
         return self._gl
@@ -125,7 +144,7 @@ class Sandbox:
         if self._py is None or not self._py.alive:
             if self._py is not None:
                 self._py.close()
-            self._py = self._start("py")
+            self._py = self._ready(self._spawn("py"), "py")
             self._py_loaded = False
         if not self._py_loaded:
             self._ask(self._py, {"op": "load", "files": self.submission.files if self.submission else {}}, {}, "load")
@@ -136,7 +155,7 @@ class Sandbox:
         for channel in (self._gl, self._py):
             if channel is not None:
                 channel.close()
-        self._gl = self._py = None
+        self._gl = self._py = self._spawned = None
 
     def __enter__(self) -> "Sandbox":
         return self
@@ -163,21 +182,24 @@ class Sandbox:
                 channel.send(*self._forward(answer, out), deadline, what)
                 continue
             break
-        self._account(channel.box.kind, answer)
+        self._account(channel.box.kind, answer, what)
         if answer.get("ok") is not True:
             file = answer.get("file")
             file = file if isinstance(file, str) and 0 < len(file) <= 100 and "/" not in file else None  # a name
             raise HookError(str(answer.get("error", "unknown error"))[:4000], str(answer.get("kind", ""))[:100], file)
         return answer, out
 
-    def _account(self, kind: str, answer: dict) -> None:
+    def _account(self, kind: str, answer: dict, what: str) -> None:
         """The worker's own figures (benchmarks only), taken only where they are plausible: a box controls
         every byte of its answer, and a forged 10**400 would crash the arithmetic made with it."""
         kb, compiled, seconds = answer.get("maxrss_kb"), answer.get("compiled"), answer.get("seconds")
         if _count(kb, MAX_RSS_KB):
             self.peak_kb[kind] = max(self.peak_kb.get(kind, 0), kb)
-        if _count(compiled, 1 << 20) and compiled > 0 and isinstance(seconds, float) and 0 <= seconds <= REQUEST_LIMIT:
-            self.compile_s += seconds  # requests that compiled a program: compile + first draw
+        if isinstance(seconds, float) and 0 <= seconds <= REQUEST_LIMIT:
+            programs = compiled if _count(compiled, 1 << 20) else 0
+            self.requests.append((what, seconds, programs))
+            if programs > 0:
+                self.compile_s += seconds  # requests that compiled a program: compile + first draw
 
     def _forward(self, need: dict, arrays: dict) -> tuple[dict, dict]:
         """The GL worker's request for a numpy hook, run by the numpy runner; the answer it gets back."""
@@ -205,7 +227,7 @@ class Sandbox:
         if self._py is not None:
             self._py.close()
             self._py = None
-        if self._gl is not None and self._gl.alive:
+        if self._gl is not None and self._spawned is None and self._gl.alive:  # a spawned one gets it once ready
             self._ask(self._gl, self._load_message(), {}, "load")
 
     def _load_message(self) -> dict:

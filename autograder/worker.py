@@ -147,4 +147,6 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    code = main()
+    sys.stderr.flush()
+    os._exit(code)  # no teardown of the GL context and the interpreter (0.2–0.4 s): the answers are written, unbuffered
