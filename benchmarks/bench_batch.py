@@ -10,7 +10,8 @@ otherwise measure its own hits). Goal (issue 23): ≥ 90 submissions a minute fo
 machine, ≥ 60 under load 3, each worker under 500 MB. The load average is printed beside the figures (before
 and after): the machine may be shared.
 
-    python benchmarks/bench_batch.py [--count 60] [--jobs 2] [--assignment 01_mapping] [--json]
+    python benchmarks/bench_batch.py [--count 60] [--jobs 2] [--assignment 01_mapping] [--executor local|dask|both]
+                                     [--against CHECKOUT] [--repeat 1] [--json]
 """
 
 from __future__ import annotations
@@ -74,28 +75,19 @@ def make_class(root: Path, assignment: str, count: int) -> dict[str, int]:
     return made
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--count", type=int, default=60)
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--assignment", default="01_mapping", choices=sorted(FILE))
-    ap.add_argument("--json", action="store_true")
-    a = ap.parse_args()
-    with tempfile.TemporaryDirectory() as tmp:
-        classroom, out = Path(tmp) / "class", Path(tmp) / "out"
-        classroom.mkdir()
-        made = make_class(classroom, a.assignment, a.count)
-        load_before = os.getloadavg()
-        t = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "framework.cli", "grade-batch", str(classroom), "--assignment",
-                        a.assignment, "--out", str(out), "-j", str(a.jobs)], check=True, cwd=ROOT,
-                       env={**os.environ, "PYTHONPATH": str(ROOT)}, stdout=subprocess.DEVNULL)
-        wall = time.perf_counter() - t
-        records = [json.loads(p.read_text()) for p in (out / "students").glob("*/record.json")]
+def run_batch(classroom: Path, out: Path, assignment: str, jobs: int, executor: str, root: Path) -> dict:
+    """One `texgl grade-batch` of `classroom` by the code in `root` (this checkout or another), timed."""
+    load_before = os.getloadavg()
+    t = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "framework.cli", "grade-batch", str(classroom), "--assignment",
+                    assignment, "--out", str(out), "-j", str(jobs), "--executor", executor], check=True, cwd=root,
+                   env={**os.environ, "PYTHONPATH": str(root)}, stdout=subprocess.DEVNULL)
+    wall = time.perf_counter() - t
+    records = [json.loads(p.read_text()) for p in (out / "students").glob("*/record.json")]
     graded = [r for r in records if r["status"] == "graded"]
-    result = {
-        "assignment": a.assignment, "submissions": len(records), "kinds": made, "jobs": a.jobs,
-        "error_rows": len(records) - len(graded), "wall_s": round(wall, 2),
+    return {
+        "assignment": assignment, "submissions": len(records), "jobs": jobs, "executor": executor,
+        "code": str(root), "error_rows": len(records) - len(graded), "wall_s": round(wall, 2),
         "per_minute": round(60 * len(records) / wall, 1),
         "peak_mb": {"batch_worker": round(max(r["batch_worker_mb"] for r in records), 1),
                     "gl_worker": round(max(r["timings"].get("gl_worker_mb", 0) for r in graded), 1),
@@ -105,16 +97,52 @@ def main() -> None:
         "load_average": {"before": [round(v, 2) for v in load_before], "after": [round(v, 2) for v in os.getloadavg()],
                          "cores": os.cpu_count()},
     }
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--count", type=int, default=60)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--assignment", default="01_mapping", choices=sorted(FILE))
+    ap.add_argument("--executor", default="local", help="local, dask, or both (interleaved, one class)")
+    ap.add_argument("--against", metavar="CHECKOUT", type=Path,
+                    help="another checkout of texgl (a clone of main): the same class graded by its code too, "
+                         "interleaved, for ratios measured in the same period")
+    ap.add_argument("--repeat", type=int, default=1, help="rounds, each variant once a round (ABBA order)")
+    ap.add_argument("--json", action="store_true")
+    a = ap.parse_args()
+    executors = ["local", "dask"] if a.executor == "both" else [a.executor]
+    roots = [("this", ROOT)] + ([("against", a.against.resolve())] if a.against else [])
+    variants = [(label, root, ex) for ex in executors for label, root in roots]
+    results: dict[tuple[str, str], list[dict]] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        classroom = Path(tmp) / "class"
+        classroom.mkdir()
+        made = make_class(classroom, a.assignment, a.count)
+        print(f"class: {a.count} distinct submissions of {a.assignment} ({made}); -j {a.jobs}")
+        for k in range(a.repeat):
+            for n, (label, root, ex) in enumerate(variants if k % 2 == 0 else variants[::-1]):
+                r = run_batch(classroom, Path(tmp) / f"out{k}-{n}", a.assignment, a.jobs, ex, root)
+                results.setdefault((label, ex), []).append(r)
+                if a.json:
+                    print(json.dumps({**r, "kinds": made, "label": label}, indent=1))
+                    continue
+                load = r["load_average"]
+                print(f"{label:7} {ex:5}: {r['submissions']} submissions ({r['error_rows']} error rows) in "
+                      f"{r['wall_s']} s, {r['per_minute']} per minute; load average "
+                      f"{' '.join(map(str, load['before']))} before, {' '.join(map(str, load['after']))} after, "
+                      f"{load['cores']} cores")
+                print(f"        peak MB: {r['peak_mb']}; mean per graded submission (s): "
+                      + ", ".join(f"{p} {v}" for p, v in r["mean_s"].items())
+                      + f"; whole unit {r['mean_submission_s']}")
     if a.json:
-        print(json.dumps(result, indent=1))
         return
-    print(f"{result['submissions']} submissions ({result['error_rows']} error rows) of {a.assignment}, -j {a.jobs}: "
-          f"{result['wall_s']} s, {result['per_minute']} per minute (goal ≥ 90 quiet, ≥ 60 under load 3); load "
-          f"average {' '.join(map(str, result['load_average']['before']))} before, "
-          f"{' '.join(map(str, result['load_average']['after']))} after, {result['load_average']['cores']} cores")
-    print(f"peak MB: {result['peak_mb']} (goal: each worker < 500)")
-    print("mean per graded submission (s): " + ", ".join(f"{k} {v}" for k, v in result["mean_s"].items())
-          + f"; whole unit {result['mean_submission_s']}")
+    base = statistics.median(r["wall_s"] for r in results[(variants[0][0], variants[0][2])])
+    print(f"\nmedian wall, and its ratio to {variants[0][0]} {variants[0][2]} (goals: ≥ 90 a minute quiet, ≥ 60 "
+          "under load 3; dask within 1.2× of local)")
+    for label, _, ex in variants:
+        wall = statistics.median(r["wall_s"] for r in results[(label, ex)])
+        print(f"{label:7} {ex:5} {wall:7.2f} s  {60 * a.count / wall:6.1f} a minute  ({wall / base:.2f}x)")
 
 
 if __name__ == "__main__":

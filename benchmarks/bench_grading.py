@@ -47,33 +47,88 @@ def distinct_copy(source: Path, into: Path, run: str) -> Path:
 
 
 def child(assignment: str, submission: str, run: str) -> None:
-    t_imports = time.perf_counter()
+    """One cold grading, in the order `texgl grade` takes (autograder/cli.py): where the code has Sandbox.spawn,
+    the GL worker is spawned before pytest is imported. Prints its split as JSON."""
+    stamps = {}
+    t = time.perf_counter()
+    import numpy  # noqa: F401 - each of the grader's heavy imports, timed in the order the grader makes them
+
+    stamps["numpy"] = time.perf_counter() - t
+    t = time.perf_counter()
+    from autograder.sandbox import Sandbox
+
+    stamps["sandbox_module"] = time.perf_counter() - t
+    t_spawn = time.perf_counter()
+    sandbox = Sandbox()
+    if hasattr(sandbox, "spawn"):
+        sandbox.spawn()
+    stamps["spawn"] = time.perf_counter() - t_spawn
+    for name, module in (("pytest", "pytest"), ("OpenImageIO", "OpenImageIO"), ("grader_modules", "autograder.grade"),
+                         ("report_module", "autograder.report")):
+        t = time.perf_counter()
+        __import__(module)
+        stamps[name] = time.perf_counter() - t
     from autograder.grade import grade
     from autograder.report import write_html, write_junit, write_results
 
-    t_ready = time.perf_counter()
     source = ROOT / ("solutions" if submission == "solutions" else "assignments") / assignment
     with tempfile.TemporaryDirectory() as tmp:
         sub = distinct_copy(source, Path(tmp) / "submission", run)
-        result = grade(assignment, sub, hidden=True, artifacts=Path(tmp))
+        result = grade(assignment, sub, hidden=True, sandbox=sandbox, artifacts=Path(tmp))
+        t = time.perf_counter()
+        sandbox.close()
+        stamps["close"] = time.perf_counter() - t
         t_report = time.perf_counter()
         write_results(result, Path(tmp) / "results.json")
         write_junit(result, Path(tmp) / "junit.xml")
         write_html(result, Path(tmp) / "report.html")
         report_s = time.perf_counter() - t_report
     t = result.timings
+    requests = getattr(sandbox, "requests", [])  # (what, seconds, programs): the worker's own account
+    compiling = [(w, s, c) for w, s, c in requests if c]
     self_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     child_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    ready = sandbox.ready
     print(json.dumps({
         "assignment": assignment, "submission": submission, "tests": len(result.outcomes),
-        "percent": result.percent, "imports_s": t_ready - t_imports,
-        "worker_start_s": t.get("start", 0.0), "worker_import_s": t.get("worker_import", 0.0),
-        "context_s": t.get("worker_context", 0.0), "compile_s": t.get("compile", 0.0), "probe_s": t.get("probe", 0.0), "render_s": t.get("render", 0.0),
+        "percent": result.percent, **{f"{k}_s": v for k, v in stamps.items()},
+        "collect_s": t.get("collect", 0.0), "waited_s": t.get("start", 0.0),
+        "worker_ready_s": ready.get("start_s", 0.0), "worker_import_s": ready.get("import_s", 0.0),
+        "context_s": ready.get("context_s", 0.0), "compile_s": t.get("compile", 0.0),
+        "programs": sum(c for *_, c in compiling),
+        "probe_programs": sum(c for w, _, c in compiling if w.startswith("probe")),
+        "render_programs": sum(c for w, _, c in compiling if w.startswith("render")),
+        "probe_s": t.get("probe", 0.0), "render_s": t.get("render", 0.0),
         "compare_s": t.get("compare", 0.0), "grade_s": result.seconds, "report_s": report_s,
         "total_in_process_s": time.perf_counter() - T_PROCESS, "self_mb": self_kb / 1024,
         # the largest worker: its own ru_maxrss (a box's worker is no child of ours under bwrap), or our children's
         "worker_mb": max(t.get("gl_worker_mb", 0.0), t.get("py_worker_mb", 0.0), child_kb / 1024),
     }))
+
+
+def _columns(r: dict, wall: float) -> str:
+    imports = r["numpy_s"] + r["sandbox_module_s"] + r["pytest_s"] + r["OpenImageIO_s"] + r["grader_modules_s"]
+    python = wall - r["total_in_process_s"]  # the interpreter's start and site, before the script's first line
+    steady = r["probe_s"] + r["render_s"] - r["compile_s"]
+    return (f"{wall:6.2f} {python:6.2f} {imports:7.2f} {r['pytest_s']:6.2f} {r['OpenImageIO_s']:5.2f} "
+            f"{r['spawn_s']:5.2f} {r['collect_s']:7.2f} {r['waited_s']:6.2f} {r['worker_ready_s']:7.2f} "
+            f"{r['worker_import_s']:5.2f} {r['context_s']:4.2f} {r['compile_s']:7.2f} "
+            f"{r['probe_programs']:>2}+{r['render_programs']:<2} {steady:6.2f} {r['compare_s']:7.2f} "
+            f"{r['close_s']:5.2f} {r['report_s']:6.2f} {r['self_mb']:5.0f} {r['worker_mb']:6.0f} {r['percent']:5.1f}")
+
+
+HEADER = (f"{'wall':>6} {'python':>6} {'imports':>7} {'pytest':>6} {'OIIO':>5} {'spawn':>5} {'collect':>7} "
+          f"{'waited':>6} {'w.ready':>7} {'w.imp':>5} {'ctx':>4} {'compile':>7} {'progs':>5} {'steady':>6} "
+          f"{'compare':>7} {'close':>5} {'report':>6} {'MB':>5} {'w.MB':>6} {'%':>5}")
+LEGEND = """wall: cold process to reports written; python: the interpreter's own start; imports: the grader's (numpy,
+the sandbox module, pytest, OpenImageIO, the grading modules; pytest and OIIO also shown alone); spawn: the box
+started (the GL worker spawned, not waited for, where the code has Sandbox.spawn); collect: grade() to pytest's
+collection done (its configuration, plugins and the test modules' imports); waited: the grader waiting for the GL
+worker to be ready; w.ready: the GL worker's spawn to ready (bwrap, its Python, w.imp its imports, ctx its EGL
+context); compile: the worker's requests that compiled programs (GLSL to llvmpipe machine code, first draw
+included), progs: programs compiled for probes + renders; steady: the other probe and render requests; compare:
+OpenImageIO + FLIP + the judge's verdicts; close: the workers' exit; report: results.json + JUnit + HTML; MB: the
+grader's peak RSS, w.MB the largest worker's; %: the score (the solutions must have 100)"""
 
 
 def main() -> int:
@@ -82,6 +137,9 @@ def main() -> int:
     ap.add_argument("--submission", choices=("solutions", "stubs"), default="solutions")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--levels", default="none,bwrap", help="isolation levels to compare (the first is the base)")
+    ap.add_argument("--against", metavar="CHECKOUT", type=Path,
+                    help="another checkout of texgl (a clone of main) graded the same way, interleaved run by run: "
+                         "its figures and the ratios to it, measured in the same period")
     ap.add_argument("--mesa-cache", choices=("home", "off"), default="home",
                     help="unboxed runs: the grader's home cache (as a grader runs), or none (boxes never have one)")
     ap.add_argument("--child", metavar="RUN", help=argparse.SUPPRESS)
@@ -94,40 +152,35 @@ def main() -> int:
     print(f"load average {' '.join(f'{v:.2f}' for v in os.getloadavg())} on {os.cpu_count()} cores; Mesa shader "
           f"cache: none in boxes, unboxed {'the grader home' if args.mesa_cache == 'home' else 'none'}; "
           f"a distinct submission per run")
-    levels = args.levels.split(",")
-    print(f"{'assignment':18} {'level':12} {'wall':>6} {'start':>6} {'w.start':>7} {'ctx':>5} {'compile':>7} "
-          f"{'probe':>6} {'render':>6} {'compare':>7} {'report':>6} {'self MB':>7} {'worker MB':>9}")
-    walls: dict[tuple[str, str], list[float]] = {}
+    roots = [("this", ROOT)] + ([("against", args.against.resolve())] if args.against else [])
+    variants = [(label, root, level) for level in args.levels.split(",") for label, root in roots]
+    print(f"{'assignment':18} {'code':7} {'level':6} {HEADER} {'load':>5}")
+    walls: dict[tuple[str, str, str], list[float]] = {}
     stamp = f"{os.getpid()}-{time.time_ns()}"
     for a in args.assignments:
         for k in range(args.repeat):
-            for level in levels:
+            for label, root, level in (variants if k % 2 == 0 else variants[::-1]):  # ABBA: drift falls on both
                 t0 = time.perf_counter()
-                out = subprocess.run([sys.executable, __file__, a, "--child", f"{stamp}-{k}-{level}",
-                                      "--submission", args.submission], capture_output=True, text=True, cwd=ROOT,
-                                     env={**environ, **cache, "PYTHONPATH": str(ROOT), "TEXGL_SANDBOX_LEVEL": level})
+                out = subprocess.run([sys.executable, __file__, a, "--child", f"{stamp}-{k}-{level}-{label}",
+                                      "--submission", args.submission], capture_output=True, text=True, cwd=root,
+                                     env={**environ, **cache, "PYTHONPATH": str(root), "TEXGL_SANDBOX_LEVEL": level})
                 wall = time.perf_counter() - t0
                 if out.returncode != 0:
                     print(out.stderr[-2000:])
                     return 1
                 r = json.loads(out.stdout.strip().splitlines()[-1])
-                walls.setdefault((a, level), []).append(wall)
-                start = wall - r["grade_s"] - r["report_s"]  # interpreter + imports + pytest's own start
-                print(f"{a:18} {level:12} {wall:6.2f} {start:6.2f} {r['worker_start_s']:7.2f} {r['context_s']:5.2f} "
-                      f"{r['compile_s']:7.2f} {r['probe_s'] + r['render_s'] - r['compile_s']:6.2f} "
-                      f"{r['render_s']:6.2f} {r['compare_s']:7.2f} {r['report_s']:6.2f} "
-                      f"{r['self_mb']:7.0f} {r['worker_mb']:9.0f}")
+                walls.setdefault((a, label, level), []).append(wall)
+                print(f"{a:18} {label:7} {level:6} {_columns(r, wall)} {os.getloadavg()[0]:5.2f}")
+    base_label, _, base_level = variants[0]
     for name, stat in (("median", statistics.median), ("best", min)):  # best of N: the least disturbed by load
-        print(f"\n{name} wall, and its ratio to level {levels[0]}")
+        print(f"\n{name} wall, and its ratio to {base_label} {base_level}")
         for a in args.assignments:
-            base = stat(walls[(a, levels[0])])
-            print(f"{a:18} " + "  ".join(f"{lv} {stat(walls[(a, lv)]):.2f} s ({stat(walls[(a, lv)]) / base:.2f}x)"
-                                          for lv in levels))
+            base = stat(walls[(a, base_label, base_level)])
+            print(f"{a:18} " + "  ".join(f"{label} {level} {stat(walls[(a, label, level)]):.2f} s "
+                                          f"({stat(walls[(a, label, level)]) / base:.2f}x)"
+                                          for label, _, level in variants))
     print(f"load average {' '.join(f'{v:.2f}' for v in os.getloadavg())} at the end")
-    print("wall: cold process to reports written; start: interpreter, imports, pytest; w.start: worker process "
-          "(its imports + ctx, its GL context); compile: worker requests that compiled a program (compile + first "
-          "draw); probe: the other probe and render requests (steady); render: all 128² renders (with their "
-          "compiles); compare: OpenImageIO compare + FLIP + verdicts; report: results.json + JUnit + HTML")
+    print(LEGEND)
     return 0
 
 
