@@ -105,14 +105,15 @@ def write_junit(result: GradeResult, path: Path) -> None:
     write_atomic(path, ET.tostring(root, encoding="utf-8", xml_declaration=True))
 
 
-def _png_uri(pixels: np.ndarray, scale: int = 2) -> str:
-    """sRGB-encoded 8-bit PNG as a data: URI, nearest-upscaled so texels stay visible."""
+def _png_uri(pixels: np.ndarray) -> str:
+    """sRGB-encoded 8-bit PNG as a data: URI, at the render's own size: the page shows it at SCALE×, nearest
+    (CSS image-rendering: pixelated), so texels stay visible (encoding it upscaled cost 4× the time: 0.65 s of
+    an 01 report)."""
     import OpenImageIO as oiio
 
     from framework.colour import linear_to_srgb
 
     rgb = np.clip(linear_to_srgb(np.clip(np.nan_to_num(pixels[..., :3]), 0, 1)), 0, 1)
-    rgb = np.repeat(np.repeat(rgb, scale, 0), scale, 1)
     img = (rgb * 255 + 0.5).astype(np.uint8)
     import tempfile
 
@@ -122,6 +123,7 @@ def _png_uri(pixels: np.ndarray, scale: int = 2) -> str:
     return "data:image/png;base64," + base64.b64encode(data).decode()
 
 
+SCALE = 2  # the images' display size, in screen pixels per rendered pixel
 CSS = """
 body{font:14px/1.4 system-ui,sans-serif;margin:1.5em;background:#fafafa;color:#222}
 h1{font-size:20px}.score{font-size:28px;font-weight:600}
@@ -161,6 +163,8 @@ def write_html(result: GradeResult, path: Path) -> None:
             parts.append(f"<pre>{html.escape(o.message)}</pre>")
         for img in o.images:
             s, r, d = _png_uri(img.student), _png_uri(img.reference), _png_uri(img.diff)
+            h, w = img.student.shape[:2]
+            size = f"width='{SCALE * w}' height='{SCALE * h}'"
             c = img.comparison
             rows = "".join(f"<tr><td>{k}</td><td>{v}</td></tr>" for k, v in (
                 ("verdict", "pass" if c.passed else "FAIL"), ("mean", f"{c.meanerror:.4g}"),
@@ -169,10 +173,10 @@ def write_html(result: GradeResult, path: Path) -> None:
                 ("fail thr.", f"{c.rule.failthresh:g}"), ("hard fail", f"{c.rule.hardfail:g}"),
                 ("FLIP mean", "n/a" if c.flip_mean is None else f"{c.flip_mean:.4g}"),
                 ("PSNR", f"{c.psnr:.3g}")))
-            parts.append(f"<div class='images'><figure><div class='swap'><img src='{s}' alt='student'>"
-                         f"<img class='alt' src='{r}' alt='reference'></div>student (hover: reference)</figure>"
-                         f"<figure><img src='{r}' alt='reference'>reference</figure>"
-                         f"<figure><img src='{d}' alt='diff'>|diff| ×16</figure>"
+            parts.append(f"<div class='images'><figure><div class='swap'><img src='{s}' {size} alt='student'>"
+                         f"<img class='alt' src='{r}' {size} alt='reference'></div>student (hover: reference)"
+                         f"</figure><figure><img src='{r}' {size} alt='reference'>reference</figure>"
+                         f"<figure><img src='{d}' {size} alt='diff'>|diff| ×16</figure>"
                          f"<figure><table class='m'>{rows}</table>{html.escape(img.name)}</figure></div>")
         parts.append("</div>")
     parts.append("</body></html>")

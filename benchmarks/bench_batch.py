@@ -34,7 +34,7 @@ sys.path.insert(0, str(ROOT))
 from framework.hooks import ASSIGNMENTS, SOLUTIONS  # noqa: E402
 from tests.autograder.test_autograder_mutants import FILE, MUTANTS  # noqa: E402
 
-PARTS = ("start", "worker_context", "compile", "probe", "render", "compare", "report")
+PARTS = ("start", "collect", "worker_context", "compile", "probe", "render", "compare", "report")
 
 
 def _kinds(assignment: str) -> list:
@@ -79,10 +79,13 @@ def run_batch(classroom: Path, out: Path, assignment: str, jobs: int, executor: 
     """One `texgl grade-batch` of `classroom` by the code in `root` (this checkout or another), timed."""
     load_before = os.getloadavg()
     t = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "framework.cli", "grade-batch", str(classroom), "--assignment",
-                    assignment, "--out", str(out), "-j", str(jobs), "--executor", executor], check=True, cwd=root,
-                   env={**os.environ, "PYTHONPATH": str(root)}, stdout=subprocess.DEVNULL)
+    done = subprocess.run([sys.executable, "-m", "framework.cli", "grade-batch", str(classroom), "--assignment",
+                           assignment, "--out", str(out), "-j", str(jobs), "--executor", executor], cwd=root,
+                          env={**os.environ, "PYTHONPATH": str(root)}, stdout=subprocess.DEVNULL,
+                          stderr=subprocess.PIPE, text=True)  # the progress bar and Dask's log: shown on failure
     wall = time.perf_counter() - t
+    if done.returncode != 0:
+        raise SystemExit(f"grade-batch ({executor}, {root}) exited {done.returncode}:\n{done.stderr[-3000:]}")
     records = [json.loads(p.read_text()) for p in (out / "students").glob("*/record.json")]
     graded = [r for r in records if r["status"] == "graded"]
     return {
