@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -78,12 +79,15 @@ def make_class(root: Path, assignment: str, count: int) -> dict[str, int]:
 def run_batch(classroom: Path, out: Path, assignment: str, jobs: int, executor: str, root: Path) -> dict:
     """One `texgl grade-batch` of `classroom` by the code in `root` (this checkout or another), timed."""
     load_before = os.getloadavg()
+    cpu_before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     done = subprocess.run([sys.executable, "-m", "framework.cli", "grade-batch", str(classroom), "--assignment",
                            assignment, "--out", str(out), "-j", str(jobs), "--executor", executor], cwd=root,
                           env={**os.environ, "PYTHONPATH": str(root)}, stdout=subprocess.DEVNULL,
                           stderr=subprocess.PIPE, text=True)  # the progress bar and Dask's log: shown on failure
     wall = time.perf_counter() - t
+    cpu_after = resource.getrusage(resource.RUSAGE_CHILDREN)  # the batch, its workers and their boxes (all reaped)
+    cpu = (cpu_after.ru_utime - cpu_before.ru_utime) + (cpu_after.ru_stime - cpu_before.ru_stime)
     if done.returncode != 0:
         raise SystemExit(f"grade-batch ({executor}, {root}) exited {done.returncode}:\n{done.stderr[-3000:]}")
     records = [json.loads(p.read_text()) for p in (out / "students").glob("*/record.json")]
@@ -92,6 +96,10 @@ def run_batch(classroom: Path, out: Path, assignment: str, jobs: int, executor: 
         "assignment": assignment, "submissions": len(records), "jobs": jobs, "executor": executor,
         "code": str(root), "error_rows": len(records) - len(graded), "wall_s": round(wall, 2),
         "per_minute": round(60 * len(records) / wall, 1),
+        # CPU seconds (user + system) per submission, whatever else runs: what a shared machine's load leaves
+        # alone; 60 × cores / it is the rate the cores would give if nothing else ran and nothing waited
+        "cpu_s_per_submission": round(cpu / len(records), 3),
+        "cpu_bound_per_minute": round(60 * (os.cpu_count() or 1) * len(records) / cpu, 1),
         "peak_mb": {"batch_worker": round(max(r["batch_worker_mb"] for r in records), 1),
                     "gl_worker": round(max(r["timings"].get("gl_worker_mb", 0) for r in graded), 1),
                     "py_worker": round(max(r["timings"].get("py_worker_mb", 0) for r in graded), 1)},
@@ -135,6 +143,8 @@ def main() -> None:
                       f"{r['wall_s']} s, {r['per_minute']} per minute; load average "
                       f"{' '.join(map(str, load['before']))} before, {' '.join(map(str, load['after']))} after, "
                       f"{load['cores']} cores")
+                print(f"        CPU {r['cpu_s_per_submission']} s a submission (all processes): at most "
+                      f"{r['cpu_bound_per_minute']} a minute on {load['cores']} idle cores")
                 print(f"        peak MB: {r['peak_mb']}; mean per graded submission (s): "
                       + ", ".join(f"{p} {v}" for p, v in r["mean_s"].items())
                       + f"; whole unit {r['mean_submission_s']}")
@@ -143,9 +153,12 @@ def main() -> None:
     base = statistics.median(r["wall_s"] for r in results[(variants[0][0], variants[0][2])])
     print(f"\nmedian wall, and its ratio to {variants[0][0]} {variants[0][2]} (goals: ≥ 90 a minute quiet, ≥ 60 "
           "under load 3; dask within 1.2× of local)")
+    cpu_base = statistics.median(r["cpu_s_per_submission"] for r in results[(variants[0][0], variants[0][2])])
     for label, _, ex in variants:
         wall = statistics.median(r["wall_s"] for r in results[(label, ex)])
-        print(f"{label:7} {ex:5} {wall:7.2f} s  {60 * a.count / wall:6.1f} a minute  ({wall / base:.2f}x)")
+        cpu = statistics.median(r["cpu_s_per_submission"] for r in results[(label, ex)])
+        print(f"{label:7} {ex:5} {wall:7.2f} s  {60 * a.count / wall:6.1f} a minute  ({wall / base:.2f}x);  CPU "
+              f"{cpu:.3f} s a submission ({cpu / cpu_base:.2f}x)")
 
 
 if __name__ == "__main__":

@@ -154,23 +154,28 @@ def main() -> int:
           f"a distinct submission per run")
     roots = [("this", ROOT)] + ([("against", args.against.resolve())] if args.against else [])
     variants = [(label, root, level) for level in args.levels.split(",") for label, root in roots]
-    print(f"{'assignment':18} {'code':7} {'level':6} {HEADER} {'load':>5}")
+    print(f"{'assignment':18} {'code':7} {'level':6} {HEADER} {'cpu':>5} {'load':>5}")
     walls: dict[tuple[str, str, str], list[float]] = {}
+    cpus: dict[tuple[str, str, str], list[float]] = {}
     stamp = f"{os.getpid()}-{time.time_ns()}"
     for a in args.assignments:
         for k in range(args.repeat):
             for label, root, level in (variants if k % 2 == 0 else variants[::-1]):  # ABBA: drift falls on both
+                cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
                 t0 = time.perf_counter()
                 out = subprocess.run([sys.executable, __file__, a, "--child", f"{stamp}-{k}-{level}-{label}",
                                       "--submission", args.submission], capture_output=True, text=True, cwd=root,
                                      env={**environ, **cache, "PYTHONPATH": str(root), "TEXGL_SANDBOX_LEVEL": level})
                 wall = time.perf_counter() - t0
+                cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)  # the grading, its workers, their boxes
+                cpu = cpu1.ru_utime - cpu0.ru_utime + cpu1.ru_stime - cpu0.ru_stime
                 if out.returncode != 0:
                     print(out.stderr[-2000:])
                     return 1
                 r = json.loads(out.stdout.strip().splitlines()[-1])
                 walls.setdefault((a, label, level), []).append(wall)
-                print(f"{a:18} {label:7} {level:6} {_columns(r, wall)} {os.getloadavg()[0]:5.2f}")
+                cpus.setdefault((a, label, level), []).append(cpu)
+                print(f"{a:18} {label:7} {level:6} {_columns(r, wall)} {cpu:5.2f} {os.getloadavg()[0]:5.2f}")
     base_label, _, base_level = variants[0]
     for name, stat in (("median", statistics.median), ("best", min)):  # best of N: the least disturbed by load
         print(f"\n{name} wall, and its ratio to {base_label} {base_level}")
@@ -179,8 +184,14 @@ def main() -> int:
             print(f"{a:18} " + "  ".join(f"{label} {level} {stat(walls[(a, label, level)]):.2f} s "
                                           f"({stat(walls[(a, label, level)]) / base:.2f}x)"
                                           for label, _, level in variants))
+    print(f"\nmedian CPU seconds (user + system, all processes), and its ratio to {base_label} {base_level}")
+    for a in args.assignments:
+        base = statistics.median(cpus[(a, base_label, base_level)])
+        print(f"{a:18} " + "  ".join(f"{label} {level} {statistics.median(cpus[(a, label, level)]):.2f} s "
+                                      f"({statistics.median(cpus[(a, label, level)]) / base:.2f}x)"
+                                      for label, _, level in variants))
     print(f"load average {' '.join(f'{v:.2f}' for v in os.getloadavg())} at the end")
-    print(LEGEND)
+    print(LEGEND + "; cpu: CPU seconds of the run, its workers included (what a shared machine's load leaves alone)")
     return 0
 
 
