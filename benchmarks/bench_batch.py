@@ -96,10 +96,9 @@ def run_batch(classroom: Path, out: Path, assignment: str, jobs: int, executor: 
         "assignment": assignment, "submissions": len(records), "jobs": jobs, "executor": executor,
         "code": str(root), "error_rows": len(records) - len(graded), "wall_s": round(wall, 2),
         "per_minute": round(60 * len(records) / wall, 1),
-        # CPU seconds (user + system) per submission, whatever else runs: what a shared machine's load leaves
-        # alone; 60 × cores / it is the rate the cores would give if nothing else ran and nothing waited
+        # CPU seconds (user + system) per submission of the processes reaped under grade-batch: its own and its
+        # batch workers'; a bwrap box's are not counted (its processes are reaped inside its PID namespace)
         "cpu_s_per_submission": round(cpu / len(records), 3),
-        "cpu_bound_per_minute": round(60 * (os.cpu_count() or 1) * len(records) / cpu, 1),
         "peak_mb": {"batch_worker": round(max(r["batch_worker_mb"] for r in records), 1),
                     "gl_worker": round(max(r["timings"].get("gl_worker_mb", 0) for r in graded), 1),
                     "py_worker": round(max(r["timings"].get("py_worker_mb", 0) for r in graded), 1)},
@@ -143,8 +142,8 @@ def main() -> None:
                       f"{r['wall_s']} s, {r['per_minute']} per minute; load average "
                       f"{' '.join(map(str, load['before']))} before, {' '.join(map(str, load['after']))} after, "
                       f"{load['cores']} cores")
-                print(f"        CPU {r['cpu_s_per_submission']} s a submission (all processes): at most "
-                      f"{r['cpu_bound_per_minute']} a minute on {load['cores']} idle cores")
+                print(f"        CPU {r['cpu_s_per_submission']} s a submission (grade-batch and its batch workers; "
+                      "a bwrap box's own CPU is not counted)")
                 print(f"        peak MB: {r['peak_mb']}; mean per graded submission (s): "
                       + ", ".join(f"{p} {v}" for p, v in r["mean_s"].items())
                       + f"; whole unit {r['mean_submission_s']}")
@@ -157,8 +156,8 @@ def main() -> None:
     for label, _, ex in variants:
         wall = statistics.median(r["wall_s"] for r in results[(label, ex)])
         cpu = statistics.median(r["cpu_s_per_submission"] for r in results[(label, ex)])
-        print(f"{label:7} {ex:5} {wall:7.2f} s  {60 * a.count / wall:6.1f} a minute  ({wall / base:.2f}x);  CPU "
-              f"{cpu:.3f} s a submission ({cpu / cpu_base:.2f}x)")
+        print(f"{label:7} {ex:5} {wall:7.2f} s  {60 * a.count / wall:6.1f} a minute  ({wall / base:.2f}x);  grader "
+              f"CPU {cpu:.3f} s a submission ({cpu / cpu_base:.2f}x)")
 
 
 if __name__ == "__main__":

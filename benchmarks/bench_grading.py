@@ -167,7 +167,7 @@ def main() -> int:
                                       "--submission", args.submission], capture_output=True, text=True, cwd=root,
                                      env={**environ, **cache, "PYTHONPATH": str(root), "TEXGL_SANDBOX_LEVEL": level})
                 wall = time.perf_counter() - t0
-                cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)  # the grading, its workers, their boxes
+                cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)  # the grading (its boxes only when unboxed)
                 cpu = cpu1.ru_utime - cpu0.ru_utime + cpu1.ru_stime - cpu0.ru_stime
                 if out.returncode != 0:
                     print(out.stderr[-2000:])
@@ -184,14 +184,16 @@ def main() -> int:
             print(f"{a:18} " + "  ".join(f"{label} {level} {stat(walls[(a, label, level)]):.2f} s "
                                           f"({stat(walls[(a, label, level)]) / base:.2f}x)"
                                           for label, _, level in variants))
-    print(f"\nmedian CPU seconds (user + system, all processes), and its ratio to {base_label} {base_level}")
+    print(f"\nmedian CPU seconds (user + system; under bwrap the grader's only), and its ratio to {base_label} "
+          f"{base_level}")
     for a in args.assignments:
         base = statistics.median(cpus[(a, base_label, base_level)])
         print(f"{a:18} " + "  ".join(f"{label} {level} {statistics.median(cpus[(a, label, level)]):.2f} s "
                                       f"({statistics.median(cpus[(a, label, level)]) / base:.2f}x)"
                                       for label, _, level in variants))
     print(f"load average {' '.join(f'{v:.2f}' for v in os.getloadavg())} at the end")
-    print(LEGEND + "; cpu: CPU seconds of the run, its workers included (what a shared machine's load leaves alone)")
+    print(LEGEND + "; cpu: CPU seconds (user + system) of the processes reaped under the run: the grader's, and the "
+          "workers' only when unboxed (a bwrap box's processes are reaped inside its PID namespace, not counted)")
     return 0
 
 
