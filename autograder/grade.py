@@ -104,8 +104,11 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
         except WorkerError:
             sandbox = None
     grading = Grading(submission, sandbox=sandbox, artifacts=artifacts, files=files)
+    # the plugins a grading needs are named: no scan of the installed packages' entry points for others (0.1–0.25 s
+    # of a cold grading's start, measured), none of which (xdist, timeout, randomly) a grading uses
     args = [*paths, "-p", "autograder.plugin", "-p", "autograder.recording", "-p", "no:cacheprovider", "--import-mode=importlib",
-            "-c", str(TESTS / "pytest.ini"), "--rootdir", str(TESTS), "-q", "--no-header", "-p", "no:randomly"]
+            "-c", str(TESTS / "pytest.ini"), "--rootdir", str(TESTS), "-q", "--no-header", "-p", "no:randomly",
+            "--disable-plugin-autoload"]
     buf = io.StringIO()
     attach = _Attach(grading)
     with grader.bounded(), (redirect_stdout(buf) if quiet else nullcontext()):
