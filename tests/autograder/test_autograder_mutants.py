@@ -12,6 +12,8 @@ from benchmarks.hint_precision import Mutant, wrong_names
 from benchmarks.hint_precision import kind as hint_kind
 from framework.hooks import SOLUTIONS
 
+import hook_reach  # beside this file
+
 pytestmark = pytest.mark.gl
 
 # The solution's positive modulo of wrap_texel and its tiling expression, which mutants replace whole
@@ -177,17 +179,41 @@ def _mutant_files(assignment: str, file: str, old: str, new: str) -> dict[str, s
     return {**files, file: files[file].replace(old, new)}
 
 
+def _groups(assignment: str) -> list[list[str]]:
+    """The mutants of `assignment` in submissions of mutants of hooks no test runs together (hook_reach.py)."""
+    glsl = (SOLUTIONS / assignment / FILE[assignment]).read_text()
+    return hook_reach.groups(assignment, glsl, {name: old for a, name, _, old, _, _ in ALL if a == assignment})
+
+
+GROUP = {name: group for a in FILE for group in _groups(a) for name in group}
+
+
+def _graded_alone(graded, name: str) -> list:
+    """The outcomes a grading of mutant `name` alone gives: those of the tests that run its hook, in the grading of
+    its group (graded caches it: one grading for the group's mutants, where there was one each)."""
+    [(assignment, file)] = {(a, f) for a, n, f, *_ in ALL if n in GROUP[name]}
+    edits = {n: (old, new) for a, n, _, old, new, _ in ALL if n in GROUP[name]}
+    solution = (SOLUTIONS / assignment / file).read_text()
+    files = _mutant_files(assignment, file, "", "")
+    for old, new in edits.values():
+        assert files[file].count(old) >= 1, f"the mutation no longer applies (or two of a group overlap): {old!r}"
+        files[file] = files[file].replace(old, new)
+    # where the public tests must kill it, only they run (hidden tests could not count)
+    r = graded(assignment, files=files, hidden=assignment not in PUBLIC_KILL)
+    mutated = {n: hook_reach.hook_of(solution, old) for n, (old, _) in edits.items()}
+    return hook_reach.alone(assignment, files[file], mutated, r.outcomes)[name]
+
+
 @pytest.mark.parametrize("assignment,name,file,old,new,says", ALL, ids=[m[1] for m in ALL])
 def test_mutant_is_killed(graded, assignment, name, file, old, new, says):
     assert (SOLUTIONS / assignment / file).read_text().count(old) >= 1, f"the mutation no longer applies: {old!r}"
-    # where the public tests must kill it, only they run (hidden tests could not count)
-    r = graded(assignment, files=_mutant_files(assignment, file, old, new), hidden=assignment not in PUBLIC_KILL)
-    failed = [o for o in r.outcomes if o.status in ("failed", "error") and not o.hidden]
+    outcomes = _graded_alone(graded, name)
+    failed = [o for o in outcomes if o.status in ("failed", "error") and not o.hidden]
     assert failed, f"mutant {name!r} survived: every public test passed"
     # a hint names the mistake made or none (benchmarks/hint_precision.py: the table in the READMEs)
     wrong = wrong_names(failed, says)
     assert not wrong, f"mutant {name!r} was told another mistake: {wrong}"
-    kind = hint_kind(r.outcomes, Mutant(assignment, name, says, ()))
+    kind = hint_kind(outcomes, Mutant(assignment, name, says, ()))
     KILLS.setdefault(assignment, []).append(kind)
     if says is None:
         assert kind == "neutral" and any("no known mistake explains" in o.message for o in failed), \
@@ -232,17 +258,10 @@ def test_kill_rate_printed():
               f"{kinds.count('neutral')} neutral, {kinds.count('wrong')} named wrong")
 
 
-def _mutant(name: str) -> tuple[str, str, str, str]:
-    assignment, _, old, new, _ = next(m for m in MUTANTS + NEUTRAL_MUTANTS if m[1] == name)
-    return assignment, FILE[assignment], old, new
-
-
 def _graded_mutant(graded, name: str):
-    """The grade test_mutant_is_killed made (graded caches it): one more worker's worth of programs per mutant
-    otherwise, in the session's one GL worker."""
-    assignment, file, old, new = _mutant(name)
-    return graded(assignment, files=_mutant_files(assignment, file, old, new),
-                  hidden=assignment not in PUBLIC_KILL).by_name()
+    """The outcomes of the grading test_mutant_is_killed made (graded caches it), by test name: one more worker's
+    worth of programs per mutant otherwise, in the session's one GL worker."""
+    return {o.nodeid.split("::", 1)[-1]: o for o in _graded_alone(graded, name)}
 
 
 def test_the_south_sphere_render_sees_the_y_negative_branch(graded):
