@@ -123,6 +123,19 @@ def test_a_texture_file_a_scene_reads_is_a_source(repo_copy):
 
 # --- current: the recorded pixels and values ------------------------------------------------------------------
 
+@pytest.fixture(scope="module", autouse=True)
+def recorded_once():
+    """The oracles' fresh recording, made once for this module's checks: `check` records the committed solution
+    afresh and compares with the committed recordings, whatever folder it checks, so every check here makes the
+    same one (a grading in a process of its own, the most of a check's time); the folders the tests vary are
+    checked in full each time."""
+    from functools import cache
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(references.recording, "check", cache(references.recording.check))
+        yield
+
+
 @pytest.fixture(scope="module")
 def fresh_references(sandbox, tmp_path_factory):
     """01_mapping's references written on this machine, now: `check` expects no difference at all from them."""
