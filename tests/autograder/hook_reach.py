@@ -13,7 +13,6 @@ import re
 
 from autograder.assignments import get
 from autograder.scene_hooks import scene_hooks
-from framework.hooks import ROOT
 
 DEFINITION = re.compile(r"^[a-z]\w*\s+(\w+)\s*\([^;{]*\)\s*\{", re.MULTILINE)
 
