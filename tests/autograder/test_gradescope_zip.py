@@ -19,6 +19,8 @@ from pathlib import Path
 
 import pytest
 
+from autograder.assignments import discover
+
 from framework import strict_json
 from framework.hooks import ASSIGNMENTS, ROOT, SOLUTIONS
 
@@ -117,6 +119,11 @@ def test_the_zip_holds_the_scripts_and_the_grader_not_the_solutions(tmp_path):
         assert "autograder/assignments/mapping/tests/test_hidden.py" in names
         assert "autograder/assignments/mapping/references/manifest.json" in names
         assert not any(n.startswith("solutions/") for n in names)
+        # of the assignment folders, everything: the oracles, the hidden tests, every scene and reference
+        for folder in discover():
+            kept = {p.relative_to(ROOT).as_posix() for p in folder.folder.rglob("*")
+                    if p.is_file() and "__pycache__" not in p.parts and p.suffix != ".pyc"}
+            assert kept and kept <= names, folder.name
 
 
 def test_setup_makes_a_fresh_venv_of_the_first_python_on_path_the_boxes_can_run(autograder):

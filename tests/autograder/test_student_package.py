@@ -242,6 +242,28 @@ def test_the_package_readme_is_the_students(package):
         assert "--solution" not in readme.read_text(), readme
 
 
+def test_the_package_takes_from_each_assignment_folder_all_but_what_gives_grading_away():
+    """From autograder/assignments/<topic>/: every file but its oracles, its hidden tests, the solution's recorded
+    values and digests, and the scenes and reference images no public test names (a name in test_public.py)."""
+    files = student_package.plan()
+    for folder in discover():
+        public = student_package.public_names(folder.tests / "test_public.py")
+        expected = set()
+        for p in folder.folder.rglob("*"):
+            rel = p.relative_to(folder.folder)
+            if not p.is_file() or "__pycache__" in rel.parts or p.match(ORACLE_GLOB) and len(rel.parts) == 1:
+                continue
+            if p.name.startswith("test_hidden") or p.name in ("probes.npz", "manifest.json"):
+                continue
+            recording = p.name.startswith("expectations.")
+            if rel.parts[0] in ("scenes", "references") and p.stem not in public and not recording:
+                continue
+            expected.add(f"{folder.relative}/{rel.as_posix()}")
+        shipped = {r for r in files if r.startswith(folder.relative + "/")}
+        assert shipped == expected, folder.name
+        assert (folder.folder / "oracle.py").is_file()  # there was an oracle to leave out
+
+
 def test_package_refuses_a_non_empty_folder_without_force(tmp_path):
     from framework.errors import TexglError
 
