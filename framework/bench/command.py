@@ -18,7 +18,8 @@ from framework.bench.methods import METHODS, QUICK_METHODS
 from framework.bench.sections import sections
 from framework.errors import TexglError
 
-# (runs, ground-truth samples per axis, methods): the full bench takes under 5 min on 2 cores, --quick under 1
+# (runs, ground-truth samples per axis, methods): on a quiet 2-core machine the full bench took 415 s (226 s of it the
+# antialiasing truths, cached after), --quick 32 s
 FULL = (9, 8, METHODS)
 QUICK = (5, 4, tuple(m for m in METHODS if m.filter in QUICK_METHODS))
 

@@ -31,8 +31,8 @@ INTRO = (
     "the methods it ranks where it can be (exact in float64 for the checker plane, supersampled in float64 on the "
     "CPU for the zone plate, through GL_LINEAR for the teapot), its estimated error printed beside, its ★ said "
     "unresolved where it cannot separate them: RMS, max and FLIP error, ms per frame (medians, all methods interleaved in one process), texels fetched "
-    "per pixel; then what each feature costs. `.venv/bin/texgl bench --out out/bench` (under 5 min on 2 cores, "
-    "`--quick` under 1) writes bench.json, bench.md and pareto.png; `texgl bench --update-readmes` rewrites this "
+    "per pixel; then what each feature costs. `.venv/bin/texgl bench --out out/bench` (about 7 min on a quiet 2-core "
+    "machine, 4 of them the antialiasing truths, cached after; `--quick` about 30 s) writes bench.json, bench.md and pareto.png; `texgl bench --update-readmes` rewrites this "
     "block and docs/bench/, and a test fails when their sources have changed since. The milliseconds are this "
     "machine's; the ratios are what compares across machines.")
 
