@@ -31,6 +31,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests" / "autograder"))  # the mutants' module imports its helpers beside it, as pytest does
 
 from framework.hooks import ASSIGNMENTS, SOLUTIONS  # noqa: E402
 from tests.autograder.test_autograder_mutants import FILE, MUTANTS  # noqa: E402
