@@ -9,11 +9,16 @@ texture. The autograder, the project's tests and the benchmarks all read this ta
 
 from __future__ import annotations
 
-import tomllib
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
 from framework.errors import TexglError
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # Python 3.10 (Gradescope's Ubuntu 22.04): tomli, which became tomllib, with the same API
+    import tomli as tomllib
 
 FOLDERS = Path(__file__).resolve().parents[1] / "autograder" / "assignments"
 TABLE = "assignment.toml"
