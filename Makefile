@@ -29,7 +29,7 @@ demo: setup
 # (each one's score, a summary line, then the worst exit code: 1 while a test fails or is not implemented, which
 # make reports as "Error 1" after the summary).
 test: setup
-	@if [ -d tests ]; then $(BIN)/pytest -q -n 2 --dist loadfile; else \
+	@if [ -d tests ]; then $(BIN)/pytest -q -n 3 --dist loadfile; else \
 		mkdir -p out; status=0; done=0; for a in $(ASSIGNMENTS); do \
 			$(BIN)/texgl grade $$a > out/grade-$$a.txt; code=$$?; \
 			grep " / " out/grade-$$a.txt | tail -n 1; \
