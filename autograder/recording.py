@@ -48,7 +48,7 @@ from framework.errors import TexglError
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-TESTS = assignments.HERE  # call sites are named relative to it: "<topic>/tests/test_public.py:12"
+SITES = assignments.HERE  # call sites are named relative to it: "<topic>/tests/test_public.py:12"
 NPZ, INDEX = "expectations.npz", "expectations.json"
 MODE_ENV = "TEXGL_ORACLES"  # "record": set by the recording process; "replay": replay even beside the oracles
 # (`TEXGL_ORACLES=replay texgl grade A` grades here as the student package does)
@@ -93,7 +93,7 @@ def _site() -> str:
                                                                                 HERE / "oracles.py"):
         frame = frame.f_back
     path = Path(frame.f_code.co_filename).resolve()
-    base = next((b for b in (TESTS, ROOT) if path.is_relative_to(b)), None)
+    base = next((b for b in (SITES, ROOT) if path.is_relative_to(b)), None)
     return f"{(path.relative_to(base) if base else path).as_posix()}:{frame.f_lineno}"
 
 

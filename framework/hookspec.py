@@ -9,6 +9,7 @@ texture. The autograder, the project's tests and the benchmarks all read this ta
 
 from __future__ import annotations
 
+import functools
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -40,10 +41,11 @@ class HookSpec:
         return f"{self.assignment}/{self.file}"
 
 
-def assignment_tables(folders: Path = FOLDERS) -> list[tuple[Path, dict]]:
+@functools.lru_cache(maxsize=None)  # read once: the hook table below and autograder.assignments.discover() share it
+def assignment_tables(folders: Path = FOLDERS) -> tuple[tuple[Path, dict], ...]:
     """(folder, its assignment.toml) for every assignment folder, in the order of the assignments' names."""
     found = [(path.parent, _read(path)) for path in folders.glob(f"*/{TABLE}")]
-    return sorted(found, key=lambda item: item[1]["name"])
+    return tuple(sorted(found, key=lambda item: item[1]["name"]))
 
 
 GLSL_KEYS = {"name": str, "file": str, "call": str, "args": list, "returns": str, "width": int}

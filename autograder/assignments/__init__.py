@@ -72,7 +72,7 @@ class Assignment:
 @functools.lru_cache(maxsize=1)
 def discover() -> tuple[Assignment, ...]:
     """Every assignment folder here (one with an assignment.toml), in the order of their names (01_…, 02_…)."""
-    return tuple(Assignment(table["name"], folder.name) for folder, table in assignment_tables(HERE))
+    return tuple(Assignment(table["name"], folder.name) for folder, table in assignment_tables())
 
 
 def names() -> list[str]:

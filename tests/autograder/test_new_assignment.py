@@ -135,8 +135,10 @@ def repo(tmp_path_factory) -> Path:
     root = tmp_path_factory.mktemp("new_assignment")
     ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
     for rel in COPIED:
-        (shutil.copytree if (ROOT / rel).is_dir() else shutil.copy)(ROOT / rel, root / rel, **(
-            {"ignore": ignore} if (ROOT / rel).is_dir() else {}))
+        if (ROOT / rel).is_dir():
+            shutil.copytree(ROOT / rel, root / rel, ignore=ignore)
+        else:
+            shutil.copy(ROOT / rel, root / rel)
     # 1. the solution
     _write(root, "solutions/08_tint/tint.glsl", SOLUTION)
     _write(root, "solutions/08_tint/README.md", README)
