@@ -235,6 +235,24 @@ def _committed(job: Job, error: str) -> dict:
     return record
 
 
+# A LocalCluster's Dask settings. Dask's defaults suit long numeric tasks watched from a dashboard; a grading is
+# a thread that mostly waits on its GL worker, on 2 cores shared with that worker. Measured on 01_mapping, 40
+# submissions, -j 2 (benchmarks/bench_batch.py): the worker's 10 ms stack sampler alone made the batch 25.4 s
+# instead of 21.7; idle, a cluster's periodic checks (the 20 ms event-loop tick, the 100 ms memory monitor, the
+# 500 ms system monitor) took 2.1 s of CPU in 20 s, 0.33 s with these intervals.
+LOCAL_CLUSTER_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
+
+def _dask_warm() -> None:
+    """A Dask worker's counterpart of the pool's warm-up: the grader's imports before the first submission."""
+    import autograder.grade  # noqa: F401
+
+
 def run_dask(jobs: list[Job], scheduler: str | None, workers: int,
              announce: Callable[[int], None]) -> Iterator[dict]:
     """The same unit on a Dask cluster: `scheduler` is its address (a Slurm or PBS cluster from dask-jobqueue
@@ -242,12 +260,15 @@ def run_dask(jobs: list[Job], scheduler: str | None, workers: int,
     cluster's own count of workers. On a stop, the futures are cancelled (a LocalCluster's workers are shut
     down with it; a task already running on a remote worker may still commit its finished record)."""
     try:
+        import dask
         from dask.distributed import Client, LocalCluster
     except ImportError:
         from framework.errors import TexglError
 
         raise TexglError("the dask executor needs Dask: pip install 'texgl[dask]'", where="--executor") from None
     with ExitStack() as stack:
+        if scheduler is None:  # a remote cluster keeps its own settings (the README says which to set)
+            stack.enter_context(dask.config.set(LOCAL_CLUSTER_CONFIG))
         address = scheduler or stack.enter_context(
             LocalCluster(n_workers=workers, threads_per_worker=1, processes=True))
         try:
@@ -257,6 +278,7 @@ def run_dask(jobs: list[Job], scheduler: str | None, workers: int,
 
             raise TexglError(f"no Dask scheduler answers at {scheduler} ({error})", where="--scheduler") from None
         announce(len(client.scheduler_info().get("workers", {})))
+        client.run(_dask_warm)
         waiting = client.map(grade_one, jobs, pure=False)
         try:
             while waiting:
