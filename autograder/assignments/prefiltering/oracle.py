@@ -392,17 +392,33 @@ def sample_sat(image: np.ndarray, st, dx, dy, wrap: int) -> np.ndarray:
     h, w = image.shape[:2]
     lo, hi = sat_rectangle(st, dx, dy, (w, h))
     img = np.asarray(image, np.float64)
-    out = np.zeros((len(lo), img.shape[2]))
-    for n in range(len(lo)):
-        if wrap == 1:
-            x0, y0 = np.clip(lo[n], 0, [w - 1, h - 1])
-            x1, y1 = np.clip(hi[n], [x0 + 1, y0 + 1], [w, h])
-            out[n] = img[y0:y1, x0:x1].mean(axis=(0, 1))
-        else:
-            xs = np.mod(np.arange(lo[n, 0], hi[n, 0]), w)
-            ys = np.mod(np.arange(lo[n, 1], hi[n, 1]), h)
-            out[n] = img[np.ix_(ys, xs)].mean(axis=(0, 1))
-    return out
+    if not np.isfinite(img).all():  # 0 · inf is NaN: the weighted sums below would spread it
+        return np.stack([_box_mean(img, a, b, wrap) for a, b in zip(lo, hi)]) if len(lo) else np.zeros((0, img.shape[2]))
+    if wrap == 1:  # CLAMP: the part inside the texture, at least the edge texel
+        lo = np.clip(lo, 0, [w - 1, h - 1])
+        hi = np.clip(hi, lo + 1, [w, h])
+    # texel i is in [lo, hi) mod size iff (i − lo) mod size < hi − lo (hi − lo ≤ size: none counted twice; for
+    # CLAMP, lo ≥ 0 and hi ≤ size, so the mod changes nothing)
+    cols = np.mod(np.arange(w)[None, :] - lo[:, :1], w) < (hi[:, :1] - lo[:, :1])
+    rows = np.mod(np.arange(h)[None, :] - lo[:, 1:], h) < (hi[:, 1:] - lo[:, 1:])
+    area = (cols.sum(axis=1) * rows.sum(axis=1)).astype(np.float64)[:, None]
+    # Σ rows[y] img[y, x] cols[x]: the 0/1 weights' products are exact and the zeros add nothing, so each sum runs
+    # over the box's texels alone, in float64: as exact as their mean, without a Python loop over the boxes
+    out = np.empty((len(lo), img.shape[2]))
+    for k in range(0, len(lo), 2048):  # (2048, w, c) float64 at a time
+        part = (rows[k:k + 2048].astype(np.float64) @ img.reshape(h, -1)).reshape(-1, w, img.shape[2])
+        out[k:k + 2048] = np.einsum("nxc,nx->nc", part, cols[k:k + 2048].astype(np.float64))
+    return out / area
+
+
+def _box_mean(img: np.ndarray, lo, hi, wrap: int) -> np.ndarray:
+    """sample_sat's average over one rectangle, texel by texel (a texture holding ±inf or NaN)."""
+    h, w = img.shape[:2]
+    if wrap == 1:
+        x0, y0 = np.clip(lo, 0, [w - 1, h - 1])
+        return box_average(img, (x0, y0), tuple(np.clip(hi, [x0 + 1, y0 + 1], [w, h])))
+    xs, ys = np.mod(np.arange(lo[0], hi[0]), w), np.mod(np.arange(lo[1], hi[1]), h)
+    return img[np.ix_(ys, xs)].mean(axis=(0, 1))
 
 
 def _box_sums(image: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
