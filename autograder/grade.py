@@ -106,10 +106,12 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
             sandbox = None
     grading = Grading(submission, sandbox=sandbox, artifacts=artifacts, files=files)
     # the plugins a grading needs are named: no scan of the installed packages' entry points for others (0.1–0.25 s
-    # of a cold grading's start, measured), none of which (xdist, timeout, randomly) a grading uses
+    # of a cold grading's start, measured), none of which (xdist, timeout, randomly) a grading uses. Nor pytest's
+    # unraisable-exception plugin: its cleanup runs gc.collect() over the whole process, whose cost grows with the
+    # caller's heap (a batch worker's, a test session's: 0.65 s a grading beside 1.5 M objects, 0.05 s cold)
     args = [*paths, "-p", "autograder.plugin", "-p", "autograder.recording", "-p", "no:cacheprovider", "--import-mode=importlib",
             "-c", str(assignments.HERE / "pytest.ini"), "--rootdir", str(assignments.HERE), "-q", "--no-header",
-            "-p", "no:randomly", "--disable-plugin-autoload"]
+            "-p", "no:randomly", "-p", "no:unraisableexception", "--disable-plugin-autoload"]
     buf = io.StringIO()
     attach = _Attach(grading)
     with grader.bounded(), (redirect_stdout(buf) if quiet else nullcontext()):
