@@ -43,6 +43,9 @@ test: setup
 		exit $$status; fi
 
 setup: system $(VENV)/.installed
+	@# bytecode for the code the boxes run: they read it read-only and with -B, so without it every GL worker
+	@# compiles the framework's modules from source at its start (a cold 01 grading 1.60 -> 1.45 s, measured)
+	@$(BIN)/python -m compileall -q framework autograder > /dev/null
 
 # Debian packages, only those missing (needs root or sudo when something is).
 system:

@@ -37,5 +37,7 @@ echo "setup.sh: the venv's interpreter is $PYTHON ($("$PYTHON" -V 2>&1))"
 "$PYTHON" -m venv "$AG/venv"
 "$AG/venv/bin/pip" install -q --upgrade pip
 "$AG/venv/bin/pip" install -q -e "$AG/source"
+# bytecode for the code the boxes run (read-only, with -B: without it each box compiles it from source)
+"$AG/venv/bin/python" -m compileall -q "$AG/source/framework" "$AG/source/autograder" > /dev/null
 chmod -R a+rX "$AG/venv" "$AG/source"
 TEXGL_SANDBOX_MIN="$(cat "$AG/source/ISOLATION")" "$AG/venv/bin/texgl" info
