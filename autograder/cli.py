@@ -56,12 +56,15 @@ def grade_command(args: argparse.Namespace) -> int:
         with Sandbox() as sandbox:
             sandbox.spawn()  # the GL worker starts while pytest is imported: the grader's start overlaps its own
             from autograder import classroom
-            from autograder.grade import grade, table
+            from autograder.grade import SelectionError, grade, table
             from autograder.report import write_html, write_junit, write_results
 
-            result = grade(args.assignment, submission, hidden=args.hidden, sandbox=sandbox, artifacts=artifacts)
+            result = grade(args.assignment, submission, hidden=args.hidden, sandbox=sandbox, artifacts=artifacts,
+                           select=args.select)
     except WorkerError as error:
         raise TexglError(f"the grading worker failed: {error}") from None
+    except SelectionError as error:
+        raise TexglError(str(error), where="-k") from None
     print(table(result))
     writers = {"--results": write_results, "--junit": write_junit, "--report": write_html,
                "--classroom-output": classroom.append_output}

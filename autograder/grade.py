@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import io
 import time
-from contextlib import nullcontext, redirect_stdout
+from contextlib import nullcontext, redirect_stderr, redirect_stdout
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -20,6 +20,10 @@ from autograder.status import Status, of_grading
 from autograder.submission import expected_files
 
 STATUS_ORDER = {"error": 0, "failed": 1, "not_implemented": 2, "passed": 3}
+
+
+class SelectionError(ValueError):
+    """A `select` expression (pytest's -k) that matches no test of the assignment, or is not an expression."""
 
 
 @dataclass
@@ -62,11 +66,15 @@ class _Attach:
     def __init__(self, grading: Grading) -> None:
         self.grading = grading
         self.collected = 0
+        self.deselected: list[str] = []  # the names -k left out
         self.collected_at = 0.0
 
     @pytest.hookimpl(tryfirst=True)
     def pytest_configure(self, config):
         config.stash[GRADING] = self.grading
+
+    def pytest_deselected(self, items):
+        self.deselected += [item.originalname if hasattr(item, "originalname") else item.name for item in items]
 
     def pytest_collection_finish(self, session):
         self.collected = len(session.items)  # a result with fewer outcomes is not final (interrupted, crashed)
@@ -91,7 +99,11 @@ def _status(assignment: str, folder: Path | None, sb: Sandbox | None, attach: _A
 
 
 def grade(assignment: str, submission: Path | None = None, hidden: bool = False, sandbox: Sandbox | None = None,
-          artifacts: Path | None = None, files: dict[str, str] | None = None, quiet: bool = True) -> GradeResult:
+          artifacts: Path | None = None, files: dict[str, str] | None = None, quiet: bool = True,
+          select: str | None = None) -> GradeResult:
+    """Grade `submission` (a folder or zip; the assignment's own hooks when None, or `files`: name → text) with the
+    public tests, and the hidden ones when `hidden`. `select`, a pytest -k expression over the tests' names, runs
+    those alone: a student's check of the hooks at hand, whose score is theirs only (the result's warnings say so)."""
     t0 = time.perf_counter()
     folder = assignments.get(assignment).tests
     hidden_file = folder / "test_hidden.py"
@@ -111,10 +123,12 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
     # caller's heap (a batch worker's, a test session's: 0.65 s a grading beside 1.5 M objects, 0.05 s cold)
     args = [*paths, "-p", "autograder.plugin", "-p", "autograder.recording", "-p", "no:cacheprovider", "--import-mode=importlib",
             "-c", str(assignments.HERE / "pytest.ini"), "--rootdir", str(assignments.HERE), "-q", "--no-header",
-            "-p", "no:randomly", "-p", "no:unraisableexception", "--disable-plugin-autoload"]
+            "-p", "no:randomly", "-p", "no:unraisableexception", "--disable-plugin-autoload",
+            *(["-k", select] if select is not None else [])]
     buf = io.StringIO()
     attach = _Attach(grading)
-    with grader.bounded(), (redirect_stdout(buf) if quiet else nullcontext()):
+    with grader.bounded(), (redirect_stdout(buf) if quiet else nullcontext()), \
+            (redirect_stderr(buf) if quiet else nullcontext()):  # pytest says a usage error on stderr
         code = pytest.main(args, plugins=[attach])
     grading.close()
     sb = grading._sandbox
@@ -132,9 +146,18 @@ def grade(assignment: str, submission: Path | None = None, hidden: bool = False,
     if attach.collected_at:
         grading.timings["collect"] = attach.collected_at - t0
     outcomes = sorted(grading.outcomes.values(), key=lambda o: o.nodeid)
+    if select is not None and not outcomes and code == pytest.ExitCode.NO_TESTS_COLLECTED:
+        raise SelectionError(f"{select!r} matches no test of {assignment}; its tests: "
+                             f"{', '.join(dict.fromkeys(attach.deselected))}")
+    if select is not None and not outcomes and code == pytest.ExitCode.USAGE_ERROR:  # pytest's words, on stderr
+        said = [line for line in buf.getvalue().splitlines() if "-k" in line]
+        raise SelectionError(said[-1].removeprefix("ERROR: ") if said else f"{select!r} is not a pytest -k expression")
     if code not in (0, 1) and not outcomes:  # collection or usage error: show pytest's words
         raise RuntimeError(f"pytest could not run the tests of {assignment} (exit {code}):\n{buf.getvalue()[-3000:]}")
     warnings = list(sb.warnings) if sb else []
+    if select is not None:
+        warnings.append(f"-k {select!r}: {attach.collected} of {attach.collected + len(attach.deselected)} tests ran; the "
+                        "score is theirs alone, not the grade")
     if sb is not None and sb.submission is not None:
         warnings += [f"submission: {note}" for note in sb.submission.notes]
     if hidden and not hidden_file.is_file():  # the student package ships the public tests only

@@ -371,6 +371,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--report", metavar="FILE", help="write the HTML report (default out/grade/ASSIGNMENT/report.html)")
     p.add_argument("--junit", metavar="FILE", help="write JUnit XML")
     p.add_argument("--hidden", action="store_true", help="run the hidden tests too")
+    p.add_argument("-k", metavar="EXPR", dest="select", help="run only the tests whose names match EXPR (pytest's "
+                   "-k: `-k cylinder`, `-k 'sat and not box'`): a check of the hooks at hand, whose score is "
+                   "theirs alone")
     p.add_argument("--artifacts", metavar="DIR", help="where diff images go (default out/grade)")
     p.add_argument("--classroom-output", metavar="FILE", help="append GitHub Classroom's runner result "
                    "(result=BASE64) to FILE, as a workflow step does to $GITHUB_OUTPUT (texgl classroom)")

@@ -6,7 +6,7 @@ import pytest
 
 
 def module_grader(assignment: str, name: str):
-    """A fixture `name`: name(folder, hidden=True) → the GradeResult of `assignment`, in one worker per test module
+    """A fixture `name`: name(folder, hidden=True, select=None) → the GradeResult of `assignment`, in one worker per test module
     (each submission's shaders stay compiled in it: llvmpipe's code adds up)."""
 
     @pytest.fixture(scope="module", name=name)
@@ -16,6 +16,6 @@ def module_grader(assignment: str, name: str):
 
         artifacts = tmp_path_factory.mktemp("artifacts")
         with Sandbox() as sandbox:
-            yield lambda folder, hidden=True: grade(assignment, folder, hidden=hidden, sandbox=sandbox,
-                                                    artifacts=artifacts)
+            yield lambda folder, hidden=True, select=None: grade(assignment, folder, hidden=hidden, sandbox=sandbox,
+                                                                 artifacts=artifacts, select=select)
     return grader

@@ -38,7 +38,10 @@ KILLS: dict[str, bool] = {}
 
 @pytest.mark.parametrize("names", v.groups(v.MUTANTS), ids=lambda names: " + ".join(names))
 def test_mutants_lose_public_points_with_their_hints(grade_06, tmp_path, names):
-    result = grade_06(v.write(tmp_path / "hooks", v.edits_of(v.MUTANTS, names)), hidden=False)
+    # only the tests of these mutants' families run (-k): the others would run the solution's code
+    families = {t for name in names for t in v.FAMILIES[v.family(name)]}
+    result = grade_06(v.write(tmp_path / "hooks", v.edits_of(v.MUTANTS, names)), hidden=False,
+                      select=" or ".join(sorted(families)))
     missed = []
     for name in names:
         tests = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(v.FAMILIES[v.family(name)])]

@@ -126,6 +126,31 @@ def test_grade_cli_exit_codes(tmp_path):
     assert run("01_mapping", "--submission", str(tmp_path / "missing")) == 2
 
 
+def test_grade_k_runs_the_matching_tests_alone_and_says_so(sandbox, graded):
+    from autograder.grade import grade
+
+    whole = graded("01_mapping", SOLUTIONS / "01_mapping")
+    r = grade("01_mapping", SOLUTIONS / "01_mapping", hidden=True, sandbox=sandbox, select="cylinder and not render")
+    names = set(r.by_name())
+    assert names == {n for n in whole.by_name() if "cylinder" in n and "render" not in n} and len(names) >= 3
+    assert r.status == "graded" and r.score == r.max_score < whole.max_score
+    assert f"-k 'cylinder and not render': {len(names)} of {len(whole.outcomes)} tests ran" in " ".join(r.warnings)
+
+
+@pytest.mark.parametrize("expression,says", [
+    ("nothing_here", "'nothing_here' matches no test of 01_mapping; its tests: test_cylinder_uv_circle, "),
+    ("a and (", "Wrong expression passed to '-k': a and ("),
+])
+def test_grade_k_that_selects_nothing_is_bad_input_naming_k(tmp_path, expression, says):
+    import subprocess
+
+    done = subprocess.run([sys.executable, "-m", "framework.cli", "grade", "01_mapping", "-k", expression],
+                          capture_output=True, text=True, cwd=tmp_path)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    [line] = [l for l in done.stderr.splitlines() if l.strip()]
+    assert line.startswith("texgl: error: -k: ") and says in line, done.stderr
+
+
 
 
 LEVEL_RHO = "float rho = max(length(dst_dx * size), length(dst_dy * size));"

@@ -156,7 +156,9 @@ KILLS: dict[str, bool] = {}
 def test_mutants_lose_public_points_with_their_hints(grade_03, tmp_path, names):
     for file, changes in combined(names).items():
         (tmp_path / file).write_text(variants.apply(file, changes))
-    result = grade_03(tmp_path, hidden=False)
+    # only the tests of these mutants' families run (-k): the others would run the solution's code
+    families = {t.split("[")[0] for name in names for t in FAMILIES[family(name)]}
+    result = grade_03(tmp_path, hidden=False, select=" or ".join(sorted(families)))
     print(f"{' + '.join(names)}: {variants.render_metrics(result)}")  # autograder/rules.py's table (pytest -s)
     missed = []
     for name in names:
