@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from benchmarks.hint_precision import wrong_names
+from tests.grading import family_select, judge_mutants
 
 import aa_variants as v  # beside this file
 
@@ -38,20 +38,9 @@ KILLS: dict[str, bool] = {}
 
 @pytest.mark.parametrize("names", v.groups(v.MUTANTS), ids=lambda names: " + ".join(names))
 def test_mutants_lose_public_points_with_their_hints(grade_06, tmp_path, names):
-    # only the tests of these mutants' families run (-k): the others would run the solution's code
-    families = {t for name in names for t in v.FAMILIES[v.family(name)]}
     result = grade_06(v.write(tmp_path / "hooks", v.edits_of(v.MUTANTS, names)), hidden=False,
-                      select=" or ".join(sorted(families)))
-    missed = []
-    for name in names:
-        tests = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(v.FAMILIES[v.family(name)])]
-        failed = [o for o in tests if o.status in ("failed", "error")]
-        phrase = v.MUTANTS[name][2]
-        KILLS[name] = any(phrase in o.message for o in failed)
-        missed += [f"{name!r} was told another mistake: {h}" for h in wrong_names(failed, phrase)]
-        if not KILLS[name]:
-            missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
-                                          if failed else "passed every public test of its hook"))
+                      select=family_select(sum((v.FAMILIES[v.family(n)] for n in names), ())))
+    missed = judge_mutants(result, names, lambda n: v.FAMILIES[v.family(n)], lambda n: v.MUTANTS[n][2], KILLS)
     assert not missed, "\n".join(missed)
 
 

@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import pytest
 
-from benchmarks.hint_precision import NEUTRAL, wrong_names
+from benchmarks.hint_precision import NEUTRAL
+from tests.grading import family_select, judge_mutants
 
 import variants  # beside this file
 
@@ -156,20 +157,9 @@ KILLS: dict[str, bool] = {}
 def test_mutants_lose_public_points_with_their_hints(grade_03, tmp_path, names):
     for file, changes in combined(names).items():
         (tmp_path / file).write_text(variants.apply(file, changes))
-    # only the tests of these mutants' families run (-k): the others would run the solution's code
-    families = {t.split("[")[0] for name in names for t in FAMILIES[family(name)]}
-    result = grade_03(tmp_path, hidden=False, select=" or ".join(sorted(families)))
+    result = grade_03(tmp_path, hidden=False, select=family_select(sum((FAMILIES[family(n)] for n in names), ())))
     print(f"{' + '.join(names)}: {variants.render_metrics(result)}")  # autograder/rules.py's table (pytest -s)
-    missed = []
-    for name in names:
-        tests = [o for o in result.outcomes if o.nodeid.split("::")[-1].startswith(FAMILIES[family(name)])]
-        failed = [o for o in tests if o.status in ("failed", "error")]
-        phrase = MUTANTS[name][2]
-        KILLS[name] = any(phrase in o.message for o in failed)
-        missed += [f"{name!r} was told another mistake: {h}" for h in wrong_names(failed, phrase)]
-        if not KILLS[name]:
-            missed.append(f"{name!r}: " + (f"no failing message says {phrase!r}:\n" + "\n".join(o.message[:600] for o in failed)
-                                          if failed else "passed every public test of its hook"))
+    missed = judge_mutants(result, names, lambda n: FAMILIES[family(n)], lambda n: MUTANTS[n][2], KILLS)
     assert not missed, "\n".join(missed)
 
 
