@@ -187,6 +187,12 @@ def _env(extra: dict[str, str]) -> dict[str, str]:
     # than they save: 01–07's graded renders 1.8× faster, compile included, with the same pixels (measured,
     # benchmarks/bench_grading.py --llvm-opt)
     env["GALLIVM_PERF"] = os.environ.get("TEXGL_GALLIVM_PERF", "nopt")
+    # and with 4-wide (SSE) vectors instead of the 8-wide AVX2 llvmpipe picks on these CPUs: half the code to
+    # generate per program (02's four probe programs compiled and drawn in 0.13–0.14 s instead of 0.21–0.28),
+    # for renders of 128² and probes of a few thousand inputs; of 41 reference renders and 28 probe sets, one
+    # render differs, by one ulp (1.2e-7) in some pixels (benchmarks/bench_grading.py: cold gradings 1.05–1.33×
+    # faster); TEXGL_LP_VECTOR_WIDTH=256 gives llvmpipe's own choice back
+    env["LP_NATIVE_VECTOR_WIDTH"] = os.environ.get("TEXGL_LP_VECTOR_WIDTH", "128")
     env.update(extra)
     return env
 
