@@ -39,19 +39,31 @@ def weight(dx, dy, radius, kind, sigma_of=lambda r: r / 3.0, tent_radius=lambda 
     """The filter's weight at offset (dx, dy) pixels, support `radius`, filter index `kind` (FILTERS). The
     keyword arguments are the mistakes' knobs (a Gaussian with σ for σ², a tent of another radius…)."""
     dx, dy, r = (np.asarray(a, np.float64) for a in (dx, dy, radius))
-    kind = np.rint(np.asarray(kind, np.float64)).astype(int)
+    kind = np.clip(np.rint(np.asarray(kind, np.float64)).astype(int), 0, 3)
     d = np.hypot(dx, dy)
-    box = (np.hypot(dx, dy) <= r) if box_round else (np.maximum(np.abs(dx), np.abs(dy)) <= r)
-    tent = np.maximum(0.0, 1.0 - d / tent_radius(r))
-    s = sigma_of(r)
-    gauss = np.where(d <= r, np.exp(-d * d / (2.0 * (s * s if gauss_square else s))), 0.0)
 
-    def lobe(x):
-        win = _sinc(x / r) if lanczos_window else 1.0
-        return np.where(np.abs(x) < r, _sinc(x) * win, 0.0)
+    def box():
+        return ((d <= r) if box_round else (np.maximum(np.abs(dx), np.abs(dy)) <= r)).astype(np.float64)
 
-    lanczos = lobe(dx) * lobe(dy)
-    return np.choose(np.clip(kind, 0, 3), [box.astype(np.float64), tent, gauss, lanczos])
+    def tent():
+        return np.maximum(0.0, 1.0 - d / tent_radius(r))
+
+    def gauss():
+        s = sigma_of(r)
+        return np.where(d <= r, np.exp(-d * d / (2.0 * (s * s if gauss_square else s))), 0.0)
+
+    def lanczos():
+        def lobe(x):
+            win = _sinc(x / r) if lanczos_window else 1.0
+            return np.where(np.abs(x) < r, _sinc(x) * win, 0.0)
+        return lobe(dx) * lobe(dy)
+
+    # each filter only where it is asked for (a resolve asks for one: the grader's time is mostly here)
+    shape = np.broadcast_shapes(d.shape, r.shape, kind.shape)
+    out = np.zeros(shape)
+    for k in np.unique(kind):
+        out = np.where(kind == k, np.broadcast_to((box, tent, gauss, lanczos)[k](), shape), out)
+    return out
 
 
 def weight_expectation(d: np.ndarray, radius: np.ndarray, kind: np.ndarray) -> Expectation:
