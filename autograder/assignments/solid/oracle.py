@@ -9,6 +9,7 @@ u = p.x·W, v = p.y·H, w = p.z·D, texel (i, j, k) centred at (i + ½, j + ½, 
 from __future__ import annotations
 
 import dataclasses
+import functools
 import re
 from pathlib import Path
 
@@ -79,6 +80,15 @@ def noise(p) -> np.ndarray:
                      lerp(u, _grad(PERM[ab + 1], x, y - 1, z - 1), _grad(PERM[bb + 1], x - 1, y - 1, z - 1))))
 
 
+@functools.lru_cache(maxsize=64)
+def _noise_at(points: bytes, n: int) -> np.ndarray:
+    """noise() of (n, 3) float64 points given as bytes, remembered: a hook's expectation and its mistakes'
+    variants ask for the same octaves of the same points (read-only: the cache's copy is shared)."""
+    out = noise(np.frombuffer(points, dtype=np.float64).reshape(n, 3))
+    out.flags.writeable = False
+    return out
+
+
 def _octave_weights(octaves, n: int) -> np.ndarray:
     """(N, MAX_OCTAVES): w_k = clamp(octaves − k, 0, 1): 1 for the whole octaves, frac(octaves) for the next, then 0."""
     o = np.broadcast_to(np.asarray(octaves, dtype=np.float64).reshape(-1), (n,))
@@ -105,7 +115,7 @@ def turbulence(p, octaves, kept=None, *, absolute: bool = True, frequency=lambda
                 break
             f = float(frequency(k))
             a = f if amplitude is None else float(amplitude(k))
-            n = noise(p * f) if (near[:, k] > 0).any() else np.zeros(len(p))
+            n = _noise_at(np.ascontiguousarray(p * f).tobytes(), len(p)) if (near[:, k] > 0).any() else np.zeros(len(p))
             shown = np.abs(n) if absolute else n
             term = np.where(near[:, k] > 0, near[:, k] * shown, 0.0) + (full[:, k] - near[:, k]) * mu
             total = total + np.where(full[:, k] > 0, term / a, 0.0)
