@@ -191,8 +191,8 @@ def _env(extra: dict[str, str]) -> dict[str, str]:
     # generate per program (02's four probe programs compiled and drawn in 0.13–0.14 s instead of 0.21–0.28),
     # for renders of 128² and probes of a few thousand inputs; of 41 reference renders and 28 probe sets, one
     # render differs, by one ulp (1.2e-7) in some pixels (benchmarks/bench_grading.py: cold gradings 1.05–1.33×
-    # faster); TEXGL_LP_VECTOR_WIDTH=256 gives llvmpipe's own choice back
-    env["LP_NATIVE_VECTOR_WIDTH"] = os.environ.get("TEXGL_LP_VECTOR_WIDTH", "128")
+    # faster). An LP_NATIVE_VECTOR_WIDTH of the grader's own (ENV_KEEP) wins: 256 is llvmpipe's choice here
+    env.setdefault("LP_NATIVE_VECTOR_WIDTH", "128")
     env.update(extra)
     return env
 

@@ -231,6 +231,15 @@ def test_worker_limits(boxed):
                for pid in box)
 
 
+def test_boxes_compile_with_4_wide_vectors_unless_the_graders_environment_sets_a_width(monkeypatch):
+    from autograder.isolation import _env
+
+    monkeypatch.delenv("LP_NATIVE_VECTOR_WIDTH", raising=False)
+    assert _env({})["LP_NATIVE_VECTOR_WIDTH"] == "128"
+    monkeypatch.setenv("LP_NATIVE_VECTOR_WIDTH", "256")  # passed through (ENV_KEEP): the grader's choice wins
+    assert _env({})["LP_NATIVE_VECTOR_WIDTH"] == "256"
+
+
 def test_endless_loop_is_killed_on_the_wall_clock_and_the_next_request_is_served(boxed):
     from autograder.sandbox import WorkerError
 
