@@ -80,13 +80,17 @@ def noise(p) -> np.ndarray:
                      lerp(u, _grad(PERM[ab + 1], x, y - 1, z - 1), _grad(PERM[bb + 1], x - 1, y - 1, z - 1))))
 
 
-@functools.lru_cache(maxsize=64)
-def _noise_at(points: bytes, n: int) -> np.ndarray:
-    """noise() of (n, 3) float64 points given as bytes, remembered: a hook's expectation and its mistakes'
-    variants ask for the same octaves of the same points (read-only: the cache's copy is shared)."""
-    out = noise(np.frombuffer(points, dtype=np.float64).reshape(n, 3))
-    out.flags.writeable = False
-    return out
+def shared_noise():
+    """noise(), remembering what it computed: an expectation and its mistakes' variants ask for the same octaves of
+    the same points. One per expectation, forgotten with it."""
+    seen: dict[bytes, np.ndarray] = {}
+
+    def noise_of(q: np.ndarray) -> np.ndarray:
+        key = np.ascontiguousarray(q, dtype=np.float64).tobytes()  # (N, 3): its length gives N
+        if key not in seen:
+            seen[key] = noise(q)
+        return seen[key]
+    return noise_of
 
 
 def _octave_weights(octaves, n: int) -> np.ndarray:
@@ -96,11 +100,11 @@ def _octave_weights(octaves, n: int) -> np.ndarray:
 
 
 def turbulence(p, octaves, kept=None, *, absolute: bool = True, frequency=lambda k: 2.0 ** k, amplitude=None,
-               faded: bool = True, mean: float | None = None) -> np.ndarray:
+               faded: bool = True, mean: float | None = None, noise_of=noise) -> np.ndarray:
     """(N,): Σ_k [w_k(kept)·|noise(2^k p)| + (w_k(octaves) − w_k(kept))·μ] / 2^k over octaves k = 0, 1, …, with
     w_k(x) = clamp(x − k, 0, 1) and μ = NOISE_ABS_MEAN: the octaves past `kept` (frequency clamping) take the mean
     of |noise| (kept None: all kept). The keywords are the mistakes' variants (no abs, another frequency or amplitude
-    per octave, no fade, another mean: 0 drops the clamped octaves)."""
+    per octave, no fade, another mean: 0 drops the clamped octaves); noise_of: shared_noise() for an expectation's."""
     p = _rows(p)
     kept = octaves if kept is None else kept
     full, near = _octave_weights(octaves, len(p)), _octave_weights(kept, len(p))
@@ -115,7 +119,7 @@ def turbulence(p, octaves, kept=None, *, absolute: bool = True, frequency=lambda
                 break
             f = float(frequency(k))
             a = f if amplitude is None else float(amplitude(k))
-            n = _noise_at(np.ascontiguousarray(p * f).tobytes(), len(p)) if (near[:, k] > 0).any() else np.zeros(len(p))
+            n = noise_of(p * f) if (near[:, k] > 0).any() else np.zeros(len(p))
             shown = np.abs(n) if absolute else n
             term = np.where(near[:, k] > 0, near[:, k] * shown, 0.0) + (full[:, k] - near[:, k]) * mu
             total = total + np.where(full[:, k] > 0, term / a, 0.0)
@@ -239,23 +243,24 @@ def _turbulence_floor(octaves) -> np.ndarray:
 
 def expect_turbulence(p, octaves, kept) -> Expectation:
     p, octaves, kept = _f32(p), _f32(octaves).reshape(-1), _f32(kept).reshape(-1)
-    value = turbulence(p, octaves, kept)[:, None]
+    turb = functools.partial(turbulence, noise_of=shared_noise())
+    value = turb(p, octaves, kept)[:, None]
     floor = _turbulence_floor(octaves)
     exp = Expectation(value=value, low=value - floor, high=value + floor, components=("turbulence",))
-    return with_mistakes(exp, [mistake(exp, hint, wrong) for hint, wrong in _turbulence_mistakes(p, octaves, kept)])
+    return with_mistakes(exp, [mistake(exp, hint, wrong) for hint, wrong in _turbulence_mistakes(p, octaves, kept, turb)])
 
 
-def _turbulence_mistakes(p, octaves, kept) -> list[tuple[str, np.ndarray]]:
+def _turbulence_mistakes(p, octaves, kept, turb) -> list[tuple[str, np.ndarray]]:
     two_k = lambda k: max(2.0 * k, 1.0)  # noqa: E731
-    return [(T_ABS, turbulence(p, octaves, kept, absolute=False)),
-            (T_LINEAR, turbulence(p, octaves, kept, frequency=two_k)),
-            (T_LINEAR_ZERO, turbulence(p, octaves, kept, frequency=lambda k: 2.0 * k)),
-            (T_UNWEIGHTED, turbulence(p, octaves, kept, amplitude=lambda k: 1.0)),
-            (T_FREQ_ONLY, turbulence(p, octaves, kept, frequency=lambda k: 1.0, amplitude=lambda k: 2.0 ** k)),
-            (T_DROPPED, turbulence(p, octaves, kept, mean=0.0)),
-            (T_KEPT_IGNORED, turbulence(p, octaves)),
-            (T_FADE, turbulence(p, octaves, kept, faded=False)),
-            (T_EXTRA, turbulence(p, np.ceil(octaves), np.ceil(kept), faded=False))]
+    return [(T_ABS, turb(p, octaves, kept, absolute=False)),
+            (T_LINEAR, turb(p, octaves, kept, frequency=two_k)),
+            (T_LINEAR_ZERO, turb(p, octaves, kept, frequency=lambda k: 2.0 * k)),
+            (T_UNWEIGHTED, turb(p, octaves, kept, amplitude=lambda k: 1.0)),
+            (T_FREQ_ONLY, turb(p, octaves, kept, frequency=lambda k: 1.0, amplitude=lambda k: 2.0 ** k)),
+            (T_DROPPED, turb(p, octaves, kept, mean=0.0)),
+            (T_KEPT_IGNORED, turb(p, octaves)),
+            (T_FADE, turb(p, octaves, kept, faded=False)),
+            (T_EXTRA, turb(p, np.ceil(octaves), np.ceil(kept), faded=False))]
 
 
 L_SIGN = "−log2 w, not log2 w: smaller pixels (w → 0) keep more octaves"
@@ -315,14 +320,15 @@ def _phase_expectation(f, x, t, octaves, period: tuple = ()) -> Expectation:
 def expect_marble(p, frequency, amplitude, octaves, kept) -> Expectation:
     p, frequency, amplitude, octaves, kept = _f32(p), *(_f32(v).reshape(-1) for v in (frequency, amplitude, octaves,
                                                                                      kept))
-    t = turbulence(p, octaves, kept)
+    turb = functools.partial(turbulence, noise_of=shared_noise())
+    t = turb(p, octaves, kept)
     exp = _phase_expectation(lambda x, tt: 0.5 + 0.5 * np.sin(x + amplitude * tt), frequency * p[:, 0], t,
                              octaves)
     wrong = [(T_ABS, marble(p, frequency, amplitude, octaves, kept,
-                            turb=lambda q, o, c: turbulence(q, o, c, absolute=False))),
+                            turb=lambda q, o, c: turb(q, o, c, absolute=False))),
              (T_LINEAR, marble(p, frequency, amplitude, octaves, kept,
-                               turb=lambda q, o, c: turbulence(q, o, c, frequency=lambda k: max(2.0 * k, 1.0)))),
-             (T_KEPT_IGNORED, marble(p, frequency, amplitude, octaves, octaves)),
+                               turb=lambda q, o, c: turb(q, o, c, frequency=lambda k: max(2.0 * k, 1.0)))),
+             (T_KEPT_IGNORED, marble(p, frequency, amplitude, octaves, octaves, turb=turb)),
              (M_REMAP, np.sin(frequency * p[:, 0] + amplitude * t)),
              (M_NO_TURB, 0.5 + 0.5 * np.sin(frequency * p[:, 0])),
              (M_AXIS, 0.5 + 0.5 * np.sin(frequency * p[:, 1] + amplitude * t)),
@@ -333,16 +339,17 @@ def expect_marble(p, frequency, amplitude, octaves, kept) -> Expectation:
 def expect_wood(p, rings, amplitude, octaves, kept) -> Expectation:
     """Modulo 1 (a ring's edge: 0.999 and 0.001 are neighbours), and in [0, 1] (float32's fract(−tiny) is 1.0)."""
     p, rings, amplitude, octaves, kept = _f32(p), *(_f32(v).reshape(-1) for v in (rings, amplitude, octaves, kept))
-    t = turbulence(p, octaves, kept)
+    turb = functools.partial(turbulence, noise_of=shared_noise())
+    t = turb(p, octaves, kept)
     r = np.hypot(p[:, 0], p[:, 1])
     exp = _phase_expectation(lambda x, tt: np.mod(x + amplitude * tt, 1.0), rings * r, t, octaves,
                              period=(1.0,))
     exp = dataclasses.replace(exp, bounds=(np.zeros_like(exp.value), np.ones_like(exp.value)))  # fract: [0, 1]
     wrong = [(W_ORIGIN, wood(p, rings, amplitude, octaves, kept, radius=lambda q: np.linalg.norm(q, axis=1))),
-             (T_ABS, wood(p, rings, amplitude, octaves, kept, turb=lambda q, o, c: turbulence(q, o, c, absolute=False))),
+             (T_ABS, wood(p, rings, amplitude, octaves, kept, turb=lambda q, o, c: turb(q, o, c, absolute=False))),
              (T_LINEAR, wood(p, rings, amplitude, octaves, kept,
-                             turb=lambda q, o, c: turbulence(q, o, c, frequency=lambda k: max(2.0 * k, 1.0)))),
-             (T_KEPT_IGNORED, wood(p, rings, amplitude, octaves, octaves)),
+                             turb=lambda q, o, c: turb(q, o, c, frequency=lambda k: max(2.0 * k, 1.0)))),
+             (T_KEPT_IGNORED, wood(p, rings, amplitude, octaves, octaves, turb=turb)),
              (W_NO_TURB, np.mod(rings * r, 1.0))]
     ms = [mistake(exp, hint, v) for hint, v in wrong]
     ms.append(mistake(exp, W_NO_FRACT, rings * r + amplitude * t, periodic=False))
