@@ -74,7 +74,7 @@ class _Attach:
         config.stash[GRADING] = self.grading
 
     def pytest_deselected(self, items):
-        self.deselected += [item.originalname if hasattr(item, "originalname") else item.name for item in items]
+        self.deselected += [getattr(item, "originalname", item.name) for item in items]
 
     def pytest_collection_finish(self, session):
         self.collected = len(session.items)  # a result with fewer outcomes is not final (interrupted, crashed)
